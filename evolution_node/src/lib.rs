@@ -1,0 +1,2 @@
+//! Evolution of foraging controllers: the EA, experiments, post-evaluation and statistics.
+#![deny(missing_docs)]

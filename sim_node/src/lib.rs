@@ -1,0 +1,5 @@
+//! The foraging simulator: arena, foot-bots and objects (rapier2d), sensors and episodes.
+#![deny(missing_docs)]
+
+pub mod arena;
+pub mod body;
