@@ -1,2 +1,15 @@
-//! The foot-bot controller: the paper's 60-8-2 neural network and genome files.
+//! The foot-bot controller: the paper's 60-8-2 neural network (SPEC §6) and the
+//! genome files that carry its weights.
+//!
+//! [`network`] turns one tick's 60 sensor readings into wheel speeds; [`genome`]
+//! holds the genes, the [`Behaviour`] they were evolved for, and the versioned
+//! genome file format (documented there and in `docs/GENOME_FORMAT.md`).
 #![deny(missing_docs)]
+
+pub mod genome;
+pub mod network;
+
+pub use genome::{
+    Behaviour, Genome, GenomeError, GenomeFile, GenomeFileError, ParseBehaviourError,
+};
+pub use network::{Network, WheelSpeeds};

@@ -1,0 +1,714 @@
+//! The genome file: one genome and what it is, as a versioned JSON document.
+//!
+//! # Format `foraging-genome`, version 1
+//!
+//! A UTF-8 JSON object with exactly these fields, written in this order, pretty
+//! printed with two-space indents and one gene per line, then a newline:
+//!
+//! | field | JSON type | meaning |
+//! |---|---|---|
+//! | `format` | string | always `"foraging-genome"` |
+//! | `version` | integer | always `1` |
+//! | `behaviour` | string | `"generalist"`, `"dropper"` or `"collector"` (SPEC §7) |
+//! | `team_size` | integer | S*, the number of robots the genome was evolved with |
+//! | `run` | integer | the evolutionary run, as numbered by the experiment |
+//! | `generation` | integer | the generation the genome was evaluated in (SPEC §8) |
+//! | `fitness` | number | its fitness in that generation (deliveries in 60 s) |
+//! | `seed` | integer | the experiment seed, 0 ..= 2^64 − 1 |
+//! | `layout` | object | what the genes are; must equal the object below |
+//! | `genes` | array of 506 numbers | the weights, in the layout of SPEC §6 |
+//!
+//! The `layout` object of version 1 is
+//!
+//! ```json
+//! {
+//!   "network": "60-8-2",
+//!   "activation": "logistic",
+//!   "inputs": ["light:24", "proximity:24", "ground:4", "lidar:8"],
+//!   "outputs": ["v_r", "v_l"],
+//!   "genes": ["hidden_weights:8x60", "hidden_biases:8", "output_weights:2x8", "output_biases:2"]
+//! }
+//! ```
+//!
+//! Numbers are written in the shortest form that reads back to the same `f64`, so a
+//! file round-trips bit for bit, and the same genome file always has the same bytes.
+//! JSON has no NaN or infinity, so neither can be a gene. Readers of version 1
+//! refuse unknown fields. `docs/GENOME_FORMAT.md` has a complete example.
+
+use std::fs;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use serde_json::error::Category;
+use thiserror::Error;
+
+use super::{Behaviour, Genome, GenomeError};
+use crate::network::{GROUND, HIDDEN, INPUTS, LIDAR, LIGHT, OUTPUTS, PROXIMITY};
+
+/// A genome with what it is: the content of one genome file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GenomeFile {
+    /// The behaviour the genome was evolved for.
+    pub behaviour: Behaviour,
+    /// S*: the number of robots of this behaviour it was evolved with (SPEC §7).
+    pub team_size: u32,
+    /// The evolutionary run it comes from.
+    pub run: u32,
+    /// The generation it was evaluated in (SPEC §8: generation 1 is the initial one).
+    pub generation: u32,
+    /// Its fitness in that generation: deliveries to the goal area in 60 s.
+    pub fitness: f64,
+    /// The experiment seed that every episode seed of the run derives from (SPEC §8).
+    pub seed: u64,
+    /// The genes.
+    pub genome: Genome,
+}
+
+/// Why a genome file could not be read or written. Every message names the file.
+///
+/// The messages are complete: they include the text of any underlying I/O or JSON
+/// error (JSON errors say the line and column), which is therefore not repeated as
+/// an error source.
+#[derive(Debug, Error)]
+pub enum GenomeFileError {
+    /// The file could not be read.
+    #[error("cannot read genome file {}: {error}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What the operating system said.
+        error: io::Error,
+    },
+    /// The file could not be written.
+    #[error("cannot write genome file {}: {error}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// What the operating system said.
+        error: io::Error,
+    },
+    /// The file ends before its JSON document does.
+    #[error("genome file {} is truncated: {error}", path.display())]
+    Truncated {
+        /// The file.
+        path: PathBuf,
+        /// Where the JSON parser ran out of input.
+        error: serde_json::Error,
+    },
+    /// The file is not JSON, or lacks a field, has an unknown one or one of the
+    /// wrong type or value (a number out of range, an unknown behaviour, …).
+    #[error("genome file {} is not a valid genome document: {error}", path.display())]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What the JSON parser found, and at which line and column.
+        error: serde_json::Error,
+    },
+    /// The `format` field is not [`GenomeFile::FORMAT`].
+    #[error(
+        "genome file {}: format is {found:?}, expected {:?}",
+        path.display(),
+        GenomeFile::FORMAT
+    )]
+    WrongFormat {
+        /// The file.
+        path: PathBuf,
+        /// The format tag it has.
+        found: String,
+    },
+    /// The `version` field is one this build cannot read.
+    #[error(
+        "genome file {}: unknown version {found}; this build reads version {}",
+        path.display(),
+        GenomeFile::VERSION
+    )]
+    UnknownVersion {
+        /// The file.
+        path: PathBuf,
+        /// The version it has.
+        found: u64,
+    },
+    /// The `layout` object describes another network than the 60-8-2 of SPEC §6.
+    #[error(
+        "genome file {}: layout {found} is not this controller's {}",
+        path.display(),
+        layout_json(&Layout::v1())
+    )]
+    WrongLayout {
+        /// The file.
+        path: PathBuf,
+        /// The layout it has, as JSON.
+        found: String,
+    },
+    /// A gene is `null`, which is how JSON writers put NaN or infinity.
+    #[error(
+        "genome file {}: gene {index} is null (a NaN or infinite gene written as JSON); every gene must be a finite number",
+        path.display()
+    )]
+    NullGene {
+        /// The file.
+        path: PathBuf,
+        /// Position of the first null gene.
+        index: usize,
+    },
+    /// The genes are not a genome: wrong number, or not finite.
+    #[error("genome file {}: {error}", path.display())]
+    Genome {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with the genes.
+        error: GenomeError,
+    },
+    /// Refused to save a NaN or infinite fitness, which JSON cannot hold.
+    #[error(
+        "cannot write genome file {}: fitness {value} is not a finite number",
+        path.display()
+    )]
+    NonFiniteFitness {
+        /// The file.
+        path: PathBuf,
+        /// The fitness.
+        value: f64,
+    },
+}
+
+impl GenomeFile {
+    /// The `format` tag of every genome file.
+    pub const FORMAT: &'static str = "foraging-genome";
+    /// The format version this build writes and reads.
+    pub const VERSION: u64 = 1;
+
+    /// Reads and checks a genome file.
+    ///
+    /// # Errors
+    /// A [`GenomeFileError`] naming the file: checked in the order read, then JSON
+    /// syntax, then format tag, then version, then the other fields, then layout,
+    /// then genes.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, GenomeFileError> {
+        let path = path.as_ref();
+        let bytes = fs::read(path).map_err(|error| GenomeFileError::Read {
+            path: path.to_owned(),
+            error,
+        })?;
+        Self::from_json(&bytes, path)
+    }
+
+    /// Writes the genome file, replacing any file at `path`.
+    ///
+    /// The document goes to a temporary file in the same directory, is flushed to
+    /// disk, then renamed over `path`: a crash leaves the old file or the new one,
+    /// never half of one.
+    ///
+    /// # Errors
+    /// [`GenomeFileError::NonFiniteFitness`] (nothing is written), or
+    /// [`GenomeFileError::Write`].
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), GenomeFileError> {
+        let path = path.as_ref();
+        if !self.fitness.is_finite() {
+            return Err(GenomeFileError::NonFiniteFitness {
+                path: path.to_owned(),
+                value: self.fitness,
+            });
+        }
+        write_atomically(path, self.to_json().as_bytes()).map_err(|error| GenomeFileError::Write {
+            path: path.to_owned(),
+            error,
+        })
+    }
+
+    /// The document's text. The fitness must be finite (`save` checks it).
+    fn to_json(&self) -> String {
+        let document = DocumentV1 {
+            format: Self::FORMAT.to_owned(),
+            version: Self::VERSION,
+            behaviour: self.behaviour,
+            team_size: self.team_size,
+            run: self.run,
+            generation: self.generation,
+            fitness: self.fitness,
+            seed: self.seed,
+            layout: Layout::v1(),
+            genes: self.genome.genes().iter().copied().map(Some).collect(),
+        };
+        let mut text = serde_json::to_string_pretty(&document)
+            .expect("a document of plain fields always serialises");
+        text.push('\n');
+        text
+    }
+
+    /// Parses and checks a document read from `path` (named in errors only).
+    fn from_json(bytes: &[u8], path: &Path) -> Result<Self, GenomeFileError> {
+        let json_error = |error: serde_json::Error| match error.classify() {
+            Category::Eof => GenomeFileError::Truncated {
+                path: path.to_owned(),
+                error,
+            },
+            _ => GenomeFileError::Invalid {
+                path: path.to_owned(),
+                error,
+            },
+        };
+
+        // The format tag and version decide how to read the rest, so check them first.
+        let header: Header = serde_json::from_slice(bytes).map_err(json_error)?;
+        if header.format != Self::FORMAT {
+            return Err(GenomeFileError::WrongFormat {
+                path: path.to_owned(),
+                found: header.format,
+            });
+        }
+        if header.version != Self::VERSION {
+            return Err(GenomeFileError::UnknownVersion {
+                path: path.to_owned(),
+                found: header.version,
+            });
+        }
+
+        let document: DocumentV1 = serde_json::from_slice(bytes).map_err(json_error)?;
+        if document.layout != Layout::v1() {
+            return Err(GenomeFileError::WrongLayout {
+                path: path.to_owned(),
+                found: layout_json(&document.layout),
+            });
+        }
+        let genes = document
+            .genes
+            .iter()
+            .enumerate()
+            .map(|(index, gene)| {
+                gene.ok_or_else(|| GenomeFileError::NullGene {
+                    path: path.to_owned(),
+                    index,
+                })
+            })
+            .collect::<Result<Vec<f64>, _>>()?;
+        let genome = Genome::from_genes(&genes).map_err(|error| GenomeFileError::Genome {
+            path: path.to_owned(),
+            error,
+        })?;
+
+        Ok(Self {
+            behaviour: document.behaviour,
+            team_size: document.team_size,
+            run: document.run,
+            generation: document.generation,
+            fitness: document.fitness,
+            seed: document.seed,
+            genome,
+        })
+    }
+}
+
+/// The fields read before the rest, whatever the version.
+#[derive(Deserialize)]
+struct Header {
+    format: String,
+    version: u64,
+}
+
+/// The document of version 1, field for field (the order is the written order).
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DocumentV1 {
+    format: String,
+    version: u64,
+    behaviour: Behaviour,
+    team_size: u32,
+    run: u32,
+    generation: u32,
+    fitness: f64,
+    seed: u64,
+    layout: Layout,
+    /// `None` stands for `null`, which a JSON writer puts for NaN or infinity.
+    genes: Vec<Option<f64>>,
+}
+
+/// What the genes are (SPEC §6), spelt out in the file.
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Layout {
+    network: String,
+    activation: String,
+    inputs: Vec<String>,
+    outputs: Vec<String>,
+    genes: Vec<String>,
+}
+
+impl Layout {
+    /// The layout of [`crate::network::Network`].
+    fn v1() -> Self {
+        let group = |name: &str, len: usize| format!("{name}:{len}");
+        Self {
+            network: format!("{INPUTS}-{HIDDEN}-{OUTPUTS}"),
+            activation: "logistic".to_owned(),
+            inputs: vec![
+                group("light", LIGHT.len()),
+                group("proximity", PROXIMITY.len()),
+                group("ground", GROUND.len()),
+                group("lidar", LIDAR.len()),
+            ],
+            outputs: vec!["v_r".to_owned(), "v_l".to_owned()],
+            genes: vec![
+                format!("hidden_weights:{HIDDEN}x{INPUTS}"),
+                group("hidden_biases", HIDDEN),
+                format!("output_weights:{OUTPUTS}x{HIDDEN}"),
+                group("output_biases", OUTPUTS),
+            ],
+        }
+    }
+}
+
+fn layout_json(layout: &Layout) -> String {
+    serde_json::to_string(layout).expect("a layout of strings always serialises")
+}
+
+/// Writes `contents` to a temporary file beside `path`, syncs it, renames it to `path`.
+fn write_atomically(path: &Path, contents: &[u8]) -> io::Result<()> {
+    let directory = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => Path::new("."),
+    };
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the path names no file"))?;
+    let mut prefix = std::ffi::OsString::from(".");
+    prefix.push(file_name);
+    prefix.push(".");
+
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        // An ordinary file's permissions (less the umask), not a temp file's 0600.
+        builder.permissions(fs::Permissions::from_mode(0o644));
+    }
+    let mut file = builder.tempfile_in(directory)?;
+    file.write_all(contents)?;
+    file.as_file().sync_all()?;
+    file.persist(path).map_err(|error| error.error)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::network::GENOME_LENGTH;
+    use proptest::prelude::*;
+    use serde_json::{Value, json};
+
+    fn example() -> GenomeFile {
+        let genes: Vec<f64> = (0..GENOME_LENGTH).map(|i| i as f64 / 8.0 - 1.0).collect();
+        GenomeFile {
+            behaviour: Behaviour::Dropper,
+            team_size: 3,
+            run: 4,
+            generation: 2500,
+            fitness: 41.0,
+            seed: 18_446_744_073_709_551_615,
+            genome: Genome::from_genes(&genes).unwrap(),
+        }
+    }
+
+    /// A valid document of [`example`] as a JSON value, to break field by field.
+    fn example_value() -> Value {
+        serde_json::from_str(&example().to_json()).unwrap()
+    }
+
+    /// Writes `contents` to `<temp dir>/<name>` and loads it.
+    fn load_text(name: &str, contents: &str) -> (GenomeFileError, String) {
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join(name);
+        fs::write(&path, contents).unwrap();
+        let error = GenomeFile::load(&path).unwrap_err();
+        let message = error.to_string();
+        assert!(
+            message.contains(&path.display().to_string()),
+            "message does not name the file: {message}"
+        );
+        (error, message)
+    }
+
+    fn load_value(name: &str, value: &Value) -> (GenomeFileError, String) {
+        load_text(name, &serde_json::to_string_pretty(value).unwrap())
+    }
+
+    #[test]
+    fn saved_bytes_are_the_documented_format() {
+        // Genes are i/8 − 1, so genes 0, 1, 2 are −1, −0.875, −0.75 and the last
+        // (505) is 505/8 − 1 = 62.125: all exact in binary, so printed exactly.
+        let text = example().to_json();
+        let head = r#"{
+  "format": "foraging-genome",
+  "version": 1,
+  "behaviour": "dropper",
+  "team_size": 3,
+  "run": 4,
+  "generation": 2500,
+  "fitness": 41.0,
+  "seed": 18446744073709551615,
+  "layout": {
+    "network": "60-8-2",
+    "activation": "logistic",
+    "inputs": [
+      "light:24",
+      "proximity:24",
+      "ground:4",
+      "lidar:8"
+    ],
+    "outputs": [
+      "v_r",
+      "v_l"
+    ],
+    "genes": [
+      "hidden_weights:8x60",
+      "hidden_biases:8",
+      "output_weights:2x8",
+      "output_biases:2"
+    ]
+  },
+  "genes": [
+    -1.0,
+    -0.875,
+    -0.75,
+"#;
+        assert!(text.starts_with(head), "{text}");
+        assert!(text.ends_with("    62.125\n  ]\n}\n"), "{text}");
+        // 30 lines of header and layout, one per gene, then "  ]" and "}".
+        assert_eq!(text.lines().count(), 30 + GENOME_LENGTH + 2);
+    }
+
+    #[test]
+    fn save_then_load_gives_the_same_file_and_leaves_no_temporary_file() {
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join("best.genome.json");
+        let file = example();
+        file.save(&path).unwrap();
+        // Saving again replaces the file in place.
+        file.save(&path).unwrap();
+        assert_eq!(GenomeFile::load(&path).unwrap(), file);
+        let names: Vec<_> = fs::read_dir(directory.path())
+            .unwrap()
+            .map(|entry| entry.unwrap().file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("best.genome.json")]);
+    }
+
+    #[test]
+    fn saving_to_a_path_that_names_no_file_is_a_write_error() {
+        let error = example().save("").unwrap_err();
+        assert!(
+            matches!(&error, GenomeFileError::Write { error, .. } if error.kind() == io::ErrorKind::InvalidInput)
+        );
+    }
+
+    #[test]
+    fn wrong_number_of_genes_says_expected_and_got() {
+        let mut value = example_value();
+        value["genes"].as_array_mut().unwrap().pop();
+        let (error, message) = load_value("short.json", &value);
+        assert!(matches!(
+            error,
+            GenomeFileError::Genome {
+                error: GenomeError::WrongLength {
+                    expected: 506,
+                    got: 505
+                },
+                ..
+            }
+        ));
+        assert!(message.contains("expected 506, got 505"), "{message}");
+
+        let mut value = example_value();
+        value["genes"].as_array_mut().unwrap().push(json!(0.0));
+        let (error, _) = load_value("long.json", &value);
+        assert!(matches!(
+            error,
+            GenomeFileError::Genome {
+                error: GenomeError::WrongLength { got: 507, .. },
+                ..
+            }
+        ));
+    }
+
+    #[test]
+    fn a_null_gene_is_named_by_index() {
+        let mut value = example_value();
+        value["genes"][17] = Value::Null;
+        let (error, message) = load_value("null.json", &value);
+        assert!(matches!(error, GenomeFileError::NullGene { index: 17, .. }));
+        assert!(message.contains("gene 17 is null"), "{message}");
+    }
+
+    #[test]
+    fn nan_and_infinite_literals_are_invalid_json_located_by_line() {
+        // Gene 2 is on line 33: "genes" opens on line 30, gene 0 is on line 31.
+        let text = example().to_json();
+        for (literal, name) in [
+            ("NaN", "nan.json"),
+            ("Infinity", "inf.json"),
+            ("1e999", "big.json"),
+        ] {
+            let broken = text.replacen("    -0.75,", &format!("    {literal},"), 1);
+            let (error, message) = load_text(name, &broken);
+            assert!(
+                matches!(error, GenomeFileError::Invalid { .. }),
+                "{message}"
+            );
+            assert!(message.contains("line 33"), "{message}");
+        }
+    }
+
+    #[test]
+    fn truncated_and_empty_files_are_truncated() {
+        let text = example().to_json();
+        let (error, message) = load_text("cut.json", &text[..text.len() / 2]);
+        assert!(
+            matches!(error, GenomeFileError::Truncated { .. }),
+            "{message}"
+        );
+        assert!(message.contains("EOF while parsing"), "{message}");
+        let (error, _) = load_text("empty.json", "");
+        assert!(matches!(error, GenomeFileError::Truncated { .. }));
+    }
+
+    #[test]
+    fn unknown_version_is_refused_before_the_other_fields() {
+        // A version-2 document may have other fields: only the version is reported.
+        let mut value = example_value();
+        value["version"] = json!(2);
+        value["something_new"] = json!(true);
+        let (error, message) = load_value("v2.json", &value);
+        assert!(matches!(
+            error,
+            GenomeFileError::UnknownVersion { found: 2, .. }
+        ));
+        assert!(message.contains("unknown version 2"), "{message}");
+    }
+
+    #[test]
+    fn wrong_format_tag_is_refused() {
+        let mut value = example_value();
+        value["format"] = json!("experiment");
+        let (error, message) = load_value("other.json", &value);
+        assert!(
+            matches!(error, GenomeFileError::WrongFormat { ref found, .. } if found == "experiment")
+        );
+        assert!(message.contains("\"experiment\""), "{message}");
+    }
+
+    #[test]
+    fn wrong_layout_is_refused() {
+        let mut value = example_value();
+        value["layout"]["network"] = json!("60-10-2");
+        let (error, message) = load_value("layout.json", &value);
+        assert!(matches!(error, GenomeFileError::WrongLayout { .. }));
+        assert!(message.contains("60-10-2"), "{message}");
+    }
+
+    #[test]
+    fn bad_fields_are_invalid_and_named() {
+        // (file name, how to break the document, what the message must say)
+        type Breakage = fn(&mut Value);
+        let cases: [(&str, Breakage, &str); 5] = [
+            (
+                "behaviour.json",
+                |v| v["behaviour"] = json!("forager"),
+                "forager",
+            ),
+            (
+                "missing.json",
+                |v| drop(v.as_object_mut().unwrap().remove("seed")),
+                "seed",
+            ),
+            ("unknown.json", |v| v["colour"] = json!("red"), "colour"),
+            (
+                "negative.json",
+                |v| v["team_size"] = json!(-1),
+                "`-1`, expected u32",
+            ),
+            ("string.json", |v| v["genes"][3] = json!("0.5"), "0.5"),
+        ];
+        for (name, breakage, expected) in cases {
+            let mut value = example_value();
+            breakage(&mut value);
+            let (error, message) = load_value(name, &value);
+            assert!(
+                matches!(error, GenomeFileError::Invalid { .. }),
+                "{message}"
+            );
+            assert!(message.contains(expected), "{message}");
+            assert!(message.contains("line"), "{message}");
+        }
+    }
+
+    #[test]
+    fn missing_file_is_a_read_error() {
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join("absent.json");
+        let error = GenomeFile::load(&path).unwrap_err();
+        assert!(
+            matches!(&error, GenomeFileError::Read { error, .. } if error.kind() == io::ErrorKind::NotFound)
+        );
+        assert!(error.to_string().contains("absent.json"));
+    }
+
+    #[test]
+    fn unwritable_place_is_a_write_error() {
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join("no_such_directory").join("g.json");
+        let error = example().save(&path).unwrap_err();
+        assert!(matches!(error, GenomeFileError::Write { .. }));
+        assert!(error.to_string().contains("g.json"));
+    }
+
+    #[test]
+    fn non_finite_fitness_is_not_saved() {
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join("nan_fitness.json");
+        let mut file = example();
+        file.fitness = f64::NAN;
+        let error = file.save(&path).unwrap_err();
+        assert!(matches!(error, GenomeFileError::NonFiniteFitness { .. }));
+        assert!(error.to_string().contains("nan_fitness.json"));
+        assert!(!path.exists());
+    }
+
+    fn finite() -> impl Strategy<Value = f64> {
+        prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn round_trip_is_bit_exact(
+            genes in prop::collection::vec(finite(), GENOME_LENGTH),
+            behaviour in prop::sample::select(Behaviour::ALL.to_vec()),
+            team_size: u32,
+            run: u32,
+            generation: u32,
+            fitness in finite(),
+            seed: u64,
+        ) {
+            let directory = tempfile::tempdir().unwrap();
+            let path = directory.path().join("genome.json");
+            let file = GenomeFile {
+                behaviour, team_size, run, generation, fitness, seed,
+                genome: Genome::from_genes(&genes).unwrap(),
+            };
+            file.save(&path).unwrap();
+            let loaded = GenomeFile::load(&path).unwrap();
+            let bits = |g: &GenomeFile| g.genome.genes().map(f64::to_bits);
+            prop_assert_eq!(bits(&loaded), bits(&file));
+            prop_assert_eq!(loaded.fitness.to_bits(), fitness.to_bits());
+            prop_assert_eq!(
+                (loaded.behaviour, loaded.team_size, loaded.run, loaded.generation, loaded.seed),
+                (behaviour, team_size, run, generation, seed)
+            );
+            // Same content, same bytes.
+            prop_assert_eq!(fs::read_to_string(&path).unwrap(), loaded.to_json());
+        }
+    }
+}
