@@ -1,0 +1,13 @@
+# A batch of episodes handed to one simulation worker.
+
+# Name of the worker the batch is for.
+string worker
+uint64 batch_id
+# generalist, dropper or collector.
+string behaviour
+uint32 team_size
+# Physics sub-steps per control tick.
+uint32 substeps
+# Genomes, concatenated, 506 values each; tasks[i] uses genome i.
+float64[] genomes
+foraging_msgs/EpisodeTask[] tasks

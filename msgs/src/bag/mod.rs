@@ -1,0 +1,27 @@
+//! MCAP recordings of the `ros2` profile: schemas `ros2msg`, messages `cdr`,
+//! channel metadata `offered_qos_profiles`, chunked, with a summary and statistics.
+//!
+//! Such a file opens in Foxglove, in `ros2 bag play`/`ros2 bag info` (with
+//! `foraging_msgs` built for our custom types), and in Python's
+//! `mcap-ros2-support` and `rosbags`. Log time is whatever the caller passes
+//! (simulation time in this project); the writer reads no clock, so the same
+//! messages give the same bytes.
+
+mod error;
+mod qos;
+mod reader;
+mod writer;
+
+pub use error::BagError;
+pub use qos::{Durability, Reliability, TopicQos};
+pub use reader::{BagMessage, BagReader, BagStatistics, TopicInfo};
+pub use writer::{BagCompression, BagOptions, BagWriter};
+
+/// MCAP profile of ROS 2 bags.
+pub const PROFILE: &str = "ros2";
+/// MCAP schema encoding of ROS 2 `.msg` definitions.
+pub const SCHEMA_ENCODING: &str = "ros2msg";
+/// MCAP message encoding of ROS 2 serialized messages.
+pub const MESSAGE_ENCODING: &str = "cdr";
+/// Channel metadata key under which rosbag2 stores the publishers' QoS (YAML).
+pub const QOS_METADATA_KEY: &str = "offered_qos_profiles";

@@ -1,0 +1,216 @@
+//! [`BagReader`]: reads back MCAP files of the `ros2` profile.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Arc;
+
+use super::{BagError, QOS_METADATA_KEY};
+use crate::{RosMessage, decode_cdr};
+
+/// An MCAP file held in memory.
+pub struct BagReader {
+    bytes: Vec<u8>,
+}
+
+/// One recorded message.
+pub struct BagMessage<'a> {
+    message: mcap::Message<'a>,
+}
+
+/// A topic of a bag, from its summary.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TopicInfo {
+    /// Topic name.
+    pub topic: String,
+    /// Schema name, e.g. `"foraging_msgs/msg/FootBotSensors"`.
+    pub type_name: String,
+    /// Schema encoding (`ros2msg` in our bags).
+    pub schema_encoding: String,
+    /// Message encoding (`cdr` in our bags).
+    pub message_encoding: String,
+    /// The `offered_qos_profiles` YAML, if the channel has it.
+    pub offered_qos_profiles: Option<String>,
+    /// Messages on the topic, from the statistics (0 if the bag has none).
+    pub message_count: u64,
+}
+
+/// The statistics record of a bag.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BagStatistics {
+    /// Messages in the bag.
+    pub message_count: u64,
+    /// Schemas.
+    pub schema_count: u16,
+    /// Channels.
+    pub channel_count: u32,
+    /// Metadata records.
+    pub metadata_count: u32,
+    /// Chunks.
+    pub chunk_count: u32,
+    /// Earliest log time, ns.
+    pub message_start_time: u64,
+    /// Latest log time, ns.
+    pub message_end_time: u64,
+}
+
+impl BagReader {
+    /// Reads the bag file at `path` into memory.
+    ///
+    /// # Errors
+    /// [`BagError::Io`] if the file cannot be read.
+    pub fn open(path: impl AsRef<Path>) -> Result<Self, BagError> {
+        Ok(Self::from_bytes(std::fs::read(path)?))
+    }
+
+    /// Wraps the bytes of an MCAP file.
+    pub fn from_bytes(bytes: Vec<u8>) -> Self {
+        Self { bytes }
+    }
+
+    /// The messages, in file order (log-time order for bags written in it).
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] if the file does not start like an MCAP file; each item
+    /// is an error if the data is malformed there.
+    pub fn messages(
+        &self,
+    ) -> Result<impl Iterator<Item = Result<BagMessage<'_>, BagError>>, BagError> {
+        let stream = mcap::MessageStream::new(&self.bytes)?;
+        Ok(stream.map(|m| Ok(BagMessage { message: m? })))
+    }
+
+    /// The messages on `topic`, decoded as `T`, with their log times.
+    ///
+    /// # Errors
+    /// As [`BagReader::messages`] and [`BagMessage::decode`].
+    pub fn read_topic<T: RosMessage>(&self, topic: &str) -> Result<Vec<(u64, T)>, BagError> {
+        let mut out = Vec::new();
+        for message in self.messages()? {
+            let message = message?;
+            if message.topic() == topic {
+                out.push((message.log_time(), message.decode()?));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The topics listed in the summary, sorted by name.
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] if the summary is malformed; an empty list if there is none.
+    pub fn topics(&self) -> Result<Vec<TopicInfo>, BagError> {
+        let Some(summary) = mcap::Summary::read(&self.bytes)? else {
+            return Ok(Vec::new());
+        };
+        let counts = summary
+            .stats
+            .as_ref()
+            .map(|s| s.channel_message_counts.clone())
+            .unwrap_or_default();
+        let mut topics: Vec<TopicInfo> = summary
+            .channels
+            .values()
+            .map(|channel| {
+                let schema = channel.schema.as_deref();
+                TopicInfo {
+                    topic: channel.topic.clone(),
+                    type_name: schema.map(|s| s.name.clone()).unwrap_or_default(),
+                    schema_encoding: schema.map(|s| s.encoding.clone()).unwrap_or_default(),
+                    message_encoding: channel.message_encoding.clone(),
+                    offered_qos_profiles: channel.metadata.get(QOS_METADATA_KEY).cloned(),
+                    message_count: counts.get(&channel.id).copied().unwrap_or(0),
+                }
+            })
+            .collect();
+        topics.sort_by(|a, b| a.topic.cmp(&b.topic));
+        Ok(topics)
+    }
+
+    /// The statistics record, if the bag has one.
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] if the summary is malformed.
+    pub fn statistics(&self) -> Result<Option<BagStatistics>, BagError> {
+        let stats = mcap::Summary::read(&self.bytes)?.and_then(|s| s.stats);
+        Ok(stats.map(|s| BagStatistics {
+            message_count: s.message_count,
+            schema_count: s.schema_count,
+            channel_count: s.channel_count,
+            metadata_count: s.metadata_count,
+            chunk_count: s.chunk_count,
+            message_start_time: s.message_start_time,
+            message_end_time: s.message_end_time,
+        }))
+    }
+
+    /// The metadata records (name and entries), in file order.
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] if the summary or a metadata record is malformed.
+    pub fn metadata(&self) -> Result<Vec<(String, BTreeMap<String, String>)>, BagError> {
+        let Some(summary) = mcap::Summary::read(&self.bytes)? else {
+            return Ok(Vec::new());
+        };
+        let mut indexes = summary.metadata_indexes;
+        indexes.sort_by_key(|i| i.offset);
+        indexes
+            .iter()
+            .map(|index| {
+                let record = mcap::read::metadata(&self.bytes, index)?;
+                Ok((record.name, record.metadata))
+            })
+            .collect()
+    }
+}
+
+impl BagMessage<'_> {
+    /// Topic of the message.
+    pub fn topic(&self) -> &str {
+        &self.message.channel.topic
+    }
+
+    /// Log time, ns.
+    pub fn log_time(&self) -> u64 {
+        self.message.log_time
+    }
+
+    /// Publish time, ns.
+    pub fn publish_time(&self) -> u64 {
+        self.message.publish_time
+    }
+
+    /// Sequence number within its channel.
+    pub fn sequence(&self) -> u32 {
+        self.message.sequence
+    }
+
+    /// Schema name of the message's channel ("" if schemaless).
+    pub fn schema_name(&self) -> &str {
+        schema(&self.message.channel).map_or("", |s| s.name.as_str())
+    }
+
+    /// The serialized message: CDR with its encapsulation header.
+    pub fn cdr(&self) -> &[u8] {
+        &self.message.data
+    }
+
+    /// Decodes the message as `T`.
+    ///
+    /// # Errors
+    /// [`BagError::SchemaMismatch`] if the channel's schema is not `T`'s,
+    /// [`BagError::Cdr`] if the bytes do not decode.
+    pub fn decode<T: RosMessage>(&self) -> Result<T, BagError> {
+        if self.schema_name() != T::TYPE_NAME {
+            return Err(BagError::SchemaMismatch {
+                topic: self.topic().to_owned(),
+                expected: T::TYPE_NAME.to_owned(),
+                found: self.schema_name().to_owned(),
+            });
+        }
+        Ok(decode_cdr(self.cdr())?)
+    }
+}
+
+fn schema<'c, 'a>(channel: &'c Arc<mcap::Channel<'a>>) -> Option<&'c mcap::Schema<'a>> {
+    channel.schema.as_deref()
+}

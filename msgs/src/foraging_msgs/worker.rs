@@ -1,0 +1,163 @@
+//! The worker protocol of distributed evolution: batches of episodes out,
+//! fitness back, and workers announcing themselves.
+
+use serde::{Deserialize, Serialize};
+
+/// `foraging_msgs/msg/EpisodeTask`: one episode of a batch.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct EpisodeTask {
+    /// Index of the individual in the population.
+    pub index: u32,
+    /// Seed of the episode (fixed by its identity).
+    pub seed: u64,
+}
+
+/// `foraging_msgs/msg/EvaluationBatch`: episodes handed to one worker.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
+pub struct EvaluationBatch {
+    /// Name of the worker the batch is for.
+    pub worker: String,
+    /// Identifier of the batch.
+    pub batch_id: u64,
+    /// `generalist`, `dropper` or `collector`.
+    pub behaviour: String,
+    /// Robots per team.
+    pub team_size: u32,
+    /// Physics sub-steps per control tick.
+    pub substeps: u32,
+    /// Genomes, concatenated (506 values each); `tasks[i]` uses genome `i`.
+    pub genomes: Vec<f64>,
+    /// The episodes.
+    pub tasks: Vec<EpisodeTask>,
+}
+
+/// `foraging_msgs/msg/EvaluationResults`: fitness measured for (part of) a batch.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
+pub struct EvaluationResults {
+    /// Name of the worker.
+    pub worker: String,
+    /// The batch.
+    pub batch_id: u64,
+    /// Individual indices, as in the batch's tasks.
+    pub indices: Vec<u32>,
+    /// `fitness[i]` belongs to `indices[i]`.
+    pub fitness: Vec<f64>,
+}
+
+/// `foraging_msgs/msg/WorkerStatus`: a worker's announcement of itself.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Eq, Default)]
+pub struct WorkerStatus {
+    /// Name of the worker.
+    pub worker: String,
+    /// One of the `STATE_*` constants.
+    pub state: u8,
+    /// Batch being evaluated (meaningful when busy).
+    pub batch_id: u64,
+    /// Episodes the worker runs in parallel.
+    pub threads: u32,
+}
+
+impl WorkerStatus {
+    /// Waiting for a batch.
+    pub const STATE_IDLE: u8 = 0;
+    /// Evaluating `batch_id`.
+    pub const STATE_BUSY: u8 = 1;
+    /// Shutting down; hand it nothing more.
+    pub const STATE_LEAVING: u8 = 2;
+}
+
+/// Request of `foraging_msgs/srv/GetWorkerStatus`.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Eq, Default)]
+pub struct GetWorkerStatusRequest {
+    /// Name of the worker asked.
+    pub worker: String,
+}
+
+/// Response of `foraging_msgs/srv/GetWorkerStatus`.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Eq, Default)]
+pub struct GetWorkerStatusResponse {
+    /// The worker's status.
+    pub status: WorkerStatus,
+}
+
+/// Goal of `foraging_msgs/action/EvaluateBatch`.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
+pub struct EvaluateBatchGoal {
+    /// The batch to evaluate.
+    pub batch: EvaluationBatch,
+}
+
+/// Result of `foraging_msgs/action/EvaluateBatch`.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
+pub struct EvaluateBatchResult {
+    /// Individual indices, as in the batch's tasks.
+    pub indices: Vec<u32>,
+    /// `fitness[i]` belongs to `indices[i]`.
+    pub fitness: Vec<f64>,
+}
+
+/// Feedback of `foraging_msgs/action/EvaluateBatch`.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct EvaluateBatchFeedback {
+    /// Episodes finished.
+    pub episodes_done: u32,
+    /// Episodes in the batch.
+    pub episodes_total: u32,
+}
+
+impl_ros_message!(EpisodeTask => foraging_msgs/EpisodeTask, deps: []);
+impl_ros_message!(EvaluationBatch => foraging_msgs/EvaluationBatch, deps: [foraging_msgs/EpisodeTask]);
+impl_ros_message!(EvaluationResults => foraging_msgs/EvaluationResults, deps: []);
+impl_ros_message!(WorkerStatus => foraging_msgs/WorkerStatus, deps: []);
+
+// The literals below are the sections of srv/GetWorkerStatus.srv and
+// action/EvaluateBatch.action; a test holds them equal to the files.
+impl_ros_message!(GetWorkerStatusRequest => foraging_msgs/srv/GetWorkerStatus_Request,
+    text: "# Ask a worker for its status.\n\n# Name of the worker asked.\nstring worker\n",
+    deps: []);
+impl_ros_message!(GetWorkerStatusResponse => foraging_msgs/srv/GetWorkerStatus_Response,
+    text: "foraging_msgs/WorkerStatus status\n",
+    deps: [foraging_msgs/WorkerStatus]);
+impl_ros_message!(EvaluateBatchGoal => foraging_msgs/action/EvaluateBatch_Goal,
+    text: "# Goal: a batch of episodes to evaluate.\nforaging_msgs/EvaluationBatch batch\n",
+    deps: [foraging_msgs/EvaluationBatch, foraging_msgs/EpisodeTask]);
+impl_ros_message!(EvaluateBatchResult => foraging_msgs/action/EvaluateBatch_Result,
+    text: "# Result: the fitness of every episode of the batch.\nuint32[] indices\nfloat64[] fitness\n",
+    deps: []);
+impl_ros_message!(EvaluateBatchFeedback => foraging_msgs/action/EvaluateBatch_Feedback,
+    text: "# Feedback: progress of the batch.\nuint32 episodes_done\nuint32 episodes_total\n",
+    deps: []);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{RosMessage, SCHEMA_SEPARATOR};
+
+    /// The own-definition part of a schema (before the first separator).
+    fn own_text<T: RosMessage>() -> &'static str {
+        T::SCHEMA.split(SCHEMA_SEPARATOR).next().unwrap_or_default()
+    }
+
+    #[test]
+    fn service_sections_are_the_srv_file() {
+        let file = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/srv/GetWorkerStatus.srv"));
+        let joined = [
+            own_text::<GetWorkerStatusRequest>(),
+            own_text::<GetWorkerStatusResponse>(),
+        ]
+        .join("---\n");
+        assert_eq!(joined, file);
+    }
+
+    #[test]
+    fn action_sections_are_the_action_file() {
+        let file = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/action/EvaluateBatch.action"));
+        let joined = [
+            own_text::<EvaluateBatchGoal>(),
+            own_text::<EvaluateBatchResult>(),
+            own_text::<EvaluateBatchFeedback>(),
+        ]
+        .join("---\n");
+        assert_eq!(joined, file);
+    }
+}

@@ -1,0 +1,118 @@
+//! Bags: byte-identical on re-run, readable back, with summary and statistics.
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::io::Cursor;
+
+use common::*;
+use msgs::bag::{BagError, BagOptions, BagReader, BagWriter, TopicQos};
+use msgs::foraging_msgs::FootBotSensors;
+use msgs::geometry_msgs::PoseArray;
+use msgs::rosgraph_msgs::Clock;
+use msgs::visualization_msgs::MarkerArray;
+
+const TICK_NS: u64 = 100_000_000;
+
+/// A 3-tick recording of two robots, with metadata and a latched topic.
+fn record(options: BagOptions) -> Vec<u8> {
+    let mut bag = BagWriter::new(Cursor::new(Vec::new()), options).unwrap();
+    bag.add_metadata("experiment", BTreeMap::from([("seed".into(), "7".into())]))
+        .unwrap();
+    bag.declare_topic::<MarkerArray>("/arena/markers", TopicQos::LATCHED)
+        .unwrap();
+    bag.write("/arena/markers", 0, &marker_array_sample()).unwrap();
+    for tick in 0..3u64 {
+        let t = tick * TICK_NS;
+        bag.write("/clock", t, &Clock { clock: msgs::builtin_interfaces::Time::from_nanos(t) })
+            .unwrap();
+        for robot in 0..2 {
+            let mut s = sensors_sample();
+            s.light[0] = (tick * 2 + robot) as f64;
+            bag.write(&format!("/footbot_{robot}/sensors"), t, &s).unwrap();
+        }
+        bag.write("/objects", t, &pose_array_sample()).unwrap();
+    }
+    bag.finish().unwrap().into_inner()
+}
+
+#[test]
+fn same_messages_give_same_bytes() {
+    for options in [
+        BagOptions::default(),
+        BagOptions { compression: msgs::bag::BagCompression::None, ..BagOptions::default() },
+        BagOptions { compression: msgs::bag::BagCompression::Lz4, chunk_size: 512 },
+    ] {
+        assert_eq!(record(options), record(options), "{options:?}");
+    }
+}
+
+#[test]
+fn bag_reads_back_in_order() {
+    let bag = BagReader::from_bytes(record(BagOptions::default()));
+    let sensors = bag.read_topic::<FootBotSensors>("/footbot_1/sensors").unwrap();
+    // Robot 1 at tick t has light[0] = 2t + 1.
+    let light: Vec<(u64, f64)> = sensors.iter().map(|(t, s)| (*t, s.light[0])).collect();
+    assert_eq!(light, [(0, 1.0), (TICK_NS, 3.0), (2 * TICK_NS, 5.0)]);
+    let markers = bag.read_topic::<MarkerArray>("/arena/markers").unwrap();
+    assert_eq!(markers, [(0, marker_array_sample())]);
+
+    let first = bag.messages().unwrap().next().unwrap().unwrap();
+    assert_eq!(first.schema_name(), "visualization_msgs/msg/MarkerArray");
+    assert_eq!(&first.cdr()[..4], &[0, 1, 0, 0]);
+    assert!(matches!(first.decode::<PoseArray>(), Err(BagError::SchemaMismatch { .. })));
+}
+
+#[test]
+fn summary_lists_topics_qos_and_statistics() {
+    let bag = BagReader::from_bytes(record(BagOptions::default()));
+    let stats = bag.statistics().unwrap().expect("statistics record");
+    // 1 marker array + 3 ticks × (clock + 2 sensors + objects) = 13 messages.
+    assert_eq!(stats.message_count, 13);
+    assert_eq!((stats.schema_count, stats.channel_count, stats.metadata_count), (4, 5, 1));
+    assert_eq!((stats.message_start_time, stats.message_end_time), (0, 2 * TICK_NS));
+
+    let topics = bag.topics().unwrap();
+    let names: Vec<&str> = topics.iter().map(|t| t.topic.as_str()).collect();
+    assert_eq!(
+        names,
+        ["/arena/markers", "/clock", "/footbot_0/sensors", "/footbot_1/sensors", "/objects"]
+    );
+    for t in &topics {
+        assert_eq!((t.schema_encoding.as_str(), t.message_encoding.as_str()), ("ros2msg", "cdr"));
+        let qos = t.offered_qos_profiles.as_deref().unwrap();
+        let latched = t.topic == "/arena/markers";
+        assert_eq!(qos.contains("durability: transient_local"), latched, "{}", t.topic);
+    }
+    assert_eq!(topics[2].type_name, "foraging_msgs/msg/FootBotSensors");
+    assert_eq!(topics[2].message_count, 3);
+
+    let metadata = bag.metadata().unwrap();
+    assert_eq!(metadata, [("experiment".into(), BTreeMap::from([("seed".into(), "7".into())]))]);
+}
+
+#[test]
+fn a_topic_keeps_its_type_and_qos() {
+    let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default()).unwrap();
+    bag.write("/clock", 0, &clock_sample()).unwrap();
+    assert!(matches!(
+        bag.write("/clock", 1, &header_sample()),
+        Err(BagError::TopicTypeMismatch { .. })
+    ));
+    assert!(bag.declare_topic::<Clock>("/clock", TopicQos::RELIABLE).is_ok());
+    assert!(matches!(
+        bag.declare_topic::<Clock>("/clock", TopicQos::LATCHED),
+        Err(BagError::TopicQosMismatch(_))
+    ));
+}
+
+#[test]
+fn file_bag_round_trip() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.mcap");
+    let mut bag = BagWriter::create(&path, BagOptions::default()).unwrap();
+    bag.write("/footbot_0/cmd_wheels", 5, &wheels_sample()).unwrap();
+    bag.finish().unwrap();
+    let read = BagReader::open(&path).unwrap().read_topic("/footbot_0/cmd_wheels").unwrap();
+    assert_eq!(read, [(5, wheels_sample())]);
+}
