@@ -3,3 +3,4 @@
 
 pub mod arena;
 pub mod body;
+pub mod sensors;

@@ -1,0 +1,222 @@
+//! LiDAR (SPEC §4, **[decision]**): 72 rays in the plane above the objects, leaving the
+//! body surface every 5° and seeing robots and walls; folded into 8 sectors of 45°.
+
+use std::f64::consts::PI;
+use std::sync::LazyLock;
+
+use super::geometry::{BodyFrame, Vec2, ray_box_exit, ray_disc};
+use super::{LIDAR_RAYS, LIDAR_SECTORS, Scene};
+use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
+use crate::body::ROBOT_RADIUS;
+
+/// LiDAR range from the body surface, metres **[SPEC decision]**.
+pub const LIDAR_RANGE: f64 = 4.0;
+/// Angle between neighbouring LiDAR rays, radians **[SPEC decision]**: 5°.
+pub const LIDAR_RAY_SPACING: f64 = PI / 36.0;
+/// Rays per sector: those within ±20° of the sector's axis **[SPEC decision]**.
+const RAYS_PER_SECTOR: usize = LIDAR_RAYS / LIDAR_SECTORS;
+/// Rays from a sector's first ray to its axis.
+const SECTOR_HALF_WIDTH: usize = RAYS_PER_SECTOR / 2;
+
+/// Angle of LiDAR ray `m`, radians counter-clockwise from the front: 5°·m.
+pub fn lidar_ray_angle(m: usize) -> f64 {
+    LIDAR_RAY_SPACING * m as f64
+}
+
+/// LiDAR ray directions in the body frame.
+static RAY_DIRECTIONS: LazyLock<[Vec2; LIDAR_RAYS]> =
+    LazyLock::new(|| std::array::from_fn(|m| Vec2::unit(lidar_ray_angle(m))));
+
+/// Writes the 8 sector values of robot `me` and, if asked, the 72 ray ranges (metres
+/// from the body surface, infinite when nothing is within range).
+pub(super) fn sense(
+    scene: &Scene,
+    me: usize,
+    frame: &BodyFrame,
+    sectors: &mut [f64; LIDAR_SECTORS],
+    scan: Option<&mut [f64; LIDAR_RAYS]>,
+) {
+    let dirs: [Vec2; LIDAR_RAYS] = std::array::from_fn(|m| frame.dir_to_world(RAY_DIRECTIONS[m]));
+    let c = frame.centre;
+    let mut ranges: [f64; LIDAR_RAYS] = std::array::from_fn(|m| {
+        (ray_box_exit(c, dirs[m], ARENA_WIDTH, ARENA_LENGTH) - ROBOT_RADIUS).max(0.0)
+    });
+
+    let far = LIDAR_RANGE + 2.0 * ROBOT_RADIUS;
+    for (j, other) in scene.robots.iter().enumerate() {
+        let rel = Vec2::new(other.x, other.y).sub(c);
+        let dist_sq = rel.norm_squared();
+        if j == me || dist_sq > far * far {
+            continue;
+        }
+        let (first, count) = rays_towards(frame.dir_to_body(rel), dist_sq);
+        for k in first..first + count {
+            let m = k.rem_euclid(LIDAR_RAYS as isize) as usize;
+            if let Some(hit) = ray_disc(rel, dirs[m], ROBOT_RADIUS, ROBOT_RADIUS) {
+                ranges[m] = ranges[m].min(hit);
+            }
+        }
+    }
+
+    for (k, value) in sectors.iter_mut().enumerate() {
+        let first = k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH;
+        let nearest = (first..first + RAYS_PER_SECTOR)
+            .map(|m| ranges[m % LIDAR_RAYS])
+            .fold(f64::INFINITY, f64::min);
+        *value = 1.0 - nearest.min(LIDAR_RANGE) / LIDAR_RANGE;
+    }
+    if let Some(scan) = scan {
+        for (out, &d) in scan.iter_mut().zip(&ranges) {
+            *out = if d <= LIDAR_RANGE { d } else { f64::INFINITY };
+        }
+    }
+}
+
+/// The rays (as a first, possibly negative, index and a count) that may meet a robot
+/// whose centre is at `local` in the body frame, `dist_sq` away: those within the
+/// angular interval it subtends, widened a little. Every ray if the centres are so
+/// close that the interval is wide.
+fn rays_towards(local: Vec2, dist_sq: f64) -> (isize, isize) {
+    let sin_half = ROBOT_RADIUS * ROBOT_RADIUS / dist_sq;
+    // tan(asin √s) = √(s / (1 − s)) bounds the half-width asin √s from above; only
+    // bother when the other robot subtends less than ±45° (s < 1/2).
+    if sin_half >= 0.5 {
+        return (0, LIDAR_RAYS as isize);
+    }
+    let half_width = (sin_half / (1.0 - sin_half)).sqrt() + INTERVAL_MARGIN;
+    let bearing = libm::atan2(local.y, local.x);
+    let first = ((bearing - half_width) / LIDAR_RAY_SPACING).ceil() as isize;
+    let last = ((bearing + half_width) / LIDAR_RAY_SPACING).floor() as isize;
+    (first, last - first + 1)
+}
+
+/// Widening of a robot's angular interval, radians, so that rounding never drops a ray
+/// whose exact test would hit.
+const INTERVAL_MARGIN: f64 = 1e-9;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::body::{Point, Pose};
+
+    fn lidar_of(robots: &[Pose], objects: &[Point]) -> ([f64; LIDAR_SECTORS], [f64; LIDAR_RAYS]) {
+        let scene = Scene { robots, objects };
+        let mut sectors = [f64::NAN; LIDAR_SECTORS];
+        let mut scan = [f64::NAN; LIDAR_RAYS];
+        sense(
+            &scene,
+            0,
+            &BodyFrame::new(robots[0]),
+            &mut sectors,
+            Some(&mut scan),
+        );
+        (sectors, scan)
+    }
+
+    /// In the middle of the arena, (1, 3), facing +x.
+    const MIDDLE: Pose = Pose {
+        x: 1.0,
+        y: 3.0,
+        heading: 0.0,
+    };
+
+    #[test]
+    fn walls_at_known_distances() {
+        let (sectors, scan) = lidar_of(&[MIDDLE], &[]);
+        // Ray 0 (+x) and ray 36 (−x) meet x = 2 and x = 0 after 1 m from the centre.
+        assert!((scan[0] - (1.0 - ROBOT_RADIUS)).abs() < 1e-12);
+        assert!((scan[36] - (1.0 - ROBOT_RADIUS)).abs() < 1e-12);
+        // Ray 18 (+y) and ray 54 (−y) meet y = 6 and y = 0 after 3 m.
+        assert!((scan[18] - (3.0 - ROBOT_RADIUS)).abs() < 1e-12);
+        assert!((scan[54] - (3.0 - ROBOT_RADIUS)).abs() < 1e-12);
+        // Sector 0's nearest hit is ray 0's: 1 − (1 − R) / 4 = 0.771259.
+        assert!((sectors[0] - (1.0 - (1.0 - ROBOT_RADIUS) / 4.0)).abs() < 1e-12);
+        assert!((sectors[4] - sectors[0]).abs() < 1e-12);
+        // Sector 2 (rays 70°..110°): its edge rays meet the side walls after
+        // 1 / cos 70° = 2.9238 m, sooner than y = 6 (3 m): value 1 − (2.9238 − R) / 4.
+        let edge = 1.0 / (70.0f64.to_radians()).cos() - ROBOT_RADIUS;
+        assert!(
+            (sectors[2] - (1.0 - edge / 4.0)).abs() < 1e-12,
+            "{}",
+            sectors[2]
+        );
+        // Ray 9 (45°) meets x = 2 after 1 / cos 45° = √2 m (at y = 4, short of y = 6).
+        assert!((scan[9] - (2f64.sqrt() - ROBOT_RADIUS)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn walls_beyond_range_read_infinite() {
+        // At (1, 0.5) facing +y: ray 18 meets y = 6 after 5.5 − R > 4 m.
+        let (_, scan) = lidar_of(
+            &[Pose {
+                x: 1.0,
+                y: 0.5,
+                heading: PI / 2.0,
+            }],
+            &[],
+        );
+        assert_eq!(scan[0], f64::INFINITY);
+        // Ray 36 (−y) meets y = 0 after 0.5 − R.
+        assert!((scan[36] - (0.5 - ROBOT_RADIUS)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_sector_sees_a_robot_but_not_an_object() {
+        let alone = lidar_of(&[MIDDLE], &[]).0;
+        // Another robot 0.5 m to the right (sector 6): surfaces 0.5 − 2R apart, value
+        // 1 − (0.5 − 2R) / 4 = 0.917518. An object 0.5 m to the left (sector 2) is below
+        // the LiDAR: sector 2 still reads the side walls.
+        let other = Pose {
+            x: 1.0,
+            y: 2.5,
+            heading: 0.0,
+        };
+        let object = Point { x: 1.0, y: 3.5 };
+        let (sectors, scan) = lidar_of(&[MIDDLE, other], &[object]);
+        assert!((sectors[6] - (1.0 - (0.5 - 2.0 * ROBOT_RADIUS) / 4.0)).abs() < 1e-12);
+        assert!((scan[54] - (0.5 - 2.0 * ROBOT_RADIUS)).abs() < 1e-12);
+        assert_eq!(sectors[2], alone[2]);
+        for k in [0, 1, 2, 3, 4] {
+            assert_eq!(sectors[k], alone[k], "sector {k}");
+        }
+    }
+
+    #[test]
+    fn a_robot_lights_only_the_rays_that_reach_it() {
+        // Other robot 1 m to the right: half-angle asin(R / 1) = 4.878°, so rays at
+        // −5° and −10° miss it, ray 54 (−90°) hits at 1 − 2R. Rays 53 and 55 are
+        // 5° off: across distance sin 5° = 0.0872 > R → miss, they read the wall y = 0
+        // at 3 / cos 5° − R.
+        let other = Pose {
+            x: 1.0,
+            y: 2.0,
+            heading: 0.0,
+        };
+        let (_, scan) = lidar_of(&[MIDDLE, other], &[]);
+        assert!((scan[54] - (1.0 - 2.0 * ROBOT_RADIUS)).abs() < 1e-12);
+        let wall = 3.0 / (5.0f64.to_radians()).cos() - ROBOT_RADIUS;
+        assert!((scan[53] - wall).abs() < 1e-12 && (scan[55] - wall).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_robot_across_ray_zero_wraps_around_the_ring() {
+        // Other robot 0.3 m straight ahead (bearing 0): interval ±asin(R / 0.3) = ±16.5°
+        // covers rays 69..71 and 0..3; ray 0 hits at 0.3 − 2R, ray 71 (−5°) too: across
+        // a = 0.3 · sin 5° = 0.026 < R, so it enters at 0.3 · cos 5° − √(R² − a²), i.e.
+        // 0.29886 − 0.08091 − R = 0.13291 from the surface; and symmetrically ray 1.
+        let other = Pose {
+            x: 1.3,
+            y: 3.0,
+            heading: 0.0,
+        };
+        let (sectors, scan) = lidar_of(&[MIDDLE, other], &[]);
+        assert!((scan[0] - (0.3 - 2.0 * ROBOT_RADIUS)).abs() < 1e-12);
+        let (s5, c5) = 5.0f64.to_radians().sin_cos();
+        let across = 0.3 * s5;
+        let off_axis =
+            0.3 * c5 - (ROBOT_RADIUS * ROBOT_RADIUS - across * across).sqrt() - ROBOT_RADIUS;
+        assert!((off_axis - 0.13291).abs() < 1e-5);
+        assert!((scan[71] - off_axis).abs() < 1e-12 && (scan[1] - off_axis).abs() < 1e-12);
+        assert!((sectors[0] - (1.0 - (0.3 - 2.0 * ROBOT_RADIUS) / 4.0)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,176 @@
+//! Proximity sensors (SPEC §4): 24 short rays on a ring, leaving the body surface and
+//! hitting walls, robots and objects, with ARGoS's `footbot_proximity_default` reading.
+
+use std::sync::LazyLock;
+
+use super::geometry::{BodyFrame, Vec2, ray_box_exit, ray_disc};
+use super::{RING_SIZE, Scene, ring_angle};
+use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
+use crate::body::{OBJECT_RADIUS, ROBOT_RADIUS};
+
+/// Length of a proximity ray from the body surface, metres (ARGoS foot-bot: 0.1).
+pub const PROXIMITY_RANGE: f64 = 0.1;
+/// Below this distance a proximity sensor saturates at 1, metres (ARGoS
+/// `footbot_proximity_default`: 0.009889556, where the formula below reaches 1).
+pub const PROXIMITY_SATURATION_DISTANCE: f64 = 0.009889556;
+/// Numerator of the reading 0.0100527 / (d + 0.000163144) (ARGoS).
+const READING_NUMERATOR: f64 = 0.0100527;
+/// Offset of the distance in the reading's denominator, metres (ARGoS).
+const READING_OFFSET: f64 = 0.000163144;
+
+/// The reading for a first hit at `distance` metres from the body surface (`None`:
+/// nothing within [`PROXIMITY_RANGE`]): 1 below the saturation distance, else
+/// 0.0100527 / (d + 0.000163144); 0 if nothing is hit.
+pub fn proximity_value(distance: Option<f64>) -> f64 {
+    match distance {
+        Some(d) if d <= PROXIMITY_RANGE => {
+            if d < PROXIMITY_SATURATION_DISTANCE {
+                1.0
+            } else {
+                READING_NUMERATOR / (d + READING_OFFSET)
+            }
+        }
+        _ => 0.0,
+    }
+}
+
+/// Ring ray directions in the body frame.
+static RING_DIRECTIONS: LazyLock<[Vec2; RING_SIZE]> =
+    LazyLock::new(|| std::array::from_fn(|i| Vec2::unit(ring_angle(i))));
+
+/// Writes the 24 proximity readings of robot `me`.
+pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64; RING_SIZE]) {
+    let dirs: [Vec2; RING_SIZE] = std::array::from_fn(|i| frame.dir_to_world(RING_DIRECTIONS[i]));
+    let mut nearest = [f64::INFINITY; RING_SIZE];
+    let c = frame.centre;
+
+    let reach = ROBOT_RADIUS + PROXIMITY_RANGE;
+    if c.x < reach || c.x > ARENA_WIDTH - reach || c.y < reach || c.y > ARENA_LENGTH - reach {
+        for (d, dir) in nearest.iter_mut().zip(&dirs) {
+            *d = (ray_box_exit(c, *dir, ARENA_WIDTH, ARENA_LENGTH) - ROBOT_RADIUS).max(0.0);
+        }
+    }
+    let others = scene
+        .robots
+        .iter()
+        .enumerate()
+        .filter(|&(j, _)| j != me)
+        .map(|(_, p)| (Vec2::new(p.x, p.y), ROBOT_RADIUS));
+    let objects = scene
+        .objects
+        .iter()
+        .map(|&p| (Vec2::from(p), OBJECT_RADIUS));
+    for (centre, radius) in others.chain(objects) {
+        let rel = centre.sub(c);
+        let near = reach + radius;
+        if rel.norm_squared() > near * near {
+            continue;
+        }
+        for (d, dir) in nearest.iter_mut().zip(&dirs) {
+            if let Some(hit) = ray_disc(rel, *dir, radius, ROBOT_RADIUS) {
+                *d = d.min(hit);
+            }
+        }
+    }
+    for (value, &d) in out.iter_mut().zip(&nearest) {
+        *value = proximity_value(Some(d));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::body::{Point, Pose};
+    use std::f64::consts::PI;
+
+    /// Heading −7.5° turns sensor 0 (at 7.5°) straight ahead along +x.
+    const SENSOR0_AHEAD: f64 = -7.5 * PI / 180.0;
+
+    fn proximity_of(robots: &[Pose], objects: &[Point]) -> [f64; RING_SIZE] {
+        let scene = Scene { robots, objects };
+        let mut out = [f64::NAN; RING_SIZE];
+        sense(&scene, 0, &BodyFrame::new(robots[0]), &mut out);
+        out
+    }
+
+    #[test]
+    fn the_reading_formula_matches_argos() {
+        // 0.0100527 / (0.05 + 0.000163144) = 0.200400...
+        assert!((proximity_value(Some(0.05)) - 0.200_400_8).abs() < 1e-6);
+        assert_eq!(proximity_value(Some(0.005)), 1.0);
+        assert_eq!(proximity_value(Some(0.100_001)), 0.0);
+        assert_eq!(proximity_value(None), 0.0);
+        // At the saturation distance the formula itself gives 1 (to 1e-6): continuous.
+        assert!((proximity_value(Some(PROXIMITY_SATURATION_DISTANCE)) - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_wall_5_cm_ahead_of_a_sensor() {
+        // Body surface 0.05 m from the wall x = 2: centre at x = 2 − 0.05 − R.
+        let me = Pose {
+            x: 2.0 - 0.05 - ROBOT_RADIUS,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let out = proximity_of(&[me], &[]);
+        let expected = 0.0100527 / (0.05 + 0.000163144);
+        assert!((out[0] - expected).abs() < 1e-9, "{} vs {expected}", out[0]);
+        // Sensor 12 points at −x, 1.83 m from the wall x = 0: nothing within 0.1 m.
+        assert_eq!(out[12], 0.0);
+        // Sensor 1 points 15° off the wall's normal: it reaches the wall after
+        // (0.05 + R) / cos 15° − R = 0.05476 m, farther than sensor 0.
+        let d1 = (0.05 + ROBOT_RADIUS) / (15.0 * PI / 180.0).cos() - ROBOT_RADIUS;
+        assert!((out[1] - 0.0100527 / (d1 + 0.000163144)).abs() < 1e-9);
+        // Sensors 6 (97.5°, i.e. 90° in the world) and beyond never reach x = 2.
+        assert!(out[6..=18].iter().all(|&v| v == 0.0), "{out:?}");
+    }
+
+    #[test]
+    fn an_object_5_cm_ahead_of_a_sensor() {
+        // Object centre 0.05 m + both radii ahead of the robot's centre along sensor 0.
+        let me = Pose {
+            x: 1.0,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let object = Point {
+            x: 1.0 + ROBOT_RADIUS + 0.05 + OBJECT_RADIUS,
+            y: 3.0,
+        };
+        let out = proximity_of(&[me], &[object]);
+        assert!((out[0] - 0.0100527 / (0.05 + 0.000163144)).abs() < 1e-9);
+        // The back half of the ring sees nothing.
+        assert!(out[6..=18].iter().all(|&v| v == 0.0), "{out:?}");
+    }
+
+    #[test]
+    fn a_robot_in_contact_saturates_the_sensor() {
+        // Another robot touching the body (centres 2R apart) straight along sensor 0.
+        let me = Pose {
+            x: 1.0,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let other = Pose {
+            x: 1.0 + 2.0 * ROBOT_RADIUS,
+            y: 3.0,
+            heading: 1.0,
+        };
+        assert_eq!(proximity_of(&[me, other], &[])[0], 1.0);
+    }
+
+    #[test]
+    fn an_entity_out_of_reach_is_not_seen() {
+        // Object surface 0.11 m from the body surface straight ahead: beyond 0.1 m.
+        let me = Pose {
+            x: 1.0,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let object = Point {
+            x: 1.0 + ROBOT_RADIUS + 0.11 + OBJECT_RADIUS,
+            y: 3.0,
+        };
+        assert_eq!(proximity_of(&[me], &[object]), [0.0; RING_SIZE]);
+    }
+}
