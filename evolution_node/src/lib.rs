@@ -1,2 +1,4 @@
 //! Evolution of foraging controllers: the EA, experiments, post-evaluation and statistics.
 #![deny(missing_docs)]
+pub mod figures;
+pub mod statistics;

@@ -1,0 +1,158 @@
+//! Best fitness over generations, mean ± std over runs (the paper's Fig. 2).
+
+use super::output::{self, DrawResult, Figure};
+use super::{FigureError, palette};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+
+/// Best fitness per generation of one behaviour and team size, as mean and
+/// standard deviation over the independent runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitnessSeries {
+    /// The behaviour's name ("generalist", "dropper", "collector"); one panel
+    /// per distinct name, in order of first appearance.
+    pub behaviour: String,
+    /// The team size S* the behaviour was evolved with; one line per S*.
+    pub team_size: u32,
+    /// Generation numbers (from 1), increasing.
+    pub generations: Vec<u32>,
+    /// Mean over runs of the generation's best fitness.
+    pub mean: Vec<f64>,
+    /// Standard deviation over runs of the generation's best fitness.
+    pub std: Vec<f64>,
+}
+
+/// Draws one panel per behaviour with one line per team size (mean, the band
+/// mean ± std, cut at fitness 0) and writes `<path_stem>.svg` and `.png`.
+pub fn fitness_curves(path_stem: &Path, series: &[FitnessSeries]) -> Result<(), FigureError> {
+    for s in series {
+        validate(s)?;
+    }
+    if series.is_empty() {
+        return Err(FigureError::Data("no fitness series".into()));
+    }
+    let mut behaviours: Vec<&str> = Vec::new();
+    for s in series {
+        if !behaviours.contains(&s.behaviour.as_str()) {
+            behaviours.push(&s.behaviour);
+        }
+    }
+    output::write(path_stem, &FitnessFigure { series, behaviours })
+}
+
+fn validate(s: &FitnessSeries) -> Result<(), FigureError> {
+    let n = s.generations.len();
+    let what = format!("{} S*={}", s.behaviour, s.team_size);
+    if n == 0 || s.mean.len() != n || s.std.len() != n {
+        return Err(FigureError::Data(format!(
+            "{what}: {n} generations, {} means, {} stds",
+            s.mean.len(),
+            s.std.len()
+        )));
+    }
+    if s.generations.windows(2).any(|g| g[0] >= g[1]) {
+        return Err(FigureError::Data(format!(
+            "{what}: generations not increasing"
+        )));
+    }
+    if s.mean.iter().chain(&s.std).any(|v| !v.is_finite()) {
+        return Err(FigureError::Data(format!("{what}: non-finite fitness")));
+    }
+    Ok(())
+}
+
+struct FitnessFigure<'a> {
+    series: &'a [FitnessSeries],
+    behaviours: Vec<&'a str>,
+}
+
+const PANEL_WIDTH: u32 = 520;
+const HEIGHT: u32 = 420;
+
+impl Figure for FitnessFigure<'_> {
+    fn size(&self) -> (u32, u32) {
+        (PANEL_WIDTH * self.behaviours.len() as u32, HEIGHT)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        let panels = root.split_evenly((1, self.behaviours.len()));
+        for (area, behaviour) in panels.iter().zip(&self.behaviours) {
+            let members: Vec<&FitnessSeries> = self
+                .series
+                .iter()
+                .filter(|s| s.behaviour == *behaviour)
+                .collect();
+            draw_panel(area, behaviour, &members)?;
+        }
+        Ok(())
+    }
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    behaviour: &str,
+    members: &[&FitnessSeries],
+) -> DrawResult<DB> {
+    let first = members.iter().map(|s| s.generations[0]).min().unwrap_or(1);
+    let last = members
+        .iter()
+        .filter_map(|s| s.generations.last().copied())
+        .max()
+        .unwrap_or(1);
+    let top = members
+        .iter()
+        .flat_map(|s| s.mean.iter().zip(&s.std).map(|(m, d)| m + d))
+        .fold(1.0_f64, f64::max);
+    let mut chart = ChartBuilder::on(area)
+        .caption(behaviour, palette::title(20.0))
+        .margin(12)
+        .x_label_area_size(42)
+        .y_label_area_size(52)
+        .build_cartesian_2d(
+            f64::from(first)..f64::from(last.max(first + 1)),
+            0.0..top * 1.05,
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc("generation")
+        .y_desc("best fitness")
+        .label_style(palette::text(13.0))
+        .axis_desc_style(palette::text(15.0))
+        .x_label_formatter(&|g| format!("{g:.0}"))
+        .light_line_style(WHITE)
+        .draw()?;
+    for (i, s) in members.iter().enumerate() {
+        let colour = palette::SERIES[i % palette::SERIES.len()];
+        let generations = s.generations.iter().map(|&g| f64::from(g));
+        let upper = generations
+            .clone()
+            .zip(&s.mean)
+            .zip(&s.std)
+            .map(|((g, m), d)| (g, m + d));
+        let lower = generations
+            .clone()
+            .zip(&s.mean)
+            .zip(&s.std)
+            .map(|((g, m), d)| (g, (m - d).max(0.0)));
+        let band: Vec<(f64, f64)> = upper.chain(lower.rev()).collect();
+        chart.draw_series(std::iter::once(Polygon::new(
+            band,
+            colour.mix(0.2).filled(),
+        )))?;
+        chart
+            .draw_series(LineSeries::new(
+                generations.zip(s.mean.iter().copied()),
+                colour.stroke_width(2),
+            ))?
+            .label(format!("S* = {}", s.team_size))
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 22, y)], colour.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .label_font(palette::text(14.0))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .draw()
+}

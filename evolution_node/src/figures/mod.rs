@@ -1,0 +1,28 @@
+//! Figures of the paper, drawn with plotters, each written as `<stem>.svg`
+//! and `<stem>.png` from plain data:
+//! - [`fitness_curves`]: best fitness over generations (the paper's Fig. 2);
+//! - [`budget_panels`]: C_target against the evaluation budget (Fig. 3);
+//! - [`trajectories`]: robots' y over time in single trials (appendix A);
+//! - [`significance_grid`]: Holm-adjusted significance per S and budget
+//!   (appendix B).
+//!
+//! Text in the PNG needs a TrueType font, read at run time from the first of
+//! [`FONT_CANDIDATES`] that exists (Debian/Ubuntu: package
+//! `fonts-dejavu-core`), or from the file named by [`FONT_ENV`]. The SVG names
+//! the family `sans-serif` and lets the viewer pick the face.
+
+mod budget;
+mod error;
+mod fitness;
+mod font;
+mod output;
+mod palette;
+mod significance;
+mod trajectory;
+
+pub use budget::{BudgetPanel, budget_panels};
+pub use error::FigureError;
+pub use fitness::{FitnessSeries, fitness_curves};
+pub use font::{FONT_CANDIDATES, FONT_ENV};
+pub use significance::significance_grid;
+pub use trajectory::{RobotTrack, TrajectoryPanel, trajectories};
