@@ -675,6 +675,26 @@ mod tests {
         assert!(!path.exists());
     }
 
+    #[test]
+    fn the_example_in_the_format_document_loads() {
+        // The example's "genes" array opens with 0.31, −0.39 and ends with the
+        // output biases −0.609, −0.096 (genes 504, 505).
+        let document = include_str!("../../../docs/GENOME_FORMAT.md");
+        let example = document
+            .split("<!-- example genome file: begin -->\n```json\n")
+            .nth(1)
+            .and_then(|rest| rest.split("```\n<!-- example genome file: end -->").next())
+            .expect("docs/GENOME_FORMAT.md has the marked example");
+        let file =
+            GenomeFile::from_json(example.as_bytes(), Path::new("GENOME_FORMAT.md")).unwrap();
+        assert_eq!(file.behaviour, Behaviour::Generalist);
+        assert_eq!((file.team_size, file.run, file.generation), (2, 1, 1000));
+        assert_eq!((file.fitness, file.seed), (9.0, 42));
+        let genes = file.genome.genes();
+        assert_eq!((genes[0], genes[1]), (0.31, -0.39));
+        assert_eq!((genes[504], genes[505]), (-0.609, -0.096));
+    }
+
     fn finite() -> impl Strategy<Value = f64> {
         prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO
     }
