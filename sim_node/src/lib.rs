@@ -3,4 +3,9 @@
 
 pub mod arena;
 pub mod body;
+pub mod episode;
+pub mod locomotion;
+pub mod physics;
+pub mod placement;
 pub mod sensors;
+pub mod slope;

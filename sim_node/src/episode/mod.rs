@@ -1,0 +1,19 @@
+//! Episodes: a scenario and a seed in, deliveries (and optionally a trace) out.
+//!
+//! [`Episode`] is the stepper (reset with a seed, sense, apply one command per robot,
+//! advance one tick); [`run_episode`] drives it with in-process networks. A node that
+//! receives commands over DDS drives the very same stepper, so both paths give the
+//! same result bit for bit.
+
+mod runner;
+mod scenario;
+mod stepper;
+mod trace;
+
+pub use runner::{EpisodeResult, run_episode, run_episode_traced};
+pub use scenario::{
+    EPISODE_SECONDS, Scenario, ScenarioError, TICK_SECONDS, TICKS_PER_SECOND, goal_area,
+    initial_area,
+};
+pub use stepper::{Episode, EpisodeError, TickReport};
+pub use trace::{ObjectRecord, RobotRecord, TickRecord, Trace};

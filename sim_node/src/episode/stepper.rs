@@ -1,0 +1,297 @@
+//! [`Episode`]: the tick-by-tick stepper shared by the in-process runner and the nodes.
+
+use controller_node::WheelSpeeds;
+use rand::RngExt;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use thiserror::Error;
+
+use super::scenario::{Scenario, ScenarioError};
+use crate::arena::Area;
+use crate::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
+use crate::locomotion::drive_target;
+use crate::physics::ArenaPhysics;
+use crate::placement::{Disc, Region, random_free_spot};
+use crate::sensors::{LIDAR_RAYS, Scene, SensorReadings, sense};
+
+/// Why an episode could not start or go on.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum EpisodeError {
+    /// The scenario is not simulable.
+    #[error("invalid scenario: {0}")]
+    Scenario(#[from] ScenarioError),
+    /// No free spot was found for an initial pose (too many bodies for the area).
+    #[error(
+        "no free spot for {what} {index} in the {area} after many tries: too many bodies for the arena"
+    )]
+    NoRoom {
+        /// "robot" or "object".
+        what: &'static str,
+        /// Which one.
+        index: usize,
+        /// The area it had to go in.
+        area: &'static str,
+    },
+    /// The number of commands differs from the number of robots.
+    #[error("got {got} wheel commands for {robots} robots")]
+    CommandCount {
+        /// Commands given.
+        got: usize,
+        /// Robots in the episode.
+        robots: usize,
+    },
+    /// The episode has already simulated all its ticks.
+    #[error("the episode is over ({0} ticks)")]
+    Finished(u32),
+}
+
+/// What one tick did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct TickReport {
+    /// The tick just completed (1 for the first step).
+    pub tick: u32,
+    /// Objects delivered during this tick.
+    pub delivered: u32,
+}
+
+/// One episode being simulated: reset by [`Episode::new`] with a seed, then advanced a
+/// tick at a time by [`Episode::step`] with one wheel command per robot.
+///
+/// Tick order (SPEC §5): apply commands → physics sub-steps → deliveries and respawns →
+/// sense. Tick 0's readings (of the initial state) are available right after `new`.
+pub struct Episode {
+    scenario: Scenario,
+    seed: u64,
+    physics: ArenaPhysics,
+    rng: ChaCha8Rng,
+    tick: u32,
+    deliveries: u32,
+    poses: Vec<Pose>,
+    /// Centres of the objects now in the arena (parked ones excluded), for the sensors.
+    object_centres: Vec<Point>,
+    readings: Vec<SensorReadings>,
+    /// Scratch space for placement, reused every tick.
+    occupied: Vec<Disc>,
+}
+
+impl Episode {
+    /// Resets a new episode of `scenario` with `seed`: objects uniformly in the initial
+    /// area, then robots uniformly over the whole arena with uniform headings, no body
+    /// overlapping another (SPEC §2–3); then senses tick 0.
+    pub fn new(scenario: &Scenario, seed: u64) -> Result<Episode, EpisodeError> {
+        scenario.validate()?;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut physics = ArenaPhysics::new(scenario.physics);
+        let mut occupied = Vec::with_capacity(scenario.robots + scenario.objects);
+        let object_region = Region::area(scenario.initial_area, OBJECT_RADIUS);
+        for index in 0..scenario.objects {
+            let at = random_free_spot(&mut rng, object_region, OBJECT_RADIUS, &occupied).ok_or(
+                EpisodeError::NoRoom {
+                    what: "object",
+                    index,
+                    area: scenario.initial_area.name(),
+                },
+            )?;
+            occupied.push(Disc {
+                centre: at,
+                radius: OBJECT_RADIUS,
+            });
+            physics.add_object(at);
+        }
+        let robot_region = Region::whole_arena(ROBOT_RADIUS);
+        for index in 0..scenario.robots {
+            let at = random_free_spot(&mut rng, robot_region, ROBOT_RADIUS, &occupied).ok_or(
+                EpisodeError::NoRoom {
+                    what: "robot",
+                    index,
+                    area: "arena",
+                },
+            )?;
+            let heading = rng.random_range(0.0..std::f64::consts::TAU);
+            occupied.push(Disc {
+                centre: at,
+                radius: ROBOT_RADIUS,
+            });
+            physics.add_robot(Pose {
+                x: at.x,
+                y: at.y,
+                heading,
+            });
+        }
+        let mut episode = Episode {
+            scenario: *scenario,
+            seed,
+            physics,
+            rng,
+            tick: 0,
+            deliveries: 0,
+            poses: Vec::with_capacity(scenario.robots),
+            object_centres: Vec::with_capacity(scenario.objects),
+            readings: vec![SensorReadings::default(); scenario.robots],
+            occupied,
+        };
+        episode.read_robot_poses();
+        episode.observe();
+        Ok(episode)
+    }
+
+    /// The scenario being simulated.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The seed the episode was reset with.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Ticks simulated so far (0 right after reset).
+    pub fn tick(&self) -> u32 {
+        self.tick
+    }
+
+    /// Whether all the scenario's ticks have been simulated.
+    pub fn is_finished(&self) -> bool {
+        self.tick >= self.scenario.ticks
+    }
+
+    /// Objects delivered to the goal area so far (the fitness, C_target or F_D).
+    pub fn deliveries(&self) -> u32 {
+        self.deliveries
+    }
+
+    /// Every robot's pose now.
+    pub fn robot_poses(&self) -> &[Pose] {
+        &self.poses
+    }
+
+    /// Object `object`'s centre, or `None` while it waits for a free spot to respawn.
+    pub fn object(&self, object: usize) -> Option<Point> {
+        self.physics
+            .object_is_active(object)
+            .then(|| self.physics.object_position(object))
+    }
+
+    /// Number of objects (waiting ones included).
+    pub fn object_count(&self) -> usize {
+        self.physics.object_count()
+    }
+
+    /// What robot `robot` senses now (after the last tick, or at reset).
+    pub fn sensors(&self, robot: usize) -> &SensorReadings {
+        &self.readings[robot]
+    }
+
+    /// Every robot's readings now, in robot order.
+    pub fn all_sensors(&self) -> &[SensorReadings] {
+        &self.readings
+    }
+
+    /// The 72 LiDAR ray ranges of robot `robot` now (metres from the body surface,
+    /// infinity when nothing is within range), for a `sensor_msgs/LaserScan`.
+    pub fn lidar_scan(&self, robot: usize) -> [f64; LIDAR_RAYS] {
+        let mut scan = [f64::INFINITY; LIDAR_RAYS];
+        let mut readings = SensorReadings::default();
+        let scene = Scene {
+            robots: &self.poses,
+            objects: &self.object_centres,
+        };
+        sense(&scene, robot, &mut readings, Some(&mut scan));
+        scan
+    }
+
+    /// Advances one tick with one command per robot (in robot order): commands are
+    /// clamped to [0, 1] m/s and set with each robot's heading at the tick's start.
+    pub fn step(&mut self, commands: &[WheelSpeeds]) -> Result<TickReport, EpisodeError> {
+        if commands.len() != self.poses.len() {
+            return Err(EpisodeError::CommandCount {
+                got: commands.len(),
+                robots: self.poses.len(),
+            });
+        }
+        if self.is_finished() {
+            return Err(EpisodeError::Finished(self.scenario.ticks));
+        }
+        for (robot, (pose, command)) in self.poses.iter().zip(commands).enumerate() {
+            self.physics.set_drive(robot, drive_target(*pose, *command));
+        }
+        self.physics.step_tick();
+        self.tick += 1;
+        self.read_robot_poses();
+        let delivered = self.deliver_and_respawn();
+        self.deliveries += delivered;
+        self.observe();
+        Ok(TickReport {
+            tick: self.tick,
+            delivered,
+        })
+    }
+
+    fn read_robot_poses(&mut self) {
+        self.poses.clear();
+        self.poses
+            .extend((0..self.physics.robot_count()).map(|r| self.physics.robot_pose(r)));
+    }
+
+    /// Counts objects in the goal area and moves them (and any still waiting) to free
+    /// spots of the initial area; an object with no free spot waits for the next tick.
+    fn deliver_and_respawn(&mut self) -> u32 {
+        let mut delivered = 0;
+        let region = Region::area(self.scenario.initial_area, OBJECT_RADIUS);
+        for object in 0..self.physics.object_count() {
+            let active = self.physics.object_is_active(object);
+            if active {
+                if Area::at(self.physics.object_position(object).y) != self.scenario.goal_area {
+                    continue;
+                }
+                delivered += 1;
+                self.physics.park_object(object);
+            }
+            self.collect_occupied();
+            match random_free_spot(&mut self.rng, region, OBJECT_RADIUS, &self.occupied) {
+                Some(at) => self.physics.place_object(object, at),
+                None => self.physics.park_object(object),
+            }
+        }
+        delivered
+    }
+
+    fn collect_occupied(&mut self) {
+        self.occupied.clear();
+        self.occupied.extend(self.poses.iter().map(|p| Disc {
+            centre: Point { x: p.x, y: p.y },
+            radius: ROBOT_RADIUS,
+        }));
+        for object in 0..self.physics.object_count() {
+            if self.physics.object_is_active(object) {
+                self.occupied.push(Disc {
+                    centre: self.physics.object_position(object),
+                    radius: OBJECT_RADIUS,
+                });
+            }
+        }
+    }
+
+    /// Refreshes object centres and every robot's sensor readings.
+    fn observe(&mut self) {
+        self.object_centres.clear();
+        for object in 0..self.physics.object_count() {
+            if self.physics.object_is_active(object) {
+                self.object_centres
+                    .push(self.physics.object_position(object));
+            }
+        }
+        let scene = Scene {
+            robots: &self.poses,
+            objects: &self.object_centres,
+        };
+        for (robot, readings) in self.readings.iter_mut().enumerate() {
+            sense(&scene, robot, readings, None);
+        }
+    }
+
+    /// The physics world, for tests and benchmarks that look inside.
+    pub fn physics(&self) -> &ArenaPhysics {
+        &self.physics
+    }
+}
