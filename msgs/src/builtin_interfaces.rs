@@ -49,7 +49,13 @@ mod tests {
     fn tick_times_convert_exactly() {
         // Tick 12 at 10 ticks/s is 1.2 s = 1 s + 200 000 000 ns.
         let t = Time::from_nanos(1_200_000_000);
-        assert_eq!(t, Time { sec: 1, nanosec: 200_000_000 });
+        assert_eq!(
+            t,
+            Time {
+                sec: 1,
+                nanosec: 200_000_000
+            }
+        );
     }
 
     proptest! {

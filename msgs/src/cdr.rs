@@ -118,7 +118,9 @@ mod tests {
         };
         assert_eq!(
             encode_cdr(&h),
-            [0, 1, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, b'a', b'b', 0]
+            [
+                0, 1, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, b'a', b'b', 0
+            ]
         );
     }
 
@@ -143,7 +145,10 @@ mod tests {
     #[test]
     fn big_endian_payload_decodes() {
         let bytes = [0, 0, 0, 0, 0, 0, 0, 7, 0, 0, 0, 9];
-        assert_eq!(decode_cdr::<Time>(&bytes).unwrap(), Time { sec: 7, nanosec: 9 });
+        assert_eq!(
+            decode_cdr::<Time>(&bytes).unwrap(),
+            Time { sec: 7, nanosec: 9 }
+        );
     }
 
     #[test]
@@ -152,16 +157,25 @@ mod tests {
         bytes.extend_from_slice(&[0, 0, 0]);
         assert!(decode_cdr::<Time>(&bytes).is_ok());
         bytes.push(0);
-        assert!(matches!(decode_cdr::<Time>(&bytes), Err(CdrError::TrailingBytes(4))));
+        assert!(matches!(
+            decode_cdr::<Time>(&bytes),
+            Err(CdrError::TrailingBytes(4))
+        ));
     }
 
     #[test]
     fn bad_headers_are_errors() {
-        assert!(matches!(decode_cdr::<Time>(&[0, 1]), Err(CdrError::MissingHeader(2))));
+        assert!(matches!(
+            decode_cdr::<Time>(&[0, 1]),
+            Err(CdrError::MissingHeader(2))
+        ));
         assert!(matches!(
             decode_cdr::<Time>(&[0, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]),
             Err(CdrError::UnsupportedEncapsulation(0, 7))
         ));
-        assert!(matches!(decode_cdr::<Time>(&[0, 1, 0, 0, 1]), Err(CdrError::Decode(_))));
+        assert!(matches!(
+            decode_cdr::<Time>(&[0, 1, 0, 0, 1]),
+            Err(CdrError::Decode(_))
+        ));
     }
 }

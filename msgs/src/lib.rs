@@ -35,7 +35,6 @@ pub mod tf2_msgs;
 pub mod visualization_msgs;
 
 pub use cdr::{
-    CDR_BE_HEADER, CDR_LE_HEADER, CdrError, decode_cdr, encode_cdr, encode_cdr_into,
-    try_encode_cdr,
+    CDR_BE_HEADER, CDR_LE_HEADER, CdrError, decode_cdr, encode_cdr, encode_cdr_into, try_encode_cdr,
 };
 pub use message::{RosMessage, SCHEMA_SEPARATOR};

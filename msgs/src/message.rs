@@ -114,10 +114,7 @@ mod tests {
             foraging_msgs::EvaluateBatchGoal::dds_type_name(),
             "foraging_msgs::action::dds_::EvaluateBatch_Goal_"
         );
-        assert_eq!(
-            std_msgs::Header::TYPE_NAME,
-            "std_msgs/msg/Header"
-        );
+        assert_eq!(std_msgs::Header::TYPE_NAME, "std_msgs/msg/Header");
     }
 
     #[test]
@@ -133,7 +130,8 @@ uint32 nanosec
         assert_eq!(std_msgs::Header::SCHEMA, expected);
         assert!(geometry_msgs::PoseArray::SCHEMA.contains("\nMSG: geometry_msgs/Quaternion\n"));
         assert!(
-            visualization_msgs::MarkerArray::SCHEMA.contains("\nMSG: visualization_msgs/MeshFile\n")
+            visualization_msgs::MarkerArray::SCHEMA
+                .contains("\nMSG: visualization_msgs/MeshFile\n")
         );
     }
 }

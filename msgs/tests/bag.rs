@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 
 use common::*;
-use msgs::bag::{BagError, BagOptions, BagReader, BagWriter, TopicQos};
+use msgs::bag::{BagError, BagMetadata, BagOptions, BagReader, BagWriter, TopicQos};
 use msgs::foraging_msgs::FootBotSensors;
 use msgs::geometry_msgs::PoseArray;
 use msgs::rosgraph_msgs::Clock;
@@ -21,15 +21,23 @@ fn record(options: BagOptions) -> Vec<u8> {
         .unwrap();
     bag.declare_topic::<MarkerArray>("/arena/markers", TopicQos::LATCHED)
         .unwrap();
-    bag.write("/arena/markers", 0, &marker_array_sample()).unwrap();
+    bag.write("/arena/markers", 0, &marker_array_sample())
+        .unwrap();
     for tick in 0..3u64 {
         let t = tick * TICK_NS;
-        bag.write("/clock", t, &Clock { clock: msgs::builtin_interfaces::Time::from_nanos(t) })
-            .unwrap();
+        bag.write(
+            "/clock",
+            t,
+            &Clock {
+                clock: msgs::builtin_interfaces::Time::from_nanos(t),
+            },
+        )
+        .unwrap();
         for robot in 0..2 {
             let mut s = sensors_sample();
             s.light[0] = (tick * 2 + robot) as f64;
-            bag.write(&format!("/footbot_{robot}/sensors"), t, &s).unwrap();
+            bag.write(&format!("/footbot_{robot}/sensors"), t, &s)
+                .unwrap();
         }
         bag.write("/objects", t, &pose_array_sample()).unwrap();
     }
@@ -40,8 +48,14 @@ fn record(options: BagOptions) -> Vec<u8> {
 fn same_messages_give_same_bytes() {
     for options in [
         BagOptions::default(),
-        BagOptions { compression: msgs::bag::BagCompression::None, ..BagOptions::default() },
-        BagOptions { compression: msgs::bag::BagCompression::Lz4, chunk_size: 512 },
+        BagOptions {
+            compression: msgs::bag::BagCompression::None,
+            ..BagOptions::default()
+        },
+        BagOptions {
+            compression: msgs::bag::BagCompression::Lz4,
+            chunk_size: 512,
+        },
     ] {
         assert_eq!(record(options), record(options), "{options:?}");
     }
@@ -50,7 +64,9 @@ fn same_messages_give_same_bytes() {
 #[test]
 fn bag_reads_back_in_order() {
     let bag = BagReader::from_bytes(record(BagOptions::default()));
-    let sensors = bag.read_topic::<FootBotSensors>("/footbot_1/sensors").unwrap();
+    let sensors = bag
+        .read_topic::<FootBotSensors>("/footbot_1/sensors")
+        .unwrap();
     // Robot 1 at tick t has light[0] = 2t + 1.
     let light: Vec<(u64, f64)> = sensors.iter().map(|(t, s)| (*t, s.light[0])).collect();
     assert_eq!(light, [(0, 1.0), (TICK_NS, 3.0), (2 * TICK_NS, 5.0)]);
@@ -60,7 +76,10 @@ fn bag_reads_back_in_order() {
     let first = bag.messages().unwrap().next().unwrap().unwrap();
     assert_eq!(first.schema_name(), "visualization_msgs/msg/MarkerArray");
     assert_eq!(&first.cdr()[..4], &[0, 1, 0, 0]);
-    assert!(matches!(first.decode::<PoseArray>(), Err(BagError::SchemaMismatch { .. })));
+    assert!(matches!(
+        first.decode::<PoseArray>(),
+        Err(BagError::SchemaMismatch { .. })
+    ));
 }
 
 #[test]
@@ -69,26 +88,54 @@ fn summary_lists_topics_qos_and_statistics() {
     let stats = bag.statistics().unwrap().expect("statistics record");
     // 1 marker array + 3 ticks × (clock + 2 sensors + objects) = 13 messages.
     assert_eq!(stats.message_count, 13);
-    assert_eq!((stats.schema_count, stats.channel_count, stats.metadata_count), (4, 5, 1));
-    assert_eq!((stats.message_start_time, stats.message_end_time), (0, 2 * TICK_NS));
+    assert_eq!(
+        (
+            stats.schema_count,
+            stats.channel_count,
+            stats.metadata_count
+        ),
+        (4, 5, 1)
+    );
+    assert_eq!(
+        (stats.message_start_time, stats.message_end_time),
+        (0, 2 * TICK_NS)
+    );
 
     let topics = bag.topics().unwrap();
     let names: Vec<&str> = topics.iter().map(|t| t.topic.as_str()).collect();
     assert_eq!(
         names,
-        ["/arena/markers", "/clock", "/footbot_0/sensors", "/footbot_1/sensors", "/objects"]
+        [
+            "/arena/markers",
+            "/clock",
+            "/footbot_0/sensors",
+            "/footbot_1/sensors",
+            "/objects"
+        ]
     );
     for t in &topics {
-        assert_eq!((t.schema_encoding.as_str(), t.message_encoding.as_str()), ("ros2msg", "cdr"));
+        assert_eq!(
+            (t.schema_encoding.as_str(), t.message_encoding.as_str()),
+            ("ros2msg", "cdr")
+        );
         let qos = t.offered_qos_profiles.as_deref().unwrap();
         let latched = t.topic == "/arena/markers";
-        assert_eq!(qos.contains("durability: transient_local"), latched, "{}", t.topic);
+        assert_eq!(
+            qos.contains("durability: transient_local"),
+            latched,
+            "{}",
+            t.topic
+        );
     }
     assert_eq!(topics[2].type_name, "foraging_msgs/msg/FootBotSensors");
     assert_eq!(topics[2].message_count, 3);
 
     let metadata = bag.metadata().unwrap();
-    assert_eq!(metadata, [("experiment".into(), BTreeMap::from([("seed".into(), "7".into())]))]);
+    let expected = BagMetadata {
+        name: "experiment".into(),
+        entries: BTreeMap::from([("seed".into(), "7".into())]),
+    };
+    assert_eq!(metadata, [expected]);
 }
 
 #[test]
@@ -99,7 +146,10 @@ fn a_topic_keeps_its_type_and_qos() {
         bag.write("/clock", 1, &header_sample()),
         Err(BagError::TopicTypeMismatch { .. })
     ));
-    assert!(bag.declare_topic::<Clock>("/clock", TopicQos::RELIABLE).is_ok());
+    assert!(
+        bag.declare_topic::<Clock>("/clock", TopicQos::RELIABLE)
+            .is_ok()
+    );
     assert!(matches!(
         bag.declare_topic::<Clock>("/clock", TopicQos::LATCHED),
         Err(BagError::TopicQosMismatch(_))
@@ -111,8 +161,12 @@ fn file_bag_round_trip() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("run.mcap");
     let mut bag = BagWriter::create(&path, BagOptions::default()).unwrap();
-    bag.write("/footbot_0/cmd_wheels", 5, &wheels_sample()).unwrap();
+    bag.write("/footbot_0/cmd_wheels", 5, &wheels_sample())
+        .unwrap();
     bag.finish().unwrap();
-    let read = BagReader::open(&path).unwrap().read_topic("/footbot_0/cmd_wheels").unwrap();
+    let read = BagReader::open(&path)
+        .unwrap()
+        .read_topic("/footbot_0/cmd_wheels")
+        .unwrap();
     assert_eq!(read, [(5, wheels_sample())]);
 }

@@ -19,7 +19,12 @@ fn check<T: RosMessage + PartialEq + std::fmt::Debug>(msg: T) {
     );
     let golden = std::fs::read(&file).unwrap_or_else(|e| panic!("{file}: {e}"));
     let ours = encode_cdr(&msg);
-    assert_eq!(ours, golden, "{} differs from rosbags' encoding", T::TYPE_NAME);
+    assert_eq!(
+        ours,
+        golden,
+        "{} differs from rosbags' encoding",
+        T::TYPE_NAME
+    );
     assert_eq!(decode_cdr::<T>(&golden).unwrap(), msg);
 }
 
@@ -82,11 +87,23 @@ fn worker_protocol() {
 
 #[test]
 fn service_and_action_parts() {
-    check(GetWorkerStatusRequest { worker: "sim_a".into() });
-    check(GetWorkerStatusResponse { status: worker_status_sample() });
-    check(EvaluateBatchGoal { batch: batch_sample() });
-    check(EvaluateBatchResult { indices: vec![5], fitness: vec![8.0] });
-    check(EvaluateBatchFeedback { episodes_done: 1, episodes_total: 2 });
+    check(GetWorkerStatusRequest {
+        worker: "sim_a".into(),
+    });
+    check(GetWorkerStatusResponse {
+        status: worker_status_sample(),
+    });
+    check(EvaluateBatchGoal {
+        batch: batch_sample(),
+    });
+    check(EvaluateBatchResult {
+        indices: vec![5],
+        fitness: vec![8.0],
+    });
+    check(EvaluateBatchFeedback {
+        episodes_done: 1,
+        episodes_total: 2,
+    });
 }
 
 #[test]
@@ -96,5 +113,8 @@ fn sensors_layout_by_hand() {
     // prefixes: 4 + 32 + 480 = 516 bytes.
     let bytes = encode_cdr(&sensors_sample());
     assert_eq!(bytes.len(), 516);
-    assert_eq!(&bytes[4 + 32 + 8..4 + 32 + 16], &(1.0f64 / 24.0).to_le_bytes());
+    assert_eq!(
+        &bytes[4 + 32 + 8..4 + 32 + 16],
+        &(1.0f64 / 24.0).to_le_bytes()
+    );
 }

@@ -1,7 +1,7 @@
 //! Randomised round trips: decode(encode(m)) == m, bit for bit.
 
 use msgs::builtin_interfaces::Time;
-use msgs::foraging_msgs::{EvaluationBatch, EpisodeTask, FootBotSensors, GenerationStats};
+use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, FootBotSensors, GenerationStats};
 use msgs::std_msgs::Header;
 use msgs::{decode_cdr, encode_cdr};
 use proptest::prelude::*;
@@ -13,7 +13,9 @@ fn header() -> impl Strategy<Value = Header> {
 
 /// Any f64 bit pattern except NaN (NaN != NaN would fail equality, not the codec).
 fn value() -> impl Strategy<Value = f64> {
-    any::<u64>().prop_map(f64::from_bits).prop_filter("not NaN", |v| !v.is_nan())
+    any::<u64>()
+        .prop_map(f64::from_bits)
+        .prop_filter("not NaN", |v| !v.is_nan())
 }
 
 proptest! {

@@ -21,21 +21,41 @@ fn check_complete<T: RosMessage>() {
     for section in sections {
         let (first, text) = section.split_once('\n').unwrap();
         let name = first.strip_prefix("MSG: ").expect("MSG: line");
-        assert!(defined.insert(name.to_owned()), "{}: {name} twice", T::TYPE_NAME);
+        assert!(
+            defined.insert(name.to_owned()),
+            "{}: {name} twice",
+            T::TYPE_NAME
+        );
         texts.push((name.split('/').next().unwrap().to_owned(), text));
     }
     for (package, text) in texts {
         for line in text.lines().map(|l| l.split('#').next().unwrap().trim()) {
-            let Some(field_type) = line.split_whitespace().next() else { continue };
+            let Some(field_type) = line.split_whitespace().next() else {
+                continue;
+            };
             if line.contains('=') {
                 continue; // constant
             }
-            let base = field_type.split('[').next().unwrap().split("<=").next().unwrap();
+            let base = field_type
+                .split('[')
+                .next()
+                .unwrap()
+                .split("<=")
+                .next()
+                .unwrap();
             if PRIMITIVES.contains(&base) {
                 continue;
             }
-            let full = if base.contains('/') { base.to_owned() } else { format!("{package}/{base}") };
-            assert!(defined.contains(&full), "{}: no section for {full}", T::TYPE_NAME);
+            let full = if base.contains('/') {
+                base.to_owned()
+            } else {
+                format!("{package}/{base}")
+            };
+            assert!(
+                defined.contains(&full),
+                "{}: no section for {full}",
+                T::TYPE_NAME
+            );
         }
     }
 }
@@ -83,7 +103,10 @@ fn every_schema_is_complete() {
 }
 
 fn check_names<T: RosMessage>() {
-    assert_eq!(T::TYPE_NAME, format!("{}/{}/{}", T::PACKAGE, T::KIND, T::NAME));
+    assert_eq!(
+        T::TYPE_NAME,
+        format!("{}/{}/{}", T::PACKAGE, T::KIND, T::NAME)
+    );
     assert!(T::SCHEMA.ends_with('\n'), "{}", T::TYPE_NAME);
 }
 

@@ -14,7 +14,7 @@ mod writer;
 
 pub use error::BagError;
 pub use qos::{Durability, Reliability, TopicQos};
-pub use reader::{BagMessage, BagReader, BagStatistics, TopicInfo};
+pub use reader::{BagMessage, BagMetadata, BagReader, BagStatistics, TopicInfo};
 pub use writer::{BagCompression, BagOptions, BagWriter};
 
 /// MCAP profile of ROS 2 bags.

@@ -34,6 +34,15 @@ pub struct TopicInfo {
     pub message_count: u64,
 }
 
+/// A metadata record of a bag.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BagMetadata {
+    /// Name of the record, e.g. `"experiment"`.
+    pub name: String,
+    /// Its key-value entries.
+    pub entries: BTreeMap<String, String>,
+}
+
 /// The statistics record of a bag.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BagStatistics {
@@ -143,11 +152,11 @@ impl BagReader {
         }))
     }
 
-    /// The metadata records (name and entries), in file order.
+    /// The metadata records, in file order.
     ///
     /// # Errors
     /// [`BagError::Mcap`] if the summary or a metadata record is malformed.
-    pub fn metadata(&self) -> Result<Vec<(String, BTreeMap<String, String>)>, BagError> {
+    pub fn metadata(&self) -> Result<Vec<BagMetadata>, BagError> {
         let Some(summary) = mcap::Summary::read(&self.bytes)? else {
             return Ok(Vec::new());
         };
@@ -157,7 +166,10 @@ impl BagReader {
             .iter()
             .map(|index| {
                 let record = mcap::read::metadata(&self.bytes, index)?;
-                Ok((record.name, record.metadata))
+                Ok(BagMetadata {
+                    name: record.name,
+                    entries: record.metadata,
+                })
             })
             .collect()
     }

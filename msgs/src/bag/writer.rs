@@ -194,11 +194,7 @@ impl<W: Write + Seek> BagWriter<W> {
         Ok(inner)
     }
 
-    fn add_channel<T: RosMessage>(
-        &mut self,
-        topic: &str,
-        qos: TopicQos,
-    ) -> Result<(), BagError> {
+    fn add_channel<T: RosMessage>(&mut self, topic: &str, qos: TopicQos) -> Result<(), BagError> {
         let schema_id = match self.schemas.get(T::TYPE_NAME) {
             Some(&id) => id,
             None => {
@@ -209,10 +205,8 @@ impl<W: Write + Seek> BagWriter<W> {
                 id
             }
         };
-        let metadata = BTreeMap::from([(
-            QOS_METADATA_KEY.to_owned(),
-            qos.offered_qos_profiles_yaml(),
-        )]);
+        let metadata =
+            BTreeMap::from([(QOS_METADATA_KEY.to_owned(), qos.offered_qos_profiles_yaml())]);
         let id = self
             .mcap
             .add_channel(schema_id, topic, MESSAGE_ENCODING, &metadata)?;

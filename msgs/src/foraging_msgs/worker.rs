@@ -140,7 +140,10 @@ mod tests {
 
     #[test]
     fn service_sections_are_the_srv_file() {
-        let file = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/srv/GetWorkerStatus.srv"));
+        let file = include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/srv/GetWorkerStatus.srv"
+        ));
         let joined = [
             own_text::<GetWorkerStatusRequest>(),
             own_text::<GetWorkerStatusResponse>(),
@@ -151,7 +154,10 @@ mod tests {
 
     #[test]
     fn action_sections_are_the_action_file() {
-        let file = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/action/EvaluateBatch.action"));
+        let file = include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/action/EvaluateBatch.action"
+        ));
         let joined = [
             own_text::<EvaluateBatchGoal>(),
             own_text::<EvaluateBatchResult>(),

@@ -16,7 +16,12 @@ pub fn header(sec: i32, nanosec: u32, frame: &str) -> Header {
 }
 
 pub fn identity() -> Quaternion {
-    Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 }
+    Quaternion {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+        w: 1.0,
+    }
 }
 
 pub fn header_sample() -> Header {
@@ -24,7 +29,12 @@ pub fn header_sample() -> Header {
 }
 
 pub fn clock_sample() -> Clock {
-    Clock { clock: Time { sec: 59, nanosec: 900_000_000 } }
+    Clock {
+        clock: Time {
+            sec: 59,
+            nanosec: 900_000_000,
+        },
+    }
 }
 
 pub fn laser_scan_sample() -> LaserScan {
@@ -46,14 +56,25 @@ pub fn pose_array_sample() -> PoseArray {
     PoseArray {
         header: header(2, 0, "arena"),
         poses: vec![
-            Pose { position: Point { x: 0.1, y: 5.5, z: 0.0 }, orientation: identity() },
             Pose {
-                position: Point { x: 1.9, y: 0.3, z: 0.0 },
+                position: Point {
+                    x: 0.1,
+                    y: 5.5,
+                    z: 0.0,
+                },
+                orientation: identity(),
+            },
+            Pose {
+                position: Point {
+                    x: 1.9,
+                    y: 0.3,
+                    z: 0.0,
+                },
                 orientation: Quaternion {
                     x: 0.0,
                     y: 0.0,
-                    z: 0.707_106_781_186_547_6,
-                    w: 0.707_106_781_186_547_6,
+                    z: std::f64::consts::FRAC_1_SQRT_2,
+                    w: std::f64::consts::FRAC_1_SQRT_2,
                 },
             },
         ],
@@ -66,8 +87,17 @@ pub fn tf_sample() -> TFMessage {
             header: header(4, 200_000_000, "arena"),
             child_frame_id: "footbot_0/base_link".into(),
             transform: Transform {
-                translation: Vector3 { x: 1.0, y: 2.5, z: 0.0 },
-                rotation: Quaternion { x: 0.0, y: 0.0, z: -0.5, w: 0.866_025_403_784_438_6 },
+                translation: Vector3 {
+                    x: 1.0,
+                    y: 2.5,
+                    z: 0.0,
+                },
+                rotation: Quaternion {
+                    x: 0.0,
+                    y: 0.0,
+                    z: -0.5,
+                    w: 0.866_025_403_784_438_6,
+                },
             },
         }],
     }
@@ -81,13 +111,38 @@ pub fn marker_array_sample() -> MarkerArray {
             id: 7,
             r#type: Marker::CYLINDER,
             action: Marker::ADD,
-            pose: Pose { position: Point { x: 0.5, y: 1.25, z: 0.04 }, orientation: identity() },
-            scale: Vector3 { x: 0.1, y: 0.1, z: 0.08 },
-            color: ColorRGBA { r: 1.0, g: 0.5, b: 0.25, a: 1.0 },
+            pose: Pose {
+                position: Point {
+                    x: 0.5,
+                    y: 1.25,
+                    z: 0.04,
+                },
+                orientation: identity(),
+            },
+            scale: Vector3 {
+                x: 0.1,
+                y: 0.1,
+                z: 0.08,
+            },
+            color: ColorRGBA {
+                r: 1.0,
+                g: 0.5,
+                b: 0.25,
+                a: 1.0,
+            },
             lifetime: Duration { sec: 0, nanosec: 0 },
             frame_locked: true,
-            points: vec![Point { x: 1.0, y: 2.0, z: 3.0 }],
-            colors: vec![ColorRGBA { r: 0.1, g: 0.2, b: 0.3, a: 0.4 }],
+            points: vec![Point {
+                x: 1.0,
+                y: 2.0,
+                z: 3.0,
+            }],
+            colors: vec![ColorRGBA {
+                r: 0.1,
+                g: 0.2,
+                b: 0.3,
+                a: 0.4,
+            }],
             texture_resource: String::new(),
             texture: CompressedImage {
                 header: header(0, 0, ""),
@@ -97,7 +152,10 @@ pub fn marker_array_sample() -> MarkerArray {
             uv_coordinates: vec![UVCoordinate { u: 0.5, v: 0.75 }],
             text: "hi".into(),
             mesh_resource: String::new(),
-            mesh_file: MeshFile { filename: "m.stl".into(), data: vec![9] },
+            mesh_file: MeshFile {
+                filename: "m.stl".into(),
+                data: vec![9],
+            },
             mesh_use_embedded_materials: false,
         }],
     }
@@ -114,7 +172,11 @@ pub fn sensors_sample() -> FootBotSensors {
 }
 
 pub fn wheels_sample() -> WheelVelocities {
-    WheelVelocities { header: header(12, 300_000_000, "footbot_3/base_link"), left: 0.25, right: 0.75 }
+    WheelVelocities {
+        header: header(12, 300_000_000, "footbot_3/base_link"),
+        left: 0.25,
+        right: 0.75,
+    }
 }
 
 pub fn episode_status_sample() -> EpisodeStatus {
@@ -156,15 +218,28 @@ pub fn batch_sample() -> EvaluationBatch {
         genomes: vec![0.5, -0.25, 1.0],
         tasks: vec![
             EpisodeTask { index: 0, seed: 11 },
-            EpisodeTask { index: 5, seed: (1 << 63) + 1 },
+            EpisodeTask {
+                index: 5,
+                seed: (1 << 63) + 1,
+            },
         ],
     }
 }
 
 pub fn results_sample() -> EvaluationResults {
-    EvaluationResults { worker: "w1".into(), batch_id: 42, indices: vec![0, 5], fitness: vec![3.0, 8.0] }
+    EvaluationResults {
+        worker: "w1".into(),
+        batch_id: 42,
+        indices: vec![0, 5],
+        fitness: vec![3.0, 8.0],
+    }
 }
 
 pub fn worker_status_sample() -> WorkerStatus {
-    WorkerStatus { worker: "sim_a".into(), state: WorkerStatus::STATE_BUSY, batch_id: 9, threads: 2 }
+    WorkerStatus {
+        worker: "sim_a".into(),
+        state: WorkerStatus::STATE_BUSY,
+        batch_id: 9,
+        threads: 2,
+    }
 }
