@@ -123,28 +123,16 @@ impl Network {
     /// no output is NaN; an output is exactly 0 or 1 only when its weighted sum
     /// saturates the sigmoid in `f64` (see [`sigmoid`]).
     pub fn outputs(&self, inputs: &[f64; INPUTS]) -> [f64; OUTPUTS] {
-        let hidden_weights = &self.genes[HIDDEN_WEIGHTS];
-        let hidden_biases = &self.genes[HIDDEN_BIASES];
-        let mut hidden = [0.0; HIDDEN];
-        for ((unit, row), &bias) in hidden
-            .iter_mut()
-            .zip(hidden_weights.chunks_exact(INPUTS))
-            .zip(hidden_biases)
-        {
-            *unit = sigmoid(weighted_sum(bias, row, inputs));
-        }
-
-        let output_weights = &self.genes[OUTPUT_WEIGHTS];
-        let output_biases = &self.genes[OUTPUT_BIASES];
-        let mut outputs = [0.0; OUTPUTS];
-        for ((unit, row), &bias) in outputs
-            .iter_mut()
-            .zip(output_weights.chunks_exact(HIDDEN))
-            .zip(output_biases)
-        {
-            *unit = sigmoid(weighted_sum(bias, row, &hidden));
-        }
-        outputs
+        let hidden: [f64; HIDDEN] = layer(
+            &self.genes[HIDDEN_WEIGHTS],
+            &self.genes[HIDDEN_BIASES],
+            inputs,
+        );
+        layer(
+            &self.genes[OUTPUT_WEIGHTS],
+            &self.genes[OUTPUT_BIASES],
+            &hidden,
+        )
     }
 
     /// The wheel speeds commanded for one tick's sensor readings (SPEC §6).
@@ -160,14 +148,27 @@ impl From<&Genome> for Network {
     }
 }
 
-/// `bias + Σ_i weights[i] · values[i]`, summed in index order (no fused multiply-add,
-/// so every platform gives the same bits).
+/// One layer of `N` sigmoid units over `M` values: unit `u` outputs
+/// `σ(biases[u] + Σ_i weights[u·M + i] · values[i])`, `weights` being `N` rows of `M`.
+///
+/// Each unit's sum runs from its bias in index order, with no fused multiply-add,
+/// so every platform gives the same bits; the units' sums are interleaved (the
+/// inner loop runs over units) only so that they do not wait on one another.
 #[inline]
-fn weighted_sum(bias: f64, weights: &[f64], values: &[f64]) -> f64 {
-    weights
-        .iter()
-        .zip(values)
-        .fold(bias, |sum, (weight, value)| sum + weight * value)
+fn layer<const M: usize, const N: usize>(
+    weights: &[f64],
+    biases: &[f64],
+    values: &[f64; M],
+) -> [f64; N] {
+    let (rows, _) = weights.as_chunks::<M>();
+    let rows: &[[f64; M]; N] = rows.try_into().expect("N rows of M weights");
+    let mut sums: [f64; N] = biases.try_into().expect("N biases");
+    for (i, &value) in values.iter().enumerate() {
+        for (sum, row) in sums.iter_mut().zip(rows) {
+            *sum += row[i] * value;
+        }
+    }
+    sums.map(sigmoid)
 }
 
 #[cfg(test)]
@@ -282,6 +283,32 @@ mod tests {
         ));
     }
 
+    /// The network of SPEC §6 written plainly, one unit after another, for comparison.
+    fn reference_outputs(genes: &[f64], inputs: &[f64; INPUTS]) -> [f64; OUTPUTS] {
+        let unit = |bias: f64, weights: &[f64], values: &[f64]| {
+            sigmoid(
+                weights
+                    .iter()
+                    .zip(values)
+                    .fold(bias, |sum, (weight, value)| sum + weight * value),
+            )
+        };
+        let hidden: Vec<f64> = (0..HIDDEN)
+            .map(|j| {
+                let row = &genes[j * INPUTS..(j + 1) * INPUTS];
+                unit(genes[HIDDEN_BIASES.start + j], row, inputs)
+            })
+            .collect();
+        std::array::from_fn(|k| {
+            let start = OUTPUT_WEIGHTS.start + k * HIDDEN;
+            unit(
+                genes[OUTPUT_BIASES.start + k],
+                &genes[start..start + HIDDEN],
+                &hidden,
+            )
+        })
+    }
+
     fn inputs() -> impl Strategy<Value = [f64; INPUTS]> {
         prop::array::uniform::<_, INPUTS>(0.0..=1.0f64)
     }
@@ -298,6 +325,16 @@ mod tests {
             for output in network.outputs(&inputs) {
                 prop_assert!(output > 0.0 && output < 1.0, "output {output}");
             }
+        }
+
+        #[test]
+        fn outputs_equal_the_plain_unit_by_unit_computation_bit_for_bit(
+            genes in prop::collection::vec(-5.0..=5.0f64, GENOME_LENGTH),
+            inputs in inputs(),
+        ) {
+            let network = Network::from_genes(&genes).unwrap();
+            let outputs = network.outputs(&inputs).map(f64::to_bits);
+            prop_assert_eq!(outputs, reference_outputs(&genes, &inputs).map(f64::to_bits));
         }
 
         #[test]
