@@ -1,0 +1,220 @@
+//! Seeds derived from identities: every episode's seed and every random stream of
+//! the EA is a pure function of who it belongs to, never of thread or machine.
+//!
+//! Hashing is SplitMix64 mixing (Steele, Lea & Flood, 2014), written here so that
+//! the values can never change with a Rust release (std's `DefaultHasher` may).
+
+use serde::{Deserialize, Serialize};
+
+use controller_node::Behaviour;
+
+/// SplitMix64's increment, the golden ratio as a 64-bit fraction.
+const GOLDEN_GAMMA: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// Domain tags: seeds of different purposes never coincide for one identity.
+#[derive(Clone, Copy)]
+#[repr(u64)]
+enum Domain {
+    Episode = 1,
+    Variation = 2,
+    InitialPopulation = 3,
+}
+
+/// SplitMix64's output function: the generator's value for state `state`.
+///
+/// The sequence of a SplitMix64 generator started at `s` is
+/// `splitmix64(s + γ)`, `splitmix64(s + 2γ)`, … where this function first adds γ.
+pub const fn splitmix64(state: u64) -> u64 {
+    let mut z = state.wrapping_add(GOLDEN_GAMMA);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// A stable hash of a sequence of words: each word is mixed, then folded into the
+/// running state and mixed again, so that order matters.
+fn hash_words(words: &[u64]) -> u64 {
+    words
+        .iter()
+        .fold(0, |state, &word| splitmix64(state ^ splitmix64(word)))
+}
+
+/// A behaviour's code in seed derivation. Part of the model: never renumber.
+const fn behaviour_code(behaviour: Behaviour) -> u64 {
+    match behaviour {
+        Behaviour::Generalist => 0,
+        Behaviour::Dropper => 1,
+        Behaviour::Collector => 2,
+    }
+}
+
+/// Who an evolutionary run is: its experiment's seed, the behaviour evolved, the
+/// team size S* it is evolved in, and the run's number (0-based) among the
+/// independent runs of that behaviour and S* (SPEC §8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct RunIdentity {
+    /// The experiment's seed.
+    pub experiment_seed: u64,
+    /// The behaviour evolved.
+    pub behaviour: Behaviour,
+    /// S*: robots in each evaluation episode, all sharing the genome.
+    pub team_size: u32,
+    /// The run's number, 0-based.
+    pub run: u32,
+}
+
+impl RunIdentity {
+    fn words(&self, domain: Domain) -> [u64; 5] {
+        [
+            domain as u64,
+            self.experiment_seed,
+            behaviour_code(self.behaviour),
+            u64::from(self.team_size),
+            u64::from(self.run),
+        ]
+    }
+
+    /// The seed of the episode that evaluates individual `index` of `generation`
+    /// (1-based, as SPEC §8 counts) in this run; see [`episode_seed`].
+    pub fn episode_seed(&self, generation: u32, index: u32) -> u64 {
+        let [domain, seed, behaviour, team_size, run] = self.words(Domain::Episode);
+        hash_words(&[
+            domain,
+            seed,
+            behaviour,
+            team_size,
+            run,
+            u64::from(generation),
+            u64::from(index),
+        ])
+    }
+
+    /// The seed of the random stream that breeds generation `generation + 1` from
+    /// generation `generation` (selection, crossover and mutation).
+    pub fn variation_seed(&self, generation: u32) -> u64 {
+        let [domain, seed, behaviour, team_size, run] = self.words(Domain::Variation);
+        hash_words(&[
+            domain,
+            seed,
+            behaviour,
+            team_size,
+            run,
+            u64::from(generation),
+        ])
+    }
+
+    /// The seed of the random stream that draws the initial population (generation 1).
+    pub fn initial_population_seed(&self) -> u64 {
+        hash_words(&self.words(Domain::InitialPopulation))
+    }
+}
+
+/// The seed of one evaluation episode, a pure function of the episode's identity:
+/// the experiment's seed, the behaviour, S*, the run (0-based), the generation
+/// (1-based) and the individual's index in the population (0-based).
+///
+/// The value is part of the model (changing the hash changes every result); it
+/// depends on no thread, worker or platform, so an episode run anywhere is the same.
+pub fn episode_seed(
+    experiment_seed: u64,
+    behaviour: Behaviour,
+    team_size: u32,
+    run: u32,
+    generation: u32,
+    index: u32,
+) -> u64 {
+    RunIdentity {
+        experiment_seed,
+        behaviour,
+        team_size,
+        run,
+    }
+    .episode_seed(generation, index)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn splitmix64_matches_the_reference_sequence() {
+        // Reference outputs of SplitMix64 seeded with 0 (Vigna's splitmix64.c):
+        // states γ, 2γ, 3γ after the first three increments.
+        assert_eq!(splitmix64(0), 0xE220_A839_7B1D_CDAF);
+        assert_eq!(splitmix64(GOLDEN_GAMMA), 0x6E78_9E6A_A1B9_65F4);
+        assert_eq!(
+            splitmix64(GOLDEN_GAMMA.wrapping_mul(2)),
+            0x06C4_5D18_8009_454F
+        );
+    }
+
+    #[test]
+    fn hash_of_one_word_is_two_mixes() {
+        // hash([w]) = splitmix64(0 ^ splitmix64(w)); with w = γ·k − γ the inner mix
+        // is the reference value for state γ·(k−1), e.g. w = 0 → 0xE220A8397B1DCDAF.
+        assert_eq!(hash_words(&[0]), splitmix64(0xE220_A839_7B1D_CDAF));
+        assert_eq!(hash_words(&[]), 0);
+    }
+
+    #[test]
+    fn episode_seed_is_pinned() {
+        // Words (domain 1, seed 42, dropper 1, S* 3, run 1, generation 7, index 95)
+        // folded by an independent Python transcription of `hash_words`. A change
+        // here changes every episode of every experiment.
+        let seed = episode_seed(42, Behaviour::Dropper, 3, 1, 7, 95);
+        assert_eq!(seed, 0x62E9_220C_757B_2B30);
+    }
+
+    #[test]
+    fn domains_do_not_collide() {
+        let id = RunIdentity {
+            experiment_seed: 1,
+            behaviour: Behaviour::Generalist,
+            team_size: 2,
+            run: 0,
+        };
+        let seeds = [
+            id.episode_seed(1, 0),
+            id.variation_seed(1),
+            id.initial_population_seed(),
+        ];
+        assert_ne!(seeds[0], seeds[1]);
+        assert_ne!(seeds[1], seeds[2]);
+        assert_ne!(seeds[0], seeds[2]);
+    }
+
+    fn behaviour() -> impl Strategy<Value = Behaviour> {
+        prop_oneof![
+            Just(Behaviour::Generalist),
+            Just(Behaviour::Dropper),
+            Just(Behaviour::Collector)
+        ]
+    }
+
+    proptest! {
+        #[test]
+        fn changing_any_part_of_the_identity_changes_the_seed(
+            seed in any::<u64>(), b in behaviour(), s in 1u32..9, r in 0u32..5,
+            g in 1u32..5000, i in 0u32..96, which in 0usize..6, delta in 1u32..1000,
+        ) {
+            let base = episode_seed(seed, b, s, r, g, i);
+            let other = match which {
+                0 => episode_seed(seed.wrapping_add(u64::from(delta)), b, s, r, g, i),
+                1 => {
+                    let b2 = match b {
+                        Behaviour::Generalist => Behaviour::Dropper,
+                        Behaviour::Dropper => Behaviour::Collector,
+                        Behaviour::Collector => Behaviour::Generalist,
+                    };
+                    episode_seed(seed, b2, s, r, g, i)
+                }
+                2 => episode_seed(seed, b, s + delta, r, g, i),
+                3 => episode_seed(seed, b, s, r + delta, g, i),
+                4 => episode_seed(seed, b, s, r, g + delta, i),
+                _ => episode_seed(seed, b, s, r, g, i + delta),
+            };
+            prop_assert_ne!(base, other);
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! Experiments as TOML files: what to evolve, how, and how to post-evaluate it.
+//!
+//! Parsing is in two stages (as ripgrep's flags): the file's TOML tree, with the
+//! command line's `--set key.path=value` overrides applied, is deserialised into a
+//! raw form that refuses unknown fields, then validated into one [`Experiment`]
+//! that the rest of the program trusts. Every error names the field at fault.
+//!
+//! ```toml
+//! name = "small"
+//! seed = 2026
+//! output_dir = "bags/small"
+//! runs = 2                      # independent runs per behaviour and S*
+//!
+//! [ea]                          # optional; defaults are SPEC §8's
+//! population = 24
+//!
+//! [simulation]                  # optional; defaults are SPEC §5's
+//! substeps_per_tick = 10
+//!
+//! [behaviours.generalist]       # each behaviour optional, at least one
+//! team_sizes = [2]              # S*
+//! generations = 40              # E*
+//!
+//! [behaviours.dropper]
+//! team_sizes = [1]
+//! generations = 20
+//!
+//! [behaviours.collector]
+//! team_sizes = [1]
+//! generations = 20
+//!
+//! [post_evaluation]             # optional; present = post-evaluate (SPEC §9)
+//! team_sizes = [2]              # S, even; needs generalists S*=S, specialists S*=S/2
+//! budgets = [10, 20, 30, 40]    # Ẽ ≤ generalist E*, Ẽ/2 ≤ specialist E*
+//! trials = 5
+//! ```
+//!
+//! The presets are `experiments/paper.toml` (the paper's grid) and
+//! `experiments/small.toml` (a quick job).
+
+mod error;
+mod overrides;
+mod raw;
+mod settings;
+
+pub use error::ExperimentError;
+pub use overrides::{Override, OverrideError};
+pub use settings::{
+    EPISODE_SECONDS, EvolutionPlan, EvolutionRun, Experiment, PAPER_BUDGETS,
+    PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, PostEvaluation, SUBSTEPS_PER_TICK, Simulation,
+    TICKS_PER_SECOND,
+};
+
+#[cfg(test)]
+mod tests;

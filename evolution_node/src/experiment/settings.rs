@@ -1,0 +1,472 @@
+//! The validated experiment: the second parsing stage, the one struct the rest of
+//! the program trusts.
+
+use std::path::{Path, PathBuf};
+
+use controller_node::Behaviour;
+use serde::{Deserialize, Serialize};
+use toml::Table;
+
+use super::error::ExperimentError;
+use super::overrides::Override;
+use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluation};
+use crate::ea::{EaParams, RunIdentity};
+
+/// Physics sub-steps per control tick (SPEC §5, ARGoS dynamics2d's default).
+pub const SUBSTEPS_PER_TICK: u32 = 10;
+/// Length of an episode in seconds, T (SPEC §5).
+pub const EPISODE_SECONDS: u32 = 60;
+/// Control ticks per second (SPEC §5).
+pub const TICKS_PER_SECOND: u32 = 10;
+/// The post-evaluation budgets Ẽ of SPEC §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
+pub const PAPER_BUDGETS: [u32; 27] = [
+    10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1500,
+    2000, 2500, 3000, 3500, 4000, 4500, 5000,
+];
+/// Trials of 60 s per controller or team in the post-evaluation (SPEC §9).
+pub const PAPER_TRIALS: u32 = 20;
+/// Team sizes S of the post-evaluation (SPEC §9, §10).
+pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
+
+/// How each episode is simulated (SPEC §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Simulation {
+    /// Physics sub-steps per control tick.
+    pub substeps_per_tick: u32,
+    /// Length of an episode in seconds.
+    pub episode_seconds: u32,
+    /// Control ticks per second.
+    pub ticks_per_second: u32,
+}
+
+impl Default for Simulation {
+    fn default() -> Self {
+        Self {
+            substeps_per_tick: SUBSTEPS_PER_TICK,
+            episode_seconds: EPISODE_SECONDS,
+            ticks_per_second: TICKS_PER_SECOND,
+        }
+    }
+}
+
+impl Simulation {
+    /// Control ticks in one episode (600 for the paper's 60 s at 10 ticks/s).
+    pub fn episode_ticks(&self) -> u32 {
+        self.episode_seconds * self.ticks_per_second
+    }
+}
+
+/// How one behaviour is evolved: with which team sizes S*, for how many generations E*.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct EvolutionPlan {
+    behaviour: Behaviour,
+    team_sizes: Vec<u32>,
+    generations: u32,
+}
+
+impl EvolutionPlan {
+    /// The behaviour evolved.
+    pub fn behaviour(&self) -> Behaviour {
+        self.behaviour
+    }
+
+    /// The team sizes S*, each evolved in its own runs, in the file's order.
+    pub fn team_sizes(&self) -> &[u32] {
+        &self.team_sizes
+    }
+
+    /// E*: generations of each run, generation 1 being the initial population.
+    pub fn generations(&self) -> u32 {
+        self.generations
+    }
+}
+
+/// The post-evaluation of SPEC §9: every budget's best genomes on the full task.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PostEvaluation {
+    budgets: Vec<u32>,
+    trials: u32,
+    team_sizes: Vec<u32>,
+}
+
+impl PostEvaluation {
+    /// The budgets Ẽ, ascending.
+    pub fn budgets(&self) -> &[u32] {
+        &self.budgets
+    }
+
+    /// Trials per controller or team.
+    pub fn trials(&self) -> u32 {
+        self.trials
+    }
+
+    /// The team sizes S, each even: S generalists against S/2 droppers with S/2 collectors.
+    pub fn team_sizes(&self) -> &[u32] {
+        &self.team_sizes
+    }
+}
+
+/// One evolutionary run of the experiment's grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EvolutionRun {
+    /// Who the run is, which fixes all of its randomness.
+    pub identity: RunIdentity,
+    /// E*: generations to evolve.
+    pub generations: u32,
+}
+
+/// A validated experiment: the EA, the simulation, the grid of evolutionary runs and
+/// the post-evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Experiment {
+    name: String,
+    seed: u64,
+    output_dir: PathBuf,
+    runs: u32,
+    ea: EaParams,
+    simulation: Simulation,
+    evolution: Vec<EvolutionPlan>,
+    post_evaluation: Option<PostEvaluation>,
+}
+
+/// Subtasks a behaviour's strategy splits the task into (SPEC §9: generalist n = 1,
+/// specialists n = 2).
+fn subtasks(behaviour: Behaviour) -> u32 {
+    match behaviour {
+        Behaviour::Generalist => 1,
+        Behaviour::Dropper | Behaviour::Collector => 2,
+    }
+}
+
+fn invalid(field: impl Into<String>, reason: impl Into<String>) -> ExperimentError {
+    ExperimentError::Invalid {
+        field: field.into(),
+        reason: reason.into(),
+    }
+}
+
+impl Experiment {
+    /// Reads the experiment file at `path`, applies `overrides`, validates.
+    pub fn load(path: &Path, overrides: &[Override]) -> Result<Self, ExperimentError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::from_toml_str(&text, overrides)
+    }
+
+    /// Parses an experiment from TOML text, applies `overrides` in order, validates.
+    pub fn from_toml_str(text: &str, overrides: &[Override]) -> Result<Self, ExperimentError> {
+        let mut tree: Table = toml::from_str(text).map_err(ExperimentError::Syntax)?;
+        for item in overrides {
+            item.apply(&mut tree)?;
+        }
+        let raw: RawExperiment = serde_path_to_error::deserialize(toml::Value::Table(tree))
+            .map_err(|error| ExperimentError::Schema {
+                field: match error.path().to_string() {
+                    path if path == "." => "(top level)".to_owned(),
+                    path => path,
+                },
+                message: error.inner().message().to_owned(),
+            })?;
+        Self::validate(raw)
+    }
+
+    /// The experiment as a TOML document that [`from_toml_str`](Self::from_toml_str)
+    /// reads back into an equal experiment, every default written out.
+    pub fn to_toml_string(&self) -> Result<String, toml::ser::Error> {
+        toml::to_string(&self.to_raw())
+    }
+
+    fn validate(raw: RawExperiment) -> Result<Self, ExperimentError> {
+        if raw.name.trim().is_empty() {
+            return Err(invalid("name", "must not be empty"));
+        }
+        if raw.output_dir.as_os_str().is_empty() {
+            return Err(invalid("output_dir", "must not be empty"));
+        }
+        if raw.runs == 0 {
+            return Err(invalid("runs", "must be at least 1"));
+        }
+        raw.ea
+            .validate()
+            .map_err(|e| invalid(format!("ea.{}", e.field), e.reason))?;
+        validate_simulation(&raw.simulation)?;
+        let evolution = validate_behaviours(raw.behaviours)?;
+        let post_evaluation = raw
+            .post_evaluation
+            .map(|post| validate_post_evaluation(post, &evolution))
+            .transpose()?;
+        Ok(Self {
+            name: raw.name,
+            seed: raw.seed,
+            output_dir: raw.output_dir,
+            runs: raw.runs,
+            ea: raw.ea,
+            simulation: raw.simulation,
+            evolution,
+            post_evaluation,
+        })
+    }
+
+    fn to_raw(&self) -> RawExperiment {
+        let plan = |behaviour| {
+            self.plan(behaviour).map(|p| RawEvolutionPlan {
+                team_sizes: p.team_sizes.clone(),
+                generations: p.generations,
+            })
+        };
+        RawExperiment {
+            name: self.name.clone(),
+            seed: self.seed,
+            output_dir: self.output_dir.clone(),
+            runs: self.runs,
+            ea: self.ea,
+            simulation: self.simulation,
+            behaviours: RawBehaviours {
+                generalist: plan(Behaviour::Generalist),
+                dropper: plan(Behaviour::Dropper),
+                collector: plan(Behaviour::Collector),
+            },
+            post_evaluation: self.post_evaluation.as_ref().map(|p| RawPostEvaluation {
+                budgets: p.budgets.clone(),
+                trials: p.trials,
+                team_sizes: p.team_sizes.clone(),
+            }),
+        }
+    }
+
+    /// The experiment's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The experiment's seed, from which every episode's and every run's is derived.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Where the experiment's results go (relative paths: to the current directory).
+    pub fn output_dir(&self) -> &Path {
+        &self.output_dir
+    }
+
+    /// Independent runs per behaviour and S*.
+    pub fn runs(&self) -> u32 {
+        self.runs
+    }
+
+    /// The EA's parameters, the same for every run.
+    pub fn ea(&self) -> &EaParams {
+        &self.ea
+    }
+
+    /// How episodes are simulated.
+    pub fn simulation(&self) -> &Simulation {
+        &self.simulation
+    }
+
+    /// The behaviours evolved, in the order generalist, dropper, collector.
+    pub fn evolution(&self) -> &[EvolutionPlan] {
+        &self.evolution
+    }
+
+    /// The plan of `behaviour`, if it is evolved.
+    pub fn plan(&self, behaviour: Behaviour) -> Option<&EvolutionPlan> {
+        self.evolution.iter().find(|p| p.behaviour == behaviour)
+    }
+
+    /// The post-evaluation, if the file has a `[post_evaluation]` table.
+    pub fn post_evaluation(&self) -> Option<&PostEvaluation> {
+        self.post_evaluation.as_ref()
+    }
+
+    /// Every evolutionary run of the grid: by behaviour (as [`evolution`](Self::evolution)),
+    /// then team size (as in the file), then run 0, 1, ….
+    pub fn evolution_runs(&self) -> impl Iterator<Item = EvolutionRun> + '_ {
+        self.evolution.iter().flat_map(move |plan| {
+            plan.team_sizes.iter().flat_map(move |&team_size| {
+                (0..self.runs).map(move |run| EvolutionRun {
+                    identity: RunIdentity {
+                        experiment_seed: self.seed,
+                        behaviour: plan.behaviour,
+                        team_size,
+                        run,
+                    },
+                    generations: plan.generations,
+                })
+            })
+        })
+    }
+}
+
+fn validate_simulation(simulation: &Simulation) -> Result<(), ExperimentError> {
+    let fields = [
+        ("simulation.substeps_per_tick", simulation.substeps_per_tick),
+        ("simulation.episode_seconds", simulation.episode_seconds),
+        ("simulation.ticks_per_second", simulation.ticks_per_second),
+    ];
+    for (field, value) in fields {
+        if value == 0 {
+            return Err(invalid(field, "must be at least 1"));
+        }
+    }
+    if simulation
+        .episode_seconds
+        .checked_mul(simulation.ticks_per_second)
+        .is_none()
+    {
+        return Err(invalid(
+            "simulation.episode_seconds",
+            "times ticks_per_second overflows the tick count",
+        ));
+    }
+    Ok(())
+}
+
+fn validate_behaviours(raw: RawBehaviours) -> Result<Vec<EvolutionPlan>, ExperimentError> {
+    let plans = [
+        (Behaviour::Generalist, raw.generalist),
+        (Behaviour::Dropper, raw.dropper),
+        (Behaviour::Collector, raw.collector),
+    ];
+    let mut evolution = Vec::new();
+    for (behaviour, plan) in plans {
+        let Some(plan) = plan else { continue };
+        let field = |name: &str| format!("behaviours.{behaviour}.{name}");
+        if plan.team_sizes.is_empty() {
+            return Err(invalid(field("team_sizes"), "must list at least one S*"));
+        }
+        for (i, &size) in plan.team_sizes.iter().enumerate() {
+            if size == 0 {
+                return Err(invalid(
+                    field("team_sizes"),
+                    "S* must be at least 1, found 0",
+                ));
+            }
+            if plan.team_sizes[..i].contains(&size) {
+                return Err(invalid(
+                    field("team_sizes"),
+                    format!("S* = {size} is listed twice"),
+                ));
+            }
+        }
+        if plan.generations == 0 {
+            return Err(invalid(field("generations"), "E* must be at least 1"));
+        }
+        evolution.push(EvolutionPlan {
+            behaviour,
+            team_sizes: plan.team_sizes,
+            generations: plan.generations,
+        });
+    }
+    if evolution.is_empty() {
+        return Err(invalid(
+            "behaviours",
+            "must evolve at least one of generalist, dropper, collector",
+        ));
+    }
+    Ok(evolution)
+}
+
+fn validate_post_evaluation(
+    raw: RawPostEvaluation,
+    evolution: &[EvolutionPlan],
+) -> Result<PostEvaluation, ExperimentError> {
+    if raw.trials == 0 {
+        return Err(invalid("post_evaluation.trials", "must be at least 1"));
+    }
+    let plan = |behaviour| {
+        evolution
+            .iter()
+            .find(|p: &&EvolutionPlan| p.behaviour == behaviour)
+    };
+    let needed = |behaviour: Behaviour| {
+        plan(behaviour).ok_or_else(|| {
+            invalid(
+                "post_evaluation",
+                format!(
+                    "compares generalists with specialists: behaviours.{behaviour} must be evolved"
+                ),
+            )
+        })
+    };
+    let strategies = [
+        needed(Behaviour::Generalist)?,
+        needed(Behaviour::Dropper)?,
+        needed(Behaviour::Collector)?,
+    ];
+
+    let field = "post_evaluation.team_sizes";
+    if raw.team_sizes.is_empty() {
+        return Err(invalid(field, "must list at least one S"));
+    }
+    for (i, &size) in raw.team_sizes.iter().enumerate() {
+        if size == 0 || size % 2 == 1 {
+            return Err(invalid(
+                field,
+                format!(
+                    "S = {size}: a specialist team is S/2 droppers and S/2 collectors, so S must be even and at least 2"
+                ),
+            ));
+        }
+        if raw.team_sizes[..i].contains(&size) {
+            return Err(invalid(field, format!("S = {size} is listed twice")));
+        }
+        for plan in strategies {
+            let evolved = size / subtasks(plan.behaviour);
+            if !plan.team_sizes.contains(&evolved) {
+                return Err(invalid(
+                    field,
+                    format!(
+                        "S = {size} needs {}s evolved with S* = {evolved}, which behaviours.{}.team_sizes lacks",
+                        plan.behaviour, plan.behaviour
+                    ),
+                ));
+            }
+        }
+    }
+
+    let field = "post_evaluation.budgets";
+    if raw.budgets.is_empty() {
+        return Err(invalid(field, "must list at least one budget"));
+    }
+    for (i, &budget) in raw.budgets.iter().enumerate() {
+        if budget == 0 {
+            return Err(invalid(field, "a budget must be at least 1"));
+        }
+        if i > 0 && budget <= raw.budgets[i - 1] {
+            return Err(invalid(field, "budgets must be strictly increasing"));
+        }
+        for plan in strategies {
+            let n = subtasks(plan.behaviour);
+            if budget % n != 0 {
+                return Err(invalid(
+                    field,
+                    format!(
+                        "budget {budget} must be divisible by {n}: a {} gets Ẽ/{n} generations",
+                        plan.behaviour
+                    ),
+                ));
+            }
+            if budget / n > plan.generations {
+                return Err(invalid(
+                    field,
+                    format!(
+                        "budget {budget} needs generation {} of the {}s, but behaviours.{}.generations is {}",
+                        budget / n,
+                        plan.behaviour,
+                        plan.behaviour,
+                        plan.generations
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(PostEvaluation {
+        budgets: raw.budgets,
+        trials: raw.trials,
+        team_sizes: raw.team_sizes,
+    })
+}

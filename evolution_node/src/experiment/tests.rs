@@ -1,0 +1,377 @@
+//! The presets, the errors of bad configurations, and overrides.
+
+use std::path::{Path, PathBuf};
+
+use controller_node::Behaviour;
+
+use super::*;
+use crate::ea::EaParams;
+
+fn preset(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../experiments")
+        .join(format!("{name}.toml"))
+}
+
+fn sets(texts: &[&str]) -> Vec<Override> {
+    texts.iter().map(|t| t.parse().unwrap()).collect()
+}
+
+/// A valid small experiment to spoil, one field at a time.
+const BASE: &str = r#"
+name = "t"
+seed = 7
+output_dir = "out"
+runs = 2
+[behaviours.generalist]
+team_sizes = [2, 4]
+generations = 100
+[behaviours.dropper]
+team_sizes = [1, 2]
+generations = 50
+[behaviours.collector]
+team_sizes = [1, 2]
+generations = 50
+[post_evaluation]
+team_sizes = [2, 4]
+budgets = [10, 100]
+trials = 3
+"#;
+
+fn load(overrides: &[&str]) -> Result<Experiment, ExperimentError> {
+    Experiment::from_toml_str(BASE, &sets(overrides))
+}
+
+/// The field an error names.
+fn field_of(error: ExperimentError) -> String {
+    match error {
+        ExperimentError::Schema { field, .. } | ExperimentError::Invalid { field, .. } => field,
+        other => panic!("expected an error naming a field, got {other:?}"),
+    }
+}
+
+#[test]
+fn paper_preset_is_the_papers_grid() {
+    let paper = Experiment::load(&preset("paper"), &[]).unwrap();
+    assert_eq!(paper.name(), "paper");
+    assert_eq!(paper.runs(), 5);
+    assert_eq!(paper.ea(), &EaParams::default());
+    assert_eq!(paper.simulation(), &Simulation::default());
+    assert_eq!(paper.simulation().episode_ticks(), 600);
+    let plan = |b| paper.plan(b).unwrap();
+    assert_eq!(plan(Behaviour::Generalist).team_sizes(), [2, 4, 6, 8]);
+    assert_eq!(plan(Behaviour::Generalist).generations(), 5000);
+    for specialist in [Behaviour::Dropper, Behaviour::Collector] {
+        assert_eq!(plan(specialist).team_sizes(), [1, 2, 3, 4]);
+        assert_eq!(plan(specialist).generations(), 2500);
+    }
+    let post = paper.post_evaluation().unwrap();
+    assert_eq!(post.budgets(), PAPER_BUDGETS);
+    assert_eq!(post.trials(), 20);
+    assert_eq!(post.team_sizes(), [2, 4, 6, 8]);
+    // 3 behaviours × 4 team sizes × 5 runs.
+    assert_eq!(paper.evolution_runs().count(), 60);
+}
+
+#[test]
+fn paper_preset_spells_out_only_defaults() {
+    // The same experiment with every defaulted table removed.
+    let minimal = r#"
+name = "paper"
+seed = 2026
+output_dir = "bags/paper"
+runs = 5
+[behaviours.generalist]
+team_sizes = [2, 4, 6, 8]
+generations = 5000
+[behaviours.dropper]
+team_sizes = [1, 2, 3, 4]
+generations = 2500
+[behaviours.collector]
+team_sizes = [1, 2, 3, 4]
+generations = 2500
+[post_evaluation]
+"#;
+    let paper = Experiment::load(&preset("paper"), &[]).unwrap();
+    assert_eq!(Experiment::from_toml_str(minimal, &[]).unwrap(), paper);
+}
+
+#[test]
+fn paper_budgets_are_spec_section_9s() {
+    // 10..=90 by 10 (9), 100..=900 by 100 (9), 1000..=5000 by 500 (9).
+    let expected: Vec<u32> = (1..10)
+        .map(|k| 10 * k)
+        .chain((1..10).map(|k| 100 * k))
+        .chain((0..9).map(|k| 1000 + 500 * k))
+        .collect();
+    assert_eq!(PAPER_BUDGETS.to_vec(), expected);
+}
+
+#[test]
+fn small_preset_validates_and_is_small() {
+    let small = Experiment::load(&preset("small"), &[]).unwrap();
+    let episodes: u32 = small
+        .evolution_runs()
+        .map(|r| r.generations * small.ea().population)
+        .sum();
+    // 2 runs × 24 individuals × (40 + 20 + 20) generations.
+    assert_eq!(episodes, 2 * 24 * 80);
+    assert!(small.post_evaluation().is_some());
+}
+
+#[test]
+fn written_experiment_reads_back_equal() {
+    for name in ["paper", "small"] {
+        let experiment = Experiment::load(&preset(name), &[]).unwrap();
+        let text = experiment.to_toml_string().unwrap();
+        assert_eq!(
+            Experiment::from_toml_str(&text, &[]).unwrap(),
+            experiment,
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn evolution_runs_are_ordered_by_behaviour_team_size_run() {
+    let experiment = load(&[]).unwrap();
+    let runs: Vec<(Behaviour, u32, u32, u32)> = experiment
+        .evolution_runs()
+        .map(|r| {
+            assert_eq!(r.identity.experiment_seed, 7);
+            (
+                r.identity.behaviour,
+                r.identity.team_size,
+                r.identity.run,
+                r.generations,
+            )
+        })
+        .collect();
+    use Behaviour::*;
+    assert_eq!(
+        runs,
+        [
+            (Generalist, 2, 0, 100),
+            (Generalist, 2, 1, 100),
+            (Generalist, 4, 0, 100),
+            (Generalist, 4, 1, 100),
+            (Dropper, 1, 0, 50),
+            (Dropper, 1, 1, 50),
+            (Dropper, 2, 0, 50),
+            (Dropper, 2, 1, 50),
+            (Collector, 1, 0, 50),
+            (Collector, 1, 1, 50),
+            (Collector, 2, 0, 50),
+            (Collector, 2, 1, 50),
+        ]
+    );
+}
+
+#[test]
+fn overrides_change_fields() {
+    let experiment = load(&[
+        "ea.population=48",
+        "runs=3",
+        "simulation.substeps_per_tick=5",
+        "behaviours.generalist.generations=200",
+        "post_evaluation.budgets=[10, 20, 100, 200]",
+        "behaviours.dropper.generations=100",
+        "behaviours.collector.generations=100",
+        "name=renamed run",
+    ])
+    .unwrap();
+    assert_eq!(experiment.ea().population, 48);
+    assert_eq!(experiment.runs(), 3);
+    assert_eq!(experiment.simulation().substeps_per_tick, 5);
+    assert_eq!(
+        experiment
+            .plan(Behaviour::Generalist)
+            .unwrap()
+            .generations(),
+        200
+    );
+    assert_eq!(
+        experiment.post_evaluation().unwrap().budgets(),
+        [10, 20, 100, 200]
+    );
+    assert_eq!(experiment.name(), "renamed run");
+    // Later overrides win.
+    assert_eq!(load(&["runs=3", "runs=4"]).unwrap().runs(), 4);
+}
+
+#[test]
+fn an_override_of_an_unknown_key_names_it() {
+    assert_eq!(
+        field_of(load(&["ea.populaton=48"]).unwrap_err()),
+        "ea.populaton"
+    );
+    assert_eq!(field_of(load(&["run=3"]).unwrap_err()), "run");
+    assert_eq!(
+        field_of(load(&["behaviours.forager.generations=3"]).unwrap_err()),
+        "behaviours.forager"
+    );
+    assert!(matches!(
+        load(&["runs.x=3"]).unwrap_err(),
+        ExperimentError::Override(OverrideError::NotATable { .. })
+    ));
+}
+
+#[test]
+fn an_override_of_the_wrong_type_names_the_field() {
+    let error = load(&["ea.population=many"]).unwrap_err();
+    assert!(error.to_string().starts_with("ea.population: "), "{error}");
+    assert_eq!(field_of(error), "ea.population");
+}
+
+#[test]
+fn unknown_fields_in_the_file_are_named() {
+    let text = BASE.replace("runs = 2", "runs = 2\nrunz = 3");
+    let error = Experiment::from_toml_str(&text, &[]).unwrap_err();
+    assert_eq!(field_of(error), "runz");
+    let text = format!("{BASE}\n[simulation]\nsubsteps = 3\n");
+    let error = Experiment::from_toml_str(&text, &[]).unwrap_err();
+    assert_eq!(field_of(error), "simulation.substeps");
+}
+
+#[test]
+fn a_missing_field_is_named() {
+    let text = BASE.replace("runs = 2\n", "");
+    let error = Experiment::from_toml_str(&text, &[]).unwrap_err();
+    assert!(
+        error.to_string().contains("missing field `runs`"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_syntax_error_is_reported() {
+    let error = Experiment::from_toml_str("name = \n", &[]).unwrap_err();
+    assert!(matches!(error, ExperimentError::Syntax(_)), "{error:?}");
+}
+
+#[test]
+fn each_invalid_value_names_its_field() {
+    let cases = [
+        ("runs=0", "runs"),
+        ("name=\"\"", "name"),
+        ("output_dir=\"\"", "output_dir"),
+        ("ea.population=0", "ea.population"),
+        ("ea.crossover_probability=1.5", "ea.crossover_probability"),
+        (
+            "simulation.ticks_per_second=0",
+            "simulation.ticks_per_second",
+        ),
+        // S* of 0.
+        (
+            "behaviours.dropper.team_sizes=[0, 1, 2]",
+            "behaviours.dropper.team_sizes",
+        ),
+        (
+            "behaviours.dropper.team_sizes=[1, 1, 2]",
+            "behaviours.dropper.team_sizes",
+        ),
+        (
+            "behaviours.collector.team_sizes=[]",
+            "behaviours.collector.team_sizes",
+        ),
+        (
+            "behaviours.generalist.generations=0",
+            "behaviours.generalist.generations",
+        ),
+        // An odd specialist team: S = 3 cannot be split into droppers and collectors.
+        (
+            "post_evaluation.team_sizes=[2, 3]",
+            "post_evaluation.team_sizes",
+        ),
+        (
+            "post_evaluation.team_sizes=[0]",
+            "post_evaluation.team_sizes",
+        ),
+        // S = 6 needs generalists with S* = 6 and specialists with S* = 3.
+        (
+            "post_evaluation.team_sizes=[6]",
+            "post_evaluation.team_sizes",
+        ),
+        ("post_evaluation.trials=0", "post_evaluation.trials"),
+        // More budget than generations: generalists evolve 100.
+        (
+            "post_evaluation.budgets=[10, 110]",
+            "post_evaluation.budgets",
+        ),
+        // Ẽ = 100 needs generation 50 of the specialists; they evolve 40.
+        (
+            "behaviours.dropper.generations=40",
+            "post_evaluation.budgets",
+        ),
+        // Ẽ/2 must be a generation.
+        ("post_evaluation.budgets=[15]", "post_evaluation.budgets"),
+        (
+            "post_evaluation.budgets=[20, 10]",
+            "post_evaluation.budgets",
+        ),
+        ("post_evaluation.budgets=[]", "post_evaluation.budgets"),
+    ];
+    for (set, field) in cases {
+        let error = load(&[set]).unwrap_err();
+        let message = error.to_string();
+        assert!(
+            message.starts_with(&format!("{field}: ")),
+            "{set}: {message}"
+        );
+        assert_eq!(field_of(error), field, "{set}");
+    }
+}
+
+#[test]
+fn post_evaluation_needs_both_strategies() {
+    let text = BASE.replace(
+        "[behaviours.collector]\nteam_sizes = [1, 2]\ngenerations = 50\n",
+        "",
+    );
+    let error = Experiment::from_toml_str(&text, &[]).unwrap_err();
+    assert_eq!(field_of(error), "post_evaluation");
+}
+
+#[test]
+fn without_post_evaluation_one_behaviour_suffices() {
+    let text = r#"
+name = "g"
+seed = 1
+output_dir = "out"
+runs = 1
+[behaviours.generalist]
+team_sizes = [8]
+generations = 3
+"#;
+    let experiment = Experiment::from_toml_str(text, &[]).unwrap();
+    assert!(experiment.post_evaluation().is_none());
+    assert_eq!(experiment.evolution().len(), 1);
+    let empty = text.replace(
+        "[behaviours.generalist]\nteam_sizes = [8]\ngenerations = 3\n",
+        "[behaviours]\n",
+    );
+    assert_eq!(
+        field_of(Experiment::from_toml_str(&empty, &[]).unwrap_err()),
+        "behaviours"
+    );
+}
+
+#[test]
+fn post_evaluation_table_alone_takes_the_papers_settings() {
+    let text = BASE.replace("team_sizes = [2, 4]\nbudgets = [10, 100]\ntrials = 3\n", "");
+    let text = text.replace("generations = 100", "generations = 5000");
+    let text = text.replace("generations = 50", "generations = 2500");
+    let text = text.replace("team_sizes = [2, 4]", "team_sizes = [2, 4, 6, 8]");
+    let text = text.replace("team_sizes = [1, 2]", "team_sizes = [1, 2, 3, 4]");
+    let post = Experiment::from_toml_str(&text, &[]).unwrap();
+    let post = post.post_evaluation().unwrap();
+    assert_eq!(post.budgets(), PAPER_BUDGETS);
+    assert_eq!(post.trials(), PAPER_TRIALS);
+    assert_eq!(post.team_sizes(), PAPER_POST_EVALUATION_TEAM_SIZES);
+}
+
+#[test]
+fn a_missing_file_names_its_path() {
+    let error = Experiment::load(Path::new("/nonexistent/x.toml"), &[]).unwrap_err();
+    assert!(error.to_string().contains("/nonexistent/x.toml"), "{error}");
+}
