@@ -144,7 +144,10 @@ impl Evolution {
 
     /// Evaluates the current generation with `evaluator`, then [`advance`](Self::advance)s.
     /// On error the run is unchanged.
-    pub fn step(&mut self, evaluator: &impl Evaluator) -> Result<GenerationStats, EvolutionError> {
+    pub fn step(
+        &mut self,
+        evaluator: &(impl Evaluator + ?Sized),
+    ) -> Result<GenerationStats, EvolutionError> {
         let fitness =
             evaluator
                 .evaluate(&self.requests())
