@@ -8,8 +8,8 @@ mod common;
 
 use common::*;
 use msgs::{RosMessage, encode_cdr};
-use ros2_client::rustdds::CDRSerializerAdapter;
-use ros2_client::rustdds::no_key::SerializerAdapter;
+use ros2_client::dds::rustdds::CDRSerializerAdapter;
+use ros2_client::dds::rustdds::no_key::SerializerAdapter;
 
 /// Encapsulation header (representation identifier + zero options) and body
 /// as rustdds would send them.
