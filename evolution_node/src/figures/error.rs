@@ -12,7 +12,15 @@ pub enum FigureError {
     /// The data cannot be drawn (empty, mismatched lengths, not finite).
     #[error("invalid figure data: {0}")]
     Data(String),
-    /// The plotting backend failed while drawing or writing the file.
+    /// A figure file could not be written.
+    #[error("writing {path}: {source}")]
+    Io {
+        /// The file being written.
+        path: PathBuf,
+        /// Why it failed.
+        source: std::io::Error,
+    },
+    /// Drawing the SVG or rasterising it to PNG failed.
     #[error("drawing {path}: {message}")]
     Drawing {
         /// The file being written.

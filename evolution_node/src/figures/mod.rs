@@ -6,10 +6,13 @@
 //! - [`significance_grid`]: Holm-adjusted significance per S and budget
 //!   (appendix B).
 //!
-//! Text in the PNG needs a TrueType font, read at run time from the first of
+//! plotters draws the SVG; resvg rasterises that SVG to the PNG, so both
+//! show the same figure. Both need a TrueType font (plotters to measure text
+//! for the layout, resvg to draw it), read at run time from the first of
 //! [`FONT_CANDIDATES`] that exists (Debian/Ubuntu: package
-//! `fonts-dejavu-core`), or from the file named by [`FONT_ENV`]. The SVG names
-//! the family `sans-serif` and lets the viewer pick the face.
+//! `fonts-dejavu-core`), or from the file named by [`FONT_ENV`]. No system
+//! library is needed. The SVG names the family `sans-serif` and lets its
+//! viewer pick the face.
 
 mod budget;
 mod error;
@@ -26,3 +29,6 @@ pub use fitness::{FitnessSeries, fitness_curves};
 pub use font::{FONT_CANDIDATES, FONT_ENV};
 pub use significance::significance_grid;
 pub use trajectory::{RobotTrack, TrajectoryPanel, trajectories};
+
+#[cfg(test)]
+mod tests;

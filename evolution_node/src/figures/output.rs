@@ -1,8 +1,10 @@
-//! Writing one figure to both SVG and PNG.
+//! Writing one figure as SVG, and as PNG rasterised from that SVG.
 
-use super::{FigureError, font};
+use super::FigureError;
+use super::font::{self, Font};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use resvg::{tiny_skia, usvg};
 use std::path::{Path, PathBuf};
 
 /// Result of drawing on a backend `DB`.
@@ -17,36 +19,49 @@ pub(super) trait Figure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
 }
 
-/// Writes `<stem>.svg` and `<stem>.png`.
+/// Writes `<stem>.svg` and `<stem>.png`, the PNG drawn from the SVG by resvg
+/// (anti-aliased, with the loaded font), so that both show the same figure.
 pub(super) fn write(stem: &Path, figure: &impl Figure) -> Result<(), FigureError> {
-    font::ensure_registered()?;
-    let svg = with_extension(stem, "svg");
-    render(
-        &svg,
-        SVGBackend::new(&svg, figure.size()).into_drawing_area(),
-        figure,
-    )?;
-    let png = with_extension(stem, "png");
-    render(
-        &png,
-        BitMapBackend::new(&png, figure.size()).into_drawing_area(),
-        figure,
-    )
+    let font = font::load()?;
+    let svg_path = with_extension(stem, "svg");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, figure.size()).into_drawing_area();
+        root.fill(&WHITE)
+            .and_then(|()| figure.draw(&root))
+            .and_then(|()| root.present())
+            .map_err(|e| FigureError::Drawing {
+                path: svg_path.clone(),
+                message: e.to_string(),
+            })?;
+    }
+    std::fs::write(&svg_path, &svg).map_err(|source| FigureError::Io {
+        path: svg_path,
+        source,
+    })?;
+    let png_path = with_extension(stem, "png");
+    let png = rasterise(&svg, font).map_err(|message| FigureError::Drawing {
+        path: png_path.clone(),
+        message,
+    })?;
+    std::fs::write(&png_path, png).map_err(|source| FigureError::Io {
+        path: png_path,
+        source,
+    })
 }
 
-fn render<DB: DrawingBackend>(
-    path: &Path,
-    root: DrawingArea<DB, Shift>,
-    figure: &impl Figure,
-) -> Result<(), FigureError> {
-    let drawn = root
-        .fill(&WHITE)
-        .and_then(|()| figure.draw(&root))
-        .and_then(|()| root.present());
-    drawn.map_err(|e| FigureError::Drawing {
-        path: path.to_owned(),
-        message: e.to_string(),
-    })
+fn rasterise(svg: &str, font: &Font) -> Result<Vec<u8>, String> {
+    let mut options = usvg::Options::default();
+    let fonts = options.fontdb_mut();
+    fonts.load_font_data(font.bytes.to_vec());
+    fonts.set_sans_serif_family(font.family.clone());
+    let tree = usvg::Tree::from_str(svg, &options).map_err(|e| e.to_string())?;
+    let size = tree.size().to_int_size();
+    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
+        .ok_or_else(|| format!("cannot allocate a {size:?} image"))?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    pixmap.encode_png().map_err(|e| e.to_string())
 }
 
 fn with_extension(stem: &Path, extension: &str) -> PathBuf {

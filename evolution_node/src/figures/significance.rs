@@ -53,9 +53,11 @@ struct SignificanceFigure<'a> {
 }
 
 const CELL: u32 = 38;
+/// Half the white gap between neighbouring cells, pixels.
+const CELL_GAP: i32 = 2;
 const LEGEND_HEIGHT: u32 = 44;
 const SIDE_MARGIN: u32 = 20 + 60;
-const BOTTOM: u32 = 60;
+const BOTTOM: u32 = 50;
 
 impl Figure for SignificanceFigure<'_> {
     fn size(&self) -> (u32, u32) {
@@ -76,7 +78,11 @@ impl Figure for SignificanceFigure<'_> {
             .margin_bottom(6)
             .x_label_area_size(BOTTOM)
             .y_label_area_size(60)
-            .build_cartesian_2d((0..columns).into_segmented(), (0..rows).into_segmented())?;
+            // plotters counts an integer range's end as a value: 0..n − 1 has n.
+            .build_cartesian_2d(
+                (0..columns - 1).into_segmented(),
+                (0..rows - 1).into_segmented(),
+            )?;
         let budget_label = |v: &SegmentValue<usize>| label(self.budgets, v);
         let size_label = |v: &SegmentValue<usize>| label(self.team_sizes, v);
         chart
@@ -86,36 +92,35 @@ impl Figure for SignificanceFigure<'_> {
             .y_desc("S")
             .label_style(palette::text(12.0))
             .axis_desc_style(palette::text(15.0))
+            .axis_style(WHITE)
             .x_labels(columns)
             .y_labels(rows)
             .x_label_formatter(&budget_label)
             .y_label_formatter(&size_label)
             .draw()?;
-        let cells = self
-            .p_values_adjusted
-            .iter()
-            .enumerate()
-            .flat_map(|(row, ps)| {
-                ps.iter().enumerate().map(move |(column, &p)| {
-                    let colour = if p < SIGNIFICANCE_LEVEL {
-                        palette::SIGNIFICANT
-                    } else {
-                        palette::NOT_SIGNIFICANT
-                    };
-                    let corners = [
-                        (SegmentValue::Exact(column), SegmentValue::Exact(row)),
-                        (
-                            SegmentValue::Exact(column + 1),
-                            SegmentValue::Exact(row + 1),
-                        ),
-                    ];
-                    [
-                        Rectangle::new(corners.clone(), colour.filled()),
-                        Rectangle::new(corners, WHITE.stroke_width(3)),
-                    ]
-                })
-            });
-        chart.draw_series(cells.flatten())?;
+        // Cells in pixels, inset so that white gaps separate them.
+        let (base_x, base_y) = grid.get_base_pixel();
+        let pixel = |column: usize, row: usize| {
+            let (x, y) =
+                chart.backend_coord(&(SegmentValue::Exact(column), SegmentValue::Exact(row)));
+            (x - base_x, y - base_y)
+        };
+        for (row, ps) in self.p_values_adjusted.iter().enumerate() {
+            for (column, &p) in ps.iter().enumerate() {
+                let colour = if p < SIGNIFICANCE_LEVEL {
+                    palette::SIGNIFICANT
+                } else {
+                    palette::NOT_SIGNIFICANT
+                };
+                let (left, bottom) = pixel(column, row);
+                let (right, top) = pixel(column + 1, row + 1);
+                let inset = [
+                    (left + CELL_GAP, top + CELL_GAP),
+                    (right - CELL_GAP, bottom - CELL_GAP),
+                ];
+                grid.draw(&Rectangle::new(inset, colour.filled()))?;
+            }
+        }
         Ok(())
     }
 }

@@ -4,6 +4,7 @@ use super::output::{self, DrawResult, Figure};
 use super::{FigureError, palette};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use sim_node::arena::{ARENA_LENGTH, Area};
 use std::path::Path;
 
@@ -63,6 +64,8 @@ struct TrajectoryFigure<'a> {
 
 const PANEL_WIDTH: u32 = 620;
 const HEIGHT: u32 = 440;
+/// Room right of each panel for the area names.
+const AREA_NAME_WIDTH: u32 = 56;
 
 impl Figure for TrajectoryFigure<'_> {
     fn size(&self) -> (u32, u32) {
@@ -95,6 +98,7 @@ fn draw_panel<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, palette::title(20.0))
         .margin(12)
+        .margin_right(AREA_NAME_WIDTH)
         .x_label_area_size(42)
         .y_label_area_size(48)
         .build_cartesian_2d(t_start..t_end, 0.0..ARENA_LENGTH)?;
@@ -112,6 +116,8 @@ fn draw_panel<DB: DrawingBackend>(
         .y_desc("y (m)")
         .label_style(palette::text(13.0))
         .axis_desc_style(palette::text(15.0))
+        .x_label_formatter(&|t| format!("{t:.0}"))
+        .y_label_formatter(&|y| format!("{y:.0}"))
         .disable_mesh()
         .draw()?;
     let roles = RoleColours::new(&panel.robots);
@@ -127,15 +133,18 @@ fn draw_panel<DB: DrawingBackend>(
                 });
         }
     }
-    let name_style = palette::text(13.0).color(&BLACK.mix(0.55));
-    chart.draw_series(Area::ALL.map(|a| {
+    // Area names right of the plot, level with each area's middle.
+    let name_style = TextStyle::from(palette::text(13.0)).pos(Pos::new(HPos::Left, VPos::Center));
+    let (base_x, base_y) = area.get_base_pixel();
+    for a in Area::ALL {
         let (low, high) = a.y_range();
-        Text::new(
+        let (x, y) = chart.backend_coord(&(t_end, (low + high) / 2.0));
+        area.draw(&Text::new(
             a.name(),
-            (t_start + 0.01 * (t_end - t_start), (low + high) / 2.0),
+            (x - base_x + 8, y - base_y),
             name_style.clone(),
-        )
-    }))?;
+        ))?;
+    }
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperRight)
