@@ -333,5 +333,9 @@ fn a_single_cell_grid_and_a_single_panel_are_drawn() {
     let stem = dir.path().join("one");
     significance_grid(&stem, &[4], &[300], &[vec![0.01]]).unwrap();
     let svg = std::fs::read_to_string(dir.path().join("one.svg")).unwrap();
-    assert_eq!(svg.matches("fill=\"#7B3FA0\"").count(), 2, "the cell and the legend's swatch");
+    assert_eq!(
+        svg.matches("fill=\"#7B3FA0\"").count(),
+        2,
+        "the cell and the legend's swatch"
+    );
 }

@@ -4,7 +4,8 @@
 /// without ties, as scipy's `_MWU.cdf`: the frequencies of U = 0..=k come from
 /// Löffler's recurrence (1983), f(u) = Σ_{i<u} f(i)·σ(u − i) / u, in exact
 /// integers while they fit (in floating point otherwise), and the
-/// probabilities f(u) / C(n1 + n2, n1) are summed in order.
+/// probabilities f(u) / C(n1 + n2, n1) are summed in order. Time O(k²), as
+/// scipy's: fine for the small samples the exact test is chosen for.
 pub(super) fn cdf(n1: usize, n2: usize, k: usize) -> f64 {
     let (small, large) = (n1.min(n2), n1.max(n2));
     let total = binomial(small + large, small);
@@ -84,6 +85,43 @@ mod tests {
         let expected = [1.0 / 6.0, 2.0 / 6.0, 4.0 / 6.0, 5.0 / 6.0, 1.0];
         for (k, &p) in expected.iter().enumerate() {
             assert!((cdf(2, 2, k) - p).abs() < 1e-15, "k = {k}");
+        }
+    }
+
+    #[test]
+    fn matches_enumeration_of_every_placement() {
+        // Each subset of the n1 + n2 ranks taken by x (a bit mask) is one
+        // equally likely order; U = Σ over x's ranks r of (number of y below r).
+        for n1 in 1..=6_usize {
+            for n2 in 1..=6_usize {
+                let n = n1 + n2;
+                let mut counts = vec![0_u32; n1 * n2 + 1];
+                for mask in 0_u32..(1 << n) {
+                    if mask.count_ones() as usize != n1 {
+                        continue;
+                    }
+                    let mut ys_below = 0;
+                    let mut u = 0;
+                    for rank in 0..n {
+                        if mask & (1 << rank) != 0 {
+                            u += ys_below;
+                        } else {
+                            ys_below += 1;
+                        }
+                    }
+                    counts[u] += 1;
+                }
+                let total: u32 = counts.iter().sum();
+                let mut below = 0;
+                for (k, count) in counts.iter().enumerate() {
+                    below += count;
+                    let expected = f64::from(below) / f64::from(total);
+                    assert!(
+                        (cdf(n1, n2, k) - expected).abs() < 1e-14,
+                        "n1 {n1}, n2 {n2}, k {k}"
+                    );
+                }
+            }
         }
     }
 
