@@ -15,5 +15,5 @@ pub use scenario::{
     EPISODE_SECONDS, Scenario, ScenarioError, TICK_SECONDS, TICKS_PER_SECOND, goal_area,
     initial_area,
 };
-pub use stepper::{Episode, EpisodeError, TickReport};
+pub use stepper::{Episode, EpisodeError, Layout, TickReport};
 pub use trace::{ObjectRecord, RobotRecord, TickRecord, Trace};

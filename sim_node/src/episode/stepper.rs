@@ -32,6 +32,9 @@ pub enum EpisodeError {
         /// The area it had to go in.
         area: &'static str,
     },
+    /// A constructed layout does not fit the scenario or the arena.
+    #[error("bad layout: {0}")]
+    BadLayout(String),
     /// The number of commands differs from the number of robots.
     #[error("got {got} wheel commands for {robots} robots")]
     CommandCount {
@@ -43,6 +46,72 @@ pub enum EpisodeError {
     /// The episode has already simulated all its ticks.
     #[error("the episode is over ({0} ticks)")]
     Finished(u32),
+}
+
+/// Where every body starts: robots' poses and objects' centres.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Layout {
+    /// One pose per robot.
+    pub robots: Vec<Pose>,
+    /// One centre per object.
+    pub objects: Vec<Point>,
+}
+
+impl Layout {
+    /// The random initial layout of SPEC §2–3: objects uniformly over free spots of the
+    /// initial area, then robots uniformly over free spots of the whole arena, headings
+    /// uniform in [0, 2π).
+    pub fn random(scenario: &Scenario, rng: &mut ChaCha8Rng) -> Result<Layout, EpisodeError> {
+        let mut occupied = Vec::with_capacity(scenario.robots + scenario.objects);
+        let mut layout = Layout::default();
+        let object_region = Region::area(scenario.initial_area, OBJECT_RADIUS);
+        for index in 0..scenario.objects {
+            let at = random_free_spot(rng, object_region, OBJECT_RADIUS, &occupied).ok_or(
+                EpisodeError::NoRoom { what: "object", index, area: scenario.initial_area.name() },
+            )?;
+            occupied.push(Disc { centre: at, radius: OBJECT_RADIUS });
+            layout.objects.push(at);
+        }
+        let robot_region = Region::whole_arena(ROBOT_RADIUS);
+        for index in 0..scenario.robots {
+            let at = random_free_spot(rng, robot_region, ROBOT_RADIUS, &occupied)
+                .ok_or(EpisodeError::NoRoom { what: "robot", index, area: "arena" })?;
+            let heading = rng.random_range(0.0..std::f64::consts::TAU);
+            occupied.push(Disc { centre: at, radius: ROBOT_RADIUS });
+            layout.robots.push(Pose { x: at.x, y: at.y, heading });
+        }
+        Ok(layout)
+    }
+
+    fn discs(&self) -> impl Iterator<Item = Disc> + '_ {
+        let robots = self.robots.iter().map(|p| Disc { centre: Point { x: p.x, y: p.y }, radius: ROBOT_RADIUS });
+        robots.chain(self.objects.iter().map(|&centre| Disc { centre, radius: OBJECT_RADIUS }))
+    }
+
+    /// Checks counts, containment in the arena and that no two bodies overlap.
+    pub fn check(&self, scenario: &Scenario) -> Result<(), EpisodeError> {
+        if self.robots.len() != scenario.robots || self.objects.len() != scenario.objects {
+            return Err(EpisodeError::BadLayout(format!(
+                "{} robots and {} objects for a scenario of {} and {}",
+                self.robots.len(),
+                self.objects.len(),
+                scenario.robots,
+                scenario.objects
+            )));
+        }
+        let discs: Vec<Disc> = self.discs().collect();
+        for (i, a) in discs.iter().enumerate() {
+            if !Region::whole_arena(a.radius).contains(a.centre) {
+                return Err(EpisodeError::BadLayout(format!("body {i} at {:?} is not inside the arena", a.centre)));
+            }
+            for b in &discs[i + 1..] {
+                if (a.centre.x - b.centre.x).hypot(a.centre.y - b.centre.y) < a.radius + b.radius {
+                    return Err(EpisodeError::BadLayout(format!("bodies at {:?} and {:?} overlap", a.centre, b.centre)));
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 /// What one tick did.
@@ -81,42 +150,26 @@ impl Episode {
     pub fn new(scenario: &Scenario, seed: u64) -> Result<Episode, EpisodeError> {
         scenario.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let layout = Layout::random(scenario, &mut rng)?;
+        Episode::start(scenario, seed, rng, &layout)
+    }
+
+    /// A new episode of `scenario` from a constructed `layout` (for tests and demos);
+    /// `seed` drives only the respawns. The layout must fit the scenario's robot and
+    /// object counts, lie inside the arena and have no overlapping bodies.
+    pub fn with_layout(scenario: &Scenario, seed: u64, layout: &Layout) -> Result<Episode, EpisodeError> {
+        scenario.validate()?;
+        layout.check(scenario)?;
+        Episode::start(scenario, seed, ChaCha8Rng::seed_from_u64(seed), layout)
+    }
+
+    fn start(scenario: &Scenario, seed: u64, rng: ChaCha8Rng, layout: &Layout) -> Result<Episode, EpisodeError> {
         let mut physics = ArenaPhysics::new(scenario.physics);
-        let mut occupied = Vec::with_capacity(scenario.robots + scenario.objects);
-        let object_region = Region::area(scenario.initial_area, OBJECT_RADIUS);
-        for index in 0..scenario.objects {
-            let at = random_free_spot(&mut rng, object_region, OBJECT_RADIUS, &occupied).ok_or(
-                EpisodeError::NoRoom {
-                    what: "object",
-                    index,
-                    area: scenario.initial_area.name(),
-                },
-            )?;
-            occupied.push(Disc {
-                centre: at,
-                radius: OBJECT_RADIUS,
-            });
-            physics.add_object(at);
+        for at in &layout.objects {
+            physics.add_object(*at);
         }
-        let robot_region = Region::whole_arena(ROBOT_RADIUS);
-        for index in 0..scenario.robots {
-            let at = random_free_spot(&mut rng, robot_region, ROBOT_RADIUS, &occupied).ok_or(
-                EpisodeError::NoRoom {
-                    what: "robot",
-                    index,
-                    area: "arena",
-                },
-            )?;
-            let heading = rng.random_range(0.0..std::f64::consts::TAU);
-            occupied.push(Disc {
-                centre: at,
-                radius: ROBOT_RADIUS,
-            });
-            physics.add_robot(Pose {
-                x: at.x,
-                y: at.y,
-                heading,
-            });
+        for pose in &layout.robots {
+            physics.add_robot(*pose);
         }
         let mut episode = Episode {
             scenario: *scenario,
@@ -128,7 +181,7 @@ impl Episode {
             poses: Vec::with_capacity(scenario.robots),
             object_centres: Vec::with_capacity(scenario.objects),
             readings: vec![SensorReadings::default(); scenario.robots],
-            occupied,
+            occupied: Vec::with_capacity(scenario.robots + scenario.objects),
         };
         episode.read_robot_poses();
         episode.observe();

@@ -1,0 +1,52 @@
+//! One scenario + one seed + one set of genomes gives the same trace, bit for bit,
+//! whatever else runs alongside and on whichever thread.
+
+use controller_node::{Behaviour, Network};
+use rayon::prelude::*;
+use sim_node::episode::{Scenario, run_episode_traced};
+
+fn network(salt: u64) -> Network {
+    // A fixed pseudo-random genome (SplitMix64), so the test needs no RNG crate.
+    let mut state = salt;
+    let genes: Vec<f64> = (0..506)
+        .map(|_| {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        })
+        .collect();
+    Network::from_genes(&genes).unwrap()
+}
+
+fn trace_bytes(behaviour: Behaviour, robots: usize, seed: u64, net: &Network) -> Vec<u8> {
+    let scenario = Scenario::for_behaviour(behaviour, robots);
+    let (_, trace) = run_episode_traced(&scenario, seed, &vec![net; robots]).unwrap();
+    let mut bytes = Vec::new();
+    trace.write_csv(0.1, &mut bytes).unwrap();
+    bytes
+}
+
+#[test]
+fn the_same_episode_twice_gives_the_same_trace() {
+    let net = network(3);
+    let first = trace_bytes(Behaviour::Generalist, 4, 42, &net);
+    assert_eq!(first, trace_bytes(Behaviour::Generalist, 4, 42, &net));
+    assert_ne!(first, trace_bytes(Behaviour::Generalist, 4, 43, &net), "the seed matters");
+}
+
+#[test]
+fn episodes_in_parallel_and_in_any_order_give_the_same_traces() {
+    let nets: Vec<Network> = (0..3).map(network).collect();
+    let jobs: Vec<(Behaviour, usize, u64, usize)> = (0..12)
+        .map(|i| (Behaviour::ALL[i % 3], 1 + i % 4, 100 + i as u64, i % 3))
+        .collect();
+    let sequential: Vec<Vec<u8>> = jobs.iter().map(|&(b, s, seed, n)| trace_bytes(b, s, seed, &nets[n])).collect();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(4).build().unwrap();
+    let parallel: Vec<Vec<u8>> = pool.install(|| {
+        jobs.par_iter().rev().map(|&(b, s, seed, n)| trace_bytes(b, s, seed, &nets[n])).collect()
+    });
+    let parallel: Vec<Vec<u8>> = parallel.into_iter().rev().collect();
+    assert!(sequential == parallel, "a trace changed when run in parallel / in another order");
+}
