@@ -13,7 +13,7 @@ mod u_distribution;
 pub use break_even::break_even;
 pub use error::StatisticsError;
 pub use holm::holm_bonferroni;
-pub use mann_whitney::{MannWhitney, MannWhitneyMethod, mann_whitney_u};
+pub use mann_whitney::{EXACT_MAX_SAMPLE, MannWhitney, MannWhitneyMethod, mann_whitney_u};
 pub use normal::normal_sf;
 pub use summary::{Summary, median, quantile};
 
