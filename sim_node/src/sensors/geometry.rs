@@ -7,6 +7,8 @@
 //! ray is handled as starting at the centre, and `start` (the body radius) is where it
 //! really begins.
 
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
 use crate::body::{Point, Pose};
 
 /// A vector (or point) in the floor plane, metres.
@@ -55,11 +57,12 @@ impl From<Point> for Vec2 {
     }
 }
 
-/// A robot's body frame: its centre and the cosine and sine of its heading, computed
-/// once per robot and tick (x forward, y to the left).
+/// A robot's body frame: its centre, heading, and the cosine and sine of the heading,
+/// computed once per robot and tick (x forward, y to the left).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct BodyFrame {
     pub centre: Vec2,
+    pub heading: f64,
     cos: f64,
     sin: f64,
 }
@@ -69,6 +72,7 @@ impl BodyFrame {
         let (sin, cos) = libm::sincos(pose.heading);
         BodyFrame {
             centre: Vec2::new(pose.x, pose.y),
+            heading: pose.heading,
             cos,
             sin,
         }
@@ -121,41 +125,89 @@ pub(crate) fn ray_disc(centre: Vec2, dir: Vec2, radius: f64, start: f64) -> Opti
 /// result may be negative (the wall is already reached).
 #[inline]
 pub(crate) fn ray_box_exit(origin: Vec2, dir: Vec2, width: f64, length: f64) -> f64 {
-    axis_exit(origin.x, dir.x, width).min(axis_exit(origin.y, dir.y, length))
+    nearer(
+        axis_exit(origin.x, dir.x, width),
+        axis_exit(origin.y, dir.y, length),
+    )
 }
 
-/// Ray parameter at which the coordinate `o + t·d` leaves `[0, extent]`.
+/// Ray parameter at which the coordinate `o + t·d` leaves `[0, extent]` (written with
+/// selects rather than branches so that loops over many rays vectorise).
 #[inline]
 fn axis_exit(o: f64, d: f64, extent: f64) -> f64 {
-    if d > 0.0 {
-        (extent - o) / d
-    } else if d < 0.0 {
-        -o / d
-    } else {
+    let room = if d > 0.0 { extent - o } else { o };
+    if d == 0.0 {
         f64::INFINITY
+    } else {
+        room / d.abs()
     }
 }
 
-/// Whether the segment from `p` to `q` passes through the open disc of `radius` centred
-/// at `centre` (touching its rim does not count).
+/// The smaller of two distances, neither of which is NaN (cheaper than `f64::min`,
+/// which must handle NaN).
 #[inline]
-pub(crate) fn segment_crosses_disc(p: Vec2, q: Vec2, centre: Vec2, radius: f64) -> bool {
-    let seg = q.sub(p);
-    let to_centre = centre.sub(p);
-    let len_sq = seg.norm_squared();
-    let t = if len_sq > 0.0 {
-        (to_centre.dot(seg) / len_sq).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let nearest = p.add_scaled(seg, t);
-    centre.sub(nearest).norm_squared() < radius * radius
+pub(crate) fn nearer(a: f64, b: f64) -> f64 {
+    if b < a { b } else { a }
 }
+
+/// The segment from `start` to `start + along`, ready to be tested against many discs.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Segment {
+    start: Vec2,
+    along: Vec2,
+    inv_len_sq: f64,
+}
+
+impl Segment {
+    pub fn new(start: Vec2, end: Vec2) -> Self {
+        let along = end.sub(start);
+        let len_sq = along.norm_squared();
+        let inv_len_sq = if len_sq > 0.0 { 1.0 / len_sq } else { 0.0 };
+        Segment {
+            start,
+            along,
+            inv_len_sq,
+        }
+    }
+
+    /// Whether the segment passes through the open disc of `radius` centred at `centre`
+    /// (touching its rim does not count).
+    #[inline]
+    pub fn crosses_disc(&self, centre: Vec2, radius: f64) -> bool {
+        let to_centre = centre.sub(self.start);
+        let t = (to_centre.dot(self.along) * self.inv_len_sq).clamp(0.0, 1.0);
+        let nearest = self.start.add_scaled(self.along, t);
+        centre.sub(nearest).norm_squared() < radius * radius
+    }
+}
+
+/// An angle within [`PSEUDO_ATAN2_ERROR`] of `atan2(y, x)`, in [−π, π], at a fraction
+/// of its cost: for choosing which rays to test, never for a reading. (The polynomial
+/// π/4·z − z(|z| − 1)(0.2447 + 0.0663|z|) for atan z on [−1, 1], Rajan et al. 2006.)
+#[inline]
+pub(crate) fn pseudo_atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return 0.0;
+    }
+    let z = if ay <= ax { ay / ax } else { ax / ay };
+    let atan_z = FRAC_PI_4 * z - z * (z - 1.0) * (0.2447 + 0.0663 * z);
+    let first_octant = if ay <= ax { atan_z } else { FRAC_PI_2 - atan_z };
+    let half = if x < 0.0 {
+        PI - first_octant
+    } else {
+        first_octant
+    };
+    if y < 0.0 { -half } else { half }
+}
+
+/// Largest error of [`pseudo_atan2`], radians (the polynomial's 0.0015 rounded up).
+pub(crate) const PSEUDO_ATAN2_ERROR: f64 = 0.002;
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::FRAC_PI_2;
+    use proptest::prelude::*;
 
     #[test]
     fn a_ray_through_the_middle_of_a_disc_stops_at_its_rim() {
@@ -218,16 +270,44 @@ mod tests {
 
     #[test]
     fn a_segment_crosses_a_disc_only_if_it_comes_closer_than_the_radius() {
-        let p = Vec2::new(0.0, 0.0);
-        let q = Vec2::new(10.0, 0.0);
+        let seg = Segment::new(Vec2::new(0.0, 0.0), Vec2::new(10.0, 0.0));
         // Centre 0.5 off the segment's middle, radius 1: crosses.
-        assert!(segment_crosses_disc(p, q, Vec2::new(5.0, 0.5), 1.0));
+        assert!(seg.crosses_disc(Vec2::new(5.0, 0.5), 1.0));
         // Centre 1.5 off: misses.
-        assert!(!segment_crosses_disc(p, q, Vec2::new(5.0, 1.5), 1.0));
-        // Centre beyond the end q: nearest point is q, 1.5 away > 1: misses.
-        assert!(!segment_crosses_disc(p, q, Vec2::new(11.5, 0.0), 1.0));
+        assert!(!seg.crosses_disc(Vec2::new(5.0, 1.5), 1.0));
+        // Centre beyond the end (10, 0): nearest point is the end, 1.5 away > 1: misses;
+        // 0.5 away: crosses.
+        assert!(!seg.crosses_disc(Vec2::new(11.5, 0.0), 1.0));
+        assert!(seg.crosses_disc(Vec2::new(10.5, 0.0), 1.0));
         // Exactly tangent (distance 1 = radius): does not count.
-        assert!(!segment_crosses_disc(p, q, Vec2::new(5.0, 1.0), 1.0));
+        assert!(!seg.crosses_disc(Vec2::new(5.0, 1.0), 1.0));
+        // A segment of length 0 is a point.
+        let point = Segment::new(Vec2::new(1.0, 1.0), Vec2::new(1.0, 1.0));
+        assert!(point.crosses_disc(Vec2::new(1.5, 1.0), 0.6));
+        assert!(!point.crosses_disc(Vec2::new(1.5, 1.0), 0.4));
+    }
+
+    #[test]
+    fn pseudo_atan2_finds_the_quadrant() {
+        // Exact on the axes and diagonals: z = 0 gives 0, z = 1 gives π/4.
+        assert_eq!(pseudo_atan2(0.0, 1.0), 0.0);
+        assert_eq!(pseudo_atan2(1.0, 0.0), FRAC_PI_2);
+        assert_eq!(pseudo_atan2(0.0, -1.0), PI);
+        assert_eq!(pseudo_atan2(-1.0, 0.0), -FRAC_PI_2);
+        assert_eq!(pseudo_atan2(1.0, 1.0), FRAC_PI_4);
+        assert_eq!(pseudo_atan2(-1.0, -1.0), -3.0 * FRAC_PI_4);
+    }
+
+    proptest! {
+        #[test]
+        fn pseudo_atan2_stays_within_its_error(y in -10.0..10.0f64, x in -10.0..10.0f64) {
+            let exact = y.atan2(x);
+            let approx = pseudo_atan2(y, x);
+            // Near ±π the two may land on opposite sides of the cut: compare wrapped.
+            let diff = (approx - exact).rem_euclid(std::f64::consts::TAU);
+            let diff = diff.min(std::f64::consts::TAU - diff);
+            prop_assert!(diff <= PSEUDO_ATAN2_ERROR, "{approx} vs {exact}");
+        }
     }
 
     #[test]

@@ -4,7 +4,9 @@
 use std::f64::consts::PI;
 use std::sync::LazyLock;
 
-use super::geometry::{BodyFrame, Vec2, ray_box_exit, ray_disc};
+use super::geometry::{
+    BodyFrame, PSEUDO_ATAN2_ERROR, Vec2, nearer, pseudo_atan2, ray_box_exit, ray_disc,
+};
 use super::{LIDAR_RAYS, LIDAR_SECTORS, Scene};
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
 use crate::body::ROBOT_RADIUS;
@@ -36,15 +38,39 @@ pub(super) fn sense(
     sectors: &mut [f64; LIDAR_SECTORS],
     scan: Option<&mut [f64; LIDAR_RAYS]>,
 ) {
-    let dirs: [Vec2; LIDAR_RAYS] = std::array::from_fn(|m| frame.dir_to_world(RAY_DIRECTIONS[m]));
-    let c = frame.centre;
-    let mut ranges: [f64; LIDAR_RAYS] = std::array::from_fn(|m| {
-        (ray_box_exit(c, dirs[m], ARENA_WIDTH, ARENA_LENGTH) - ROBOT_RADIUS).max(0.0)
-    });
+    let rays = &*RAY_DIRECTIONS;
+    let robot_hits = robot_hits(scene, me, frame, rays);
+    let walls = WallView::new(frame);
+    for (k, value) in sectors.iter_mut().enumerate() {
+        let first = k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH;
+        let nearest_robot = (first..first + RAYS_PER_SECTOR)
+            .map(|m| robot_hits[m % LIDAR_RAYS])
+            .fold(LIDAR_RANGE, nearer);
+        let nearest = nearer(nearest_robot, walls.nearest_in_sector(k, frame, rays));
+        *value = 1.0 - nearest / LIDAR_RANGE;
+    }
+    if let Some(scan) = scan {
+        let c = frame.centre;
+        for ((out, &robot), &ray) in scan.iter_mut().zip(&robot_hits).zip(rays) {
+            let wall = ray_box_exit(c, frame.dir_to_world(ray), ARENA_WIDTH, ARENA_LENGTH);
+            let d = nearer((wall - ROBOT_RADIUS).max(0.0), robot);
+            *out = if d <= LIDAR_RANGE { d } else { f64::INFINITY };
+        }
+    }
+}
 
+/// Nearest hit of each ray on another robot, metres from the body surface (infinite if
+/// none within range). Only the rays within a robot's angular interval are tested.
+fn robot_hits(
+    scene: &Scene,
+    me: usize,
+    frame: &BodyFrame,
+    rays: &[Vec2; LIDAR_RAYS],
+) -> [f64; LIDAR_RAYS] {
+    let mut hits = [f64::INFINITY; LIDAR_RAYS];
     let far = LIDAR_RANGE + 2.0 * ROBOT_RADIUS;
     for (j, other) in scene.robots.iter().enumerate() {
-        let rel = Vec2::new(other.x, other.y).sub(c);
+        let rel = Vec2::new(other.x, other.y).sub(frame.centre);
         let dist_sq = rel.norm_squared();
         if j == me || dist_sq > far * far {
             continue;
@@ -52,47 +78,106 @@ pub(super) fn sense(
         let (first, count) = rays_towards(frame.dir_to_body(rel), dist_sq);
         for k in first..first + count {
             let m = k.rem_euclid(LIDAR_RAYS as isize) as usize;
-            if let Some(hit) = ray_disc(rel, dirs[m], ROBOT_RADIUS, ROBOT_RADIUS) {
-                ranges[m] = ranges[m].min(hit);
+            let dir = frame.dir_to_world(rays[m]);
+            if let Some(hit) = ray_disc(rel, dir, ROBOT_RADIUS, ROBOT_RADIUS) {
+                hits[m] = nearer(hits[m], hit);
             }
         }
     }
+    hits
+}
 
-    for (k, value) in sectors.iter_mut().enumerate() {
-        let first = k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH;
-        let nearest = (first..first + RAYS_PER_SECTOR)
-            .map(|m| ranges[m % LIDAR_RAYS])
-            .fold(f64::INFINITY, f64::min);
-        *value = 1.0 - nearest.min(LIDAR_RANGE) / LIDAR_RANGE;
-    }
-    if let Some(scan) = scan {
-        for (out, &d) in scan.iter_mut().zip(&ranges) {
-            *out = if d <= LIDAR_RANGE { d } else { f64::INFINITY };
+/// The four walls seen from a robot's centre, for the sectors: the nearest wall hit of
+/// a sector's rays is found analytically, not ray by ray. Along a ray at angle θ to a
+/// wall's normal the wall is `distance / cos θ` away, so of a sector's rays the one
+/// nearest in angle to the normal meets that wall first; and as the arena is convex, a
+/// ray's exit is the nearest of its wall hits.
+struct WallView {
+    /// Distance from the centre to each wall's line: x = width, y = length, x = 0, y = 0.
+    distance: [f64; 4],
+    /// Each wall's outward normal, world frame.
+    normal: [Vec2; 4],
+    /// The (fractional) ray index, in [0, 72), pointing along each wall's normal.
+    normal_ray: [f64; 4],
+}
+
+impl WallView {
+    fn new(frame: &BodyFrame) -> Self {
+        let c = frame.centre;
+        let rays = LIDAR_RAYS as f64;
+        // The +x normal is at −heading in the body frame; the others follow every 90°.
+        let base = (-frame.heading / LIDAR_RAY_SPACING).rem_euclid(rays);
+        let quarter = rays / 4.0;
+        let normal_ray = std::array::from_fn(|w| {
+            let r = base + quarter * w as f64;
+            if r >= rays { r - rays } else { r }
+        });
+        WallView {
+            distance: [ARENA_WIDTH - c.x, ARENA_LENGTH - c.y, c.x, c.y],
+            normal: [
+                Vec2::new(1.0, 0.0),
+                Vec2::new(0.0, 1.0),
+                Vec2::new(-1.0, 0.0),
+                Vec2::new(0.0, -1.0),
+            ],
+            normal_ray,
         }
+    }
+
+    /// Distance from the body surface to the nearest wall hit among sector `k`'s rays
+    /// (infinite if none of them faces a wall, which cannot happen inside the arena).
+    fn nearest_in_sector(&self, k: usize, frame: &BodyFrame, rays: &[Vec2; LIDAR_RAYS]) -> f64 {
+        let axis = (k * RAYS_PER_SECTOR) as f64;
+        let half = SECTOR_HALF_WIDTH as f64;
+        let turn = LIDAR_RAYS as f64;
+        let mut nearest = f64::INFINITY;
+        for w in 0..4 {
+            // Offset of the normal from the sector's axis, in rays, wrapped to ±36 and
+            // clamped to the sector; rounded half up (truncating a positive number).
+            let mut offset = self.normal_ray[w] - axis;
+            if offset >= turn / 2.0 {
+                offset -= turn;
+            } else if offset < -turn / 2.0 {
+                offset += turn;
+            }
+            let step = (offset.clamp(-half, half) + half + 0.5) as usize;
+            let m = (k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH + step) % LIDAR_RAYS;
+            let cos = frame.dir_to_world(rays[m]).dot(self.normal[w]);
+            if cos > 0.0 {
+                nearest = nearer(nearest, (self.distance[w] / cos - ROBOT_RADIUS).max(0.0));
+            }
+        }
+        nearest
     }
 }
 
 /// The rays (as a first, possibly negative, index and a count) that may meet a robot
 /// whose centre is at `local` in the body frame, `dist_sq` away: those within the
-/// angular interval it subtends, widened a little. Every ray if the centres are so
-/// close that the interval is wide.
+/// angular interval it subtends, widened to cover rounding and the error of the
+/// bearing. Every ray if the centres are so close that the interval is wide.
 fn rays_towards(local: Vec2, dist_sq: f64) -> (isize, isize) {
-    let sin_half = ROBOT_RADIUS * ROBOT_RADIUS / dist_sq;
-    // tan(asin √s) = √(s / (1 − s)) bounds the half-width asin √s from above; only
-    // bother when the other robot subtends less than ±45° (s < 1/2).
-    if sin_half >= 0.5 {
+    let sin_sq = ROBOT_RADIUS * ROBOT_RADIUS / dist_sq;
+    // The half-width is asin √s; tan(asin √s) = √(s / (1 − s)) bounds it from above.
+    // Only bother when the other robot subtends less than ±45° (s < 1/2).
+    if sin_sq >= 0.5 {
         return (0, LIDAR_RAYS as isize);
     }
-    let half_width = (sin_half / (1.0 - sin_half)).sqrt() + INTERVAL_MARGIN;
-    let bearing = libm::atan2(local.y, local.x);
-    let first = ((bearing - half_width) / LIDAR_RAY_SPACING).ceil() as isize;
-    let last = ((bearing + half_width) / LIDAR_RAY_SPACING).floor() as isize;
+    let half_width = (sin_sq / (1.0 - sin_sq)).sqrt() + INTERVAL_MARGIN;
+    let bearing = pseudo_atan2(local.y, local.x);
+    // Both ends lie within (−LIDAR_RAYS, LIDAR_RAYS) ray spacings: shifting by a whole
+    // turn makes truncation a floor (cheaper than `f64::floor` on baseline x86-64).
+    let turn = LIDAR_RAYS as f64;
+    let floor = |a: f64| (a + turn) as isize - LIDAR_RAYS as isize;
+    // floor + 1 is the ceiling except at an integer, where the ray lies on the widened
+    // interval's edge and cannot meet the robot.
+    let first = floor((bearing - half_width) / LIDAR_RAY_SPACING) + 1;
+    let last = floor((bearing + half_width) / LIDAR_RAY_SPACING);
     (first, last - first + 1)
 }
 
-/// Widening of a robot's angular interval, radians, so that rounding never drops a ray
-/// whose exact test would hit.
-const INTERVAL_MARGIN: f64 = 1e-9;
+/// Widening of a robot's angular interval, radians: the bearing's error plus a margin
+/// for rounding, so that no ray whose exact test would hit is left out.
+const INTERVAL_MARGIN: f64 = PSEUDO_ATAN2_ERROR + 1e-9;
 
 #[cfg(test)]
 mod tests {

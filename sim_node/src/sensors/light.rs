@@ -6,9 +6,9 @@
 //! bearing and its 6 neighbours on either side gain r·(1 − 2α/π), α their angular
 //! offset from the bearing.
 
-use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, TAU};
 
-use super::geometry::{BodyFrame, Vec2, segment_crosses_disc};
+use super::geometry::{BodyFrame, Segment, Vec2};
 use super::{RING_SIZE, RING_SPACING, Scene, ring_angle};
 use crate::arena::Light;
 use crate::body::{OBJECT_HEIGHT, OBJECT_RADIUS, ROBOT_HEIGHT, ROBOT_RADIUS};
@@ -46,22 +46,20 @@ pub(super) fn sense(
 /// nearest sensor and its neighbours.
 fn add_light(out: &mut [f64; RING_SIZE], frame: &BodyFrame, to_light: Vec2, r: f64) {
     let local = frame.dir_to_body(to_light);
-    let bearing = libm::atan2(local.y, local.x).rem_euclid(TAU);
-    // Sensor i spans [15°·i, 15°·(i + 1)) around its angle 7.5° + 15°·i.
-    let nearest = (bearing / RING_SPACING) as usize % RING_SIZE;
-    for offset in 0..=2 * LIGHT_NEIGHBOURS {
-        let i = (nearest + RING_SIZE + offset - LIGHT_NEIGHBOURS) % RING_SIZE;
-        let alpha = angular_distance(bearing, ring_angle(i));
+    let signed = libm::atan2(local.y, local.x);
+    let bearing = if signed < 0.0 { signed + TAU } else { signed };
+    // Sensor i spans [15°·i, 15°·(i + 1)) around its angle 7.5° + 15°·i (a bearing that
+    // rounds up to 360° belongs to the last one).
+    let nearest = ((bearing / RING_SPACING) as usize).min(RING_SIZE - 1);
+    let off_nearest = bearing - ring_angle(nearest);
+    for step in 0..=2 * LIGHT_NEIGHBOURS {
+        let offset = step as f64 - LIGHT_NEIGHBOURS as f64;
+        let alpha = (off_nearest - offset * RING_SPACING).abs();
         if alpha < FRAC_PI_2 {
+            let i = (nearest + RING_SIZE + step - LIGHT_NEIGHBOURS) % RING_SIZE;
             out[i] += r * (1.0 - FRAC_2_PI * alpha);
         }
     }
-}
-
-/// |a − b| wrapped into [0, π], for a, b in [0, 2π].
-fn angular_distance(a: f64, b: f64) -> f64 {
-    let d = (a - b).abs();
-    if d > PI { TAU - d } else { d }
 }
 
 /// Whether the line from the robot's centre on the floor to the light crosses another
@@ -70,19 +68,24 @@ fn angular_distance(a: f64, b: f64) -> f64 {
 /// only block its first h / light height part.
 fn occluded(scene: &Scene, me: usize, from: Vec2, light: &Light) -> bool {
     let to_light = Vec2::new(light.x, light.y).sub(from);
-    let low_end = |height: f64| from.add_scaled(to_light, (height / light.height).min(1.0));
-    let robot_end = low_end(ROBOT_HEIGHT);
+    let low_part = |height: f64| {
+        Segment::new(
+            from,
+            from.add_scaled(to_light, (height / light.height).min(1.0)),
+        )
+    };
+    let below_robots = low_part(ROBOT_HEIGHT);
     let robots_block = scene.robots.iter().enumerate().any(|(j, other)| {
-        j != me && segment_crosses_disc(from, robot_end, Vec2::new(other.x, other.y), ROBOT_RADIUS)
+        j != me && below_robots.crosses_disc(Vec2::new(other.x, other.y), ROBOT_RADIUS)
     });
     if robots_block {
         return true;
     }
-    let object_end = low_end(OBJECT_HEIGHT);
+    let below_objects = low_part(OBJECT_HEIGHT);
     scene
         .objects
         .iter()
-        .any(|&object| segment_crosses_disc(from, object_end, object.into(), OBJECT_RADIUS))
+        .any(|&object| below_objects.crosses_disc(object.into(), OBJECT_RADIUS))
 }
 
 #[cfg(test)]
@@ -90,6 +93,7 @@ mod tests {
     use super::*;
     use crate::arena::{LIGHT_HEIGHT, LIGHT_INTENSITY};
     use crate::body::{Point, Pose};
+    use std::f64::consts::PI;
 
     /// One light at (1, 0.5), 0.5 m high, intensity 3 (the middle light of the arena).
     const MIDDLE: Light = Light {
@@ -148,6 +152,21 @@ mod tests {
         // r = exp(−0.8667) = 0.42035 on sensor 0; 5r/6 = 0.35029 on sensors 1 and 23.
         assert!((out[0] - 0.420_35).abs() < 1e-5);
         assert_close(&out, &unobstructed_profile());
+    }
+
+    #[test]
+    fn a_light_dead_ahead_is_shared_by_the_two_front_sensors() {
+        // Facing −90°, the middle light is straight ahead (bearing 0, or 360° after
+        // rounding): sensors 0 and 23 are each 7.5° off and read r·(1 − 15/180) = 11r/12.
+        let me = Pose {
+            heading: -PI / 2.0,
+            ..VIEWER
+        };
+        let out = light_of(&[me], &[], &[MIDDLE]);
+        let expected = viewer_r() * 11.0 / 12.0;
+        assert!((out[0] - expected).abs() < 1e-12 && (out[23] - expected).abs() < 1e-12);
+        // Sensors 6 and 17 are 97.5° off: nothing.
+        assert_eq!((out[6], out[17]), (0.0, 0.0));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use std::sync::LazyLock;
 
-use super::geometry::{BodyFrame, Vec2, ray_box_exit, ray_disc};
+use super::geometry::{BodyFrame, Vec2, nearer, ray_box_exit, ray_disc};
 use super::{RING_SIZE, Scene, ring_angle};
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
 use crate::body::{OBJECT_RADIUS, ROBOT_RADIUS};
@@ -40,16 +40,10 @@ static RING_DIRECTIONS: LazyLock<[Vec2; RING_SIZE]> =
 
 /// Writes the 24 proximity readings of robot `me`.
 pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64; RING_SIZE]) {
-    let dirs: [Vec2; RING_SIZE] = std::array::from_fn(|i| frame.dir_to_world(RING_DIRECTIONS[i]));
-    let mut nearest = [f64::INFINITY; RING_SIZE];
     let c = frame.centre;
-
     let reach = ROBOT_RADIUS + PROXIMITY_RANGE;
-    if c.x < reach || c.x > ARENA_WIDTH - reach || c.y < reach || c.y > ARENA_LENGTH - reach {
-        for (d, dir) in nearest.iter_mut().zip(&dirs) {
-            *d = (ray_box_exit(c, *dir, ARENA_WIDTH, ARENA_LENGTH) - ROBOT_RADIUS).max(0.0);
-        }
-    }
+    let near_wall =
+        c.x < reach || c.x > ARENA_WIDTH - reach || c.y < reach || c.y > ARENA_LENGTH - reach;
     let others = scene
         .robots
         .iter()
@@ -60,15 +54,30 @@ pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64;
         .objects
         .iter()
         .map(|&p| (Vec2::from(p), OBJECT_RADIUS));
-    for (centre, radius) in others.chain(objects) {
-        let rel = centre.sub(c);
+    let mut within_reach = others.chain(objects).filter(|&(centre, radius)| {
         let near = reach + radius;
-        if rel.norm_squared() > near * near {
-            continue;
+        centre.sub(c).norm_squared() <= near * near
+    });
+
+    // Most of the time nothing is within reach: then no ray needs casting.
+    let first = within_reach.next();
+    if first.is_none() && !near_wall {
+        out.fill(0.0);
+        return;
+    }
+    let table = &*RING_DIRECTIONS;
+    let dirs: [Vec2; RING_SIZE] = std::array::from_fn(|i| frame.dir_to_world(table[i]));
+    let mut nearest = [f64::INFINITY; RING_SIZE];
+    if near_wall {
+        for (d, dir) in nearest.iter_mut().zip(&dirs) {
+            *d = (ray_box_exit(c, *dir, ARENA_WIDTH, ARENA_LENGTH) - ROBOT_RADIUS).max(0.0);
         }
+    }
+    for (centre, radius) in first.into_iter().chain(within_reach) {
+        let rel = centre.sub(c);
         for (d, dir) in nearest.iter_mut().zip(&dirs) {
             if let Some(hit) = ray_disc(rel, *dir, radius, ROBOT_RADIUS) {
-                *d = d.min(hit);
+                *d = nearer(*d, hit);
             }
         }
     }
