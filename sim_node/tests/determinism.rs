@@ -33,7 +33,11 @@ fn the_same_episode_twice_gives_the_same_trace() {
     let net = network(3);
     let first = trace_bytes(Behaviour::Generalist, 4, 42, &net);
     assert_eq!(first, trace_bytes(Behaviour::Generalist, 4, 42, &net));
-    assert_ne!(first, trace_bytes(Behaviour::Generalist, 4, 43, &net), "the seed matters");
+    assert_ne!(
+        first,
+        trace_bytes(Behaviour::Generalist, 4, 43, &net),
+        "the seed matters"
+    );
 }
 
 #[test]
@@ -42,11 +46,23 @@ fn episodes_in_parallel_and_in_any_order_give_the_same_traces() {
     let jobs: Vec<(Behaviour, usize, u64, usize)> = (0..12)
         .map(|i| (Behaviour::ALL[i % 3], 1 + i % 4, 100 + i as u64, i % 3))
         .collect();
-    let sequential: Vec<Vec<u8>> = jobs.iter().map(|&(b, s, seed, n)| trace_bytes(b, s, seed, &nets[n])).collect();
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(4).build().unwrap();
+    let sequential: Vec<Vec<u8>> = jobs
+        .iter()
+        .map(|&(b, s, seed, n)| trace_bytes(b, s, seed, &nets[n]))
+        .collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(4)
+        .build()
+        .unwrap();
     let parallel: Vec<Vec<u8>> = pool.install(|| {
-        jobs.par_iter().rev().map(|&(b, s, seed, n)| trace_bytes(b, s, seed, &nets[n])).collect()
+        jobs.par_iter()
+            .rev()
+            .map(|&(b, s, seed, n)| trace_bytes(b, s, seed, &nets[n]))
+            .collect()
     });
     let parallel: Vec<Vec<u8>> = parallel.into_iter().rev().collect();
-    assert!(sequential == parallel, "a trace changed when run in parallel / in another order");
+    assert!(
+        sequential == parallel,
+        "a trace changed when run in parallel / in another order"
+    );
 }

@@ -25,9 +25,18 @@ fn behaviour() -> impl Strategy<Value = Behaviour> {
 
 fn check_trace(trace: &Trace) -> Result<(), TestCaseError> {
     for record in &trace.ticks {
-        let mut discs: Vec<(f64, f64, f64)> =
-            record.robots.iter().map(|r| (r.pose.x, r.pose.y, ROBOT_RADIUS)).collect();
-        discs.extend(record.objects.iter().flatten().map(|p| (p.x, p.y, OBJECT_RADIUS)));
+        let mut discs: Vec<(f64, f64, f64)> = record
+            .robots
+            .iter()
+            .map(|r| (r.pose.x, r.pose.y, ROBOT_RADIUS))
+            .collect();
+        discs.extend(
+            record
+                .objects
+                .iter()
+                .flatten()
+                .map(|p| (p.x, p.y, OBJECT_RADIUS)),
+        );
         for (i, &(x, y, r)) in discs.iter().enumerate() {
             prop_assert!(
                 x >= r - WALL_TOLERANCE && x <= ARENA_WIDTH - r + WALL_TOLERANCE,
@@ -41,7 +50,12 @@ fn check_trace(trace: &Trace) -> Result<(), TestCaseError> {
             );
             for (j, &(x2, y2, r2)) in discs.iter().enumerate().skip(i + 1) {
                 let gap = (x - x2).hypot(y - y2) - r - r2;
-                prop_assert!(gap > -OVERLAP_TOLERANCE, "tick {}: bodies {i} and {j} overlap by {}", record.tick, -gap);
+                prop_assert!(
+                    gap > -OVERLAP_TOLERANCE,
+                    "tick {}: bodies {i} and {j} overlap by {}",
+                    record.tick,
+                    -gap
+                );
             }
         }
     }
@@ -87,7 +101,9 @@ proptest! {
 /// at most one delivery per 4 / 1.5 s ≈ 27 ticks: ≤ 10 × ⌈600 / 26⌉ = 240 in an episode.
 #[test]
 fn deliveries_in_the_full_task_never_exceed_what_travel_time_allows() {
-    let genes: Vec<f64> = (0..506).map(|i| ((i * 7919) % 13) as f64 / 6.0 - 1.0).collect();
+    let genes: Vec<f64> = (0..506)
+        .map(|i| ((i * 7919) % 13) as f64 / 6.0 - 1.0)
+        .collect();
     let network = Network::from_genes(&genes).unwrap();
     let scenario = Scenario::full_task(8);
     for seed in 0..4 {

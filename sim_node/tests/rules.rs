@@ -8,12 +8,23 @@ use sim_node::arena::Area;
 use sim_node::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use sim_node::episode::{Episode, Layout, Scenario};
 
-const STILL: WheelSpeeds = WheelSpeeds { left: 0.0, right: 0.0 };
-const FULL: WheelSpeeds = WheelSpeeds { left: 1.0, right: 1.0 };
+const STILL: WheelSpeeds = WheelSpeeds {
+    left: 0.0,
+    right: 0.0,
+};
+const FULL: WheelSpeeds = WheelSpeeds {
+    left: 1.0,
+    right: 1.0,
+};
 
 /// Objects parked in the source's far corner row, out of every robot's way.
 fn parked_objects(count: usize) -> Vec<Point> {
-    (0..count).map(|i| Point { x: 0.06 + 0.11 * i as f64, y: 5.94 }).collect()
+    (0..count)
+        .map(|i| Point {
+            x: 0.06 + 0.11 * i as f64,
+            y: 5.94,
+        })
+        .collect()
 }
 
 fn scene(behaviour: Behaviour, robots: Vec<Pose>, objects: Vec<Point>) -> Episode {
@@ -23,7 +34,9 @@ fn scene(behaviour: Behaviour, robots: Vec<Pose>, objects: Vec<Point>) -> Episod
 }
 
 fn run(episode: &mut Episode, ticks: u32, commands: &[WheelSpeeds]) -> u32 {
-    (0..ticks).map(|_| episode.step(commands).expect("step").delivered).sum()
+    (0..ticks)
+        .map(|_| episode.step(commands).expect("step").delivered)
+        .sum()
 }
 
 #[test]
@@ -31,7 +44,15 @@ fn uphill_a_robot_drives_at_a_fifth_of_its_wheel_speed() {
     // Full speed, heading +y on the slope: 1 m/s × 0.2 = 0.2 m/s. The drive reaches it in
     // the first tick (needs 1.6 kg × 0.2 m/s = 0.32 N·s at 0.15 N·s per sub-step), so
     // over the next 10 ticks (1 s) the robot climbs 0.2 m.
-    let mut episode = scene(Behaviour::Generalist, vec![Pose { x: 1.0, y: 3.0, heading: FRAC_PI_2 }], parked_objects(2));
+    let mut episode = scene(
+        Behaviour::Generalist,
+        vec![Pose {
+            x: 1.0,
+            y: 3.0,
+            heading: FRAC_PI_2,
+        }],
+        parked_objects(2),
+    );
     run(&mut episode, 1, &[FULL]);
     let y0 = episode.robot_poses()[0].y;
     run(&mut episode, 10, &[FULL]);
@@ -43,23 +64,45 @@ fn uphill_a_robot_drives_at_a_fifth_of_its_wheel_speed() {
 fn downhill_a_robot_drives_at_one_and_a_half_times_its_wheel_speed() {
     // Heading −y: 1.5 m/s, reached within 2 ticks (2.4 N·s at 0.15 N·s per sub-step = 16
     // sub-steps). From tick 2 to tick 7 (0.5 s) it descends 0.75 m, still on the slope.
-    let mut episode = scene(Behaviour::Generalist, vec![Pose { x: 1.0, y: 4.8, heading: -FRAC_PI_2 }], parked_objects(2));
+    let mut episode = scene(
+        Behaviour::Generalist,
+        vec![Pose {
+            x: 1.0,
+            y: 4.8,
+            heading: -FRAC_PI_2,
+        }],
+        parked_objects(2),
+    );
     run(&mut episode, 2, &[FULL]);
     let y0 = episode.robot_poses()[0].y;
     run(&mut episode, 5, &[FULL]);
     let descended = y0 - episode.robot_poses()[0].y;
-    assert!((descended - 0.75).abs() < 2e-3, "descended {descended} m in 0.5 s");
+    assert!(
+        (descended - 0.75).abs() < 2e-3,
+        "descended {descended} m in 0.5 s"
+    );
 }
 
 #[test]
 fn on_flat_ground_a_robot_drives_at_its_wheel_speed_and_turns_on_the_spot() {
     // Heading +x in the source at 1 m/s: 1 m in 1 s. Then v_r = 0.07, v_l = 0: ω = 0.5 rad/s.
-    let mut episode = scene(Behaviour::Generalist, vec![Pose { x: 0.3, y: 5.5, heading: 0.0 }], vec![]);
+    let mut episode = scene(
+        Behaviour::Generalist,
+        vec![Pose {
+            x: 0.3,
+            y: 5.5,
+            heading: 0.0,
+        }],
+        vec![],
+    );
     run(&mut episode, 1, &[FULL]);
     let x0 = episode.robot_poses()[0].x;
     run(&mut episode, 10, &[FULL]);
     assert!((episode.robot_poses()[0].x - x0 - 1.0).abs() < 1e-3);
-    let turn = WheelSpeeds { left: 0.0, right: 0.07 };
+    let turn = WheelSpeeds {
+        left: 0.0,
+        right: 0.07,
+    };
     run(&mut episode, 1, &[turn]);
     let h0 = episode.robot_poses()[0].heading;
     run(&mut episode, 10, &[turn]);
@@ -71,11 +114,23 @@ fn an_object_released_on_the_slope_slides_into_the_cache_and_stays() {
     // Released at y = 4: slides at 0.5 m/s, crosses y = 2 after about 4 s, then floor
     // friction stops it within ~1 cm (see the physics unit tests): it rests in the cache
     // just below the slope's foot and is not delivered (the goal is the target).
-    let robot = Pose { x: 1.8, y: 5.8, heading: 0.0 };
-    let mut episode = scene(Behaviour::Generalist, vec![robot], vec![Point { x: 1.0, y: 4.0 }]);
+    let robot = Pose {
+        x: 1.8,
+        y: 5.8,
+        heading: 0.0,
+    };
+    let mut episode = scene(
+        Behaviour::Generalist,
+        vec![robot],
+        vec![Point { x: 1.0, y: 4.0 }],
+    );
     run(&mut episode, 10, &[STILL]);
     let y1 = episode.object(0).unwrap().y;
-    assert!((4.0 - y1 - 0.5).abs() < 0.01, "slid {} m in the first second", 4.0 - y1);
+    assert!(
+        (4.0 - y1 - 0.5).abs() < 0.01,
+        "slid {} m in the first second",
+        4.0 - y1
+    );
     let delivered = run(&mut episode, 60, &[STILL]);
     let rest = episode.object(0).unwrap();
     assert_eq!(delivered, 0);
@@ -88,20 +143,35 @@ fn an_object_released_on_the_slope_slides_into_the_cache_and_stays() {
 fn a_delivery_is_counted_once_and_the_object_reappears_free_in_the_initial_area() {
     // An object placed in the target counts after the first tick's physics, exactly once,
     // and respawns in the source (the generalist's initial area) clear of every body.
-    let robots = vec![Pose { x: 1.0, y: 5.5, heading: 0.0 }, Pose { x: 0.5, y: 5.3, heading: 1.0 }];
+    let robots = vec![
+        Pose {
+            x: 1.0,
+            y: 5.5,
+            heading: 0.0,
+        },
+        Pose {
+            x: 0.5,
+            y: 5.3,
+            heading: 1.0,
+        },
+    ];
     let mut objects = parked_objects(9);
     objects.push(Point { x: 1.0, y: 0.5 });
     let mut episode = scene(Behaviour::Generalist, robots, objects);
     let first = episode.step(&[STILL, STILL]).unwrap();
     assert_eq!(first.delivered, 1);
-    let respawned = episode.object(9).expect("respawned at once: the source has room");
+    let respawned = episode
+        .object(9)
+        .expect("respawned at once: the source has room");
     assert_eq!(Area::at(respawned.y), Area::Source);
     for (j, other) in (0..9).map(|j| (j, episode.object(j).unwrap())) {
         let gap = (respawned.x - other.x).hypot(respawned.y - other.y);
         assert!(gap >= 2.0 * OBJECT_RADIUS, "overlaps object {j}");
     }
     for robot in episode.robot_poses() {
-        assert!((respawned.x - robot.x).hypot(respawned.y - robot.y) >= OBJECT_RADIUS + ROBOT_RADIUS);
+        assert!(
+            (respawned.x - robot.x).hypot(respawned.y - robot.y) >= OBJECT_RADIUS + ROBOT_RADIUS
+        );
     }
     assert_eq!(run(&mut episode, 20, &[STILL, STILL]), 0, "counted once");
     assert_eq!(episode.deliveries(), 1);
@@ -110,8 +180,16 @@ fn a_delivery_is_counted_once_and_the_object_reappears_free_in_the_initial_area(
 #[test]
 fn a_dropper_delivers_an_object_as_soon_as_it_slides_into_the_cache() {
     // Dropper: goal = cache. Released at y = 2.5, the object reaches y < 2 after ~1 s.
-    let robot = Pose { x: 1.8, y: 5.8, heading: 0.0 };
-    let mut episode = scene(Behaviour::Dropper, vec![robot], vec![Point { x: 1.0, y: 2.5 }]);
+    let robot = Pose {
+        x: 1.8,
+        y: 5.8,
+        heading: 0.0,
+    };
+    let mut episode = scene(
+        Behaviour::Dropper,
+        vec![robot],
+        vec![Point { x: 1.0, y: 2.5 }],
+    );
     let delivered = run(&mut episode, 12, &[STILL]);
     assert_eq!(delivered, 1);
     assert_eq!(Area::at(episode.object(0).unwrap().y), Area::Source);
@@ -123,11 +201,29 @@ fn a_robot_pushes_an_object_readily_but_cannot_shove_a_robot() {
     // friction (1.49 N) is far below A's drive (15 N), so after 1 s both have moved
     // ~0.5 m. Robot B, commanded to stand still, holds its ground with the same 15 N that
     // C pushes with: C barely gains.
-    let a = Pose { x: 0.3, y: 5.5, heading: 0.0 };
-    let object = Point { x: 0.3 + ROBOT_RADIUS + OBJECT_RADIUS + 0.001, y: 5.5 };
-    let c = Pose { x: 0.3, y: 3.5, heading: 0.0 };
-    let b = Pose { x: 0.3 + 2.0 * ROBOT_RADIUS + 0.001, y: 3.5, heading: 0.0 };
-    let half = WheelSpeeds { left: 0.5, right: 0.5 };
+    let a = Pose {
+        x: 0.3,
+        y: 5.5,
+        heading: 0.0,
+    };
+    let object = Point {
+        x: 0.3 + ROBOT_RADIUS + OBJECT_RADIUS + 0.001,
+        y: 5.5,
+    };
+    let c = Pose {
+        x: 0.3,
+        y: 3.5,
+        heading: 0.0,
+    };
+    let b = Pose {
+        x: 0.3 + 2.0 * ROBOT_RADIUS + 0.001,
+        y: 3.5,
+        heading: 0.0,
+    };
+    let half = WheelSpeeds {
+        left: 0.5,
+        right: 0.5,
+    };
     let mut episode = scene(Behaviour::Generalist, vec![a, c, b], vec![object]);
     run(&mut episode, 10, &[half, FULL, STILL]);
     let pushed = episode.object(0).unwrap().x - object.x;

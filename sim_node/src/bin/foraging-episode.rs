@@ -1,0 +1,147 @@
+//! `foraging-episode`: run one episode from genome files and print what it achieved.
+//!
+//! ```text
+//! foraging-episode --genome best.json --robots 4 --seed 7 --trace trace.csv
+//! foraging-episode --dropper d.json --collector c.json --robots 4
+//! ```
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, ValueEnum};
+use controller_node::{Behaviour, GenomeFile, Network};
+use sim_node::episode::{
+    Scenario, TICK_SECONDS, TICKS_PER_SECOND, run_episode, run_episode_traced,
+};
+
+/// The scenario an episode runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Task {
+    /// Objects from the source to the target (post-evaluation; generalists and teams).
+    Full,
+    /// The dropper's subtask: objects from the source into the cache.
+    Dropper,
+    /// The collector's subtask: objects from the cache to the target.
+    Collector,
+}
+
+/// Run one foraging episode in process from genome files, print the deliveries, and
+/// optionally write every tick's poses, wheel speeds and object positions as CSV.
+#[derive(Debug, Parser)]
+#[command(version)]
+struct Args {
+    /// Genome file driving every robot (a homogeneous team).
+    #[arg(long, conflicts_with_all = ["dropper", "collector"], required_unless_present_all = ["dropper", "collector"])]
+    genome: Option<PathBuf>,
+    /// Dropper genome of a specialist team: robots 0 .. S/2 (needs --collector).
+    #[arg(long, requires = "collector")]
+    dropper: Option<PathBuf>,
+    /// Collector genome of a specialist team: robots S/2 .. S (needs --dropper).
+    #[arg(long, requires = "dropper")]
+    collector: Option<PathBuf>,
+    /// Scenario; by default the task the genome was evolved for (full for a team).
+    #[arg(long, value_enum)]
+    task: Option<Task>,
+    /// Number of robots S; by default the genome file's team size (twice it for a team).
+    #[arg(long)]
+    robots: Option<usize>,
+    /// Episode seed: fixes initial poses, object positions and respawns.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Physics sub-steps per 0.1 s control tick.
+    #[arg(long, default_value_t = 10)]
+    substeps: u32,
+    /// Episode length in seconds.
+    #[arg(long, default_value_t = 60)]
+    seconds: u32,
+    /// Write the per-tick trace as CSV to this file
+    /// (tick,time,entity,x,y,heading,left,right,deliveries).
+    #[arg(long, value_name = "FILE")]
+    trace: Option<PathBuf>,
+}
+
+fn load(path: &PathBuf) -> Result<GenomeFile> {
+    Ok(GenomeFile::load(path)?)
+}
+
+fn main() -> ExitCode {
+    match run(Args::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: Args) -> Result<()> {
+    let (networks, default_robots, default_task): (Vec<Network>, usize, Task) =
+        match (&args.genome, &args.dropper, &args.collector) {
+            (Some(path), _, _) => {
+                let file = load(path)?;
+                let task = match file.behaviour {
+                    Behaviour::Generalist => Task::Full,
+                    Behaviour::Dropper => Task::Dropper,
+                    Behaviour::Collector => Task::Collector,
+                };
+                (
+                    vec![Network::new(&file.genome)],
+                    file.team_size as usize,
+                    task,
+                )
+            }
+            (None, Some(d), Some(c)) => {
+                let (dropper, collector) = (load(d)?, load(c)?);
+                (
+                    vec![
+                        Network::new(&dropper.genome),
+                        Network::new(&collector.genome),
+                    ],
+                    2 * dropper.team_size as usize,
+                    Task::Full,
+                )
+            }
+            _ => bail!("give --genome, or --dropper and --collector"),
+        };
+    let robots = args.robots.unwrap_or(default_robots);
+    if networks.len() == 2 && robots % 2 != 0 {
+        bail!(
+            "a specialist team needs an even number of robots (S/2 droppers + S/2 collectors), got {robots}"
+        );
+    }
+    let behaviour = match args.task.unwrap_or(default_task) {
+        Task::Full => Behaviour::Generalist,
+        Task::Dropper => Behaviour::Dropper,
+        Task::Collector => Behaviour::Collector,
+    };
+    let mut scenario = Scenario::for_behaviour(behaviour, robots).with_substeps(args.substeps);
+    scenario.ticks = args.seconds * TICKS_PER_SECOND;
+    let controllers: Vec<&Network> = (0..robots)
+        .map(|i| &networks[(i * networks.len()) / robots.max(1)])
+        .collect();
+    let result = match &args.trace {
+        None => run_episode(&scenario, args.seed, &controllers)?,
+        Some(path) => {
+            let (result, trace) = run_episode_traced(&scenario, args.seed, &controllers)?;
+            let file = File::create(path)
+                .with_context(|| format!("cannot create trace file {}", path.display()))?;
+            trace
+                .write_csv(TICK_SECONDS, BufWriter::new(file))
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            result
+        }
+    };
+    println!(
+        "{} robots, {} task, seed {}, {} s: {} deliveries to the {}",
+        robots,
+        behaviour,
+        args.seed,
+        args.seconds,
+        result.deliveries,
+        scenario.goal_area.name()
+    );
+    Ok(())
+}
