@@ -8,6 +8,8 @@ string behaviour
 uint32 team_size
 # Physics sub-steps per control tick.
 uint32 substeps
+# Control ticks of each episode (600 for 60 s).
+uint32 ticks
 # Genomes, concatenated, 506 values each; tasks[i] uses genome i.
 float64[] genomes
 foraging_msgs/EpisodeTask[] tasks

@@ -6,3 +6,5 @@ uint64 batch_id
 uint32[] indices
 # fitness[i] belongs to indices[i].
 float64[] fitness
+# Empty on success; otherwise why the batch could not be evaluated (fitness is then empty).
+string error

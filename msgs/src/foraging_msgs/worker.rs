@@ -25,6 +25,8 @@ pub struct EvaluationBatch {
     pub team_size: u32,
     /// Physics sub-steps per control tick.
     pub substeps: u32,
+    /// Control ticks of each episode (600 for 60 s).
+    pub ticks: u32,
     /// Genomes, concatenated (506 values each); `tasks[i]` uses genome `i`.
     pub genomes: Vec<f64>,
     /// The episodes.
@@ -42,6 +44,9 @@ pub struct EvaluationResults {
     pub indices: Vec<u32>,
     /// `fitness[i]` belongs to `indices[i]`.
     pub fitness: Vec<f64>,
+    /// Empty on success; otherwise why the batch could not be evaluated (fitness
+    /// is then empty).
+    pub error: String,
 }
 
 /// `foraging_msgs/msg/WorkerStatus`: a worker's announcement of itself.

@@ -215,6 +215,7 @@ pub fn batch_sample() -> EvaluationBatch {
         behaviour: "dropper".into(),
         team_size: 2,
         substeps: 10,
+        ticks: 600,
         genomes: vec![0.5, -0.25, 1.0],
         tasks: vec![
             EpisodeTask { index: 0, seed: 11 },
@@ -232,6 +233,7 @@ pub fn results_sample() -> EvaluationResults {
         batch_id: 42,
         indices: vec![0, 5],
         fitness: vec![3.0, 8.0],
+        error: String::new(),
     }
 }
 

@@ -107,6 +107,7 @@ def main():
         behaviour='dropper',
         team_size=2,
         substeps=10,
+        ticks=600,
         genomes=f64([0.5, -0.25, 1.0]),
         tasks=[
             T['foraging_msgs/msg/EpisodeTask'](index=0, seed=11),
@@ -195,7 +196,7 @@ def main():
         ),
         'foraging_msgs__EvaluationBatch': batch,
         'foraging_msgs__EvaluationResults': T['foraging_msgs/msg/EvaluationResults'](
-            worker='w1', batch_id=42, indices=u32([0, 5]), fitness=f64([3.0, 8.0])
+            worker='w1', batch_id=42, indices=u32([0, 5]), fitness=f64([3.0, 8.0]), error=''
         ),
         'foraging_msgs__WorkerStatus': worker_status,
         'foraging_msgs__GetWorkerStatus_Request': T[
