@@ -16,7 +16,8 @@
 //! [`encode_cdr`] / [`decode_cdr`] convert to and from the serialized form stored
 //! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile.
 //!
-//! With the feature `ros2`, every type also implements `ros2_client::Message`.
+//! With the feature `ros2`, every type also implements `ros2_client::Message`,
+//! and [`ros`] holds the plumbing every node shares.
 #![deny(missing_docs)]
 
 #[macro_use]
@@ -28,6 +29,8 @@ mod cdr;
 pub mod builtin_interfaces;
 pub mod foraging_msgs;
 pub mod geometry_msgs;
+#[cfg(feature = "ros2")]
+pub mod ros;
 pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;

@@ -1,0 +1,47 @@
+//! What every node of the stack shares to be a ROS 2 node (feature `ros2`).
+//!
+//! * [`RosArgs`]: the `--ros-args` section of a command line (parameters,
+//!   name and namespace remapping, log level), split from the program's flags;
+//! * [`RosNode`]: the ros2-client node on the `ROS_DOMAIN_ID` domain, with
+//!   rosout logging and typed topic helpers;
+//! * [`shutdown_signal`]: SIGINT / SIGTERM, so a node drops its participant
+//!   and peers see it leave;
+//! * [`qos`]: the QoS profiles the topics of the stack use.
+//!
+//! A node's `main` is, in outline:
+//!
+//! ```no_run
+//! # use msgs::ros::{RosArgs, RosNode, shutdown_signal};
+//! # async fn work(_: &RosNode) {}
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let (own, ros) = RosArgs::split(std::env::args_os())?;
+//! // clap parses RosArgs::clap_args(own, &ros) ...
+//! let runtime = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+//! let mut node = RosNode::new("my_node", "/", &ros)?;
+//! runtime.spawn(node.spinner()?);
+//! runtime.block_on(async {
+//!     tokio::select! {
+//!         _ = work(&node) => {}
+//!         _ = shutdown_signal() => {}
+//!     }
+//! });
+//! drop(runtime); // stops the spinner
+//! drop(node); // disposes of the participant: peers see the node leave
+//! # Ok(()) }
+//! ```
+
+mod args;
+mod error;
+mod node;
+pub mod qos;
+mod shutdown;
+mod time;
+
+pub use args::{LogLevel, ParamValue, RosArgs};
+pub use error::RosError;
+pub use node::{DOMAIN_ID_VARIABLE, MAX_DOMAIN_ID, RosNode, domain_id_from_env, parse_domain_id};
+pub use shutdown::{Shutdown, shutdown_signal};
+pub use time::{stamp_of_tick, tick_of_stamp};
+
+/// The ros2-client crate at the version the stack uses.
+pub use ros2_client;
