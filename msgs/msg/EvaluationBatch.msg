@@ -10,6 +10,8 @@ uint32 team_size
 uint32 substeps
 # Control ticks of each episode (600 for 60 s).
 uint32 ticks
+# Control ticks per simulated second (10).
+uint32 ticks_per_second
 # Genomes, concatenated, 506 values each; tasks[i] uses genome i.
 float64[] genomes
 foraging_msgs/EpisodeTask[] tasks

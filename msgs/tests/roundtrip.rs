@@ -56,13 +56,13 @@ proptest! {
     #[test]
     fn batch_round_trip(
         worker in "[a-z0-9_]{0,10}",
-        ids in any::<(u64, u32, u32, u32)>(),
+        ids in any::<(u64, u32, u32, u32, u32)>(),
         genomes in prop::collection::vec(value(), 0..1100),
         tasks in prop::collection::vec(any::<(u32, u64)>(), 0..20),
     ) {
         let m = EvaluationBatch {
             worker, batch_id: ids.0, behaviour: "collector".into(), team_size: ids.1,
-            substeps: ids.2, ticks: ids.3, genomes,
+            substeps: ids.2, ticks: ids.3, ticks_per_second: ids.4, genomes,
             tasks: tasks.into_iter().map(|(index, seed)| EpisodeTask { index, seed }).collect(),
         };
         prop_assert_eq!(decode_cdr::<EvaluationBatch>(&encode_cdr(&m)).unwrap(), m);

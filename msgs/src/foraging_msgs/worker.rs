@@ -27,6 +27,8 @@ pub struct EvaluationBatch {
     pub substeps: u32,
     /// Control ticks of each episode (600 for 60 s).
     pub ticks: u32,
+    /// Control ticks per simulated second (10).
+    pub ticks_per_second: u32,
     /// Genomes, concatenated (506 values each); `tasks[i]` uses genome `i`.
     pub genomes: Vec<f64>,
     /// The episodes.

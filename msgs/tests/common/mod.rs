@@ -216,6 +216,7 @@ pub fn batch_sample() -> EvaluationBatch {
         team_size: 2,
         substeps: 10,
         ticks: 600,
+        ticks_per_second: 10,
         genomes: vec![0.5, -0.25, 1.0],
         tasks: vec![
             EpisodeTask { index: 0, seed: 11 },

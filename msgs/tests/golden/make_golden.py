@@ -108,6 +108,7 @@ def main():
         team_size=2,
         substeps=10,
         ticks=600,
+        ticks_per_second=10,
         genomes=f64([0.5, -0.25, 1.0]),
         tasks=[
             T['foraging_msgs/msg/EpisodeTask'](index=0, seed=11),
