@@ -9,3 +9,4 @@ pub mod physics;
 pub mod placement;
 pub mod sensors;
 pub mod slope;
+pub mod worker;

@@ -1,0 +1,648 @@
+//! The evolution node's side of the worker protocol as a pure state machine: jobs
+//! (generations) in, batches out, results in, fitness out. Time is a parameter
+//! (`now`, the time since any fixed start), so every rule is tested without DDS.
+//!
+//! Rules:
+//! * a worker is live while its heartbeats keep coming (within `liveness_timeout`)
+//!   and it has not announced it leaves;
+//! * each live worker holds at most `batches_in_flight` batches; a new batch is
+//!   `threads × episodes_per_thread` episodes of the oldest job;
+//! * a worker that dies or leaves gives its unfinished batches back: they go, as
+//!   they were, to the next worker with room;
+//! * a batch a worker holds while it reports itself idle (its results lost, or
+//!   the batch never arrived) is sent to it again after `resend_after`;
+//! * results are taken once per (batch, index): repeats and strays are ignored;
+//! * a job with work left and no live worker for `discovery_timeout` fails.
+
+use std::collections::{BTreeMap, VecDeque};
+use std::ops::Range;
+use std::time::Duration;
+
+use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
+use sim_node::worker::EvolutionSetting;
+
+use super::error::DistributedError;
+
+/// The timing and sizes of dispatching.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DispatchConfig {
+    /// A worker unheard of for this long is taken for dead.
+    pub liveness_timeout: Duration,
+    /// A job fails after this long without any live worker.
+    pub discovery_timeout: Duration,
+    /// A held batch of an idle worker is sent again after this long.
+    pub resend_after: Duration,
+    /// Episodes per worker thread in a batch.
+    pub episodes_per_thread: u32,
+    /// Batches a worker may hold at once (more than one hides the round trip).
+    pub batches_in_flight: usize,
+}
+
+impl Default for DispatchConfig {
+    fn default() -> Self {
+        Self {
+            liveness_timeout: Duration::from_secs(2),
+            discovery_timeout: Duration::from_secs(30),
+            resend_after: Duration::from_secs(1),
+            episodes_per_thread: 4,
+            batches_in_flight: 2,
+        }
+    }
+}
+
+/// Identifies a submitted job.
+pub type JobId = u64;
+
+#[derive(Debug)]
+struct Job {
+    setting: EvolutionSetting,
+    tasks: Vec<EpisodeTask>,
+    genomes: Vec<Vec<f64>>,
+    batched: usize,
+    fitness: Vec<Option<f64>>,
+    missing: usize,
+    submitted: Duration,
+    failure: Option<DistributedError>,
+}
+
+#[derive(Debug)]
+struct Batch {
+    job: JobId,
+    positions: Range<usize>,
+    holder: Option<String>,
+}
+
+#[derive(Debug)]
+struct Worker {
+    threads: u32,
+    last_heard: Duration,
+    idle_at: Option<Duration>,
+    leaving: bool,
+    /// Held batches and when each was last sent.
+    holding: BTreeMap<u64, Duration>,
+}
+
+/// Hands a generation's episodes to workers and gathers their fitness.
+#[derive(Debug)]
+pub struct Dispatcher {
+    config: DispatchConfig,
+    session: u64,
+    next_batch: u64,
+    next_job: JobId,
+    jobs: BTreeMap<JobId, Job>,
+    batches: BTreeMap<u64, Batch>,
+    returned: VecDeque<u64>,
+    workers: BTreeMap<String, Worker>,
+    last_live: Duration,
+}
+
+impl Dispatcher {
+    /// A dispatcher whose batch ids start at `session << 32`: choose `session`
+    /// unique among the evolution nodes sharing the workers.
+    pub fn new(config: DispatchConfig, session: u32) -> Self {
+        Self {
+            config,
+            session: u64::from(session) << 32,
+            next_batch: 0,
+            next_job: 0,
+            jobs: BTreeMap::new(),
+            batches: BTreeMap::new(),
+            returned: VecDeque::new(),
+            workers: BTreeMap::new(),
+            last_live: Duration::ZERO,
+        }
+    }
+
+    /// Names of the workers currently live.
+    pub fn live_workers(&self) -> Vec<&str> {
+        self.workers.keys().map(String::as_str).collect()
+    }
+
+    /// Adds a job: `tasks[i]` is evaluated with `genomes[i]` in `setting`.
+    pub fn submit(
+        &mut self,
+        setting: EvolutionSetting,
+        tasks: Vec<EpisodeTask>,
+        genomes: Vec<Vec<f64>>,
+        now: Duration,
+    ) -> JobId {
+        debug_assert_eq!(tasks.len(), genomes.len());
+        let id = self.next_job;
+        self.next_job += 1;
+        let n = tasks.len();
+        self.jobs.insert(
+            id,
+            Job {
+                setting,
+                tasks,
+                genomes,
+                batched: 0,
+                fitness: vec![None; n],
+                missing: n,
+                submitted: now,
+                failure: None,
+            },
+        );
+        id
+    }
+
+    /// Takes in a heartbeat.
+    pub fn on_status(&mut self, status: &WorkerStatus, now: Duration) {
+        let worker = self
+            .workers
+            .entry(status.worker.clone())
+            .or_insert_with(|| Worker {
+                threads: 1,
+                last_heard: now,
+                idle_at: None,
+                leaving: false,
+                holding: BTreeMap::new(),
+            });
+        worker.threads = status.threads.max(1);
+        worker.last_heard = now;
+        worker.leaving = status.state == WorkerStatus::STATE_LEAVING;
+        worker.idle_at = (status.state == WorkerStatus::STATE_IDLE).then_some(now);
+    }
+
+    /// Takes in results; repeats, strays and other sessions' results are ignored.
+    pub fn on_results(&mut self, results: &EvaluationResults) {
+        let Some(batch) = self.batches.get(&results.batch_id) else {
+            return;
+        };
+        let job_id = batch.job;
+        let positions = batch.positions.clone();
+        let Some(job) = self.jobs.get_mut(&job_id) else {
+            return;
+        };
+        if !results.error.is_empty() {
+            if job.failure.is_none() {
+                job.failure = Some(DistributedError::WorkerFailed {
+                    worker: results.worker.clone(),
+                    batch_id: results.batch_id,
+                    message: results.error.clone(),
+                });
+            }
+            return;
+        }
+        for (&index, &fitness) in results.indices.iter().zip(&results.fitness) {
+            let Some(position) = positions.clone().find(|&p| job.tasks[p].index == index) else {
+                continue;
+            };
+            if job.fitness[position].is_none() {
+                job.fitness[position] = Some(fitness);
+                job.missing -= 1;
+            }
+        }
+        if positions.clone().all(|p| job.fitness[p].is_some()) {
+            self.release(results.batch_id);
+        }
+    }
+
+    /// The batches to publish now: to workers with room, and again to idle ones.
+    pub fn poll(&mut self, now: Duration) -> Vec<EvaluationBatch> {
+        self.expire(now);
+        let mut out = Vec::new();
+        self.resend(now, &mut out);
+        self.assign(now, &mut out);
+        if !self.workers.is_empty() {
+            self.last_live = now;
+        }
+        self.fail_without_workers(now);
+        out
+    }
+
+    /// The jobs that are done: each one's fitness in its tasks' order, or why it failed.
+    pub fn take_finished(&mut self) -> Vec<(JobId, Result<Vec<f64>, DistributedError>)> {
+        let done: Vec<JobId> = self
+            .jobs
+            .iter()
+            .filter(|(_, job)| job.missing == 0 || job.failure.is_some())
+            .map(|(&id, _)| id)
+            .collect();
+        let mut finished = Vec::with_capacity(done.len());
+        for id in done {
+            let job = self.jobs.remove(&id).expect("listed above");
+            let stale: Vec<u64> = self
+                .batches
+                .iter()
+                .filter(|(_, b)| b.job == id)
+                .map(|(&b, _)| b)
+                .collect();
+            for batch in stale {
+                self.release(batch);
+            }
+            let outcome = match job.failure {
+                Some(error) => Err(error),
+                None => Ok(job.fitness.into_iter().map(|f| f.expect("complete")).collect()),
+            };
+            finished.push((id, outcome));
+        }
+        finished
+    }
+
+    /// Forgets a batch: done, or its job is.
+    fn release(&mut self, batch_id: u64) {
+        if let Some(batch) = self.batches.remove(&batch_id)
+            && let Some(holder) = batch.holder
+            && let Some(worker) = self.workers.get_mut(&holder)
+        {
+            worker.holding.remove(&batch_id);
+        }
+        self.returned.retain(|&b| b != batch_id);
+    }
+
+    /// Drops dead and leaving workers; their batches return to the queue.
+    fn expire(&mut self, now: Duration) {
+        let timeout = self.config.liveness_timeout;
+        let gone: Vec<String> = self
+            .workers
+            .iter()
+            .filter(|(_, w)| w.leaving || now.saturating_sub(w.last_heard) > timeout)
+            .map(|(name, _)| name.clone())
+            .collect();
+        for name in gone {
+            let worker = self.workers.remove(&name).expect("listed above");
+            for batch_id in worker.holding.into_keys() {
+                if let Some(batch) = self.batches.get_mut(&batch_id) {
+                    batch.holder = None;
+                    self.returned.push_back(batch_id);
+                }
+            }
+        }
+    }
+
+    fn resend(&mut self, now: Duration, out: &mut Vec<EvaluationBatch>) {
+        let after = self.config.resend_after;
+        let mut again = Vec::new();
+        for (name, worker) in &mut self.workers {
+            let Some(idle_at) = worker.idle_at else {
+                continue;
+            };
+            for (&batch_id, sent) in &mut worker.holding {
+                if idle_at >= *sent + after {
+                    *sent = now;
+                    again.push((name.clone(), batch_id));
+                }
+            }
+        }
+        for (name, batch_id) in again {
+            out.push(self.message(batch_id, &name));
+        }
+    }
+
+    /// Round-robin over workers with room: returned batches first, then new ones.
+    fn assign(&mut self, now: Duration, out: &mut Vec<EvaluationBatch>) {
+        loop {
+            let mut assigned = false;
+            let names: Vec<String> = self
+                .workers
+                .iter()
+                .filter(|(_, w)| w.holding.len() < self.config.batches_in_flight)
+                .map(|(name, _)| name.clone())
+                .collect();
+            for name in names {
+                let threads = self.workers[&name].threads;
+                let Some(batch_id) = self.next_batch_for(threads) else {
+                    return;
+                };
+                self.batches.get_mut(&batch_id).expect("exists").holder = Some(name.clone());
+                let worker = self.workers.get_mut(&name).expect("exists");
+                worker.holding.insert(batch_id, now);
+                worker.idle_at = None;
+                out.push(self.message(batch_id, &name));
+                assigned = true;
+            }
+            if !assigned {
+                return;
+            }
+        }
+    }
+
+    fn next_batch_for(&mut self, threads: u32) -> Option<u64> {
+        if let Some(batch_id) = self.returned.pop_front() {
+            return Some(batch_id);
+        }
+        let size = (threads * self.config.episodes_per_thread).max(1) as usize;
+        let (&job_id, job) = self
+            .jobs
+            .iter_mut()
+            .find(|(_, j)| j.batched < j.tasks.len() && j.failure.is_none())?;
+        let start = job.batched;
+        let end = (start + size).min(job.tasks.len());
+        job.batched = end;
+        let batch_id = self.session | self.next_batch;
+        self.next_batch += 1;
+        self.batches.insert(
+            batch_id,
+            Batch {
+                job: job_id,
+                positions: start..end,
+                holder: None,
+            },
+        );
+        Some(batch_id)
+    }
+
+    fn message(&self, batch_id: u64, worker: &str) -> EvaluationBatch {
+        let batch = &self.batches[&batch_id];
+        let job = &self.jobs[&batch.job];
+        let mut message = EvaluationBatch {
+            worker: worker.to_owned(),
+            batch_id,
+            genomes: job.genomes[batch.positions.clone()].concat(),
+            tasks: job.tasks[batch.positions.clone()].to_vec(),
+            ..EvaluationBatch::default()
+        };
+        job.setting.write_into(&mut message);
+        message
+    }
+
+    fn fail_without_workers(&mut self, now: Duration) {
+        if !self.workers.is_empty() {
+            return;
+        }
+        let timeout = self.config.discovery_timeout;
+        let last_live = self.last_live;
+        for job in self.jobs.values_mut() {
+            let since = job.submitted.max(last_live);
+            if job.failure.is_none() && job.missing > 0 && now.saturating_sub(since) >= timeout {
+                job.failure = Some(DistributedError::NoWorkers { waited: timeout });
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use controller_node::Behaviour;
+    use proptest::prelude::*;
+
+    const SETTING: EvolutionSetting = EvolutionSetting {
+        behaviour: Behaviour::Generalist,
+        team_size: 2,
+        substeps: 10,
+        ticks: 600,
+        ticks_per_second: 10,
+    };
+
+    fn ms(t: u64) -> Duration {
+        Duration::from_millis(t)
+    }
+
+    fn config() -> DispatchConfig {
+        DispatchConfig {
+            liveness_timeout: ms(1000),
+            discovery_timeout: ms(5000),
+            resend_after: ms(500),
+            episodes_per_thread: 2,
+            batches_in_flight: 1,
+        }
+    }
+
+    /// A job of `n` individuals, index i with seed 100 + i and genome [i].
+    fn submit(d: &mut Dispatcher, n: u32, now: Duration) -> JobId {
+        let tasks = (0..n)
+            .map(|index| EpisodeTask {
+                index,
+                seed: 100 + u64::from(index),
+            })
+            .collect();
+        let genomes = (0..n).map(|i| vec![f64::from(i)]).collect();
+        d.submit(SETTING, tasks, genomes, now)
+    }
+
+    fn status(worker: &str, state: u8, threads: u32) -> WorkerStatus {
+        WorkerStatus {
+            worker: worker.into(),
+            state,
+            batch_id: 0,
+            threads,
+        }
+    }
+
+    /// What a worker would answer: fitness = 10 × the genome's one gene.
+    fn answer(batch: &EvaluationBatch) -> EvaluationResults {
+        EvaluationResults {
+            worker: batch.worker.clone(),
+            batch_id: batch.batch_id,
+            indices: batch.tasks.iter().map(|t| t.index).collect(),
+            fitness: batch.genomes.iter().map(|g| 10.0 * g).collect(),
+            error: String::new(),
+        }
+    }
+
+    #[test]
+    fn batches_are_cut_by_threads_and_fitness_comes_back_in_order() {
+        let mut d = Dispatcher::new(config(), 7);
+        let job = submit(&mut d, 5, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 2), ms(0));
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        // a: 2 threads × 2 episodes = tasks 0..4; b: 1 × 2 = tasks 4..5 (one left).
+        assert_eq!(sent.len(), 2);
+        assert_eq!((sent[0].worker.as_str(), sent[0].tasks.len()), ("a", 4));
+        assert_eq!((sent[1].worker.as_str(), sent[1].tasks.len()), ("b", 1));
+        assert_eq!(sent[0].batch_id, 7 << 32);
+        assert_eq!(sent[1].tasks[0], EpisodeTask { index: 4, seed: 104 });
+        assert_eq!(sent[0].genomes, vec![0.0, 1.0, 2.0, 3.0]);
+        assert_eq!((sent[0].behaviour.as_str(), sent[0].ticks), ("generalist", 600));
+        // Results in reverse order of sending still land by index.
+        d.on_results(&answer(&sent[1]));
+        assert!(d.take_finished().is_empty());
+        d.on_results(&answer(&sent[0]));
+        let finished = d.take_finished();
+        assert_eq!(finished.len(), 1);
+        assert_eq!(finished[0].0, job);
+        assert_eq!(
+            finished[0].1.as_ref().unwrap(),
+            &vec![0.0, 10.0, 20.0, 30.0, 40.0]
+        );
+    }
+
+    #[test]
+    fn a_worker_holds_at_most_its_batches_in_flight() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 6, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let first = d.poll(ms(0));
+        assert_eq!(first.len(), 1);
+        assert!(d.poll(ms(10)).is_empty());
+        d.on_results(&answer(&first[0]));
+        let second = d.poll(ms(20));
+        assert_eq!(second.len(), 1);
+        assert_eq!(second[0].tasks[0].index, 2);
+    }
+
+    #[test]
+    fn a_dead_workers_batch_goes_whole_to_another_and_counts_once() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 4, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        let (to_a, to_b) = (&sent[0], &sent[1]);
+        d.on_results(&answer(to_b));
+        // b stays alive; a falls silent and is dead after 1 s.
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(900));
+        assert!(d.poll(ms(900)).is_empty());
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(1100));
+        let again = d.poll(ms(1100));
+        assert_eq!(again.len(), 1);
+        assert_eq!(again[0].worker, "b");
+        assert_eq!(again[0].batch_id, to_a.batch_id);
+        assert_eq!(again[0].tasks, to_a.tasks);
+        assert_eq!(d.live_workers(), vec!["b"]);
+        // a's late results and b's both arrive: each index counts once.
+        d.on_results(&answer(to_a));
+        let mut twice = answer(&again[0]);
+        twice.fitness = vec![-1.0; 2];
+        d.on_results(&twice);
+        let finished = d.take_finished();
+        assert_eq!(finished[0].1.as_ref().unwrap(), &vec![0.0, 10.0, 20.0, 30.0]);
+    }
+
+    #[test]
+    fn a_leaving_worker_gives_its_batch_back_at_once() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_LEAVING, 1), ms(10));
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(10));
+        let again = d.poll(ms(10));
+        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("b", sent[0].batch_id));
+    }
+
+    #[test]
+    fn an_idle_worker_gets_its_held_batch_again_after_the_resend_delay() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(100));
+        // Idle 300 ms after sending: too soon. Busy later: fine. Idle 600 ms after: resend.
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(400));
+        assert!(d.poll(ms(400)).is_empty());
+        d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(550));
+        assert!(d.poll(ms(650)).is_empty());
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(700));
+        let again = d.poll(ms(700));
+        assert_eq!(again, sent);
+        // The next resend waits another 500 ms from this one.
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(900));
+        assert!(d.poll(ms(900)).is_empty());
+    }
+
+    #[test]
+    fn no_worker_within_the_discovery_timeout_fails_the_job() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(1000));
+        assert!(d.poll(ms(5999)).is_empty());
+        assert!(d.take_finished().is_empty());
+        d.poll(ms(6000));
+        let finished = d.take_finished();
+        assert_eq!(
+            finished[0].1,
+            Err(DistributedError::NoWorkers { waited: ms(5000) })
+        );
+    }
+
+    #[test]
+    fn losing_the_last_worker_starts_the_discovery_timeout() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.poll(ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(4000));
+        d.poll(ms(4000));
+        // a dies after 4 s; the job fails 5 s after the last poll that saw it live.
+        d.poll(ms(5100));
+        d.poll(ms(8999));
+        assert!(d.take_finished().is_empty());
+        d.poll(ms(9000));
+        assert!(matches!(
+            d.take_finished()[0].1,
+            Err(DistributedError::NoWorkers { .. })
+        ));
+    }
+
+    #[test]
+    fn a_workers_error_fails_the_job_with_its_reason() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        d.on_results(&EvaluationResults {
+            worker: "a".into(),
+            batch_id: sent[0].batch_id,
+            error: "bad genome".into(),
+            ..EvaluationResults::default()
+        });
+        match &d.take_finished()[0].1 {
+            Err(DistributedError::WorkerFailed { worker, message, .. }) => {
+                assert_eq!((worker.as_str(), message.as_str()), ("a", "bad genome"));
+            }
+            other => panic!("expected a worker failure, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn results_of_unknown_batches_are_ignored() {
+        let mut d = Dispatcher::new(config(), 1);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        let mut stray = answer(&sent[0]);
+        stray.batch_id = 2 << 32; // another session's batch
+        d.on_results(&stray);
+        assert!(d.take_finished().is_empty());
+    }
+
+    proptest! {
+        /// Whatever the workers, deaths, duplicates and order of delivery, a job's
+        /// fitness is every task's own, once.
+        #[test]
+        fn any_schedule_gives_every_fitness_once(
+            n in 1u32..40,
+            threads in prop::collection::vec(1u32..4, 1..4),
+            events in prop::collection::vec((0usize..4, any::<bool>(), any::<bool>()), 1..200),
+        ) {
+            let mut d = Dispatcher::new(DispatchConfig { batches_in_flight: 2, ..config() }, 3);
+            submit(&mut d, n, ms(0));
+            let mut now = 0;
+            let mut in_flight: Vec<EvaluationBatch> = Vec::new();
+            let mut dead = vec![false; threads.len()];
+            let mut outcome = None;
+            let mut step = 0;
+            while outcome.is_none() {
+                let (pick, deliver, kill) = events[step % events.len()];
+                step += 1;
+                now += 100;
+                for (w, &t) in threads.iter().enumerate() {
+                    // The last worker never dies, so the job can always finish.
+                    if kill && pick == w && w + 1 < threads.len() {
+                        dead[w] = true;
+                    }
+                    if !dead[w] {
+                        d.on_status(&status(&format!("w{w}"), WorkerStatus::STATE_BUSY, t), ms(now));
+                    }
+                }
+                in_flight.extend(d.poll(ms(now)));
+                if !in_flight.is_empty() {
+                    let batch = in_flight.remove(pick % in_flight.len());
+                    let alive = !dead[batch.worker[1..].parse::<usize>().unwrap()];
+                    if alive && (deliver || step % 5 == 0) {
+                        d.on_results(&answer(&batch));
+                        d.on_results(&answer(&batch));
+                    } else if alive {
+                        in_flight.push(batch);
+                    }
+                }
+                outcome = d.take_finished().pop();
+                prop_assert!(step < 10_000, "no progress");
+            }
+            let expected: Vec<f64> = (0..n).map(|i| 10.0 * f64::from(i)).collect();
+            prop_assert_eq!(outcome.unwrap().1.unwrap(), expected);
+        }
+    }
+}

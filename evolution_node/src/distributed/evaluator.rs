@@ -1,0 +1,248 @@
+//! [`WorkerPool`]: one DDS participant on a thread of its own that runs the
+//! [`Dispatcher`]; [`DdsEvaluator`]: a run's [`Evaluator`] on top of it.
+
+use std::sync::{Arc, mpsc};
+use std::thread::{self, JoinHandle};
+use std::time::{Duration, Instant};
+
+use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
+use msgs::ros::{RosArgs, RosNode};
+use sim_node::worker::EvolutionSetting;
+use sim_node::worker::protocol::{
+    BATCHES_TOPIC, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
+};
+use tokio::sync::mpsc as async_mpsc;
+
+use super::dispatcher::{DispatchConfig, Dispatcher, JobId};
+use super::error::DistributedError;
+use crate::ea::{EvaluationError, EvaluationRequest, Evaluator};
+
+/// How often the dispatcher looks at the clock when no message comes.
+const POLL_PERIOD: Duration = Duration::from_millis(20);
+
+/// How to reach the workers.
+#[derive(Debug, Clone)]
+pub struct WorkerPoolOptions {
+    /// DDS domain; `None`: `ROS_DOMAIN_ID` (default 0).
+    pub domain_id: Option<u16>,
+    /// Name of the evolution node's ROS node.
+    pub node_name: String,
+    /// Timing and batch sizes.
+    pub dispatch: DispatchConfig,
+}
+
+impl Default for WorkerPoolOptions {
+    fn default() -> Self {
+        Self {
+            domain_id: None,
+            node_name: "evolution_node".into(),
+            dispatch: DispatchConfig::default(),
+        }
+    }
+}
+
+type Reply = mpsc::Sender<Result<Vec<f64>, DistributedError>>;
+
+struct Job {
+    setting: EvolutionSetting,
+    tasks: Vec<EpisodeTask>,
+    genomes: Vec<Vec<f64>>,
+    reply: Reply,
+}
+
+/// The DDS thread and the way to it; dropping the last handle stops the thread,
+/// which disposes of the participant (peers see the node leave).
+struct Connection {
+    jobs: Option<async_mpsc::UnboundedSender<Job>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Drop for Connection {
+    fn drop(&mut self) {
+        self.jobs = None;
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+/// The `sim_node` workers on a DDS domain, reached through one participant on a
+/// thread of its own. Any number of [`DdsEvaluator`]s (runs evaluated at the same
+/// time) share it; the participant leaves when the pool and its evaluators are
+/// all dropped.
+#[derive(Clone)]
+pub struct WorkerPool {
+    connection: Arc<Connection>,
+}
+
+impl WorkerPool {
+    /// Joins the DDS domain and starts dispatching (workers are found as they
+    /// announce themselves; none need be there yet).
+    pub fn connect(options: WorkerPoolOptions) -> Result<WorkerPool, DistributedError> {
+        let (jobs, incoming) = async_mpsc::unbounded_channel();
+        let (ready, started) = mpsc::channel();
+        let thread = thread::Builder::new()
+            .name("dds-evaluator".into())
+            .spawn(move || dispatch_thread(options, incoming, ready))
+            .map_err(|e| DistributedError::Dds(format!("cannot start the DDS thread: {e}")))?;
+        let connection = Connection {
+            jobs: Some(jobs),
+            thread: Some(thread),
+        };
+        started.recv().map_err(|_| DistributedError::Stopped)??;
+        Ok(WorkerPool {
+            connection: Arc::new(connection),
+        })
+    }
+
+    /// The evaluator of a run whose episodes are all simulated in `setting`.
+    pub fn evaluator(&self, setting: EvolutionSetting) -> DdsEvaluator {
+        DdsEvaluator {
+            connection: Arc::clone(&self.connection),
+            setting,
+        }
+    }
+}
+
+/// Evaluates a run's generations on the workers of a [`WorkerPool`]; the fitness
+/// equals the in-process evaluator's, whichever workers ran which episodes.
+#[derive(Clone)]
+pub struct DdsEvaluator {
+    connection: Arc<Connection>,
+    setting: EvolutionSetting,
+}
+
+impl DdsEvaluator {
+    /// The setting every episode is simulated in.
+    pub fn setting(&self) -> &EvolutionSetting {
+        &self.setting
+    }
+}
+
+impl Evaluator for DdsEvaluator {
+    fn evaluate(&self, requests: &[EvaluationRequest<'_>]) -> Result<Vec<f64>, EvaluationError> {
+        let backend = |e: DistributedError| EvaluationError::Backend(Box::new(e));
+        if let Some(first) = requests.first()
+            && let Some(odd) = requests.iter().find(|r| r.genome.len() != first.genome.len())
+        {
+            return Err(backend(DistributedError::GenomeLength {
+                index: odd.index,
+                expected: first.genome.len(),
+                got: odd.genome.len(),
+            }));
+        }
+        let (reply, answer) = mpsc::channel();
+        let job = Job {
+            setting: self.setting,
+            tasks: requests
+                .iter()
+                .map(|r| EpisodeTask {
+                    index: r.index,
+                    seed: r.seed,
+                })
+                .collect(),
+            genomes: requests.iter().map(|r| r.genome.to_vec()).collect(),
+            reply,
+        };
+        let jobs = self.connection.jobs.as_ref().expect("set until dropped");
+        jobs.send(job).map_err(|_| backend(DistributedError::Stopped))?;
+        answer
+            .recv()
+            .map_err(|_| backend(DistributedError::Stopped))?
+            .map_err(backend)
+    }
+}
+
+/// A batch-id prefix unlikely to be another evolution node's.
+fn session_id() -> u32 {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.subsec_nanos() ^ (d.as_secs() as u32))
+        .unwrap_or(0);
+    nanos.rotate_left(16) ^ std::process::id()
+}
+
+fn dispatch_thread(
+    options: WorkerPoolOptions,
+    incoming: async_mpsc::UnboundedReceiver<Job>,
+    ready: mpsc::Sender<Result<(), DistributedError>>,
+) {
+    let dds = |e: &dyn std::fmt::Display| DistributedError::Dds(e.to_string());
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(runtime) => runtime,
+        Err(e) => {
+            let _ = ready.send(Err(dds(&e)));
+            return;
+        }
+    };
+    let node = match options.domain_id {
+        Some(domain) => RosNode::on_domain(domain, &options.node_name, "/", &RosArgs::default()),
+        None => RosNode::new(&options.node_name, "/", &RosArgs::default()),
+    };
+    let mut node = match node {
+        Ok(node) => node,
+        Err(e) => {
+            let _ = ready.send(Err(dds(&e)));
+            return;
+        }
+    };
+    let endpoints = (|| {
+        runtime.spawn(node.spinner()?);
+        Ok::<_, msgs::ros::RosError>((
+            node.publisher::<EvaluationBatch>(BATCHES_TOPIC, &work_qos())?,
+            node.subscription::<WorkerStatus>(WORKERS_TOPIC, &heartbeat_qos())?,
+            node.subscription::<EvaluationResults>(RESULTS_TOPIC, &work_qos())?,
+        ))
+    })();
+    let (batches, statuses, results) = match endpoints {
+        Ok(endpoints) => endpoints,
+        Err(e) => {
+            let _ = ready.send(Err(dds(&e)));
+            return;
+        }
+    };
+    let _ = ready.send(Ok(()));
+    let mut dispatcher = Dispatcher::new(options.dispatch, session_id());
+    runtime.block_on(async {
+        let mut incoming = incoming;
+        let mut replies: std::collections::BTreeMap<JobId, Reply> = Default::default();
+        let start = Instant::now();
+        let mut ticker = tokio::time::interval(POLL_PERIOD);
+        ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        loop {
+            tokio::select! {
+                job = incoming.recv() => match job {
+                    Some(job) => {
+                        let id = dispatcher.submit(job.setting, job.tasks, job.genomes, start.elapsed());
+                        replies.insert(id, job.reply);
+                    }
+                    None => break,
+                },
+                Ok((status, _)) = statuses.async_take() => {
+                    dispatcher.on_status(&status, start.elapsed());
+                }
+                Ok((done, _)) = results.async_take() => dispatcher.on_results(&done),
+                _ = ticker.tick() => {}
+            }
+            for batch in dispatcher.poll(start.elapsed()) {
+                if let Err(e) = batches.publish(batch) {
+                    let error = DistributedError::Dds(format!("publishing a batch: {e:?}"));
+                    for (_, reply) in std::mem::take(&mut replies) {
+                        let _ = reply.send(Err(error.clone()));
+                    }
+                }
+            }
+            for (id, outcome) in dispatcher.take_finished() {
+                if let Some(reply) = replies.remove(&id) {
+                    let _ = reply.send(outcome);
+                }
+            }
+        }
+    });
+    drop(runtime);
+    drop((batches, statuses, results));
+    drop(node);
+}

@@ -1,0 +1,18 @@
+//! Evolution over DDS: a generation's episodes handed in batches to any number of
+//! `sim_node` workers (`sim_node --worker`, see `sim_node::worker`), which may
+//! join, leave or die at any time; the fitness, and so the run's log, equals the
+//! in-process evaluator's, as each episode's seed is fixed by its identity.
+//!
+//! [`Dispatcher`] holds the protocol's rules and is tested without DDS;
+//! [`WorkerPool`] runs it on one DDS participant; [`DdsEvaluator`] is a run's
+//! [`Evaluator`](crate::ea::Evaluator).
+
+mod dispatcher;
+mod error;
+mod evaluator;
+mod setting;
+
+pub use dispatcher::{DispatchConfig, Dispatcher, JobId};
+pub use error::DistributedError;
+pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};
+pub use setting::{dds_evaluator, evolution_setting};

@@ -1,0 +1,158 @@
+//! The worker's ROS 2 node: heartbeats, batches in, results out, with the episodes
+//! computed on a thread of their own so the heartbeat never waits for them.
+
+use std::sync::mpsc;
+use std::thread;
+
+use anyhow::Context as _;
+use msgs::foraging_msgs::{EvaluationBatch, EvaluationResults, WorkerStatus};
+use msgs::ros::{LogLevel, RosArgs, RosNode, shutdown_signal};
+use tokio::sync::mpsc as async_mpsc;
+
+use super::evaluate::evaluate_batch;
+use super::protocol::{
+    BATCHES_TOPIC, HEARTBEAT_PERIOD, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
+};
+use super::queue::{Arrival, BatchQueue};
+
+/// How a worker runs.
+#[derive(Debug, Clone)]
+pub struct WorkerOptions {
+    /// The worker's name, unique among the workers of one evolution (batches are
+    /// addressed by it); also its ROS node name unless `-r __node:=` renames it.
+    pub name: String,
+    /// Episodes evaluated in parallel (threads of its rayon pool).
+    pub threads: usize,
+    /// The `--ros-args` section of the command line.
+    pub ros_args: RosArgs,
+}
+
+/// A name unique on this machine and, with the host name, across machines:
+/// `sim_worker_<host>_<pid>`, in the characters ROS names allow.
+pub fn default_worker_name() -> String {
+    let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap_or_default();
+    let host: String = host
+        .trim()
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' })
+        .collect();
+    format!("sim_worker_{host}_{}", std::process::id())
+}
+
+/// Runs a worker until SIGINT or SIGTERM, then announces that it leaves.
+pub fn run_worker(options: WorkerOptions) -> anyhow::Result<()> {
+    let threads = options.threads.max(1);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("episodes-{i}"))
+        .build()
+        .context("cannot start the episode threads")?;
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .context("cannot start the async runtime")?;
+    let mut node = RosNode::new(&options.name, "/", &options.ros_args)?;
+    runtime.spawn(node.spinner()?);
+
+    // Episodes run on their own thread: batches go there, results come back.
+    let (to_compute, batches) = mpsc::channel::<EvaluationBatch>();
+    let (computed, mut results) = async_mpsc::unbounded_channel::<EvaluationResults>();
+    let name = options.name.clone();
+    let compute = thread::Builder::new()
+        .name("batches".into())
+        .spawn(move || {
+            for batch in batches {
+                let outcome = pool.install(|| evaluate_batch(&batch, &name));
+                if computed.send(outcome).is_err() {
+                    break;
+                }
+            }
+        })
+        .context("cannot start the batch thread")?;
+
+    let outcome = runtime.block_on(serve(
+        &mut node,
+        &options.name,
+        threads as u32,
+        &to_compute,
+        &mut results,
+    ));
+    drop(to_compute);
+    drop(runtime);
+    // An episode still running ends with the process; don't wait for it.
+    drop(compute);
+    drop(node);
+    outcome
+}
+
+/// The node loop: answers batches and heartbeats until a shutdown signal.
+async fn serve(
+    node: &mut RosNode,
+    name: &str,
+    threads: u32,
+    to_compute: &mpsc::Sender<EvaluationBatch>,
+    results: &mut async_mpsc::UnboundedReceiver<EvaluationResults>,
+) -> anyhow::Result<()> {
+    let heartbeats = node.publisher::<WorkerStatus>(WORKERS_TOPIC, &heartbeat_qos())?;
+    let results_out = node.publisher::<EvaluationResults>(RESULTS_TOPIC, &work_qos())?;
+    let batches_in = node.subscription::<EvaluationBatch>(BATCHES_TOPIC, &work_qos())?;
+    let mut queue = BatchQueue::new(name);
+    let mut ticker = tokio::time::interval(HEARTBEAT_PERIOD);
+    ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let shutdown = shutdown_signal();
+    tokio::pin!(shutdown);
+    node.log(
+        LogLevel::Info,
+        &format!("worker {name} ready with {threads} threads"),
+    );
+    loop {
+        tokio::select! {
+            signal = &mut shutdown => {
+                signal.context("cannot wait for signals")?;
+                break;
+            }
+            _ = ticker.tick() => {
+                publish(&heartbeats, queue.status(threads), "heartbeat")?;
+            }
+            received = batches_in.async_take() => {
+                let (batch, _) = received.map_err(|e| anyhow::anyhow!("reading batches: {e:?}"))?;
+                match queue.receive(batch) {
+                    Arrival::AlreadyFinished(done) => publish(&results_out, done, "results")?,
+                    Arrival::Queued | Arrival::NotMine | Arrival::AlreadyHeld => {}
+                }
+            }
+            Some(done) = results.recv() => {
+                queue.finish(&done);
+                if !done.error.is_empty() {
+                    node.log(LogLevel::Error, &format!("batch {}: {}", done.batch_id, done.error));
+                }
+                publish(&results_out, done, "results")?;
+            }
+        }
+        if let Some(batch) = queue.start_next() {
+            node.log(
+                LogLevel::Debug,
+                &format!("batch {}: {} episodes", batch.batch_id, batch.tasks.len()),
+            );
+            publish(&heartbeats, queue.status(threads), "heartbeat")?;
+            to_compute
+                .send(batch)
+                .context("the batch thread has stopped")?;
+        }
+    }
+    let mut leaving = queue.status(threads);
+    leaving.state = WorkerStatus::STATE_LEAVING;
+    publish(&heartbeats, leaving, "heartbeat")?;
+    node.log(LogLevel::Info, &format!("worker {name} leaves"));
+    Ok(())
+}
+
+fn publish<T: msgs::ros::ros2_client::Message + std::fmt::Debug>(
+    publisher: &msgs::ros::ros2_client::Publisher<T>,
+    message: T,
+    what: &str,
+) -> anyhow::Result<()> {
+    publisher
+        .publish(message)
+        .map_err(|e| anyhow::anyhow!("publishing {what}: {e:?}"))
+}
