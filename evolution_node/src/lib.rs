@@ -2,6 +2,10 @@
 #![deny(missing_docs)]
 pub mod distributed;
 pub mod ea;
+pub mod evaluation;
 pub mod experiment;
 pub mod figures;
+pub mod pipeline;
+pub mod runlog;
+pub mod runner;
 pub mod statistics;

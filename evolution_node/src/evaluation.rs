@@ -1,0 +1,249 @@
+//! Who runs a generation's episodes: the in-process evaluator (the real simulator on
+//! the current rayon pool) and the one place that picks an evaluator for a run.
+
+use std::fmt;
+use std::str::FromStr;
+
+use controller_node::{GenomeError, Network};
+use sim_node::episode::{EpisodeError, Scenario, ScenarioError, run_episode};
+use thiserror::Error;
+
+use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
+use crate::experiment::{Experiment, Simulation};
+
+/// The scenario a run's individuals are evaluated in: the behaviour's areas (SPEC §7),
+/// S* robots sharing the genome, the experiment's episode length, tick and sub-steps.
+pub fn evolution_scenario(simulation: &Simulation, identity: &RunIdentity) -> Scenario {
+    let mut scenario = Scenario::for_behaviour(identity.behaviour, identity.team_size as usize)
+        .with_substeps(simulation.substeps_per_tick);
+    scenario.ticks = simulation.episode_ticks();
+    scenario.physics.tick_seconds = 1.0 / f64::from(simulation.ticks_per_second);
+    scenario
+}
+
+/// Why one in-process episode failed.
+#[derive(Debug, Error)]
+pub enum EpisodeFailure {
+    /// The genes do not make a network (wrong length, not finite).
+    #[error("the genome is not a controller")]
+    Genome(#[from] GenomeError),
+    /// The simulator refused or failed the episode.
+    #[error("the simulation failed")]
+    Simulation(#[from] EpisodeError),
+}
+
+/// Evaluates a generation in this process: every individual's episode with the real
+/// simulator, in parallel on the current rayon pool. The fitness is the episode's
+/// deliveries to the scenario's goal area (SPEC §7).
+#[derive(Debug, Clone)]
+pub struct InProcessEvaluator {
+    scenario: Scenario,
+}
+
+impl InProcessEvaluator {
+    /// An evaluator of episodes of `scenario`, which must be simulable.
+    pub fn new(scenario: Scenario) -> Result<Self, ScenarioError> {
+        scenario.validate()?;
+        Ok(Self { scenario })
+    }
+
+    /// The scenario every episode runs.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// One episode: the network is built once from the genome and shared by the team.
+    fn episode(&self, request: &EvaluationRequest<'_>) -> Result<f64, EpisodeFailure> {
+        let network = Network::from_genes(request.genome)?;
+        let team = vec![&network; self.scenario.robots];
+        let result = run_episode(&self.scenario, request.seed, &team)?;
+        Ok(f64::from(result.deliveries))
+    }
+}
+
+impl Evaluator for InProcessEvaluator {
+    fn evaluate(&self, requests: &[EvaluationRequest<'_>]) -> Result<Vec<f64>, EvaluationError> {
+        ParallelEvaluator::new(|request: &EvaluationRequest<'_>| self.episode(request))
+            .evaluate(requests)
+    }
+}
+
+/// Where the episodes of an evolutionary run are simulated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Workers {
+    /// Threads of this process (the default).
+    #[default]
+    InProcess,
+    /// `sim_node` workers over DDS.
+    Dds,
+}
+
+impl Workers {
+    /// The name used on the command line.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::InProcess => "in-process",
+            Self::Dds => "dds",
+        }
+    }
+}
+
+impl fmt::Display for Workers {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A string that names no kind of workers.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("unknown workers {0:?}: expected in-process or dds")]
+pub struct ParseWorkersError(String);
+
+impl FromStr for Workers {
+    type Err = ParseWorkersError;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        match text {
+            "in-process" => Ok(Self::InProcess),
+            "dds" => Ok(Self::Dds),
+            other => Err(ParseWorkersError(other.to_owned())),
+        }
+    }
+}
+
+/// Why no evaluator could be set up for a run.
+#[derive(Debug, Error)]
+pub enum EvaluatorSetupError {
+    /// The run's scenario cannot be simulated.
+    #[error("the run's scenario cannot be simulated")]
+    Scenario(#[from] ScenarioError),
+    /// The chosen workers are not part of this build.
+    #[error("{0} workers are not available in this build yet; use --workers in-process")]
+    Unavailable(Workers),
+}
+
+/// The evaluator of the run `identity` of `experiment` on `workers`: the one place
+/// where the kind of workers is chosen.
+pub fn evaluator_for(
+    workers: Workers,
+    experiment: &Experiment,
+    identity: &RunIdentity,
+) -> Result<Box<dyn Evaluator + Send + Sync>, EvaluatorSetupError> {
+    match workers {
+        Workers::InProcess => Ok(Box::new(InProcessEvaluator::new(evolution_scenario(
+            experiment.simulation(),
+            identity,
+        ))?)),
+        Workers::Dds => Err(EvaluatorSetupError::Unavailable(workers)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use controller_node::Behaviour;
+    use sim_node::arena::Area;
+
+    fn identity(behaviour: Behaviour, team_size: u32) -> RunIdentity {
+        RunIdentity {
+            experiment_seed: 3,
+            behaviour,
+            team_size,
+            run: 0,
+        }
+    }
+
+    fn short() -> Simulation {
+        Simulation {
+            substeps_per_tick: 2,
+            episode_seconds: 3,
+            ticks_per_second: 10,
+        }
+    }
+
+    #[test]
+    fn scenario_follows_the_behaviour_and_the_simulation() {
+        // 3 s at 10 ticks/s = 30 ticks of 0.1 s; the collector's objects go cache → target.
+        let scenario = evolution_scenario(&short(), &identity(Behaviour::Collector, 3));
+        assert_eq!(scenario.robots, 3);
+        assert_eq!(scenario.ticks, 30);
+        assert_eq!(scenario.physics.substeps, 2);
+        assert_eq!(scenario.physics.tick_seconds, 0.1);
+        assert_eq!(
+            (scenario.initial_area, scenario.goal_area),
+            (Area::Cache, Area::Target)
+        );
+    }
+
+    #[test]
+    fn fitness_is_the_episodes_deliveries_whatever_the_order() {
+        let scenario = evolution_scenario(&short(), &identity(Behaviour::Dropper, 2));
+        let evaluator = InProcessEvaluator::new(scenario).unwrap();
+        let genomes: Vec<Vec<f64>> = (0..4)
+            .map(|i| {
+                (0..506)
+                    .map(|g| ((g * 7 + i * 13) % 17) as f64 / 8.0 - 1.0)
+                    .collect()
+            })
+            .collect();
+        let requests: Vec<EvaluationRequest> = genomes
+            .iter()
+            .enumerate()
+            .map(|(i, genome)| EvaluationRequest {
+                index: i as u32,
+                seed: 100 + i as u64,
+                genome,
+            })
+            .collect();
+        let fitness = evaluator.evaluate(&requests).unwrap();
+        for (request, value) in requests.iter().zip(&fitness) {
+            let network = Network::from_genes(request.genome).unwrap();
+            let alone = run_episode(&scenario, request.seed, &[&network, &network]).unwrap();
+            assert_eq!(*value, f64::from(alone.deliveries));
+        }
+        let mut reversed = requests.clone();
+        reversed.reverse();
+        let mut back = evaluator.evaluate(&reversed).unwrap();
+        back.reverse();
+        assert_eq!(back, fitness);
+    }
+
+    #[test]
+    fn a_short_genome_is_an_episode_error_of_that_individual() {
+        let evaluator = InProcessEvaluator::new(evolution_scenario(
+            &short(),
+            &identity(Behaviour::Generalist, 1),
+        ))
+        .unwrap();
+        let genome = vec![0.0; 10];
+        let requests = [EvaluationRequest {
+            index: 4,
+            seed: 1,
+            genome: &genome,
+        }];
+        match evaluator.evaluate(&requests) {
+            Err(EvaluationError::Episode { index: 4, .. }) => {}
+            other => panic!("expected an episode error of individual 4, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn dds_workers_are_refused_clearly() {
+        let experiment = Experiment::from_toml_str(
+            "name = \"t\"\nseed = 1\noutput_dir = \"o\"\nruns = 1\n[behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n",
+            &[],
+        )
+        .unwrap();
+        let id = identity(Behaviour::Dropper, 1);
+        assert!(evaluator_for(Workers::InProcess, &experiment, &id).is_ok());
+        let error = evaluator_for(Workers::Dds, &experiment, &id).err().unwrap();
+        assert!(
+            error
+                .to_string()
+                .contains("not available in this build yet")
+        );
+        assert_eq!("dds".parse::<Workers>(), Ok(Workers::Dds));
+        assert_eq!("in-process".parse::<Workers>(), Ok(Workers::InProcess));
+        assert!("grid".parse::<Workers>().is_err());
+    }
+}

@@ -1,0 +1,111 @@
+//! What follows evolution in `evolution_node run`: post-evaluate, analyse, draw,
+//! report (SPEC §9), from the runs on disk.
+
+use std::io::{self, Write};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use thiserror::Error;
+
+use crate::experiment::Experiment;
+use crate::postevaluation::{
+    DiskArchive, PostEvaluationError, RunArchive, post_evaluate, read_trials, write_trials,
+};
+use crate::report::{OutputPaths, ReportError, write_report};
+
+/// Why the pipeline after evolution stopped.
+#[derive(Debug, Error)]
+pub enum PipelineError {
+    /// Post-evaluation, statistics, figures or report failed.
+    #[error(transparent)]
+    Report(#[from] ReportError),
+    /// Saying where the results are failed.
+    #[error("cannot print where the results are")]
+    Print(#[source] io::Error),
+}
+
+/// Called by `evolution_node run` once every evolutionary run of `experiment` is
+/// finished: post-evaluates the runs on disk (with a progress bar on stderr), writes
+/// the trial table, statistics, figures and report, and prints where they are to `out`.
+pub fn after_evolution(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
+    let archive = DiskArchive::new(experiment);
+    let progress = trial_progress_bar();
+    let paths = post_evaluate_and_report(experiment, &archive, &progress)?;
+    print_paths(experiment, &paths, out).map_err(PipelineError::Print)
+}
+
+/// `evolution_node report`: the statistics, figures and report again from the trial
+/// table and runs on disk, without re-running the trials; prints where they are.
+pub fn report_again(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
+    let archive = DiskArchive::new(experiment);
+    let paths = report_from_trial_table(experiment, &archive)?;
+    print_paths(experiment, &paths, out).map_err(PipelineError::Print)
+}
+
+/// A bar counting trials, drawn on stderr (hidden when stderr is not a terminal).
+fn trial_progress_bar() -> ProgressBar {
+    let bar = ProgressBar::new(0);
+    if let Ok(style) =
+        ProgressStyle::with_template("post-evaluation {bar:40} {pos}/{len} trials, {eta} left")
+    {
+        bar.set_style(style);
+    }
+    bar
+}
+
+fn print_paths(
+    experiment: &Experiment,
+    paths: &OutputPaths,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    writeln!(
+        out,
+        "{}: report in {}",
+        experiment.name(),
+        paths.report.display()
+    )?;
+    if experiment.post_evaluation().is_some() {
+        writeln!(out, "  trials:     {}", paths.trials.display())?;
+        writeln!(out, "  statistics: {}", paths.summary.display())?;
+    }
+    writeln!(out, "  figures:    {}", paths.figures.display())
+}
+
+/// Post-evaluates `experiment`'s runs in `archive` (if it has a post-evaluation),
+/// writes the trial table, then the statistics, figures and report; returns where
+/// they are. `progress` counts the trials.
+pub fn post_evaluate_and_report(
+    experiment: &Experiment,
+    archive: &dyn RunArchive,
+    progress: &ProgressBar,
+) -> Result<OutputPaths, ReportError> {
+    let paths = OutputPaths::of(experiment);
+    let records = if experiment.post_evaluation().is_some() {
+        let records = post_evaluate(experiment, archive, progress)?;
+        if let Some(dir) = paths.trials.parent() {
+            std::fs::create_dir_all(dir).map_err(|source| PostEvaluationError::Directory {
+                path: dir.to_owned(),
+                source,
+            })?;
+        }
+        write_trials(&paths.trials, &records)?;
+        records
+    } else {
+        Vec::new()
+    };
+    write_report(experiment, archive, &records)
+}
+
+/// Redoes the statistics, figures and report from the trial table already on disk
+/// (`<output_dir>/post_evaluation/trials.csv`) without re-running the trials.
+pub fn report_from_trial_table(
+    experiment: &Experiment,
+    archive: &dyn RunArchive,
+) -> Result<OutputPaths, ReportError> {
+    let paths = OutputPaths::of(experiment);
+    let records = if experiment.post_evaluation().is_some() {
+        read_trials(&paths.trials)?
+    } else {
+        Vec::new()
+    };
+    write_report(experiment, archive, &records)
+}

@@ -1,0 +1,128 @@
+//! One progress bar per run: generation/total, best fitness, evaluations per second, ETA.
+
+use std::collections::HashMap;
+use std::sync::Mutex;
+use std::time::Instant;
+
+use evolution_node::ea::GenerationStats;
+use evolution_node::experiment::EvolutionRun;
+use evolution_node::runlog::run_dir_name;
+use evolution_node::runner::{Progress, RunOutcome};
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
+
+/// The bars of an experiment's runs (drawn on stderr when it is a terminal).
+pub struct Bars {
+    multi: MultiProgress,
+    bars: HashMap<String, Bar>,
+    population: u32,
+}
+
+struct Bar {
+    bar: ProgressBar,
+    /// When this session's first generation of the run began, and generations done before it.
+    since: Mutex<Option<(Instant, u64)>>,
+}
+
+fn key(run: &EvolutionRun) -> String {
+    run_dir_name(
+        run.identity.behaviour,
+        run.identity.team_size,
+        run.identity.run,
+    )
+}
+
+impl Bars {
+    /// A hidden bar per run, shown when the run starts.
+    pub fn new(runs: &[EvolutionRun], population: u32) -> Self {
+        let multi = MultiProgress::new();
+        let style =
+            ProgressStyle::with_template("{prefix:>22} [{bar:30}] {pos}/{len} {msg} ETA {eta}")
+                .expect("a valid template")
+                .progress_chars("=> ");
+        let bars = runs
+            .iter()
+            .map(|run| {
+                let bar = ProgressBar::hidden()
+                    .with_style(style.clone())
+                    .with_prefix(key(run));
+                bar.set_length(u64::from(run.generations));
+                (
+                    key(run),
+                    Bar {
+                        bar,
+                        since: Mutex::new(None),
+                    },
+                )
+            })
+            .collect();
+        Self {
+            multi,
+            bars,
+            population,
+        }
+    }
+
+    /// Prints a line above the bars.
+    pub fn note(&self, text: &str) {
+        if self.multi.is_hidden() {
+            eprintln!("{text}");
+        } else {
+            let _ = self.multi.println(text);
+        }
+    }
+}
+
+impl Progress for Bars {
+    fn started(&self, run: &EvolutionRun, evaluated: u32) {
+        let bar = &self.bars[&key(run)];
+        bar.bar.set_position(u64::from(evaluated));
+        bar.bar.reset_eta();
+        *bar.since.lock().expect("no panic while locked") =
+            Some((Instant::now(), u64::from(evaluated)));
+        self.multi.add(bar.bar.clone());
+        if evaluated > 0 {
+            self.note(&format!(
+                "{}: resumed after generation {evaluated}",
+                key(run)
+            ));
+        }
+    }
+
+    fn generation(&self, run: &EvolutionRun, stats: &GenerationStats) {
+        let bar = &self.bars[&key(run)];
+        let position = u64::from(stats.generation);
+        let rate = bar
+            .since
+            .lock()
+            .expect("no panic while locked")
+            .map(|(start, done)| {
+                (position - done) as f64 * f64::from(self.population)
+                    / start.elapsed().as_secs_f64().max(1e-9)
+            })
+            .unwrap_or(0.0);
+        bar.bar.set_position(position);
+        bar.bar
+            .set_message(format!("best {} · {rate:.0} eval/s", stats.best));
+    }
+
+    fn finished(&self, run: &EvolutionRun, outcome: RunOutcome) {
+        let bar = &self.bars[&key(run)];
+        match outcome {
+            RunOutcome::AlreadyFinished => {
+                self.note(&format!("{}: already finished, skipped", key(run)))
+            }
+            RunOutcome::Evolved { .. } => {
+                bar.bar.finish();
+                self.note(&format!(
+                    "{}: finished {} generations",
+                    key(run),
+                    run.generations
+                ));
+            }
+            RunOutcome::Stopped => {
+                bar.bar.abandon();
+                self.note(&format!("{}: stopped, resumable with --resume", key(run)));
+            }
+        }
+    }
+}

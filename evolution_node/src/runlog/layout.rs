@@ -1,0 +1,50 @@
+//! Where a run's files are.
+
+use std::path::PathBuf;
+
+use controller_node::Behaviour;
+
+use crate::experiment::Experiment;
+
+/// The resolved experiment.
+pub const CONFIG_FILE: &str = "config.toml";
+/// The MCAP log of every generation.
+pub const LOG_FILE: &str = "log.mcap";
+/// The statistics for humans.
+pub const STATS_FILE: &str = "stats.csv";
+/// The append-only journal of evaluated generations.
+pub const JOURNAL_FILE: &str = "generations.jsonl";
+/// The EA's state after the last journalled generation.
+pub const CHECKPOINT_FILE: &str = "checkpoint.json";
+
+/// The name of a run's directory: `<behaviour>-s<S*>-run<r>`, e.g. `dropper-s2-run0`.
+pub fn run_dir_name(behaviour: Behaviour, team_size: u32, run: u32) -> String {
+    format!("{behaviour}-s{team_size}-run{run}")
+}
+
+/// The directory of run `run` (0-based) of `behaviour` evolved with S* = `team_size`:
+/// `<output_dir>/evolution/<behaviour>-s<S*>-run<r>`.
+pub fn run_dir(experiment: &Experiment, behaviour: Behaviour, team_size: u32, run: u32) -> PathBuf {
+    experiment
+        .output_dir()
+        .join("evolution")
+        .join(run_dir_name(behaviour, team_size, run))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_layout_is_output_evolution_behaviour_size_run() {
+        let experiment = Experiment::from_toml_str(
+            "name = \"t\"\nseed = 1\noutput_dir = \"bags/t\"\nruns = 1\n[behaviours.collector]\nteam_sizes = [3]\ngenerations = 2\n",
+            &[],
+        )
+        .unwrap();
+        assert_eq!(
+            run_dir(&experiment, Behaviour::Collector, 3, 4),
+            PathBuf::from("bags/t/evolution/collector-s3-run4")
+        );
+    }
+}

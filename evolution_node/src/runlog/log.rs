@@ -1,0 +1,350 @@
+//! `log.mcap`: every generation as a ROS 2 message, and the reader API over it.
+
+use std::collections::BTreeMap;
+use std::io::Cursor;
+use std::path::Path;
+
+use controller_node::{Behaviour, Genome, GenomeFile};
+use msgs::bag::{BagOptions, BagReader, BagWriter, TopicQos};
+use msgs::builtin_interfaces::Time;
+use msgs::foraging_msgs::GenerationStats as GenerationMessage;
+use msgs::std_msgs::Header;
+
+use super::atomic::write_atomically;
+use super::error::RunLogError;
+use super::layout::{LOG_FILE, STATS_FILE};
+use super::record::GenerationRecord;
+use super::stats_csv::stats_csv;
+use crate::ea::{GenerationStats, RunIdentity};
+
+/// The topic of the per-generation messages.
+pub const GENERATION_TOPIC: &str = "/evolution/generation";
+/// The MCAP metadata record holding the resolved experiment, under key `config`.
+pub const EXPERIMENT_METADATA: &str = "experiment";
+/// The MCAP metadata record naming the run: keys `behaviour`, `team_size`, `run`.
+pub const RUN_METADATA: &str = "run";
+
+/// Nanoseconds of log time per generation: generation g is logged at g seconds, a
+/// value of the run itself, never of the wall clock.
+const NANOS_PER_GENERATION: u64 = 1_000_000_000;
+
+/// The message of generation `stats` of the run `identity`, stamped `generation` s.
+pub fn generation_message(identity: &RunIdentity, stats: &GenerationStats) -> GenerationMessage {
+    GenerationMessage {
+        header: Header::new(
+            Time {
+                sec: i32::try_from(stats.generation).unwrap_or(i32::MAX),
+                nanosec: 0,
+            },
+            "",
+        ),
+        behaviour: identity.behaviour.name().to_owned(),
+        team_size: identity.team_size,
+        run: identity.run,
+        generation: stats.generation,
+        best: stats.best,
+        mean: stats.mean,
+        median: stats.median,
+        std: stats.std,
+        fitness: stats.fitness.clone(),
+        best_genome: stats.best_genome.clone(),
+        seed: identity.experiment_seed,
+    }
+}
+
+/// The bytes of the MCAP log of `generations` of run `identity`, with `config` (the
+/// resolved experiment's TOML) as metadata. A pure function of its arguments.
+fn log_bytes(
+    identity: &RunIdentity,
+    config: &str,
+    generations: &[GenerationStats],
+) -> Result<Vec<u8>, msgs::bag::BagError> {
+    let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default())?;
+    bag.declare_topic::<GenerationMessage>(GENERATION_TOPIC, TopicQos::RELIABLE)?;
+    bag.add_metadata(
+        EXPERIMENT_METADATA,
+        BTreeMap::from([("config".to_owned(), config.to_owned())]),
+    )?;
+    bag.add_metadata(
+        RUN_METADATA,
+        BTreeMap::from([
+            ("behaviour".to_owned(), identity.behaviour.name().to_owned()),
+            ("team_size".to_owned(), identity.team_size.to_string()),
+            ("run".to_owned(), identity.run.to_string()),
+        ]),
+    )?;
+    for stats in generations {
+        bag.write(
+            GENERATION_TOPIC,
+            u64::from(stats.generation) * NANOS_PER_GENERATION,
+            &generation_message(identity, stats),
+        )?;
+    }
+    Ok(bag.finish()?.into_inner())
+}
+
+/// Writes `log.mcap` and `stats.csv` of `generations` into `run_dir`, each replaced
+/// atomically.
+pub fn write_log(
+    run_dir: &Path,
+    identity: &RunIdentity,
+    config: &str,
+    generations: &[GenerationStats],
+) -> Result<(), RunLogError> {
+    let log = run_dir.join(LOG_FILE);
+    let bytes = log_bytes(identity, config, generations).map_err(|source| RunLogError::Bag {
+        path: log.clone(),
+        source,
+    })?;
+    write_atomically(&log, &bytes).map_err(|source| RunLogError::Write { path: log, source })?;
+    let csv = run_dir.join(STATS_FILE);
+    write_atomically(&csv, stats_csv(generations).as_bytes())
+        .map_err(|source| RunLogError::Write { path: csv, source })
+}
+
+/// Every message of the log in `run_dir`, checked to be generations 1, 2, 3, ….
+fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunLogError> {
+    let path = run_dir.join(LOG_FILE);
+    let bag_error = |source| RunLogError::Bag {
+        path: path.clone(),
+        source,
+    };
+    let messages = BagReader::open(&path)
+        .map_err(bag_error)?
+        .read_topic::<GenerationMessage>(GENERATION_TOPIC)
+        .map_err(bag_error)?;
+    messages
+        .into_iter()
+        .enumerate()
+        .map(|(position, (_, message))| {
+            let expected = position as u32 + 1;
+            if message.generation == expected {
+                Ok(message)
+            } else {
+                Err(RunLogError::Sequence {
+                    path: path.clone(),
+                    position,
+                    found: message.generation,
+                    expected,
+                })
+            }
+        })
+        .collect()
+}
+
+/// The generations logged in `run_dir`'s `log.mcap`, 1, 2, 3, … in order. For a run
+/// still going, that is the last snapshot (every `SNAPSHOT_EVERY` generations).
+pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationRecord>, RunLogError> {
+    Ok(read_messages(run_dir)?
+        .into_iter()
+        .map(GenerationRecord::from)
+        .collect())
+}
+
+/// The best genome of `generation` (1-based) as a genome file for `controller_node`.
+pub fn best_genome(run_dir: &Path, generation: u32) -> Result<GenomeFile, RunLogError> {
+    let messages = read_messages(run_dir)?;
+    let last = messages.len() as u32;
+    let message = generation
+        .checked_sub(1)
+        .and_then(|i| messages.into_iter().nth(i as usize))
+        .ok_or_else(|| RunLogError::NoSuchGeneration {
+            path: run_dir.join(LOG_FILE),
+            generation,
+            last,
+        })?;
+    genome_file(run_dir, message)
+}
+
+/// The best genome of the whole run: the highest best fitness of any generation,
+/// ties going to the earliest generation.
+pub fn best_of_run(run_dir: &Path) -> Result<GenomeFile, RunLogError> {
+    let best = read_messages(run_dir)?
+        .into_iter()
+        .reduce(|best, m| if m.best > best.best { m } else { best })
+        .ok_or_else(|| RunLogError::NoSuchGeneration {
+            path: run_dir.join(LOG_FILE),
+            generation: 1,
+            last: 0,
+        })?;
+    genome_file(run_dir, best)
+}
+
+fn genome_file(run_dir: &Path, message: GenerationMessage) -> Result<GenomeFile, RunLogError> {
+    let path = run_dir.join(LOG_FILE);
+    let generation = message.generation;
+    let behaviour: Behaviour =
+        message
+            .behaviour
+            .parse()
+            .map_err(|source| RunLogError::Behaviour {
+                path: path.clone(),
+                generation,
+                source,
+            })?;
+    let genome =
+        Genome::from_genes(&message.best_genome).map_err(|source| RunLogError::Genome {
+            path,
+            generation,
+            source,
+        })?;
+    Ok(GenomeFile {
+        behaviour,
+        team_size: message.team_size,
+        run: message.run,
+        generation,
+        fitness: message.best,
+        seed: message.seed,
+        genome,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn identity() -> RunIdentity {
+        RunIdentity {
+            experiment_seed: 99,
+            behaviour: Behaviour::Dropper,
+            team_size: 2,
+            run: 1,
+        }
+    }
+
+    /// Generation g: fitness [g, 2g, 0], so best 2g at index 1, mean g, median g,
+    /// std √((0 + g² + g²)/3) = g·√(2/3); best genome all genes g/1000.
+    fn generation(g: u32) -> GenerationStats {
+        let f = f64::from(g);
+        GenerationStats {
+            generation: g,
+            best: 2.0 * f,
+            mean: f,
+            median: f,
+            std: f * (2.0f64 / 3.0).sqrt(),
+            best_index: 1,
+            fitness: vec![f, 2.0 * f, 0.0],
+            best_genome: vec![f / 1000.0; 506],
+        }
+    }
+
+    fn written(generations: u32) -> tempfile::TempDir {
+        let dir = tempfile::tempdir().unwrap();
+        let stats: Vec<_> = (1..=generations).map(generation).collect();
+        write_log(dir.path(), &identity(), "name = \"x\"\n", &stats).unwrap();
+        dir
+    }
+
+    #[test]
+    fn the_log_reads_back_as_written() {
+        let dir = written(3);
+        let records = read_generations(dir.path()).unwrap();
+        assert_eq!(records.len(), 3);
+        for (record, g) in records.iter().zip(1..) {
+            let expected = generation(g);
+            assert_eq!(record.generation, g);
+            assert_eq!(
+                (record.best, record.mean, record.median, record.std),
+                (expected.best, expected.mean, expected.median, expected.std)
+            );
+            assert_eq!(record.fitness, expected.fitness);
+            assert_eq!(record.best_genome, expected.best_genome);
+        }
+    }
+
+    #[test]
+    fn the_bag_is_ros2_with_the_config_as_metadata_and_simulated_log_times() {
+        let dir = written(2);
+        let bag = BagReader::open(dir.path().join(LOG_FILE)).unwrap();
+        let topics = bag.topics().unwrap();
+        assert_eq!(topics.len(), 1);
+        assert_eq!(topics[0].topic, GENERATION_TOPIC);
+        assert_eq!(topics[0].type_name, "foraging_msgs/msg/GenerationStats");
+        assert_eq!(
+            (
+                topics[0].schema_encoding.as_str(),
+                topics[0].message_encoding.as_str()
+            ),
+            ("ros2msg", "cdr")
+        );
+        let metadata = bag.metadata().unwrap();
+        assert_eq!(metadata[0].name, EXPERIMENT_METADATA);
+        assert_eq!(metadata[0].entries["config"], "name = \"x\"\n");
+        assert_eq!(metadata[1].entries["behaviour"], "dropper");
+        let times: Vec<u64> = bag
+            .read_topic::<GenerationMessage>(GENERATION_TOPIC)
+            .unwrap()
+            .into_iter()
+            .map(|(t, m)| {
+                assert_eq!((m.seed, m.run, m.team_size), (99, 1, 2));
+                assert_eq!(m.header.stamp.sec as u32, m.generation);
+                t
+            })
+            .collect();
+        assert_eq!(times, vec![1_000_000_000, 2_000_000_000]);
+    }
+
+    #[test]
+    fn the_same_generations_give_the_same_bytes() {
+        let a = written(4);
+        let b = written(4);
+        for file in [LOG_FILE, STATS_FILE] {
+            assert_eq!(
+                std::fs::read(a.path().join(file)).unwrap(),
+                std::fs::read(b.path().join(file)).unwrap()
+            );
+        }
+    }
+
+    #[test]
+    fn stats_csv_has_one_row_per_generation() {
+        // Generation 2: best 4, mean 2, median 2, std 2·√(2/3) = 1.632993161855452.
+        let dir = written(2);
+        let text = std::fs::read_to_string(dir.path().join(STATS_FILE)).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "generation,best,mean,median,std,best_index");
+        assert_eq!(
+            lines[2],
+            format!("2,4,2,2,{},1", 2.0 * (2.0f64 / 3.0).sqrt())
+        );
+        assert_eq!(lines.len(), 3);
+    }
+
+    #[test]
+    fn best_genome_is_a_genome_file_of_that_generation() {
+        let dir = written(3);
+        let file = best_genome(dir.path(), 2).unwrap();
+        assert_eq!(file.behaviour, Behaviour::Dropper);
+        assert_eq!((file.team_size, file.run, file.seed), (2, 1, 99));
+        assert_eq!((file.generation, file.fitness), (2, 4.0));
+        assert_eq!(file.genome.genes()[505], 0.002);
+        assert!(matches!(
+            best_genome(dir.path(), 4),
+            Err(RunLogError::NoSuchGeneration {
+                generation: 4,
+                last: 3,
+                ..
+            })
+        ));
+        assert!(best_genome(dir.path(), 0).is_err());
+    }
+
+    #[test]
+    fn best_of_run_takes_the_highest_best_earliest_on_ties() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut stats: Vec<_> = (1..=4).map(generation).collect();
+        // Bests 2, 8, 8, 6: the first 8 (generation 2) wins.
+        stats[1].best = 8.0;
+        stats[2].best = 8.0;
+        stats[3].best = 6.0;
+        write_log(dir.path(), &identity(), "", &stats).unwrap();
+        assert_eq!(best_of_run(dir.path()).unwrap().generation, 2);
+    }
+
+    #[test]
+    fn a_missing_log_is_an_error_naming_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let error = read_generations(dir.path()).unwrap_err();
+        assert!(error.to_string().contains("log.mcap"), "{error}");
+    }
+}

@@ -1,0 +1,37 @@
+//! The run directory of one evolutionary run, and its recordings.
+//!
+//! `<output_dir>/evolution/<behaviour>-s<S*>-run<r>/` (run `r` counted from 0) holds
+//!
+//! | file | what |
+//! |---|---|
+//! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) |
+//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`GENERATION_TOPIC`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`] |
+//! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
+//! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
+//! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
+//!
+//! `log.mcap` and `stats.csv` are written from the journal alone, atomically, every
+//! [`SNAPSHOT_EVERY`] generations and at the end of the run; so a run killed at any
+//! moment and resumed writes the same bytes as one never interrupted.
+
+mod atomic;
+mod error;
+mod layout;
+mod log;
+mod record;
+mod stats_csv;
+
+pub(crate) use atomic::write_atomically;
+pub use error::RunLogError;
+pub use layout::{
+    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, STATS_FILE, run_dir, run_dir_name,
+};
+pub use log::{
+    EXPERIMENT_METADATA, GENERATION_TOPIC, RUN_METADATA, best_genome, best_of_run,
+    generation_message, read_generations, write_log,
+};
+pub use record::GenerationRecord;
+pub use stats_csv::stats_csv;
+
+/// Generations between two rewrites of `log.mcap` and `stats.csv` during a run.
+pub const SNAPSHOT_EVERY: u32 = 50;

@@ -1,0 +1,20 @@
+//! `stats.csv`: the statistics of every generation, for humans and spreadsheets.
+
+use std::fmt::Write;
+
+use crate::ea::GenerationStats;
+
+/// The CSV text: a header `generation,best,mean,median,std,best_index`, then one row
+/// per generation; numbers in Rust's shortest form that reads back to the same value.
+pub fn stats_csv(generations: &[GenerationStats]) -> String {
+    let mut text = String::from("generation,best,mean,median,std,best_index\n");
+    for g in generations {
+        writeln!(
+            text,
+            "{},{},{},{},{},{}",
+            g.generation, g.best, g.mean, g.median, g.std, g.best_index
+        )
+        .expect("writing to a String cannot fail");
+    }
+    text
+}

@@ -1,0 +1,98 @@
+//! `checkpoint.json`: the EA's state after the last journalled generation, and
+//! whether the run is finished.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::error::RunError;
+use crate::ea::Checkpoint;
+use crate::runlog::write_atomically;
+
+/// The `format` tag of a run checkpoint file.
+const FORMAT: &str = "foraging-evolution-checkpoint";
+/// The version this build writes and reads.
+const VERSION: u32 = 1;
+
+/// The content of `checkpoint.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RunCheckpoint {
+    format: String,
+    version: u32,
+    /// Set once `log.mcap` and `stats.csv` hold every generation of the run.
+    pub finished: bool,
+    /// The EA at its next, not yet evaluated, generation.
+    pub evolution: Checkpoint,
+}
+
+impl RunCheckpoint {
+    /// A checkpoint of an unfinished (`finished` false) or finished run.
+    pub(crate) fn new(evolution: Checkpoint, finished: bool) -> Self {
+        Self {
+            format: FORMAT.to_owned(),
+            version: VERSION,
+            finished,
+            evolution,
+        }
+    }
+
+    /// Replaces the checkpoint at `path` atomically.
+    pub(crate) fn save(&self, path: &Path) -> Result<(), RunError> {
+        let bytes = serde_json::to_vec(self).expect("a checkpoint of finite genes serialises");
+        write_atomically(path, &bytes).map_err(|source| RunError::io(path, source))
+    }
+
+    /// Reads the checkpoint at `path`.
+    pub(crate) fn load(path: &Path) -> Result<Self, RunError> {
+        let bytes = std::fs::read(path).map_err(|source| RunError::io(path, source))?;
+        let checkpoint: Self =
+            serde_json::from_slice(&bytes).map_err(|source| RunError::Checkpoint {
+                path: path.to_owned(),
+                reason: source.to_string(),
+            })?;
+        if checkpoint.format != FORMAT || checkpoint.version != VERSION {
+            return Err(RunError::Checkpoint {
+                path: path.to_owned(),
+                reason: format!(
+                    "format {:?} version {}, expected {FORMAT:?} version {VERSION}",
+                    checkpoint.format, checkpoint.version
+                ),
+            });
+        }
+        Ok(checkpoint)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ea::{EaParams, Evolution, RunIdentity};
+    use controller_node::Behaviour;
+
+    #[test]
+    fn a_checkpoint_reads_back_equal() {
+        let params = EaParams {
+            population: 4,
+            genome_length: 3,
+            ..EaParams::default()
+        };
+        let identity = RunIdentity {
+            experiment_seed: 5,
+            behaviour: Behaviour::Collector,
+            team_size: 1,
+            run: 2,
+        };
+        let evolution = Evolution::new(params, identity).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("checkpoint.json");
+        let saved = RunCheckpoint::new(evolution.checkpoint(), true);
+        saved.save(&path).unwrap();
+        assert_eq!(RunCheckpoint::load(&path).unwrap(), saved);
+        std::fs::write(&path, b"{\"format\":\"x\"").unwrap();
+        assert!(matches!(
+            RunCheckpoint::load(&path),
+            Err(RunError::Checkpoint { .. })
+        ));
+    }
+}

@@ -1,0 +1,17 @@
+//! The experiment runner: every evolutionary run of an experiment, side by side on
+//! the current rayon pool, each recorded in its run directory (see [`runlog`](crate::runlog))
+//! and resumable from its last generation after a kill at any moment.
+//!
+//! A run is a loop over generations: evaluate (the episodes in parallel), append
+//! the generation to the journal and sync it, then replace the checkpoint. The log
+//! and the CSV are written from the journal only. Every generation is a pure
+//! function of the configuration, so the journal's bytes, and with them the log's,
+//! do not depend on threads, scheduling or interruptions.
+
+mod checkpoint;
+mod error;
+mod journal;
+mod run;
+
+pub use error::RunError;
+pub use run::{Progress, RunOutcome, SilentProgress, evolve, evolve_run};

@@ -1,0 +1,379 @@
+//! One evolutionary run from its directory's state to its last generation, and all
+//! the runs of an experiment in parallel.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use rayon::prelude::*;
+
+use super::checkpoint::RunCheckpoint;
+use super::error::RunError;
+use super::journal::{Journal, read_journal};
+use crate::ea::{Evaluator, Evolution, GenerationStats};
+use crate::evaluation::{Workers, evaluator_for};
+use crate::experiment::{EvolutionRun, Experiment};
+use crate::runlog::{
+    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, SNAPSHOT_EVERY, run_dir, run_dir_name,
+    write_atomically, write_log,
+};
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunOutcome {
+    /// The run evolved up to its last generation, starting after `resumed_after`
+    /// generations already done (0 for a fresh run).
+    Evolved {
+        /// Generations found done in the directory.
+        resumed_after: u32,
+    },
+    /// The directory already held the finished run; nothing was done.
+    AlreadyFinished,
+    /// Another run of the experiment failed, so this one stopped after a generation;
+    /// its directory can be resumed.
+    Stopped,
+}
+
+/// What a run reports as it goes, e.g. to progress bars. Called from the threads
+/// that run the generations; the order of calls of different runs is arbitrary.
+pub trait Progress: Sync {
+    /// The run begins with `evaluated` of its generations already done.
+    fn started(&self, run: &EvolutionRun, evaluated: u32);
+    /// Generation `stats.generation` of the run was evaluated and recorded.
+    fn generation(&self, run: &EvolutionRun, stats: &GenerationStats);
+    /// The run is over.
+    fn finished(&self, run: &EvolutionRun, outcome: RunOutcome);
+}
+
+/// Reports nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SilentProgress;
+
+impl Progress for SilentProgress {
+    fn started(&self, _: &EvolutionRun, _: u32) {}
+    fn generation(&self, _: &EvolutionRun, _: &GenerationStats) {}
+    fn finished(&self, _: &EvolutionRun, _: RunOutcome) {}
+}
+
+/// The files of one run directory.
+struct RunFiles {
+    dir: PathBuf,
+    config: PathBuf,
+    journal: PathBuf,
+    checkpoint: PathBuf,
+}
+
+impl RunFiles {
+    fn new(dir: PathBuf) -> Self {
+        Self {
+            config: dir.join(CONFIG_FILE),
+            journal: dir.join(JOURNAL_FILE),
+            checkpoint: dir.join(CHECKPOINT_FILE),
+            dir,
+        }
+    }
+}
+
+/// A run directory opened for evolution.
+enum Opening {
+    Finished,
+    Going {
+        evolution: Evolution,
+        journal: Journal,
+    },
+}
+
+/// Opens `files` for `run`: a new directory is created with its config, an empty
+/// journal and the generation-1 checkpoint (the checkpoint's existence marks a run as
+/// started, so a kill before it leaves a directory that simply starts again).
+fn open(
+    files: &RunFiles,
+    config: &str,
+    experiment: &Experiment,
+    run: &EvolutionRun,
+    resume: bool,
+) -> Result<Opening, RunError> {
+    if !files.checkpoint.exists() {
+        std::fs::create_dir_all(&files.dir).map_err(|e| RunError::io(&files.dir, e))?;
+        write_atomically(&files.config, config.as_bytes())
+            .map_err(|e| RunError::io(&files.config, e))?;
+        let journal = Journal::create(&files.journal)?;
+        let evolution = Evolution::new(*experiment.ea(), run.identity)?;
+        RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
+        return Ok(Opening::Going { evolution, journal });
+    }
+    let stored =
+        std::fs::read_to_string(&files.config).map_err(|e| RunError::io(&files.config, e))?;
+    if stored != config {
+        return Err(RunError::ConfigMismatch {
+            dir: files.dir.clone(),
+        });
+    }
+    let checkpoint = RunCheckpoint::load(&files.checkpoint)?;
+    if checkpoint.evolution.identity != run.identity
+        || checkpoint.evolution.params != *experiment.ea()
+    {
+        return Err(RunError::Checkpoint {
+            path: files.checkpoint.clone(),
+            reason: "it belongs to another run or other EA parameters".to_owned(),
+        });
+    }
+    if checkpoint.finished {
+        return Ok(Opening::Finished);
+    }
+    if !resume {
+        return Err(RunError::NotResumed {
+            dir: files.dir.clone(),
+        });
+    }
+    let (journal, _) = Journal::resume(&files.journal, checkpoint.evolution.generation)?;
+    let evolution = Evolution::restore(checkpoint.evolution)?;
+    Ok(Opening::Going { evolution, journal })
+}
+
+/// Rewrites `log.mcap` and `stats.csv` from the journal.
+fn write_snapshot(files: &RunFiles, config: &str, run: &EvolutionRun) -> Result<(), RunError> {
+    let generations = read_journal(&files.journal)?;
+    write_log(&files.dir, &run.identity, config, &generations)?;
+    Ok(())
+}
+
+/// Carries out `run` of `experiment` in `dir` with `evaluator`: from scratch if the
+/// directory has no checkpoint, from its checkpoint if `resume`, not at all if it is
+/// finished. Stops after a generation when `stop` is set.
+fn evolve_in(
+    dir: PathBuf,
+    experiment: &Experiment,
+    run: &EvolutionRun,
+    evaluator: &(dyn Evaluator + Sync),
+    resume: bool,
+    progress: &dyn Progress,
+    stop: &AtomicBool,
+) -> Result<RunOutcome, RunError> {
+    let config = experiment.to_toml_string()?;
+    let files = RunFiles::new(dir);
+    let (mut evolution, mut journal) = match open(&files, &config, experiment, run, resume)? {
+        Opening::Finished => {
+            progress.finished(run, RunOutcome::AlreadyFinished);
+            return Ok(RunOutcome::AlreadyFinished);
+        }
+        Opening::Going { evolution, journal } => (evolution, journal),
+    };
+    let resumed_after = evolution.generation() - 1;
+    progress.started(run, resumed_after);
+    while evolution.generation() <= run.generations {
+        if stop.load(Ordering::Relaxed) {
+            progress.finished(run, RunOutcome::Stopped);
+            return Ok(RunOutcome::Stopped);
+        }
+        let stats = evolution.step(evaluator)?;
+        journal.append(&stats)?;
+        RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
+        if stats.generation % SNAPSHOT_EVERY == 0 && stats.generation < run.generations {
+            write_snapshot(&files, &config, run)?;
+        }
+        progress.generation(run, &stats);
+    }
+    write_snapshot(&files, &config, run)?;
+    RunCheckpoint::new(evolution.checkpoint(), true).save(&files.checkpoint)?;
+    let outcome = RunOutcome::Evolved { resumed_after };
+    progress.finished(run, outcome);
+    Ok(outcome)
+}
+
+/// Carries out one run of `experiment` in its run directory with `evaluator` (see
+/// [`evolve`]).
+pub fn evolve_run(
+    experiment: &Experiment,
+    run: &EvolutionRun,
+    evaluator: &(dyn Evaluator + Sync),
+    resume: bool,
+    progress: &dyn Progress,
+) -> Result<RunOutcome, RunError> {
+    let dir = run_dir(
+        experiment,
+        run.identity.behaviour,
+        run.identity.team_size,
+        run.identity.run,
+    );
+    evolve_in(
+        dir,
+        experiment,
+        run,
+        evaluator,
+        resume,
+        progress,
+        &AtomicBool::new(false),
+    )
+}
+
+/// Carries out `runs` (of `experiment`) side by side on the current rayon pool, their
+/// episodes on `workers`. A run directory that holds a finished run is skipped; one
+/// that holds an unfinished run is continued if `resume`, else an error. When a run
+/// fails, the others stop after their current generation, resumable, and the first
+/// failure is returned.
+pub fn evolve(
+    experiment: &Experiment,
+    runs: &[EvolutionRun],
+    workers: Workers,
+    resume: bool,
+    progress: &dyn Progress,
+) -> Result<Vec<RunOutcome>, RunError> {
+    let stop = AtomicBool::new(false);
+    let results: Vec<Result<RunOutcome, RunError>> = runs
+        .par_iter()
+        .with_max_len(1)
+        .map(|run| {
+            let id = &run.identity;
+            let result = evaluator_for(workers, experiment, id)
+                .map_err(RunError::from)
+                .and_then(|evaluator| {
+                    let dir = run_dir(experiment, id.behaviour, id.team_size, id.run);
+                    evolve_in(dir, experiment, run, &*evaluator, resume, progress, &stop)
+                });
+            if result.is_err() {
+                stop.store(true, Ordering::Relaxed);
+            }
+            result.map_err(|error| RunError::Run {
+                name: run_dir_name(id.behaviour, id.team_size, id.run),
+                source: Box::new(error),
+            })
+        })
+        .collect();
+    results.into_iter().collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator};
+    use crate::runlog::{LOG_FILE, STATS_FILE, read_generations};
+    use std::convert::Infallible;
+    use std::path::Path;
+
+    /// Three generations of four individuals, genomes of 506 genes, in `dir`.
+    fn tiny(dir: &Path) -> Experiment {
+        Experiment::from_toml_str(
+            &format!(
+                "name = \"t\"\nseed = 11\noutput_dir = {:?}\nruns = 2\n[ea]\npopulation = 4\n[behaviours.dropper]\nteam_sizes = [1]\ngenerations = 3\n",
+                dir.display()
+            ),
+            &[],
+        )
+        .unwrap()
+    }
+
+    /// Synthetic fitness: genes above 0.5, fast enough for unit tests.
+    fn synthetic(request: &EvaluationRequest) -> Result<f64, Infallible> {
+        Ok(request.genome.iter().filter(|&&g| g > 0.5).count() as f64)
+    }
+
+    struct Failing;
+    impl Evaluator for Failing {
+        fn evaluate(&self, _: &[EvaluationRequest<'_>]) -> Result<Vec<f64>, EvaluationError> {
+            Err(EvaluationError::Backend("down".into()))
+        }
+    }
+
+    fn first_run(experiment: &Experiment) -> EvolutionRun {
+        experiment.evolution_runs().next().unwrap()
+    }
+
+    fn dir_of(experiment: &Experiment) -> PathBuf {
+        let id = first_run(experiment).identity;
+        run_dir(experiment, id.behaviour, id.team_size, id.run)
+    }
+
+    #[test]
+    fn a_run_records_every_generation_and_is_then_skipped() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let run = first_run(&experiment);
+        let evaluator = ParallelEvaluator::new(synthetic);
+        let outcome = evolve_run(&experiment, &run, &evaluator, false, &SilentProgress).unwrap();
+        assert_eq!(outcome, RunOutcome::Evolved { resumed_after: 0 });
+        let dir = dir_of(&experiment);
+        let records = read_generations(&dir).unwrap();
+        assert_eq!(
+            records.iter().map(|r| r.generation).collect::<Vec<_>>(),
+            [1, 2, 3]
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.join(CONFIG_FILE)).unwrap(),
+            experiment.to_toml_string().unwrap()
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.join(STATS_FILE))
+                .unwrap()
+                .lines()
+                .count(),
+            4
+        );
+        // Re-invoked, with or without resume: skipped, nothing rewritten.
+        let log = std::fs::read(dir.join(LOG_FILE)).unwrap();
+        for resume in [false, true] {
+            let again = evolve_run(&experiment, &run, &Failing, resume, &SilentProgress).unwrap();
+            assert_eq!(again, RunOutcome::AlreadyFinished);
+        }
+        assert_eq!(std::fs::read(dir.join(LOG_FILE)).unwrap(), log);
+    }
+
+    #[test]
+    fn an_unfinished_run_needs_resume_and_then_ends_as_an_uninterrupted_one() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let run = first_run(&experiment);
+        let dir = dir_of(&experiment);
+        // A failure in generation 1 leaves a started run.
+        assert!(evolve_run(&experiment, &run, &Failing, false, &SilentProgress).is_err());
+        assert!(matches!(
+            evolve_run(&experiment, &run, &Failing, false, &SilentProgress),
+            Err(RunError::NotResumed { .. })
+        ));
+        let evaluator = ParallelEvaluator::new(synthetic);
+        let resumed = evolve_run(&experiment, &run, &evaluator, true, &SilentProgress).unwrap();
+        assert_eq!(resumed, RunOutcome::Evolved { resumed_after: 0 });
+        let log = std::fs::read(dir.join(LOG_FILE)).unwrap();
+        let journal = std::fs::read(dir.join(JOURNAL_FILE)).unwrap();
+
+        let fresh_tmp = tempfile::tempdir().unwrap();
+        let fresh = tiny(fresh_tmp.path());
+        evolve_run(&fresh, &run, &evaluator, false, &SilentProgress).unwrap();
+        let fresh_dir = dir_of(&fresh);
+        assert_eq!(
+            std::fs::read(fresh_dir.join(JOURNAL_FILE)).unwrap(),
+            journal
+        );
+        // The logs differ only by the config's output_dir: compare the records.
+        assert_eq!(
+            read_generations(&fresh_dir).unwrap(),
+            read_generations(&dir).unwrap()
+        );
+        assert!(!log.is_empty());
+    }
+
+    #[test]
+    fn another_configuration_is_refused() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let run = first_run(&experiment);
+        assert!(evolve_run(&experiment, &run, &Failing, false, &SilentProgress).is_err());
+        let changed = Experiment::from_toml_str(
+            &experiment.to_toml_string().unwrap(),
+            &["ea.mutation_sigma=0.3".parse().unwrap()],
+        )
+        .unwrap();
+        assert!(matches!(
+            evolve_run(&changed, &run, &Failing, true, &SilentProgress),
+            Err(RunError::ConfigMismatch { .. })
+        ));
+    }
+
+    #[test]
+    fn a_failing_run_names_itself() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let runs: Vec<_> = experiment.evolution_runs().collect();
+        let error = evolve(&experiment, &runs, Workers::Dds, false, &SilentProgress).unwrap_err();
+        assert!(error.to_string().contains("dropper-s1-run"), "{error}");
+    }
+}

@@ -1,0 +1,126 @@
+//! The command line's manners: help, bad configurations, genome extraction.
+
+use std::process::Command;
+
+use controller_node::{Behaviour, GenomeFile};
+
+fn evolution_node(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_evolution_node"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+const TINY: &str = r#"
+name = "tiny"
+seed = 8
+output_dir = "out"
+runs = 1
+[ea]
+population = 4
+[simulation]
+episode_seconds = 2
+substeps_per_tick = 2
+[behaviours.collector]
+team_sizes = [1]
+generations = 3
+"#;
+
+#[test]
+fn help_explains_every_option() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = evolution_node(dir.path(), &["evolve", "--help"]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    for option in ["--set", "--resume", "--threads", "--only", "--workers"] {
+        assert!(text.contains(option), "{option} missing from:\n{text}");
+    }
+    let output = evolution_node(dir.path(), &["extract-genome", "--help"]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    for option in ["--generation", "--best-of-run", "--output"] {
+        assert!(text.contains(option), "{option} missing from:\n{text}");
+    }
+}
+
+#[test]
+fn a_bad_config_names_the_field_and_fails() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("tiny.toml"), TINY).unwrap();
+    let output = evolution_node(
+        dir.path(),
+        &[
+            "evolve",
+            "tiny.toml",
+            "--set",
+            "behaviours.collector.team_sizes=[0]",
+        ],
+    );
+    assert!(!output.status.success());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("behaviours.collector.team_sizes"),
+        "{stderr}"
+    );
+    let output = evolution_node(
+        dir.path(),
+        &["evolve", "tiny.toml", "--set", "ea.popsize=3"],
+    );
+    assert!(String::from_utf8_lossy(&output.stderr).contains("popsize"));
+}
+
+#[test]
+fn dds_workers_are_refused_with_a_clear_message() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("tiny.toml"), TINY).unwrap();
+    let output = evolution_node(dir.path(), &["evolve", "tiny.toml", "--workers", "dds"]);
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("not available in this build yet"));
+    let output = evolution_node(dir.path(), &["evolve", "tiny.toml", "--only", "dropper"]);
+    assert!(String::from_utf8_lossy(&output.stderr).contains("no such runs"));
+}
+
+#[test]
+fn extract_genome_writes_the_generations_best_for_controller_node() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("tiny.toml"), TINY).unwrap();
+    assert!(
+        evolution_node(dir.path(), &["run", "tiny.toml"])
+            .status
+            .success()
+    );
+    let run = "out/evolution/collector-s1-run0";
+    let output = evolution_node(
+        dir.path(),
+        &["extract-genome", run, "--generation", "2", "-o", "g2.json"],
+    );
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let file = GenomeFile::load(dir.path().join("g2.json")).unwrap();
+    let records = evolution_node::runlog::read_generations(&dir.path().join(run)).unwrap();
+    assert_eq!(file.behaviour, Behaviour::Collector);
+    assert_eq!(
+        (file.generation, file.team_size, file.run, file.seed),
+        (2, 1, 0, 8)
+    );
+    assert_eq!(file.fitness, records[1].best);
+    assert_eq!(file.genome.genes().to_vec(), records[1].best_genome);
+
+    let output = evolution_node(
+        dir.path(),
+        &["extract-genome", run, "--best-of-run", "-o", "b.json"],
+    );
+    assert!(output.status.success());
+    let best = GenomeFile::load(dir.path().join("b.json")).unwrap();
+    let top = records.iter().map(|r| r.best).fold(f64::MIN, f64::max);
+    assert_eq!(best.fitness, top);
+
+    let output = evolution_node(
+        dir.path(),
+        &["extract-genome", run, "--generation", "9", "-o", "x.json"],
+    );
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("no generation 9"));
+}
