@@ -6,12 +6,14 @@
 //! calls) and publishes their fitness. The evolution node's side is
 //! `evolution_node::distributed`.
 
+mod args;
 mod evaluate;
 mod node;
 pub mod protocol;
 mod queue;
 mod setting;
 
+pub use args::WorkerArgs;
 pub use evaluate::evaluate_batch;
 pub use node::{WorkerOptions, default_worker_name, run_worker};
 pub use queue::{Arrival, BatchQueue};
