@@ -7,16 +7,12 @@ use resvg::usvg::fontdb;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-/// Font files tried in order for the figures' text; the first is Debian's
-/// and Ubuntu's `fonts-dejavu-core`, the others common elsewhere.
-pub const FONT_CANDIDATES: &[&str] = &[
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu-sans-fonts/DejaVuSans.ttf",
-];
+/// DejaVu Sans 2.37, shipped with the crate (licence in `assets/`), so figures need no
+/// system font and come out the same bytes on every machine.
+const EMBEDDED_FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
-/// Environment variable naming a TrueType/OpenType file to use instead.
+/// Environment variable naming a TrueType/OpenType file to use instead of the
+/// embedded DejaVu Sans.
 pub const FONT_ENV: &str = "EVOLUTION_FIGURE_FONT";
 
 /// The generic family the figures ask for; the SVG names it, and the PNG
@@ -41,17 +37,15 @@ pub(super) fn load() -> Result<&'static Font, FigureError> {
 }
 
 fn read_and_register() -> Result<Font, String> {
-    let path: PathBuf = match std::env::var_os(FONT_ENV) {
-        Some(path) => path.into(),
-        None => FONT_CANDIDATES
-            .iter()
-            .map(PathBuf::from)
-            .find(|path| path.is_file())
-            .ok_or_else(|| format!("none of {FONT_CANDIDATES:?} exists"))?,
+    let (path, bytes): (PathBuf, &'static [u8]) = match std::env::var_os(FONT_ENV) {
+        Some(path) => {
+            let path = PathBuf::from(path);
+            let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            // plotters keeps fonts for the whole process, by 'static reference.
+            (path, Box::leak(bytes.into_boxed_slice()))
+        }
+        None => (PathBuf::from("embedded DejaVuSans.ttf"), EMBEDDED_FONT),
     };
-    let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    // plotters keeps fonts for the whole process, by 'static reference.
-    let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
     let not_a_font = || format!("{}: not a TrueType/OpenType font", path.display());
     for style in [FontStyle::Normal, FontStyle::Bold] {
         plotters::style::register_font(FAMILY, style, bytes).map_err(|_| not_a_font())?;

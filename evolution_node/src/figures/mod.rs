@@ -8,10 +8,8 @@
 //!
 //! plotters draws the SVG; resvg rasterises that SVG to the PNG, so both
 //! show the same figure. Both need a TrueType font (plotters to measure text
-//! for the layout, resvg to draw it), read at run time from the first of
-//! [`FONT_CANDIDATES`] that exists (Debian/Ubuntu: package
-//! `fonts-dejavu-core`), or from the file named by [`FONT_ENV`]. No system
-//! library is needed. The SVG names the family `sans-serif` and lets its
+//! for the layout, resvg to draw it): DejaVu Sans, embedded in the crate, or
+//! the file named by [`FONT_ENV`]. No system library or font is needed. The SVG names the family `sans-serif` and lets its
 //! viewer pick the face.
 
 mod budget;
@@ -26,7 +24,7 @@ mod trajectory;
 pub use budget::{BudgetPanel, budget_panels};
 pub use error::FigureError;
 pub use fitness::{FitnessSeries, fitness_curves};
-pub use font::{FONT_CANDIDATES, FONT_ENV};
+pub use font::FONT_ENV;
 pub use significance::significance_grid;
 pub use trajectory::{RobotTrack, TrajectoryPanel, trajectories};
 

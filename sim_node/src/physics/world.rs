@@ -204,7 +204,9 @@ impl ArenaPhysics {
     fn apply_drives(&mut self) {
         let dt = self.substep_dt;
         for (handle, target) in self.robots.iter().zip(&self.drives) {
-            let body = &mut self.world.bodies[*handle];
+            // Read through `Index`: `IndexMut` marks a body as modified by the user, which
+            // costs rapier work at the next step even if nothing changed.
+            let body = &self.world.bodies[*handle];
             let v = body.linvel();
             let j = capped_impulse(
                 ROBOT_MASS,
@@ -220,10 +222,9 @@ impl ArenaPhysics {
                 ROBOT_MAX_DRIVE_TORQUE,
                 dt,
             );
-            if j != [0.0, 0.0] {
+            if j != [0.0, 0.0] || jw != 0.0 {
+                let body = &mut self.world.bodies[*handle];
                 body.apply_impulse(vector(j[0], j[1]), true);
-            }
-            if jw != 0.0 {
                 body.apply_torque_impulse(jw as Real, true);
             }
         }
@@ -232,7 +233,7 @@ impl ArenaPhysics {
     fn apply_floor_friction(&mut self) {
         let dt = self.substep_dt;
         for handle in &self.objects {
-            let body = &mut self.world.bodies[*handle];
+            let body = &self.world.bodies[*handle];
             if !body.is_enabled() {
                 continue;
             }
@@ -262,6 +263,7 @@ impl ArenaPhysics {
                 OBJECT_MAX_FRICTION_TORQUE,
                 dt,
             );
+            let body = &mut self.world.bodies[*handle];
             body.apply_impulse(vector(j[0], j[1]), true);
             body.apply_torque_impulse(jw as Real, true);
         }

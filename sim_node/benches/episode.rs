@@ -1,0 +1,192 @@
+//! Episode speed (issue 2): whole episodes against the bare physics floor, the time
+//! split between physics, sensors, ANN and bookkeeping, and how time grows with the
+//! team size S and the physics sub-steps per tick.
+//!
+//! `cargo bench -p sim_node --bench episode` (single thread; medians of 5 repetitions).
+//! `-- --quick` runs fewer episodes. Figures go into BENCHMARKS.md by hand.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use controller_node::Network;
+use sim_node::body::Point;
+use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
+use sim_node::locomotion::drive_target;
+use sim_node::physics::{ArenaPhysics, PhysicsParams};
+use sim_node::sensors::{Scene, SensorReadings, sense};
+
+const REPETITIONS: usize = 5;
+
+/// A fixed pseudo-random genome in [−1, 1] (SplitMix64), as generation 1 of an EA draws.
+fn random_network(salt: u64) -> Network {
+    let mut state = salt.wrapping_mul(0x2545_F491_4F6C_DD1D);
+    let genes: Vec<f64> = (0..506)
+        .map(|_| {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        })
+        .collect();
+    Network::from_genes(&genes).unwrap()
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// Median over repetitions of the mean milliseconds per call of `f` over `n` calls.
+fn time_ms(n: usize, mut f: impl FnMut(usize)) -> f64 {
+    median(
+        (0..REPETITIONS)
+            .map(|_| {
+                let start = Instant::now();
+                for i in 0..n {
+                    f(i);
+                }
+                start.elapsed().as_secs_f64() * 1e3 / n as f64
+            })
+            .collect(),
+    )
+}
+
+fn episode_ms(robots: usize, substeps: u32, episodes: usize, nets: &[Network]) -> f64 {
+    let scenario = Scenario::full_task(robots).with_substeps(substeps);
+    time_ms(episodes, |i| {
+        let net = &nets[i % nets.len()];
+        black_box(run_episode(&scenario, i as u64, &vec![net; robots]).unwrap());
+    })
+}
+
+/// The same bodies, the same drive targets, stepped with nothing else: no sensors, no
+/// ANN, no deliveries — the physics floor of one episode.
+fn physics_floor_ms(trace: &Trace, substeps: u32, repetitions: usize) -> f64 {
+    let start = &trace.ticks[0];
+    let drives: Vec<Vec<_>> = trace.ticks[..trace.ticks.len() - 1]
+        .iter()
+        .map(|t| {
+            t.robots
+                .iter()
+                .map(|r| drive_target(r.pose, r.command))
+                .collect()
+        })
+        .collect();
+    time_ms(repetitions, |_| {
+        let mut physics = ArenaPhysics::new(PhysicsParams {
+            substeps,
+            ..PhysicsParams::default()
+        });
+        for object in start.objects.iter().flatten() {
+            physics.add_object(*object);
+        }
+        for robot in &start.robots {
+            physics.add_robot(robot.pose);
+        }
+        for tick in &drives {
+            for (i, target) in tick.iter().enumerate() {
+                physics.set_drive(i, *target);
+            }
+            physics.step_tick();
+        }
+        black_box(physics.robot_pose(0));
+    })
+}
+
+/// Sensing every robot at every recorded tick.
+fn sensors_ms(trace: &Trace, repetitions: usize) -> f64 {
+    let scenes: Vec<(Vec<_>, Vec<Point>)> = trace
+        .ticks
+        .iter()
+        .map(|t| {
+            (
+                t.robots.iter().map(|r| r.pose).collect(),
+                t.objects.iter().flatten().copied().collect(),
+            )
+        })
+        .collect();
+    let mut out = SensorReadings::default();
+    time_ms(repetitions, |_| {
+        for (robots, objects) in &scenes {
+            let scene = Scene { robots, objects };
+            for me in 0..robots.len() {
+                sense(&scene, me, &mut out, None);
+                black_box(&out);
+            }
+        }
+    })
+}
+
+/// The ANN on every robot at every tick (inputs as the sensors give them).
+fn ann_ms(trace: &Trace, net: &Network, repetitions: usize) -> f64 {
+    let mut inputs = Vec::new();
+    let mut out = SensorReadings::default();
+    for t in &trace.ticks {
+        let robots: Vec<_> = t.robots.iter().map(|r| r.pose).collect();
+        let objects: Vec<Point> = t.objects.iter().flatten().copied().collect();
+        for me in 0..robots.len() {
+            sense(
+                &Scene {
+                    robots: &robots,
+                    objects: &objects,
+                },
+                me,
+                &mut out,
+                None,
+            );
+            inputs.push(out.to_inputs());
+        }
+    }
+    time_ms(repetitions, |_| {
+        for x in &inputs {
+            black_box(net.activate(x));
+        }
+    })
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let episodes = if quick { 4 } else { 10 };
+    let nets: Vec<Network> = (0..episodes as u64).map(random_network).collect();
+
+    println!(
+        "## Episode time, full task, random genomes, single thread (median of {REPETITIONS} × {episodes} episodes)\n"
+    );
+    println!("| S | sub-steps | ms / episode | episodes / s | robot-ticks / s |");
+    println!("|---|---|---|---|---|");
+    for robots in [2, 4, 6, 8] {
+        for substeps in [1, 2, 5, 10] {
+            let ms = episode_ms(robots, substeps, episodes, &nets);
+            println!(
+                "| {robots} | {substeps} | {ms:.2} | {:.1} | {:.0} |",
+                1e3 / ms,
+                600.0 * robots as f64 * 1e3 / ms
+            );
+        }
+    }
+
+    println!("\n## Time split at 10 sub-steps (one episode, median of {REPETITIONS})\n");
+    println!(
+        "| S | episode ms | physics floor ms | sensors ms | ANN ms | bookkeeping ms | episode / floor | ARGoS ms | speed-up vs ARGoS |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for (robots, argos) in [(2usize, 41.0), (8, 111.0)] {
+        let scenario = Scenario::full_task(robots);
+        let net = &nets[0];
+        let (_, trace) = run_episode_traced(&scenario, 0, &vec![net; robots]).unwrap();
+        let reps = if quick { 3 } else { 8 };
+        let episode = time_ms(reps, |_| {
+            black_box(run_episode(&scenario, 0, &vec![net; robots]).unwrap());
+        });
+        let floor = physics_floor_ms(&trace, 10, reps);
+        let sensors = sensors_ms(&trace, reps);
+        let ann = ann_ms(&trace, net, reps);
+        let rest = episode - floor - sensors - ann;
+        println!(
+            "| {robots} | {episode:.2} | {floor:.2} | {sensors:.2} | {ann:.2} | {rest:.2} | {:.3} | {argos:.0} | {:.2} × |",
+            episode / floor,
+            argos / episode
+        );
+    }
+}
