@@ -14,11 +14,8 @@ use crate::experiment::{Experiment, Simulation};
 /// The scenario a run's individuals are evaluated in: the behaviour's areas (SPEC §7),
 /// S* robots sharing the genome, the experiment's episode length, tick and sub-steps.
 pub fn evolution_scenario(simulation: &Simulation, identity: &RunIdentity) -> Scenario {
-    let mut scenario = Scenario::for_behaviour(identity.behaviour, identity.team_size as usize)
-        .with_substeps(simulation.substeps_per_tick);
-    scenario.ticks = simulation.episode_ticks();
-    scenario.physics.tick_seconds = 1.0 / f64::from(simulation.ticks_per_second);
-    scenario
+    // The same construction `sim_node` workers use for the batches they receive.
+    crate::distributed::evolution_setting(simulation, identity).scenario()
 }
 
 /// Why one in-process episode failed.
@@ -117,9 +114,9 @@ pub enum EvaluatorSetupError {
     /// The run's scenario cannot be simulated.
     #[error("the run's scenario cannot be simulated")]
     Scenario(#[from] ScenarioError),
-    /// The chosen workers are not part of this build.
-    #[error("{0} workers are not available in this build yet; use --workers in-process")]
-    Unavailable(Workers),
+    /// The DDS workers could not be reached.
+    #[error("cannot evaluate over DDS")]
+    Distributed(#[from] crate::distributed::DistributedError),
 }
 
 /// The evaluator of the run `identity` of `experiment` on `workers`: the one place
@@ -134,7 +131,9 @@ pub fn evaluator_for(
             experiment.simulation(),
             identity,
         ))?)),
-        Workers::Dds => Err(EvaluatorSetupError::Unavailable(workers)),
+        Workers::Dds => Ok(Box::new(crate::distributed::dds_evaluator(
+            experiment, identity,
+        )?)),
     }
 }
 
