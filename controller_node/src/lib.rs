@@ -8,6 +8,7 @@
 
 pub mod genome;
 pub mod network;
+pub mod node;
 
 pub use genome::{
     Behaviour, Genome, GenomeError, GenomeFile, GenomeFileError, ParseBehaviourError,

@@ -1,1 +1,189 @@
 //! Helpers shared by the cross-process tests in `tests/tests/`.
+//!
+//! The node binaries belong to other packages, so cargo does not build them for
+//! this crate's tests: [`binary`] runs `cargo build` for them once per test
+//! process (same profile and target directory as the running test, `--offline`
+//! so it also works inside `netns`) and returns the path. Every DDS test must
+//! run inside `../shared/netns` and use its own `ROS_DOMAIN_ID`.
+#![deny(missing_docs)]
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::OnceLock;
+use std::sync::mpsc::{Receiver, channel};
+use std::time::Duration;
+
+use controller_node::network::GENOME_LENGTH;
+use controller_node::{Behaviour, Genome, GenomeFile};
+
+/// The binaries of the node packages, as `(package, binary)`.
+const NODE_BINARIES: [(&str, &str); 2] = [
+    ("sim_node", "sim_node"),
+    ("controller_node", "controller_node"),
+];
+
+/// The directory of the running test's profile (`target/debug` or `target/release`).
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("the test executable's path");
+    // target/<profile>/deps/<test>-<hash>
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("a test executable lives in target/<profile>/deps")
+        .to_owned()
+}
+
+/// Path of node binary `name` (`sim_node`, `controller_node`), built first
+/// (once per test process) with `cargo build --offline`.
+pub fn binary(name: &str) -> PathBuf {
+    static BUILT: OnceLock<()> = OnceLock::new();
+    let dir = profile_dir();
+    BUILT.get_or_init(|| {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut command = Command::new(cargo);
+        command
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(["build", "--offline", "--quiet"]);
+        for (package, bin) in NODE_BINARIES {
+            command.args(["-p", package, "--bin", bin]);
+        }
+        if dir.file_name().is_some_and(|n| n == "release") {
+            command.arg("--release");
+        }
+        let status = command.status().expect("running cargo build");
+        assert!(status.success(), "cargo build of the node binaries failed");
+    });
+    dir.join(name)
+}
+
+/// A genome file of `behaviour` whose genes are a fixed function of `seed`
+/// (smooth in [−1, 1]), written into `dir`.
+pub fn genome_file(dir: &Path, behaviour: Behaviour, seed: u32) -> PathBuf {
+    let genes: Vec<f64> = (0..GENOME_LENGTH)
+        .map(|k| (k as f64 * 0.618 + f64::from(seed) * 1.7).sin())
+        .collect();
+    let file = GenomeFile {
+        behaviour,
+        team_size: 1,
+        run: 0,
+        generation: 1,
+        fitness: 0.0,
+        seed: u64::from(seed),
+        genome: Genome::from_genes(&genes).expect("506 finite genes"),
+    };
+    let path = dir.join(format!("{}-{seed}.json", behaviour.name()));
+    file.save(&path).expect("writing a genome file");
+    path
+}
+
+/// A child process killed (SIGKILL) and reaped when dropped, so a failing
+/// test leaves no node behind.
+pub struct Node {
+    child: Child,
+    stderr_lines: Option<Receiver<String>>,
+}
+
+impl Node {
+    /// Starts `binary` with `args` on DDS domain `domain`; its stdout is
+    /// captured, its stderr forwarded line by line to [`Node::stderr_lines`].
+    pub fn start(binary: &Path, args: &[&str], domain: u16) -> Node {
+        let mut child = Command::new(binary)
+            .args(args)
+            .env("ROS_DOMAIN_ID", domain.to_string())
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap_or_else(|e| panic!("starting {}: {e}", binary.display()));
+        let stderr = child.stderr.take().expect("piped stderr");
+        let (send, receive) = channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+                eprintln!("  | {line}");
+                if send.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        Node {
+            child,
+            stderr_lines: Some(receive),
+        }
+    }
+
+    /// The lines the process writes to stderr, as they come.
+    pub fn stderr_lines(&mut self) -> Receiver<String> {
+        self.stderr_lines.take().expect("stderr taken once")
+    }
+
+    /// Process id.
+    pub fn id(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// Waits at most `limit` for the process to exit; its exit status and
+    /// stdout, or `None` if it is still running (it is then killed).
+    pub fn wait(mut self, limit: Duration) -> Option<(std::process::ExitStatus, String)> {
+        let start = std::time::Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().expect("waiting for a node") {
+                let mut out = String::new();
+                if let Some(mut stdout) = self.child.stdout.take() {
+                    std::io::Read::read_to_string(&mut stdout, &mut out).ok();
+                }
+                return Some((status, out));
+            }
+            if start.elapsed() > limit {
+                return None;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// Sends SIGTERM (a clean shutdown) and waits for the exit status.
+    pub fn terminate(mut self) -> std::process::ExitStatus {
+        let _ = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status();
+        self.child.wait().expect("reaping a node")
+    }
+
+    /// Kills the process at once (SIGKILL), as a crash would.
+    pub fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+impl Drop for Node {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Whether DDS tests may run here: inside a loopback-only network namespace
+/// (`../shared/netns`, whose only interface is `lo`), or anywhere when
+/// `FORAGING_DDS_TESTS=1` (a user's own machine). Otherwise a DDS test returns
+/// early, saying so, rather than multicast on a shared network.
+pub fn dds_allowed(test: &str) -> bool {
+    if std::env::var("FORAGING_DDS_TESTS").is_ok_and(|v| v == "1") {
+        return true;
+    }
+    // /proc/net/dev lists the interfaces of the calling process's namespace
+    // (unlike /sys/class/net, which shows those of the mount's).
+    let only_loopback = std::fs::read_to_string("/proc/net/dev").is_ok_and(|table| {
+        table
+            .lines()
+            .skip(2)
+            .filter_map(|line| line.split(':').next())
+            .all(|name| name.trim() == "lo")
+    });
+    if !only_loopback {
+        eprintln!(
+            "{test}: skipped: not in a loopback-only network namespace \
+             (run inside ../shared/netns, or set FORAGING_DDS_TESTS=1)"
+        );
+    }
+    only_loopback
+}

@@ -135,12 +135,12 @@ impl RosNode {
         qos: &QosProfile,
     ) -> Result<ros2_client::dds::rustdds::Topic, RosError> {
         let name = self.remap.remap(name);
-        let parsed = if name.starts_with('/') {
-            Name::parse(name)
-        } else {
-            Name::new(self.node.namespace(), name)
-        }
-        .map_err(|e| RosError::Name(format!("{name}: {e}")))?;
+        let full = match (name.starts_with('/'), self.node.namespace()) {
+            (true, _) => name.to_owned(),
+            (false, "/" | "") => format!("/{name}"),
+            (false, namespace) => format!("{namespace}/{name}"),
+        };
+        let parsed = Name::parse(&full).map_err(|e| RosError::Name(format!("{full}: {e}")))?;
         self.node
             .create_topic(&parsed, MessageTypeName::new(T::PACKAGE, T::NAME), qos)
             .map_err(|e| RosError::Dds(format!("{e:?}")))

@@ -1,0 +1,138 @@
+//! Where the controller's genome comes from: a genome file, or the best genome
+//! of one generation in an evolution run's log.
+
+use std::path::{Path, PathBuf};
+
+use msgs::RosMessage;
+use msgs::bag::{BagError, BagReader};
+use msgs::foraging_msgs::GenerationStats;
+
+use crate::genome::{Genome, GenomeError, GenomeFile, GenomeFileError};
+use crate::network::Network;
+
+/// Why no network could be built.
+#[derive(Debug, thiserror::Error)]
+pub enum ControllerNodeError {
+    /// The genome file is unreadable or invalid.
+    #[error(transparent)]
+    GenomeFile(#[from] GenomeFileError),
+    /// The log could not be read.
+    #[error("evolution log {}: {source}", path.display())]
+    Log {
+        /// The log.
+        path: PathBuf,
+        /// What went wrong.
+        source: BagError,
+    },
+    /// The log has no statistics of that generation.
+    #[error("evolution log {} has no generation {generation}", path.display())]
+    NoSuchGeneration {
+        /// The log.
+        path: PathBuf,
+        /// The generation asked for.
+        generation: u32,
+    },
+    /// The logged best genome is not a valid genome.
+    #[error("best genome of generation {generation}: {source}")]
+    BadGenome {
+        /// The generation.
+        generation: u32,
+        /// Why.
+        source: GenomeError,
+    },
+}
+
+/// A genome's origin.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GenomeSource {
+    /// A genome file (see [`GenomeFile`]).
+    File(PathBuf),
+    /// The best genome of `generation` in an evolution run's `log.mcap`.
+    Log {
+        /// The log.
+        path: PathBuf,
+        /// The generation (1 is the initial population).
+        generation: u32,
+    },
+}
+
+impl GenomeSource {
+    /// Loads the genome and builds its network.
+    pub fn network(&self) -> Result<Network, ControllerNodeError> {
+        match self {
+            GenomeSource::File(path) => Ok(Network::new(&GenomeFile::load(path)?.genome)),
+            GenomeSource::Log { path, generation } => {
+                Ok(Network::new(&best_genome_of_generation(path, *generation)?))
+            }
+        }
+    }
+}
+
+/// The best genome of `generation` in the log at `path`: the `best_genome` of
+/// its `foraging_msgs/msg/GenerationStats` message, on whatever topic.
+pub fn best_genome_of_generation(
+    path: &Path,
+    generation: u32,
+) -> Result<Genome, ControllerNodeError> {
+    let log_error = |source| ControllerNodeError::Log {
+        path: path.to_owned(),
+        source,
+    };
+    let reader = BagReader::open(path).map_err(log_error)?;
+    for message in reader.messages().map_err(log_error)? {
+        let message = message.map_err(log_error)?;
+        if message.schema_name() != GenerationStats::TYPE_NAME {
+            continue;
+        }
+        let stats: GenerationStats = message.decode().map_err(log_error)?;
+        if stats.generation == generation {
+            return Genome::from_genes(&stats.best_genome)
+                .map_err(|source| ControllerNodeError::BadGenome { generation, source });
+        }
+    }
+    Err(ControllerNodeError::NoSuchGeneration {
+        path: path.to_owned(),
+        generation,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::network::GENOME_LENGTH;
+    use msgs::bag::{BagOptions, BagWriter};
+
+    fn log_with_generations(dir: &Path) -> PathBuf {
+        let path = dir.join("log.mcap");
+        let mut bag = BagWriter::create(&path, BagOptions::default()).unwrap();
+        for generation in 1..=3u32 {
+            let stats = GenerationStats {
+                generation,
+                best_genome: vec![f64::from(generation); GENOME_LENGTH],
+                ..GenerationStats::default()
+            };
+            bag.write("/evolution/generation", u64::from(generation), &stats)
+                .unwrap();
+        }
+        bag.finish().unwrap();
+        path
+    }
+
+    #[test]
+    fn the_best_genome_of_the_asked_generation_is_read() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = log_with_generations(dir.path());
+        let genome = best_genome_of_generation(&path, 2).unwrap();
+        assert!(genome.genes().iter().all(|&g| g == 2.0));
+    }
+
+    #[test]
+    fn a_missing_generation_is_an_error() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = log_with_generations(dir.path());
+        assert!(matches!(
+            best_genome_of_generation(&path, 4),
+            Err(ControllerNodeError::NoSuchGeneration { generation: 4, .. })
+        ));
+    }
+}

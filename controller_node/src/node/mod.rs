@@ -1,0 +1,16 @@
+//! One robot's controller as a ROS 2 node.
+//!
+//! Subscribes to `sensors` (foraging_msgs/FootBotSensors) in its namespace
+//! (`/footbot_<i>`), answers each reading with `cmd_wheels`
+//! (foraging_msgs/WheelVelocities) stamped with the reading's stamp. It knows
+//! nothing of a simulator: a hardware driver publishing the same sensors and
+//! obeying the same commands runs it unchanged.
+
+mod control;
+mod genome_source;
+
+pub use control::{answer, inputs, run};
+pub use genome_source::{ControllerNodeError, GenomeSource, best_genome_of_generation};
+
+/// Default name of the controller node.
+pub const NODE_NAME: &str = "controller_node";

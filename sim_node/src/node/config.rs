@@ -1,0 +1,203 @@
+//! The simulator node's settings: flags and `-p` parameters in, one validated
+//! [`SimConfig`] out.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use clap::{Parser, ValueEnum};
+use controller_node::Behaviour;
+
+use crate::episode::{EPISODE_SECONDS, Scenario, ScenarioError, TICKS_PER_SECOND};
+
+/// How the simulator paces the episode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Mode {
+    /// Each tick waits for every robot's command stamped with that tick's time:
+    /// the result equals the in-process episode's, bit for bit.
+    Lockstep,
+    /// Ticks at `real_time_factor` × real time with each robot's latest command,
+    /// as a robot's hardware would.
+    FreeRun,
+}
+
+/// The task the objects follow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Task {
+    /// The full foraging task, source → target (post-evaluation, specialist teams).
+    Full,
+    /// A generalist's evolution scenario (the full task too).
+    Generalist,
+    /// The dropper's subtask, source → cache.
+    Dropper,
+    /// The collector's subtask, cache → target.
+    Collector,
+}
+
+/// Command line of the simulator node. Every flag can also be given as a ROS
+/// parameter: `-p real_time_factor:=2.0` is `--real-time-factor 2.0`.
+#[derive(Debug, Clone, Parser)]
+#[command(name = "sim_node", about = "The foraging simulator as a ROS 2 node")]
+pub struct SimArgs {
+    /// Pacing of the episode.
+    #[arg(long, value_enum, default_value = "lockstep")]
+    pub mode: Mode,
+    /// Task (scenario) to simulate.
+    #[arg(long, value_enum, default_value = "full")]
+    pub behaviour: Task,
+    /// Number of robots S (one controller_node each, in /footbot_<i>).
+    #[arg(long, default_value_t = 2)]
+    pub robots: usize,
+    /// Seed of the episode (initial layout and respawns).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Physics sub-steps per control tick.
+    #[arg(long, default_value_t = crate::physics::PhysicsParams::default().substeps)]
+    pub substeps: u32,
+    /// Control ticks of the episode (10 per simulated second).
+    #[arg(long, default_value_t = EPISODE_SECONDS * TICKS_PER_SECOND)]
+    pub ticks: u32,
+    /// Lockstep: seconds to wait for a tick's commands before aborting.
+    #[arg(long, default_value_t = 2.0)]
+    pub command_timeout: f64,
+    /// Seconds to wait for every controller to appear before tick 0.
+    #[arg(long, default_value_t = 10.0)]
+    pub discovery_timeout: f64,
+    /// Free-run: simulated seconds per real second.
+    #[arg(long, default_value_t = 1.0)]
+    pub real_time_factor: f64,
+    /// Record every published topic and every received command to this MCAP file.
+    #[arg(long)]
+    pub bag: Option<PathBuf>,
+    /// Write the trajectory (poses, commands, objects per tick) to this CSV file.
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// Print the result as one JSON line instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Settings that failed validation.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    /// The scenario is impossible.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A duration or factor is not a positive finite number.
+    #[error("{name} must be a positive number of seconds, got {value}")]
+    NotPositive {
+        /// The setting.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// Validated settings of one simulator run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimConfig {
+    /// Pacing.
+    pub mode: Mode,
+    /// What is simulated.
+    pub scenario: Scenario,
+    /// Seed of the episode.
+    pub seed: u64,
+    /// Lockstep: longest wait for one tick's commands.
+    pub command_timeout: Duration,
+    /// Longest wait for every controller before tick 0.
+    pub discovery_timeout: Duration,
+    /// Free-run: simulated seconds per real second.
+    pub real_time_factor: f64,
+    /// MCAP output.
+    pub bag: Option<PathBuf>,
+    /// CSV trace output.
+    pub trace: Option<PathBuf>,
+    /// JSON result line.
+    pub json: bool,
+}
+
+impl SimArgs {
+    /// Checks the flags and builds the settings.
+    pub fn validate(&self) -> Result<SimConfig, ConfigError> {
+        let scenario = match self.behaviour {
+            Task::Full => Scenario::full_task(self.robots),
+            Task::Generalist => Scenario::for_behaviour(Behaviour::Generalist, self.robots),
+            Task::Dropper => Scenario::for_behaviour(Behaviour::Dropper, self.robots),
+            Task::Collector => Scenario::for_behaviour(Behaviour::Collector, self.robots),
+        }
+        .with_substeps(self.substeps);
+        let scenario = Scenario {
+            ticks: self.ticks,
+            ..scenario
+        };
+        scenario.validate()?;
+        Ok(SimConfig {
+            mode: self.mode,
+            scenario,
+            seed: self.seed,
+            command_timeout: seconds("command_timeout", self.command_timeout)?,
+            discovery_timeout: seconds("discovery_timeout", self.discovery_timeout)?,
+            real_time_factor: seconds("real_time_factor", self.real_time_factor)?.as_secs_f64(),
+            bag: self.bag.clone(),
+            trace: self.trace.clone(),
+            json: self.json,
+        })
+    }
+}
+
+fn seconds(name: &'static str, value: f64) -> Result<Duration, ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(Duration::from_secs_f64(value))
+    } else {
+        Err(ConfigError::NotPositive { name, value })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(line: &str) -> SimArgs {
+        SimArgs::try_parse_from(line.split_whitespace()).unwrap()
+    }
+
+    #[test]
+    fn defaults_are_a_full_task_minute_in_lockstep() {
+        let config = args("sim_node").validate().unwrap();
+        assert_eq!(config.mode, Mode::Lockstep);
+        assert_eq!(config.scenario, Scenario::full_task(2));
+        assert_eq!(config.scenario.ticks, 600);
+        assert_eq!(config.command_timeout, Duration::from_secs(2));
+    }
+
+    #[test]
+    fn flags_set_the_scenario() {
+        let config = args("sim_node --behaviour dropper --robots 4 --ticks 100 --substeps 5")
+            .validate()
+            .unwrap();
+        let expected = Scenario {
+            ticks: 100,
+            ..Scenario::for_behaviour(Behaviour::Dropper, 4).with_substeps(5)
+        };
+        assert_eq!(config.scenario, expected);
+    }
+
+    #[test]
+    fn impossible_settings_are_refused() {
+        assert!(matches!(
+            args("sim_node --robots 0").validate(),
+            Err(ConfigError::Scenario(ScenarioError::NoRobots))
+        ));
+        assert!(matches!(
+            args("sim_node --command-timeout 0").validate(),
+            Err(ConfigError::NotPositive {
+                name: "command_timeout",
+                ..
+            })
+        ));
+        assert!(
+            args("sim_node --mode free-run --real-time-factor -1")
+                .validate()
+                .is_err()
+        );
+    }
+}

@@ -1,0 +1,76 @@
+//! Why a simulator run ended without finishing its episode.
+
+use std::time::Duration;
+
+use msgs::bag::BagError;
+use msgs::ros::RosError;
+
+use super::config::ConfigError;
+use crate::episode::EpisodeError;
+
+/// What stops a simulator run.
+#[derive(Debug, thiserror::Error)]
+pub enum SimNodeError {
+    /// Invalid settings.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// Some robots' controllers never appeared on their topics.
+    #[error(
+        "no controller for {} after {:.1} s (nothing subscribed to their sensors or publishing their commands)",
+        robot_list(robots), waited.as_secs_f64()
+    )]
+    ControllersMissing {
+        /// The robots without a controller.
+        robots: Vec<usize>,
+        /// How long the simulator waited.
+        waited: Duration,
+    },
+    /// Lockstep: some robots sent no command for a tick within the timeout.
+    #[error(
+        "controller of {} silent at tick {tick}: no command within {:.1} s",
+        robot_list(robots), timeout.as_secs_f64()
+    )]
+    ControllersSilent {
+        /// The silent robots.
+        robots: Vec<usize>,
+        /// The tick whose commands are missing.
+        tick: u32,
+        /// The command timeout.
+        timeout: Duration,
+    },
+    /// The episode itself failed.
+    #[error("episode: {0}")]
+    Episode(#[from] EpisodeError),
+    /// DDS failed.
+    #[error(transparent)]
+    Ros(#[from] RosError),
+    /// The bag could not be written.
+    #[error("bag: {0}")]
+    Bag(#[from] BagError),
+    /// The trace could not be written.
+    #[error("trace: {0}")]
+    Trace(#[from] std::io::Error),
+}
+
+fn robot_list(robots: &[usize]) -> String {
+    let names: Vec<String> = robots.iter().map(|&i| format!("footbot_{i}")).collect();
+    names.join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_silent_controller_is_named() {
+        let error = SimNodeError::ControllersSilent {
+            robots: vec![1, 3],
+            tick: 42,
+            timeout: Duration::from_secs(2),
+        };
+        assert_eq!(
+            error.to_string(),
+            "controller of footbot_1, footbot_3 silent at tick 42: no command within 2.0 s"
+        );
+    }
+}

@@ -1,0 +1,92 @@
+//! Lockstep: each tick waits for every robot's command stamped with that tick's
+//! time, so the episode is the in-process one, bit for bit.
+
+use std::time::Duration;
+
+use msgs::builtin_interfaces::Time;
+use msgs::foraging_msgs::WheelVelocities;
+use msgs::ros::RosError;
+use msgs::ros::ros2_client::Subscription;
+use tokio::time::Instant;
+
+use super::error::SimNodeError;
+use super::simulation::Simulation;
+
+/// How often a tick's sensors are sent again to robots that have not answered:
+/// covers a controller whose reader matched after tick 0 was sent. A controller
+/// answers every copy; the copies after the first are stale and ignored.
+pub const RESEND_INTERVAL: Duration = Duration::from_millis(200);
+
+/// Runs the episode to its end in lockstep; a tick without every command after
+/// `timeout` ends it with [`SimNodeError::ControllersSilent`].
+pub async fn run(sim: &mut Simulation, timeout: Duration) -> Result<(), SimNodeError> {
+    let robots = sim.episode.scenario().robots;
+    let mut commands: Vec<Option<WheelVelocities>> = vec![None; robots];
+    let mut ready = Vec::with_capacity(robots);
+    while !sim.episode.is_finished() {
+        sim.publish_state(true)?;
+        let stamp = sim.stamp();
+        let deadline = Instant::now() + timeout;
+        commands.iter_mut().for_each(|c| *c = None);
+        let mut next_resend = Instant::now() + RESEND_INTERVAL;
+        for i in 0..robots {
+            while commands[i].is_none() {
+                let subscription = &sim.topics.robots[i].commands;
+                if let Some(command) = take_for(subscription, stamp)? {
+                    commands[i] = Some(command);
+                    break;
+                }
+                let now = Instant::now();
+                if now >= deadline {
+                    break;
+                }
+                let wake = deadline.min(next_resend);
+                match tokio::time::timeout_at(wake, subscription.async_take()).await {
+                    Ok(Ok((command, _))) if command.header.stamp == stamp => {
+                        commands[i] = Some(command);
+                    }
+                    Ok(Ok(_stale)) => {}
+                    Ok(Err(e)) => return Err(read_error(e)),
+                    Err(_elapsed) if Instant::now() >= next_resend => {
+                        for (j, command) in commands.iter().enumerate() {
+                            if command.is_none() {
+                                sim.resend_sensors(j)?;
+                            }
+                        }
+                        next_resend = Instant::now() + RESEND_INTERVAL;
+                    }
+                    Err(_elapsed) => {}
+                }
+            }
+        }
+        let silent: Vec<usize> = (0..robots).filter(|&i| commands[i].is_none()).collect();
+        if !silent.is_empty() {
+            return Err(SimNodeError::ControllersSilent {
+                robots: silent,
+                tick: sim.episode.tick(),
+                timeout,
+            });
+        }
+        ready.clear();
+        ready.extend(commands.iter().flatten().cloned());
+        sim.step(&ready)?;
+    }
+    Ok(())
+}
+
+/// The first waiting command stamped `stamp`, dropping stale ones.
+fn take_for(
+    subscription: &Subscription<WheelVelocities>,
+    stamp: Time,
+) -> Result<Option<WheelVelocities>, SimNodeError> {
+    while let Some((command, _)) = subscription.take().map_err(read_error)? {
+        if command.header.stamp == stamp {
+            return Ok(Some(command));
+        }
+    }
+    Ok(None)
+}
+
+fn read_error(e: msgs::ros::ros2_client::ReadError) -> SimNodeError {
+    SimNodeError::Ros(RosError::Dds(format!("reading commands: {e:?}")))
+}

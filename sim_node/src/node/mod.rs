@@ -1,0 +1,96 @@
+//! The simulator as a ROS 2 node: serves one episode over DDS.
+//!
+//! Publishes, relative to the node's namespace: `clock` (rosgraph_msgs/Clock),
+//! `footbot_<i>/sensors` (foraging_msgs/FootBotSensors, stamped with the tick's
+//! simulation time, frame `footbot_<i>/base_link`), `footbot_<i>/scan`
+//! (sensor_msgs/LaserScan), `tf` (arena → `footbot_<i>/base_link`), `objects`
+//! (geometry_msgs/PoseArray), `arena/markers` (visualization_msgs/MarkerArray,
+//! transient local) and `episode/status` (foraging_msgs/EpisodeStatus).
+//! Takes `footbot_<i>/cmd_wheels` (foraging_msgs/WheelVelocities).
+//!
+//! Before tick 0 it waits (bounded) for every robot's controller. Then, in
+//! [`Mode::Lockstep`], each tick waits for every robot's command stamped with
+//! the tick's time; in [`Mode::FreeRun`] it ticks at a real-time factor with
+//! the latest commands. The episode is stepped by the same [`Episode`]
+//! (crate::episode::Episode) as the in-process runner, so lockstep gives the
+//! same trajectory bit for bit.
+
+mod config;
+mod error;
+mod free_run;
+mod lockstep;
+mod messages;
+mod recording;
+mod simulation;
+mod topics;
+
+use std::time::Instant;
+
+use msgs::ros::{LogLevel, RosNode};
+
+pub use config::{ConfigError, Mode, SimArgs, SimConfig, Task};
+pub use error::SimNodeError;
+pub use lockstep::RESEND_INTERVAL;
+pub use messages::{ARENA_FRAME, base_link, robot_name};
+pub use simulation::SimOutcome;
+
+/// Default name of the simulator node.
+pub const NODE_NAME: &str = "sim_node";
+
+/// Serves one episode of `config` on `node` (whose spinner must be running) and
+/// returns its outcome. A failed episode is still closed properly: status
+/// `ABORTED` with the reason is published and recorded, the bag finished.
+pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, SimNodeError> {
+    let start = Instant::now();
+    let mut sim = simulation::Simulation::new(node, config)?;
+    let robots = config.scenario.robots;
+    let result = async {
+        let discovery = sim
+            .wait_for_controllers(node, config.discovery_timeout)
+            .await?;
+        node.log(
+            LogLevel::Info,
+            &format!(
+                "{robots} controllers connected after {:.3} s",
+                discovery.as_secs_f64()
+            ),
+        );
+        let loop_start = Instant::now();
+        match config.mode {
+            Mode::Lockstep => lockstep::run(&mut sim, config.command_timeout).await?,
+            Mode::FreeRun => free_run::run(&mut sim, config.real_time_factor).await?,
+        }
+        Ok::<_, SimNodeError>((start.elapsed() - loop_start.elapsed(), loop_start.elapsed()))
+    }
+    .await;
+    let outcome = |discovery, tick_loop| SimOutcome {
+        deliveries: sim.episode.deliveries(),
+        ticks: sim.episode.tick(),
+        seed: config.seed,
+        robots,
+        discovery,
+        tick_loop,
+    };
+    match result {
+        Ok((discovery, tick_loop)) => {
+            let outcome = outcome(discovery, tick_loop);
+            node.log(
+                LogLevel::Info,
+                &format!(
+                    "{} ticks in {:.3} s ({:.0} ticks/s), {} deliveries",
+                    outcome.ticks,
+                    tick_loop.as_secs_f64(),
+                    f64::from(outcome.ticks) / tick_loop.as_secs_f64(),
+                    outcome.deliveries
+                ),
+            );
+            sim.finish(config, None)?;
+            Ok(outcome)
+        }
+        Err(error) => {
+            node.log(LogLevel::Error, &error.to_string());
+            sim.finish(config, Some(&error))?;
+            Err(error)
+        }
+    }
+}

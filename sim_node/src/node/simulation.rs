@@ -1,0 +1,213 @@
+//! The episode as the node sees it: the stepper plus its topics, recording and
+//! trace. Lockstep and free-run differ only in where each tick's commands come
+//! from.
+
+use std::time::{Duration, Instant};
+
+use controller_node::WheelSpeeds;
+use msgs::builtin_interfaces::Time;
+use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
+use msgs::ros::{RosNode, stamp_of_tick};
+
+use super::config::SimConfig;
+use super::error::SimNodeError;
+use super::messages;
+use super::recording::Recorder;
+use super::topics::SimTopics;
+use crate::episode::{Episode, RobotRecord, TICKS_PER_SECOND, TickRecord, Trace};
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SimOutcome {
+    /// Objects delivered to the goal area.
+    pub deliveries: u32,
+    /// Ticks simulated.
+    pub ticks: u32,
+    /// Seed of the episode.
+    pub seed: u64,
+    /// Robots simulated.
+    pub robots: usize,
+    /// Wall time from start to every controller being connected.
+    pub discovery: Duration,
+    /// Wall time of the tick loop.
+    pub tick_loop: Duration,
+}
+
+/// One episode being served over DDS.
+pub struct Simulation {
+    /// The stepper.
+    pub episode: Episode,
+    /// The topics.
+    pub topics: SimTopics,
+    recorder: Recorder,
+    trace: Option<Trace>,
+}
+
+impl Simulation {
+    /// Resets the episode and creates its topics (publishing the latched arena
+    /// markers).
+    pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
+        let episode = Episode::new(&config.scenario, config.seed)?;
+        let mut recorder = Recorder::create(config.bag.as_deref())?;
+        let topics = SimTopics::create(node, config.scenario.robots, &mut recorder)?;
+        topics
+            .markers
+            .send(&mut recorder, 0, messages::arena_markers())?;
+        let trace = config.trace.as_ref().map(|_| Trace {
+            ticks: Vec::with_capacity(config.scenario.ticks as usize + 1),
+        });
+        Ok(Simulation {
+            episode,
+            topics,
+            recorder,
+            trace,
+        })
+    }
+
+    /// Stamp of the current tick.
+    pub fn stamp(&self) -> Time {
+        stamp_of_tick(self.episode.tick(), TICKS_PER_SECOND)
+    }
+
+    /// Waits until every robot's controller is connected, at most `timeout`.
+    pub async fn wait_for_controllers(
+        &self,
+        node: &RosNode,
+        timeout: Duration,
+    ) -> Result<Duration, SimNodeError> {
+        let start = Instant::now();
+        loop {
+            let missing = self.topics.unconnected(node);
+            if missing.is_empty() {
+                return Ok(start.elapsed());
+            }
+            if start.elapsed() >= timeout {
+                return Err(SimNodeError::ControllersMissing {
+                    robots: missing,
+                    waited: timeout,
+                });
+            }
+            tokio::time::sleep(Duration::from_millis(5)).await;
+        }
+    }
+
+    /// Publishes (and records) the current tick's state; the robots' sensors
+    /// first, so controllers start computing while the rest goes out.
+    pub fn publish_state(&mut self, with_sensors: bool) -> Result<(), SimNodeError> {
+        let stamp = self.stamp();
+        let time = stamp_nanos(stamp);
+        let episode = &self.episode;
+        let recorder = &mut self.recorder;
+        if with_sensors {
+            for (i, robot) in self.topics.robots.iter().enumerate() {
+                let msg = messages::sensors(i, stamp, episode.sensors(i));
+                robot.sensors.send(recorder, time, msg)?;
+            }
+        }
+        self.topics
+            .clock
+            .send(recorder, time, messages::clock(stamp))?;
+        self.topics.tf.send(
+            recorder,
+            time,
+            messages::transforms(stamp, episode.robot_poses()),
+        )?;
+        self.topics
+            .objects
+            .send(recorder, time, messages::objects(stamp, episode))?;
+        for (i, robot) in self.topics.robots.iter().enumerate() {
+            let rays = episode.lidar_scan(i);
+            robot
+                .scan
+                .send(recorder, time, messages::scan(i, stamp, &rays))?;
+        }
+        let status = messages::status(stamp, episode, EpisodeStatus::STATE_RUNNING, String::new());
+        self.topics.status.send(recorder, time, status)
+    }
+
+    /// Publishes robot `i`'s current sensors again (unrecorded).
+    pub fn resend_sensors(&self, i: usize) -> Result<(), SimNodeError> {
+        let msg = messages::sensors(i, self.stamp(), self.episode.sensors(i));
+        self.topics.robots[i].sensors.resend(msg)
+    }
+
+    /// Records the commands acted on, traces the tick and steps the episode.
+    pub fn step(&mut self, commands: &[WheelVelocities]) -> Result<(), SimNodeError> {
+        let time = stamp_nanos(self.stamp());
+        let mut speeds = Vec::with_capacity(commands.len());
+        for (robot, command) in self.topics.robots.iter().zip(commands) {
+            self.recorder.record(&robot.commands_name, time, command)?;
+            speeds.push(WheelSpeeds {
+                right: command.right,
+                left: command.left,
+            });
+        }
+        self.observe(&speeds);
+        self.episode.step(&speeds)?;
+        Ok(())
+    }
+
+    /// Publishes the final state and status, writes the bag and trace.
+    pub fn finish(
+        mut self,
+        config: &SimConfig,
+        error: Option<&SimNodeError>,
+    ) -> Result<(), SimNodeError> {
+        let stamp = self.stamp();
+        let (state, message) = match error {
+            None => {
+                self.publish_state(false)?;
+                let idle = vec![
+                    WheelSpeeds {
+                        left: 0.0,
+                        right: 0.0
+                    };
+                    self.episode.scenario().robots
+                ];
+                self.observe(&idle);
+                (EpisodeStatus::STATE_FINISHED, String::new())
+            }
+            Some(error) => (EpisodeStatus::STATE_ABORTED, error.to_string()),
+        };
+        let status = messages::status(stamp, &self.episode, state, message);
+        self.topics
+            .status
+            .send(&mut self.recorder, stamp_nanos(stamp), status)?;
+        self.recorder.finish()?;
+        if let (Some(trace), Some(path)) = (&self.trace, &config.trace) {
+            let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+            trace.write_csv(crate::episode::TICK_SECONDS, file)?;
+        }
+        Ok(())
+    }
+
+    /// The state and the commands computed from it, as the in-process runner
+    /// traces them.
+    fn observe(&mut self, commands: &[WheelSpeeds]) {
+        let Some(trace) = &mut self.trace else {
+            return;
+        };
+        let episode = &self.episode;
+        trace.ticks.push(TickRecord {
+            tick: episode.tick(),
+            deliveries: episode.deliveries(),
+            robots: episode
+                .robot_poses()
+                .iter()
+                .zip(commands)
+                .map(|(pose, command)| RobotRecord {
+                    pose: *pose,
+                    command: *command,
+                })
+                .collect(),
+            objects: (0..episode.object_count())
+                .map(|j| episode.object(j))
+                .collect(),
+        });
+    }
+}
+
+/// Nanoseconds of a (non-negative) stamp.
+pub fn stamp_nanos(stamp: Time) -> u64 {
+    u64::try_from(stamp.as_nanos()).unwrap_or(0)
+}

@@ -1,0 +1,148 @@
+//! The simulator's publishers and subscriptions, and its recording of them.
+
+use msgs::RosMessage;
+use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
+use msgs::geometry_msgs::PoseArray;
+use msgs::ros::ros2_client::{Publisher, Subscription};
+use msgs::ros::{RosError, RosNode, qos};
+use msgs::rosgraph_msgs::Clock;
+use msgs::sensor_msgs::LaserScan;
+use msgs::tf2_msgs::TFMessage;
+use msgs::visualization_msgs::MarkerArray;
+use serde::Serialize;
+
+use super::error::SimNodeError;
+use super::messages::robot_name;
+use super::recording::Recorder;
+
+/// A publisher and the topic's resolved name (the name it is recorded under).
+pub struct Outlet<T: Serialize> {
+    publisher: Publisher<T>,
+    name: String,
+}
+
+impl<T: RosMessage + Serialize + Clone + std::fmt::Debug> Outlet<T> {
+    fn new(
+        node: &mut RosNode,
+        name: &str,
+        qos: &msgs::ros::ros2_client::QosProfile,
+    ) -> Result<Self, RosError> {
+        Ok(Outlet {
+            publisher: node.publisher::<T>(name, qos)?,
+            name: resolve(node, name),
+        })
+    }
+
+    /// Publishes `msg` and records it at `sim_time_ns`.
+    pub fn send(
+        &self,
+        recorder: &mut Recorder,
+        sim_time_ns: u64,
+        msg: T,
+    ) -> Result<(), SimNodeError> {
+        recorder.record(&self.name, sim_time_ns, &msg)?;
+        self.resend(msg)
+    }
+
+    /// Publishes `msg` again, unrecorded (lockstep's retry of a tick's sensors).
+    pub fn resend(&self, msg: T) -> Result<(), SimNodeError> {
+        self.publisher.publish(msg).map_err(|e| {
+            SimNodeError::Ros(RosError::Dds(format!("publish on {}: {e:?}", self.name)))
+        })
+    }
+
+    /// The topic's resolved name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Whether some subscription has matched this publisher.
+    pub fn is_matched(&self, node: &RosNode) -> bool {
+        self.publisher.get_subscription_count(node.node()) > 0
+    }
+}
+
+/// One robot's topics: what the simulator tells it and what it answers.
+pub struct RobotTopics {
+    /// `footbot_<i>/sensors`.
+    pub sensors: Outlet<FootBotSensors>,
+    /// `footbot_<i>/scan`.
+    pub scan: Outlet<LaserScan>,
+    /// `footbot_<i>/cmd_wheels`.
+    pub commands: Subscription<WheelVelocities>,
+    /// Resolved name of `commands`.
+    pub commands_name: String,
+}
+
+impl RobotTopics {
+    /// Whether the robot's controller is there: subscribed to its sensors and
+    /// publishing its commands.
+    pub fn is_connected(&self, node: &RosNode) -> bool {
+        self.sensors.is_matched(node) && self.commands.get_publisher_count(node.node()) > 0
+    }
+}
+
+/// Every topic of the simulator.
+pub struct SimTopics {
+    /// `clock`.
+    pub clock: Outlet<Clock>,
+    /// `tf`.
+    pub tf: Outlet<TFMessage>,
+    /// `objects`.
+    pub objects: Outlet<PoseArray>,
+    /// `arena/markers` (latched).
+    pub markers: Outlet<MarkerArray>,
+    /// `episode/status`.
+    pub status: Outlet<EpisodeStatus>,
+    /// Robot `i`'s topics at index `i`.
+    pub robots: Vec<RobotTopics>,
+}
+
+impl SimTopics {
+    /// Creates the topics of `robots` foot-bots in the node's namespace, and
+    /// declares the latched ones in the recording.
+    pub fn create(
+        node: &mut RosNode,
+        robots: usize,
+        recorder: &mut Recorder,
+    ) -> Result<SimTopics, SimNodeError> {
+        let control = qos::control();
+        let telemetry = qos::telemetry();
+        let markers = Outlet::new(node, "arena/markers", &qos::latched())?;
+        recorder.declare_latched::<MarkerArray>(markers.name())?;
+        let mut robot_topics = Vec::with_capacity(robots);
+        for i in 0..robots {
+            let robot = robot_name(i);
+            let commands_topic = format!("{robot}/cmd_wheels");
+            robot_topics.push(RobotTopics {
+                sensors: Outlet::new(node, &format!("{robot}/sensors"), &control)?,
+                scan: Outlet::new(node, &format!("{robot}/scan"), &telemetry)?,
+                commands: node.subscription::<WheelVelocities>(&commands_topic, &control)?,
+                commands_name: resolve(node, &commands_topic),
+            });
+        }
+        Ok(SimTopics {
+            clock: Outlet::new(node, "clock", &telemetry)?,
+            tf: Outlet::new(node, "tf", &telemetry)?,
+            objects: Outlet::new(node, "objects", &telemetry)?,
+            markers,
+            status: Outlet::new(node, "episode/status", &telemetry)?,
+            robots: robot_topics,
+        })
+    }
+
+    /// The robots whose controller has not appeared yet.
+    pub fn unconnected(&self, node: &RosNode) -> Vec<usize> {
+        (0..self.robots.len())
+            .filter(|&i| !self.robots[i].is_connected(node))
+            .collect()
+    }
+}
+
+/// `name` relative to the node's namespace, as a full topic name.
+fn resolve(node: &RosNode, name: &str) -> String {
+    match node.node().namespace() {
+        "/" | "" => format!("/{name}"),
+        ns => format!("{ns}/{name}"),
+    }
+}

@@ -1,0 +1,224 @@
+//! The same trial in process and as 1 + S processes over DDS in lockstep:
+//! same deliveries, same trajectory bit for bit, same bag on a re-run; and a
+//! missing or dying controller ends the episode with a clear error, never a
+//! hang. Run inside `../shared/netns`; each test has its own ROS_DOMAIN_ID.
+
+use std::path::Path;
+use std::time::Duration;
+
+use controller_node::{Behaviour, GenomeFile, Network};
+use integration_tests::{Node, binary, dds_allowed, genome_file};
+use msgs::bag::BagReader;
+use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
+use sim_node::episode::{Scenario, TICK_SECONDS, run_episode_traced};
+
+/// Long enough for any trial here on a loaded 2-core machine; a hang fails.
+const LIMIT: Duration = Duration::from_secs(120);
+
+const TICKS: u32 = 100;
+const SEED: u64 = 17;
+
+fn network(path: &Path) -> Network {
+    Network::new(&GenomeFile::load(path).unwrap().genome)
+}
+
+/// Runs sim_node and one controller_node per genome on `domain`; the sim's
+/// stdout, and its trace and bag bytes.
+fn dds_trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str) -> (String, Vec<u8>, Vec<u8>) {
+    let trace = dir.join(format!("{tag}.csv"));
+    let bag = dir.join(format!("{tag}.mcap"));
+    let controllers: Vec<Node> = genomes
+        .iter()
+        .enumerate()
+        .map(|(i, genome)| {
+            let ns = format!("__ns:=/footbot_{i}");
+            Node::start(
+                &binary("controller_node"),
+                &[
+                    "--genome",
+                    genome.to_str().unwrap(),
+                    "--ros-args",
+                    "-r",
+                    &ns,
+                ],
+                domain,
+            )
+        })
+        .collect();
+    // Flags and ROS parameters mixed, as a launch file would pass them.
+    let sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--trace",
+            trace.to_str().unwrap(),
+            "--bag",
+            bag.to_str().unwrap(),
+            "--ros-args",
+            "-p",
+            &format!("robots:={}", genomes.len()),
+            "-p",
+            &format!("ticks:={TICKS}"),
+            "-p",
+            &format!("seed:={SEED}"),
+        ],
+        domain,
+    );
+    let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
+    assert!(status.success(), "sim_node failed: {status}");
+    for controller in controllers {
+        // SIGTERM is a clean shutdown: exit status 0.
+        assert!(controller.terminate().success());
+    }
+    (
+        stdout,
+        std::fs::read(trace).unwrap(),
+        std::fs::read(bag).unwrap(),
+    )
+}
+
+#[test]
+fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
+    if !dds_allowed("lockstep_over_dds_is_the_in_process_episode_bit_for_bit") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    // A specialist pair: robot 0 runs a dropper genome, robot 1 a collector genome.
+    let dropper = genome_file(dir.path(), Behaviour::Dropper, 1);
+    let collector = genome_file(dir.path(), Behaviour::Collector, 2);
+
+    let scenario = Scenario {
+        ticks: TICKS,
+        ..Scenario::full_task(2)
+    };
+    let (net_d, net_c) = (network(&dropper), network(&collector));
+    let (result, trace) = run_episode_traced(&scenario, SEED, &[&net_d, &net_c]).unwrap();
+    let mut expected = Vec::new();
+    trace.write_csv(TICK_SECONDS, &mut expected).unwrap();
+    // The comparison means something only if the robots moved.
+    assert_ne!(
+        trace.ticks[0].robots[0].pose,
+        trace.ticks[TICKS as usize].robots[0].pose
+    );
+
+    let (stdout, dds_trace, bag) = dds_trial(dir.path(), &[&dropper, &collector], 41, "first");
+    assert_eq!(stdout.trim(), format!("deliveries: {}", result.deliveries));
+    assert!(
+        dds_trace == expected,
+        "the DDS trajectory differs from the in-process one"
+    );
+
+    // The bag: a status per tick 0..T−1, the final state's, then FINISHED at
+    // T × 0.1 s; one command per tick and robot.
+    let reader = BagReader::from_bytes(bag.clone());
+    let status: Vec<(u64, EpisodeStatus)> = reader.read_topic("/episode/status").unwrap();
+    assert_eq!(status.len(), TICKS as usize + 2);
+    let (last_time, last) = status.last().unwrap();
+    assert_eq!(last.state, EpisodeStatus::STATE_FINISHED);
+    assert_eq!(last.deliveries, result.deliveries);
+    assert_eq!(*last_time, u64::from(TICKS) * 100_000_000);
+    let commands: Vec<(u64, WheelVelocities)> = reader.read_topic("/footbot_1/cmd_wheels").unwrap();
+    assert_eq!(commands.len(), TICKS as usize);
+
+    // A re-run records the same bytes: log time is simulation time.
+    let (_, _, bag_again) = dds_trial(dir.path(), &[&dropper, &collector], 42, "second");
+    assert!(bag_again == bag, "a re-run recorded a different bag");
+}
+
+#[test]
+fn a_controller_that_never_comes_is_named_and_the_episode_aborts() {
+    if !dds_allowed("a_controller_that_never_comes_is_named_and_the_episode_aborts") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 3);
+    let bag = dir.path().join("aborted.mcap");
+    let _only_robot_0 = Node::start(
+        &binary("controller_node"),
+        &["--genome", genome.to_str().unwrap(), "--robot", "0"],
+        43,
+    );
+    let mut sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "2",
+            "--discovery-timeout",
+            "3",
+            "--bag",
+            bag.to_str().unwrap(),
+        ],
+        43,
+    );
+    let lines = sim.stderr_lines();
+    let (status, _) = sim.wait(LIMIT).expect("sim_node gave up in time");
+    assert!(!status.success());
+    // The reader thread forwards stderr until the pipe closes.
+    let errors: Vec<String> = lines.iter().collect();
+    assert!(
+        errors
+            .iter()
+            .any(|l| l.contains("no controller for footbot_1 after 3.0 s")),
+        "{errors:#?}"
+    );
+    let status: Vec<(u64, EpisodeStatus)> = BagReader::open(&bag)
+        .unwrap()
+        .read_topic("/episode/status")
+        .unwrap();
+    let last = &status.last().unwrap().1;
+    assert_eq!(last.state, EpisodeStatus::STATE_ABORTED);
+    assert!(last.message.contains("footbot_1"));
+}
+
+#[test]
+fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
+    if !dds_allowed("a_controller_killed_mid_episode_ends_it_with_a_clear_error") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 4);
+    let mut controllers: Vec<Node> = (0..2)
+        .map(|i| {
+            Node::start(
+                &binary("controller_node"),
+                &[
+                    "--genome",
+                    genome.to_str().unwrap(),
+                    "--robot",
+                    &i.to_string(),
+                ],
+                44,
+            )
+        })
+        .collect();
+    // An episode far too long to end by itself during the test.
+    let mut sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "2",
+            "--ticks",
+            "100000000",
+            "--command-timeout",
+            "1",
+        ],
+        44,
+    );
+    let lines = sim.stderr_lines();
+    // Kill robot 1's controller once the episode runs.
+    for line in lines.iter() {
+        if line.contains("controllers connected") {
+            break;
+        }
+    }
+    controllers[1].kill();
+    let (status, _) = sim.wait(LIMIT).expect("sim_node gave up in time");
+    assert!(!status.success());
+    let errors: Vec<String> = lines.iter().collect();
+    assert!(
+        errors
+            .iter()
+            .any(|l| l.contains("controller of footbot_1 silent at tick")
+                && l.contains("no command within 1.0 s")),
+        "{errors:#?}"
+    );
+}
