@@ -5,6 +5,7 @@ pub mod arena;
 pub mod body;
 pub mod episode;
 pub mod locomotion;
+pub mod node;
 pub mod physics;
 pub mod placement;
 pub mod sensors;
