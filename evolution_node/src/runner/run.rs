@@ -168,7 +168,7 @@ fn evolve_in(
         let stats = evolution.step(evaluator)?;
         journal.append(&stats)?;
         RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
-        if stats.generation % SNAPSHOT_EVERY == 0 && stats.generation < run.generations {
+        if stats.generation.is_multiple_of(SNAPSHOT_EVERY) && stats.generation < run.generations {
             write_snapshot(&files, &config, run)?;
         }
         progress.generation(run, &stats);
