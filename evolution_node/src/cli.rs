@@ -31,6 +31,21 @@ enum Command {
     /// Writes the best genome of one generation of a run as a genome file for
     /// controller_node.
     ExtractGenome(ExtractArgs),
+    /// Post-evaluates the evolved runs on disk, then writes statistics, figures and
+    /// report (what `run` does after evolving).
+    PostEvaluate(ExperimentArgs),
+    /// Writes statistics, figures and report again from the trial table on disk,
+    /// without re-running the trials.
+    Report(ExperimentArgs),
+}
+
+#[derive(Debug, Args)]
+struct ExperimentArgs {
+    /// The experiment file (TOML) whose runs to read, e.g. experiments/small.toml.
+    experiment: PathBuf,
+    /// Overrides a field of the experiment, as for `evolve`; repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<Override>,
 }
 
 #[derive(Debug, Args)]
@@ -126,7 +141,22 @@ pub fn execute(cli: Cli) -> Result<()> {
                 .context("after evolution")
         }
         Command::ExtractGenome(args) => extract_genome(&args),
+        Command::PostEvaluate(args) => {
+            let experiment = load_experiment(&args)?;
+            evolution_node::pipeline::after_evolution(&experiment, &mut std::io::stdout().lock())
+                .context("post-evaluation")
+        }
+        Command::Report(args) => {
+            let experiment = load_experiment(&args)?;
+            evolution_node::pipeline::report_again(&experiment, &mut std::io::stdout().lock())
+                .context("report")
+        }
     }
+}
+
+fn load_experiment(args: &ExperimentArgs) -> Result<Experiment> {
+    Experiment::load(&args.experiment, &args.set)
+        .with_context(|| format!("experiment {}", args.experiment.display()))
 }
 
 /// The runs of `experiment` that `only` selects (all if empty); every selection must

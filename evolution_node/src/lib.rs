@@ -6,6 +6,8 @@ pub mod evaluation;
 pub mod experiment;
 pub mod figures;
 pub mod pipeline;
+pub mod postevaluation;
+pub mod report;
 pub mod runlog;
 pub mod runner;
 pub mod statistics;

@@ -1,0 +1,69 @@
+//! Why a post-evaluation could not be done.
+
+use std::path::PathBuf;
+
+use sim_node::episode::EpisodeError;
+use thiserror::Error;
+
+use super::archive::ArchiveError;
+use super::strategy::Strategy;
+
+/// Why a post-evaluation could not be done or its table not be read or written.
+#[derive(Debug, Error)]
+pub enum PostEvaluationError {
+    /// The experiment has no `[post_evaluation]` table.
+    #[error("experiment {0:?} has no [post_evaluation] table")]
+    NotConfigured(String),
+    /// A genome the post-evaluation needs is not in the runs on disk.
+    #[error(
+        "the {strategy} team of S = {team_size} for budget {budget} needs a genome that is not there"
+    )]
+    Genome {
+        /// The team's strategy.
+        strategy: Strategy,
+        /// The team's size S.
+        team_size: u32,
+        /// The budget Ẽ.
+        budget: u32,
+        /// Which run or generation is missing.
+        #[source]
+        source: ArchiveError,
+    },
+    /// A trial's episode failed.
+    #[error(
+        "trial {trial} of the {strategy} team S = {team_size}, budget {budget}, run {run} failed"
+    )]
+    Episode {
+        /// The team's strategy.
+        strategy: Strategy,
+        /// The team's size S.
+        team_size: u32,
+        /// The budget Ẽ.
+        budget: u32,
+        /// The run.
+        run: u32,
+        /// The trial.
+        trial: u32,
+        /// The simulator's error.
+        #[source]
+        source: EpisodeError,
+    },
+    /// The trial table could not be written or read.
+    #[error("trial table {}", path.display())]
+    Table {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        #[source]
+        source: csv::Error,
+    },
+    /// A directory could not be created.
+    #[error("cannot create {}", path.display())]
+    Directory {
+        /// The directory.
+        path: PathBuf,
+        /// The system's error.
+        #[source]
+        source: std::io::Error,
+    },
+}

@@ -1,0 +1,36 @@
+//! Post-evaluation (SPEC §9): for every team size S and budget Ẽ, the best
+//! genomes a budget buys each strategy, put on the full task for the experiment's
+//! trials, with the same trial seeds for both strategies.
+//!
+//! - [`Strategy::members`]: which genomes make up a team;
+//! - [`trial_plan`] and [`trial_seed`]: which trials, in which order, with which seeds;
+//! - [`post_evaluate`]: runs them all in parallel, deterministically;
+//! - [`write_trials`] / [`read_trials`]: the trial table `trials.csv`;
+//! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
+//!   directories on disk.
+
+mod archive;
+mod disk;
+mod error;
+mod plan;
+mod seed;
+mod strategy;
+mod table;
+mod team;
+mod trials;
+
+pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
+pub use disk::DiskArchive;
+pub use error::PostEvaluationError;
+pub use plan::{Trial, trial_plan};
+pub use seed::trial_seed;
+pub use strategy::Strategy;
+pub use table::{read_trials, write_trials};
+pub use team::Team;
+pub use trials::{TrialRecord, full_task_scenario, post_evaluate, trace_trial};
+
+#[cfg(test)]
+pub(crate) mod fixtures;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,296 @@
+//! Post-evaluation against a tiny experiment whose runs are held in memory.
+
+use std::collections::BTreeMap;
+
+use controller_node::Behaviour;
+use indicatif::ProgressBar;
+
+use super::fixtures::{full_archive, gene_code, tiny_experiment};
+use super::*;
+
+fn with_threads<T: Send>(threads: usize, job: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(job)
+}
+
+#[test]
+fn trial_table_is_the_same_bytes_with_one_or_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = tiny_experiment(dir.path());
+    let archive = full_archive(&experiment);
+    let mut tables = Vec::new();
+    for threads in [1, 2] {
+        let records = with_threads(threads, || {
+            post_evaluate(&experiment, &archive, &ProgressBar::hidden()).unwrap()
+        });
+        let path = dir.path().join(format!("trials-{threads}.csv"));
+        write_trials(&path, &records).unwrap();
+        assert_eq!(read_trials(&path).unwrap(), records);
+        tables.push(std::fs::read(&path).unwrap());
+    }
+    assert_eq!(tables[0], tables[1]);
+    let text = String::from_utf8(tables.swap_remove(0)).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("S,strategy,budget,run,trial,seed,c_target")
+    );
+    // 2 team sizes × 2 strategies × 2 budgets × 2 runs × 3 trials.
+    assert_eq!(lines.count(), 48);
+    let first = format!("2,generalist,2,0,0,{},", trial_seed(7, 2, 0, 0));
+    assert!(text.lines().nth(1).unwrap().starts_with(&first), "{text}");
+}
+
+#[test]
+fn records_follow_the_plan_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = tiny_experiment(dir.path());
+    let plan = trial_plan(&experiment);
+    // Trial's fields are declared in the table's sort order (S, strategy, budget,
+    // run, trial), and the experiment lists S ascending: the plan is sorted.
+    assert!(plan.is_sorted());
+    let records = post_evaluate(
+        &experiment,
+        &full_archive(&experiment),
+        &ProgressBar::hidden(),
+    )
+    .unwrap();
+    let keys: Vec<(u32, Strategy, u32, u32, u32, u64)> = records
+        .iter()
+        .map(|r| (r.team_size, r.strategy, r.budget, r.run, r.trial, r.seed))
+        .collect();
+    let planned: Vec<_> = plan
+        .iter()
+        .map(|t| (t.team_size, t.strategy, t.budget, t.run, t.trial, t.seed))
+        .collect();
+    assert_eq!(keys, planned);
+}
+
+#[test]
+fn generalist_and_specialist_trial_k_of_run_r_share_the_seed() {
+    let experiment = tiny_experiment(std::path::Path::new("unused"));
+    let mut seeds: BTreeMap<(u32, u32, u32, u32), Vec<(Strategy, u64)>> = BTreeMap::new();
+    for t in trial_plan(&experiment) {
+        seeds
+            .entry((t.team_size, t.budget, t.run, t.trial))
+            .or_default()
+            .push((t.strategy, t.seed));
+    }
+    for ((team_size, _, run, trial), pair) in &seeds {
+        let expected = trial_seed(7, *team_size, *run, *trial);
+        assert_eq!(
+            pair,
+            &[
+                (Strategy::Generalist, expected),
+                (Strategy::Specialist, expected)
+            ]
+        );
+    }
+    // Different (S, run, trial) get different seeds: 2 S × 2 runs × 3 trials.
+    let mut distinct: Vec<u64> = seeds.values().map(|pair| pair[0].1).collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 12);
+}
+
+#[test]
+fn specialist_team_is_droppers_then_collectors_of_the_same_run_at_half_the_budget() {
+    let experiment = tiny_experiment(std::path::Path::new("unused"));
+    let archive = full_archive(&experiment);
+    // S = 4, Ẽ = 4, run 1: robots 0, 1 the best dropper of generation 2 of dropper
+    // run 1 with S* = 2; robots 2, 3 the best collector of the same generation and run.
+    let team = Team::load(&archive, Strategy::Specialist, 4, 4, 1).unwrap();
+    let run = |behaviour| RunKey {
+        behaviour,
+        team_size: 2,
+        run: 1,
+    };
+    let codes: Vec<f64> = team.networks.iter().map(|n| n.genes()[0]).collect();
+    let dropper = gene_code(&run(Behaviour::Dropper), 2);
+    let collector = gene_code(&run(Behaviour::Collector), 2);
+    assert_eq!(codes, [dropper, dropper, collector, collector]);
+    assert!(
+        team.networks
+            .iter()
+            .all(|n| n.genes().iter().all(|&g| g == n.genes()[0]))
+    );
+    assert_eq!(
+        team.roles().collect::<Vec<_>>(),
+        [
+            Behaviour::Dropper,
+            Behaviour::Dropper,
+            Behaviour::Collector,
+            Behaviour::Collector
+        ]
+    );
+    // The generalists of S = 4 at Ẽ = 4: generation 4 of generalist run 1, S* = 4.
+    let team = Team::load(&archive, Strategy::Generalist, 4, 4, 1).unwrap();
+    let generalist = gene_code(
+        &RunKey {
+            behaviour: Behaviour::Generalist,
+            team_size: 4,
+            run: 1,
+        },
+        4,
+    );
+    assert!(team.networks.iter().all(|n| n.genes()[0] == generalist));
+    assert_eq!(team.networks.len(), 4);
+}
+
+#[test]
+fn a_missing_run_is_named() {
+    let experiment = tiny_experiment(std::path::Path::new("unused"));
+    let mut archive = full_archive(&experiment);
+    let gone = RunKey {
+        behaviour: Behaviour::Collector,
+        team_size: 1,
+        run: 1,
+    };
+    archive.runs.remove(&gone);
+    let error = post_evaluate(&experiment, &archive, &ProgressBar::hidden()).unwrap_err();
+    match &error {
+        PostEvaluationError::Genome {
+            strategy: Strategy::Specialist,
+            team_size: 2,
+            source: ArchiveError::MissingRun { run, .. },
+            ..
+        } => assert_eq!(*run, gone),
+        other => panic!("expected the missing collector run, got {other:?}"),
+    }
+    let source = std::error::Error::source(&error).unwrap().to_string();
+    assert!(
+        source.starts_with("collector run 1 (S* = 1) is missing"),
+        "{source}"
+    );
+}
+
+#[test]
+fn a_missing_generation_is_named() {
+    let experiment = tiny_experiment(std::path::Path::new("unused"));
+    let mut archive = full_archive(&experiment);
+    let short = RunKey {
+        behaviour: Behaviour::Generalist,
+        team_size: 4,
+        run: 0,
+    };
+    archive.runs.get_mut(&short).unwrap().truncate(3);
+    let error = post_evaluate(&experiment, &archive, &ProgressBar::hidden()).unwrap_err();
+    match error {
+        PostEvaluationError::Genome {
+            source:
+                ArchiveError::MissingGeneration {
+                    run,
+                    generation: 4,
+                    logged: 3,
+                },
+            budget: 4,
+            ..
+        } => assert_eq!(run, short),
+        other => panic!("expected generation 4 of {short} to be missing, got {other:?}"),
+    }
+}
+
+#[test]
+fn an_experiment_without_post_evaluation_is_refused() {
+    let text = "name = \"x\"\nseed = 1\noutput_dir = \"o\"\nruns = 1\n[behaviours.generalist]\nteam_sizes = [2]\ngenerations = 1\n";
+    let experiment = crate::experiment::Experiment::from_toml_str(text, &[]).unwrap();
+    assert!(trial_plan(&experiment).is_empty());
+    let archive = full_archive(&experiment);
+    assert!(matches!(
+        post_evaluate(&experiment, &archive, &ProgressBar::hidden()),
+        Err(PostEvaluationError::NotConfigured(name)) if name == "x"
+    ));
+}
+
+/// The tiny experiment evolved for real by the runner (population 4), on disk.
+fn evolved_on_disk(dir: &std::path::Path) -> crate::experiment::Experiment {
+    let tiny = tiny_experiment(dir);
+    let text = tiny.to_toml_string().unwrap();
+    let population: crate::experiment::Override = "ea.population=4".parse().unwrap();
+    let experiment = crate::experiment::Experiment::from_toml_str(&text, &[population]).unwrap();
+    let runs: Vec<_> = experiment.evolution_runs().collect();
+    crate::runner::evolve(
+        &experiment,
+        &runs,
+        crate::evaluation::Workers::InProcess,
+        false,
+        &crate::runner::SilentProgress,
+    )
+    .unwrap();
+    experiment
+}
+
+#[test]
+fn disk_archive_reads_what_the_runner_wrote() {
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = evolved_on_disk(dir.path());
+    let archive = DiskArchive::new(&experiment);
+    for run in experiment.evolution_runs() {
+        let id = run.identity;
+        let key = RunKey {
+            behaviour: id.behaviour,
+            team_size: id.team_size,
+            run: id.run,
+        };
+        let run_dir = crate::runlog::run_dir(&experiment, id.behaviour, id.team_size, id.run);
+        let logged = crate::runlog::read_generations(&run_dir).unwrap();
+        let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
+        assert_eq!(archive.best_fitness(&key).unwrap(), best);
+        // Every generation: those the budgets need come from the cache, the
+        // others from the log again; both must be the log's best genome.
+        for record in &logged {
+            let genome = archive
+                .best_genome(&GenomeRef {
+                    run: key,
+                    generation: record.generation,
+                })
+                .unwrap();
+            assert_eq!(genome.genes().as_slice(), record.best_genome.as_slice());
+        }
+        let beyond = GenomeRef {
+            run: key,
+            generation: run.generations + 1,
+        };
+        assert!(matches!(
+            archive.best_genome(&beyond),
+            Err(ArchiveError::MissingGeneration { logged, .. }) if logged == run.generations
+        ));
+    }
+    // The whole pipeline from disk, printing where its results are.
+    let mut printed = Vec::new();
+    crate::pipeline::after_evolution(&experiment, &mut printed).unwrap();
+    let printed = String::from_utf8(printed).unwrap();
+    assert!(printed.starts_with("tiny: report in "), "{printed}");
+    assert!(dir.path().join("report.md").is_file());
+    assert_eq!(
+        read_trials(&dir.path().join("post_evaluation/trials.csv"))
+            .unwrap()
+            .len(),
+        48
+    );
+}
+
+#[test]
+fn a_run_directory_that_is_gone_is_named_with_its_path() {
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = evolved_on_disk(dir.path());
+    let gone = crate::runlog::run_dir(&experiment, Behaviour::Dropper, 2, 1);
+    std::fs::remove_dir_all(&gone).unwrap();
+    let error = post_evaluate(
+        &experiment,
+        &DiskArchive::new(&experiment),
+        &ProgressBar::hidden(),
+    )
+    .unwrap_err();
+    let source = std::error::Error::source(&error).unwrap().to_string();
+    assert_eq!(
+        source,
+        format!(
+            "dropper run 1 (S* = 2) is missing: no run directory {}",
+            gone.display()
+        )
+    );
+}

@@ -1,0 +1,132 @@
+//! Running the trials: every team on the full task, in parallel, in a fixed order.
+
+use std::collections::BTreeMap;
+use std::collections::btree_map::Entry;
+
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
+
+use super::archive::RunArchive;
+use super::error::PostEvaluationError;
+use super::plan::{Trial, trial_plan};
+use super::strategy::Strategy;
+use super::team::Team;
+use crate::experiment::Experiment;
+
+/// One row of the trial table: a trial and what the team delivered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// S, robots in the team.
+    #[serde(rename = "S")]
+    pub team_size: u32,
+    /// Generalists or specialists.
+    pub strategy: Strategy,
+    /// The evaluation budget Ẽ.
+    pub budget: u32,
+    /// The evolutionary run the genomes come from.
+    pub run: u32,
+    /// The trial's number, 0-based.
+    pub trial: u32,
+    /// The episode's seed.
+    pub seed: u64,
+    /// C_target: objects delivered to the target in the trial.
+    pub c_target: u32,
+}
+
+impl TrialRecord {
+    /// The record of `trial` with its outcome.
+    pub fn new(trial: &Trial, c_target: u32) -> Self {
+        Self {
+            team_size: trial.team_size,
+            strategy: trial.strategy,
+            budget: trial.budget,
+            run: trial.run,
+            trial: trial.trial,
+            seed: trial.seed,
+            c_target,
+        }
+    }
+}
+
+/// Which team a trial runs: (S, strategy, budget, run).
+type TeamKey = (u32, Strategy, u32, u32);
+
+fn team_key(trial: &Trial) -> TeamKey {
+    (trial.team_size, trial.strategy, trial.budget, trial.run)
+}
+
+/// The full task (source → target) with `team_size` robots, simulated as the
+/// experiment says (episode length, tick, sub-steps), as evolution's
+/// [`evolution_scenario`](crate::evaluation::evolution_scenario) is.
+pub fn full_task_scenario(experiment: &Experiment, team_size: u32) -> Scenario {
+    let simulation = experiment.simulation();
+    let mut scenario =
+        Scenario::full_task(team_size as usize).with_substeps(simulation.substeps_per_tick);
+    scenario.ticks = simulation.episode_ticks();
+    scenario.physics.tick_seconds = 1.0 / f64::from(simulation.ticks_per_second);
+    scenario
+}
+
+/// Runs every trial of [`trial_plan`]`(experiment)` with the teams read from
+/// `archive`, in parallel on the current rayon pool, and returns the records in the
+/// plan's order: the same records whatever the number of threads. `progress` counts
+/// the trials done.
+pub fn post_evaluate(
+    experiment: &Experiment,
+    archive: &dyn RunArchive,
+    progress: &ProgressBar,
+) -> Result<Vec<TrialRecord>, PostEvaluationError> {
+    if experiment.post_evaluation().is_none() {
+        return Err(PostEvaluationError::NotConfigured(
+            experiment.name().to_owned(),
+        ));
+    }
+    let plan = trial_plan(experiment);
+    let mut teams: BTreeMap<TeamKey, Team> = BTreeMap::new();
+    for trial in &plan {
+        if let Entry::Vacant(slot) = teams.entry(team_key(trial)) {
+            let &(team_size, strategy, budget, run) = slot.key();
+            slot.insert(Team::load(archive, strategy, team_size, budget, run)?);
+        }
+    }
+    progress.set_length(plan.len() as u64);
+    let records = plan
+        .par_iter()
+        .map(|trial| {
+            let team = &teams[&team_key(trial)];
+            let scenario = full_task_scenario(experiment, trial.team_size);
+            let result = run_episode(&scenario, trial.seed, &team.controllers())
+                .map_err(|source| episode_error(trial, source))?;
+            progress.inc(1);
+            Ok(TrialRecord::new(trial, result.deliveries))
+        })
+        .collect();
+    progress.finish();
+    records
+}
+
+/// Runs one trial again, recording every tick (for the trajectory figure); returns
+/// its C_target and trace.
+pub fn trace_trial(
+    experiment: &Experiment,
+    team: &Team,
+    trial: &Trial,
+) -> Result<(u32, Trace), PostEvaluationError> {
+    let scenario = full_task_scenario(experiment, trial.team_size);
+    let (result, trace) = run_episode_traced(&scenario, trial.seed, &team.controllers())
+        .map_err(|source| episode_error(trial, source))?;
+    Ok((result.deliveries, trace))
+}
+
+fn episode_error(trial: &Trial, source: sim_node::episode::EpisodeError) -> PostEvaluationError {
+    PostEvaluationError::Episode {
+        strategy: trial.strategy,
+        team_size: trial.team_size,
+        budget: trial.budget,
+        run: trial.run,
+        trial: trial.trial,
+        source,
+    }
+}

@@ -1,0 +1,110 @@
+//! From trials to answers: the statistics of the post-evaluation (`summary.csv`),
+//! the paper's figures and the experiment's report (`report.md`).
+//!
+//! Everything written is a function of the experiment, the runs and the trial
+//! table: re-running gives the same bytes.
+
+mod analysis;
+mod error;
+mod evolution;
+mod markdown;
+mod paper;
+mod plots;
+mod summary_table;
+
+use std::path::{Path, PathBuf};
+
+pub use analysis::{Comparison, TeamSizeAnalysis, analyse};
+pub use error::ReportError;
+pub use evolution::{EvolvedFitness, evolved_fitness};
+pub use markdown::{BUDGET_FIGURE, FITNESS_FIGURE, Report, SIGNIFICANCE_FIGURE, TRAJECTORY_FIGURE};
+pub use paper::{PAPER_BREAK_EVEN, PAPER_FINAL_FITNESS, paper_break_even, paper_final_fitness};
+pub use plots::{
+    TRAJECTORY_TEAM_SIZE, TracedTrial, draw_budgets, draw_fitness, draw_significance,
+    draw_trajectories,
+};
+pub use summary_table::{SUMMARY_HEADER, summary_csv, write_summary};
+
+use crate::experiment::Experiment;
+use crate::postevaluation::{RunArchive, TrialRecord};
+
+/// The file names of an experiment's results, all under its output directory.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OutputPaths {
+    /// `<output_dir>/post_evaluation/trials.csv`.
+    pub trials: PathBuf,
+    /// `<output_dir>/post_evaluation/summary.csv`.
+    pub summary: PathBuf,
+    /// `<output_dir>/figures/`.
+    pub figures: PathBuf,
+    /// `<output_dir>/report.md`.
+    pub report: PathBuf,
+}
+
+impl OutputPaths {
+    /// The paths of `experiment`'s results.
+    pub fn of(experiment: &Experiment) -> Self {
+        let root = experiment.output_dir();
+        Self {
+            trials: root.join("post_evaluation").join("trials.csv"),
+            summary: root.join("post_evaluation").join("summary.csv"),
+            figures: root.join("figures"),
+            report: root.join("report.md"),
+        }
+    }
+
+    /// A figure's path stem (no extension) from its name relative to the report.
+    fn figure(&self, experiment: &Experiment, relative: &str) -> PathBuf {
+        experiment.output_dir().join(relative)
+    }
+}
+
+/// Writes the statistics, figures and report of `experiment` from its runs in
+/// `archive` and its trial table `records` (the post-evaluation's, in any order);
+/// returns where they are. Without post-evaluation, the report covers evolution only.
+pub fn write_report(
+    experiment: &Experiment,
+    archive: &dyn RunArchive,
+    records: &[TrialRecord],
+) -> Result<OutputPaths, ReportError> {
+    let paths = OutputPaths::of(experiment);
+    create_dir(&paths.figures)?;
+    let evolved = evolved_fitness(experiment, archive)?;
+    draw_fitness(&paths.figure(experiment, FITNESS_FIGURE), &evolved)?;
+    let analyses = analyse(experiment, records)?;
+    let mut traced = Vec::new();
+    if !analyses.is_empty() {
+        if let Some(dir) = paths.summary.parent() {
+            create_dir(dir)?;
+        }
+        write_summary(&paths.summary, &analyses)?;
+        draw_budgets(&paths.figure(experiment, BUDGET_FIGURE), &analyses)?;
+        draw_significance(&paths.figure(experiment, SIGNIFICANCE_FIGURE), &analyses)?;
+        traced = draw_trajectories(
+            &paths.figure(experiment, TRAJECTORY_FIGURE),
+            experiment,
+            archive,
+        )?;
+    }
+    let report = Report {
+        experiment,
+        evolved: &evolved,
+        analyses: &analyses,
+        traced: &traced,
+    };
+    std::fs::write(&paths.report, report.to_markdown()).map_err(|source| ReportError::Write {
+        path: paths.report.clone(),
+        source,
+    })?;
+    Ok(paths)
+}
+
+fn create_dir(dir: &Path) -> Result<(), ReportError> {
+    std::fs::create_dir_all(dir).map_err(|source| ReportError::Write {
+        path: dir.to_owned(),
+        source,
+    })
+}
+
+#[cfg(test)]
+mod tests;
