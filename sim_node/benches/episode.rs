@@ -3,10 +3,11 @@
 //! team size S and the physics sub-steps per tick.
 //!
 //! `cargo bench -p sim_node --bench episode` (single thread; medians of 5 repetitions).
+//! Times are the thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`), not wall time, so that
+//! other processes on a shared machine do not count; caches still feel them.
 //! `-- --quick` runs fewer episodes. Figures go into BENCHMARKS.md by hand.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use controller_node::Network;
 use sim_node::body::Point;
@@ -32,6 +33,15 @@ fn random_network(salt: u64) -> Network {
     Network::from_genes(&genes).unwrap()
 }
 
+/// CPU time this thread has used, seconds.
+fn thread_cpu_seconds() -> f64 {
+    let mut now = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec to the pointer it is given.
+    let status = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut now) };
+    assert_eq!(status, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
+    now.tv_sec as f64 + now.tv_nsec as f64 * 1e-9
+}
+
 fn median(mut xs: Vec<f64>) -> f64 {
     xs.sort_by(f64::total_cmp);
     xs[xs.len() / 2]
@@ -42,11 +52,11 @@ fn time_ms(n: usize, mut f: impl FnMut(usize)) -> f64 {
     median(
         (0..REPETITIONS)
             .map(|_| {
-                let start = Instant::now();
+                let start = thread_cpu_seconds();
                 for i in 0..n {
                     f(i);
                 }
-                start.elapsed().as_secs_f64() * 1e3 / n as f64
+                (thread_cpu_seconds() - start) * 1e3 / n as f64
             })
             .collect(),
     )
