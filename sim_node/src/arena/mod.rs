@@ -96,9 +96,24 @@ pub const LIGHT_INTENSITY: f64 = 3.0;
 
 /// The three lights at (0.5, 0.5), (1.0, 0.5), (1.5, 0.5), 0.5 m high, intensity 3.
 pub const LIGHTS: [Light; 3] = [
-    Light { x: 0.5, y: 0.5, height: LIGHT_HEIGHT, intensity: LIGHT_INTENSITY },
-    Light { x: 1.0, y: 0.5, height: LIGHT_HEIGHT, intensity: LIGHT_INTENSITY },
-    Light { x: 1.5, y: 0.5, height: LIGHT_HEIGHT, intensity: LIGHT_INTENSITY },
+    Light {
+        x: 0.5,
+        y: 0.5,
+        height: LIGHT_HEIGHT,
+        intensity: LIGHT_INTENSITY,
+    },
+    Light {
+        x: 1.0,
+        y: 0.5,
+        height: LIGHT_HEIGHT,
+        intensity: LIGHT_INTENSITY,
+    },
+    Light {
+        x: 1.5,
+        y: 0.5,
+        height: LIGHT_HEIGHT,
+        intensity: LIGHT_INTENSITY,
+    },
 ];
 
 #[cfg(test)]

@@ -67,25 +67,50 @@ impl Layout {
         let object_region = Region::area(scenario.initial_area, OBJECT_RADIUS);
         for index in 0..scenario.objects {
             let at = random_free_spot(rng, object_region, OBJECT_RADIUS, &occupied).ok_or(
-                EpisodeError::NoRoom { what: "object", index, area: scenario.initial_area.name() },
+                EpisodeError::NoRoom {
+                    what: "object",
+                    index,
+                    area: scenario.initial_area.name(),
+                },
             )?;
-            occupied.push(Disc { centre: at, radius: OBJECT_RADIUS });
+            occupied.push(Disc {
+                centre: at,
+                radius: OBJECT_RADIUS,
+            });
             layout.objects.push(at);
         }
         let robot_region = Region::whole_arena(ROBOT_RADIUS);
         for index in 0..scenario.robots {
-            let at = random_free_spot(rng, robot_region, ROBOT_RADIUS, &occupied)
-                .ok_or(EpisodeError::NoRoom { what: "robot", index, area: "arena" })?;
+            let at = random_free_spot(rng, robot_region, ROBOT_RADIUS, &occupied).ok_or(
+                EpisodeError::NoRoom {
+                    what: "robot",
+                    index,
+                    area: "arena",
+                },
+            )?;
             let heading = rng.random_range(0.0..std::f64::consts::TAU);
-            occupied.push(Disc { centre: at, radius: ROBOT_RADIUS });
-            layout.robots.push(Pose { x: at.x, y: at.y, heading });
+            occupied.push(Disc {
+                centre: at,
+                radius: ROBOT_RADIUS,
+            });
+            layout.robots.push(Pose {
+                x: at.x,
+                y: at.y,
+                heading,
+            });
         }
         Ok(layout)
     }
 
     fn discs(&self) -> impl Iterator<Item = Disc> + '_ {
-        let robots = self.robots.iter().map(|p| Disc { centre: Point { x: p.x, y: p.y }, radius: ROBOT_RADIUS });
-        robots.chain(self.objects.iter().map(|&centre| Disc { centre, radius: OBJECT_RADIUS }))
+        let robots = self.robots.iter().map(|p| Disc {
+            centre: Point { x: p.x, y: p.y },
+            radius: ROBOT_RADIUS,
+        });
+        robots.chain(self.objects.iter().map(|&centre| Disc {
+            centre,
+            radius: OBJECT_RADIUS,
+        }))
     }
 
     /// Checks counts, containment in the arena and that no two bodies overlap.
@@ -102,11 +127,17 @@ impl Layout {
         let discs: Vec<Disc> = self.discs().collect();
         for (i, a) in discs.iter().enumerate() {
             if !Region::whole_arena(a.radius).contains(a.centre) {
-                return Err(EpisodeError::BadLayout(format!("body {i} at {:?} is not inside the arena", a.centre)));
+                return Err(EpisodeError::BadLayout(format!(
+                    "body {i} at {:?} is not inside the arena",
+                    a.centre
+                )));
             }
             for b in &discs[i + 1..] {
                 if (a.centre.x - b.centre.x).hypot(a.centre.y - b.centre.y) < a.radius + b.radius {
-                    return Err(EpisodeError::BadLayout(format!("bodies at {:?} and {:?} overlap", a.centre, b.centre)));
+                    return Err(EpisodeError::BadLayout(format!(
+                        "bodies at {:?} and {:?} overlap",
+                        a.centre, b.centre
+                    )));
                 }
             }
         }
@@ -157,13 +188,22 @@ impl Episode {
     /// A new episode of `scenario` from a constructed `layout` (for tests and demos);
     /// `seed` drives only the respawns. The layout must fit the scenario's robot and
     /// object counts, lie inside the arena and have no overlapping bodies.
-    pub fn with_layout(scenario: &Scenario, seed: u64, layout: &Layout) -> Result<Episode, EpisodeError> {
+    pub fn with_layout(
+        scenario: &Scenario,
+        seed: u64,
+        layout: &Layout,
+    ) -> Result<Episode, EpisodeError> {
         scenario.validate()?;
         layout.check(scenario)?;
         Episode::start(scenario, seed, ChaCha8Rng::seed_from_u64(seed), layout)
     }
 
-    fn start(scenario: &Scenario, seed: u64, rng: ChaCha8Rng, layout: &Layout) -> Result<Episode, EpisodeError> {
+    fn start(
+        scenario: &Scenario,
+        seed: u64,
+        rng: ChaCha8Rng,
+        layout: &Layout,
+    ) -> Result<Episode, EpisodeError> {
         let mut physics = ArenaPhysics::new(scenario.physics);
         for at in &layout.objects {
             physics.add_object(*at);
