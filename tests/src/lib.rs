@@ -187,3 +187,24 @@ pub fn dds_allowed(test: &str) -> bool {
     }
     only_loopback
 }
+
+/// Path of the `evolution_node` binary, built first (once per test process)
+/// with `cargo build --offline`, like [`binary`].
+pub fn evolution_node_binary() -> PathBuf {
+    static BUILT: OnceLock<()> = OnceLock::new();
+    let dir = profile_dir();
+    BUILT.get_or_init(|| {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut command = Command::new(cargo);
+        command
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(["build", "--offline", "--quiet", "-p", "evolution_node"])
+            .args(["--bin", "evolution_node"]);
+        if dir.file_name().is_some_and(|n| n == "release") {
+            command.arg("--release");
+        }
+        let status = command.status().expect("running cargo build");
+        assert!(status.success(), "cargo build of evolution_node failed");
+    });
+    dir.join("evolution_node")
+}

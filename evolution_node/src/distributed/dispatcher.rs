@@ -233,7 +233,11 @@ impl Dispatcher {
             }
             let outcome = match job.failure {
                 Some(error) => Err(error),
-                None => Ok(job.fitness.into_iter().map(|f| f.expect("complete")).collect()),
+                None => Ok(job
+                    .fitness
+                    .into_iter()
+                    .map(|f| f.expect("complete"))
+                    .collect()),
             };
             finished.push((id, outcome));
         }
@@ -444,9 +448,18 @@ mod tests {
         assert_eq!((sent[0].worker.as_str(), sent[0].tasks.len()), ("a", 4));
         assert_eq!((sent[1].worker.as_str(), sent[1].tasks.len()), ("b", 1));
         assert_eq!(sent[0].batch_id, 7 << 32);
-        assert_eq!(sent[1].tasks[0], EpisodeTask { index: 4, seed: 104 });
+        assert_eq!(
+            sent[1].tasks[0],
+            EpisodeTask {
+                index: 4,
+                seed: 104
+            }
+        );
         assert_eq!(sent[0].genomes, vec![0.0, 1.0, 2.0, 3.0]);
-        assert_eq!((sent[0].behaviour.as_str(), sent[0].ticks), ("generalist", 600));
+        assert_eq!(
+            (sent[0].behaviour.as_str(), sent[0].ticks),
+            ("generalist", 600)
+        );
         // Results in reverse order of sending still land by index.
         d.on_results(&answer(&sent[1]));
         assert!(d.take_finished().is_empty());
@@ -499,7 +512,10 @@ mod tests {
         twice.fitness = vec![-1.0; 2];
         d.on_results(&twice);
         let finished = d.take_finished();
-        assert_eq!(finished[0].1.as_ref().unwrap(), &vec![0.0, 10.0, 20.0, 30.0]);
+        assert_eq!(
+            finished[0].1.as_ref().unwrap(),
+            &vec![0.0, 10.0, 20.0, 30.0]
+        );
     }
 
     #[test]
@@ -511,7 +527,10 @@ mod tests {
         d.on_status(&status("a", WorkerStatus::STATE_LEAVING, 1), ms(10));
         d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(10));
         let again = d.poll(ms(10));
-        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("b", sent[0].batch_id));
+        assert_eq!(
+            (again[0].worker.as_str(), again[0].batch_id),
+            ("b", sent[0].batch_id)
+        );
     }
 
     #[test]
@@ -579,7 +598,9 @@ mod tests {
             ..EvaluationResults::default()
         });
         match &d.take_finished()[0].1 {
-            Err(DistributedError::WorkerFailed { worker, message, .. }) => {
+            Err(DistributedError::WorkerFailed {
+                worker, message, ..
+            }) => {
                 assert_eq!((worker.as_str(), message.as_str()), ("a", "bad genome"));
             }
             other => panic!("expected a worker failure, got {other:?}"),

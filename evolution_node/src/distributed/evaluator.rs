@@ -123,7 +123,9 @@ impl Evaluator for DdsEvaluator {
     fn evaluate(&self, requests: &[EvaluationRequest<'_>]) -> Result<Vec<f64>, EvaluationError> {
         let backend = |e: DistributedError| EvaluationError::Backend(Box::new(e));
         if let Some(first) = requests.first()
-            && let Some(odd) = requests.iter().find(|r| r.genome.len() != first.genome.len())
+            && let Some(odd) = requests
+                .iter()
+                .find(|r| r.genome.len() != first.genome.len())
         {
             return Err(backend(DistributedError::GenomeLength {
                 index: odd.index,
@@ -145,7 +147,8 @@ impl Evaluator for DdsEvaluator {
             reply,
         };
         let jobs = self.connection.jobs.as_ref().expect("set until dropped");
-        jobs.send(job).map_err(|_| backend(DistributedError::Stopped))?;
+        jobs.send(job)
+            .map_err(|_| backend(DistributedError::Stopped))?;
         answer
             .recv()
             .map_err(|_| backend(DistributedError::Stopped))?

@@ -10,7 +10,10 @@ use super::node::{WorkerOptions, default_worker_name};
 
 /// Flags of `sim_node` in worker mode.
 #[derive(Debug, Clone, Parser)]
-#[command(name = "sim_node", about = "Simulation worker of distributed evolution")]
+#[command(
+    name = "sim_node",
+    about = "Simulation worker of distributed evolution"
+)]
 pub struct WorkerArgs {
     /// Run as a worker (the same as `--mode worker`).
     #[arg(long)]
@@ -59,16 +62,29 @@ mod tests {
     #[test]
     fn worker_mode_is_asked_by_flag_or_by_mode() {
         assert!(WorkerArgs::requested(&args(&["sim_node", "--worker"])));
-        assert!(WorkerArgs::requested(&args(&["sim_node", "--mode", "worker"])));
+        assert!(WorkerArgs::requested(&args(&[
+            "sim_node", "--mode", "worker"
+        ])));
         assert!(WorkerArgs::requested(&args(&["sim_node", "--mode=worker"])));
-        assert!(!WorkerArgs::requested(&args(&["sim_node", "--mode", "lockstep"])));
-        assert!(!WorkerArgs::requested(&args(&["sim_node", "--name", "worker"])));
+        assert!(!WorkerArgs::requested(&args(&[
+            "sim_node", "--mode", "lockstep"
+        ])));
+        assert!(!WorkerArgs::requested(&args(&[
+            "sim_node", "--name", "worker"
+        ])));
     }
 
     #[test]
     fn ros_parameters_set_the_options() {
         let (own, ros) = RosArgs::split(args(&[
-            "sim_node", "--ros-args", "-p", "mode:=worker", "-p", "name:=w7", "-p", "threads:=3",
+            "sim_node",
+            "--ros-args",
+            "-p",
+            "mode:=worker",
+            "-p",
+            "name:=w7",
+            "-p",
+            "threads:=3",
         ]))
         .unwrap();
         let all = RosArgs::clap_args(own, &ros);

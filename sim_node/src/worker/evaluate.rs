@@ -97,7 +97,9 @@ mod tests {
         let results = evaluate_batch(&bad, "w");
         assert!(results.fitness.is_empty());
         assert!(
-            results.error.starts_with("episode of individual 7: bad genome"),
+            results
+                .error
+                .starts_with("episode of individual 7: bad genome"),
             "{}",
             results.error
         );

@@ -129,12 +129,15 @@ mod tests {
         assert_eq!(queue.status(2).state, WorkerStatus::STATE_IDLE);
         assert_eq!(queue.start_next().unwrap().batch_id, 1);
         assert_eq!(queue.start_next(), None);
-        assert_eq!(queue.status(2), WorkerStatus {
-            worker: "w".into(),
-            state: WorkerStatus::STATE_BUSY,
-            batch_id: 1,
-            threads: 2
-        });
+        assert_eq!(
+            queue.status(2),
+            WorkerStatus {
+                worker: "w".into(),
+                state: WorkerStatus::STATE_BUSY,
+                batch_id: 1,
+                threads: 2
+            }
+        );
         queue.finish(&results(1));
         assert_eq!(queue.start_next().unwrap().batch_id, 2);
         queue.finish(&results(2));
