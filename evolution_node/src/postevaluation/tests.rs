@@ -72,7 +72,9 @@ fn records_follow_the_plan_order() {
 #[test]
 fn generalist_and_specialist_trial_k_of_run_r_share_the_seed() {
     let experiment = tiny_experiment(std::path::Path::new("unused"));
-    let mut seeds: BTreeMap<(u32, u32, u32, u32), Vec<(Strategy, u64)>> = BTreeMap::new();
+    // (S, budget, run, trial) → the strategies' seeds.
+    type Cell = (u32, u32, u32, u32);
+    let mut seeds: BTreeMap<Cell, Vec<(Strategy, u64)>> = BTreeMap::new();
     for t in trial_plan(&experiment) {
         seeds
             .entry((t.team_size, t.budget, t.run, t.trial))
