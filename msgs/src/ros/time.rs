@@ -14,7 +14,7 @@ pub fn stamp_of_tick(tick: u32, ticks_per_second: u32) -> Time {
 pub fn tick_of_stamp(stamp: Time, ticks_per_second: u32) -> Option<u32> {
     let nanos = u64::try_from(stamp.as_nanos()).ok()?;
     let scaled = nanos * u64::from(ticks_per_second);
-    if scaled % NANOS_PER_SEC != 0 {
+    if !scaled.is_multiple_of(NANOS_PER_SEC) {
         return None;
     }
     u32::try_from(scaled / NANOS_PER_SEC).ok()
