@@ -123,7 +123,7 @@ pub fn batch_genomes(batch: &EvaluationBatch) -> Result<Vec<&[f64]>, BatchError>
             })
         };
     }
-    if values % tasks != 0 {
+    if !values.is_multiple_of(tasks) {
         return Err(BatchError::Genomes {
             batch_id: batch.batch_id,
             values,
