@@ -107,7 +107,7 @@ fn run(args: Args) -> Result<()> {
             _ => bail!("give --genome, or --dropper and --collector"),
         };
     let robots = args.robots.unwrap_or(default_robots);
-    if networks.len() == 2 && robots % 2 != 0 {
+    if networks.len() == 2 && !robots.is_multiple_of(2) {
         bail!(
             "a specialist team needs an even number of robots (S/2 droppers + S/2 collectors), got {robots}"
         );
