@@ -8,7 +8,7 @@
 //! ```
 //!
 //! [`RosArgs::split`] separates the two. The program's own flags go to clap; each
-//! parameter `-p name:=value` becomes the flag `--name value` appended after them
+//! parameter `-p name:=value` becomes the flag `--name=value` appended after them
 //! ([`RosArgs::parameter_flags`]), so a parameter and a flag are one setting,
 //! validated once by clap.
 
@@ -156,7 +156,7 @@ impl RosArgs {
     }
 
     /// The parameters as clap flags: `-p real_time_factor:=2.0` is
-    /// `--real-time-factor 2.0`, `-p json:=true` is `--json`, `-p json:=false`
+    /// `--real-time-factor=2.0`, `-p json:=true` is `--json`, `-p json:=false`
     /// nothing.
     pub fn parameter_flags(&self) -> Vec<OsString> {
         let mut flags = Vec::new();
@@ -165,10 +165,8 @@ impl RosArgs {
             match value {
                 ParamValue::Bool(true) => flags.push(flag.into()),
                 ParamValue::Bool(false) => {}
-                other => {
-                    flags.push(flag.into());
-                    flags.push(other.to_flag_value().into());
-                }
+                // `--name=value`, so that a negative number is not read as a flag.
+                other => flags.push(format!("{flag}={}", other.to_flag_value()).into()),
             }
         }
         flags
@@ -277,11 +275,9 @@ mod tests {
             all,
             [
                 "sim",
-                "--real-time-factor",
-                "2.0",
+                "--real-time-factor=2.0",
                 "--json",
-                "--behaviour",
-                "full"
+                "--behaviour=full"
             ]
         );
     }

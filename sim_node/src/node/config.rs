@@ -34,7 +34,7 @@ pub enum Task {
 }
 
 /// Command line of the simulator node. Every flag can also be given as a ROS
-/// parameter: `-p real_time_factor:=2.0` is `--real-time-factor 2.0`.
+/// parameter: `-p real_time_factor:=2.0` is `--real-time-factor=2.0`.
 #[derive(Debug, Clone, Parser)]
 #[command(name = "sim_node", about = "The foraging simulator as a ROS 2 node")]
 pub struct SimArgs {
@@ -195,7 +195,7 @@ mod tests {
             })
         ));
         assert!(
-            args("sim_node --mode free-run --real-time-factor -1")
+            args("sim_node --mode free-run --real-time-factor=-1")
                 .validate()
                 .is_err()
         );
