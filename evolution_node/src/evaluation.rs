@@ -227,20 +227,16 @@ mod tests {
     }
 
     #[test]
-    fn dds_workers_are_refused_clearly() {
+    fn workers_are_chosen_by_name() {
         let experiment = Experiment::from_toml_str(
             "name = \"t\"\nseed = 1\noutput_dir = \"o\"\nruns = 1\n[behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n",
             &[],
         )
         .unwrap();
         let id = identity(Behaviour::Dropper, 1);
+        // `Workers::Dds` would open a DDS participant: the cross-process tests in tests/
+        // cover it inside the private network namespace.
         assert!(evaluator_for(Workers::InProcess, &experiment, &id).is_ok());
-        let error = evaluator_for(Workers::Dds, &experiment, &id).err().unwrap();
-        assert!(
-            error
-                .to_string()
-                .contains("not available in this build yet")
-        );
         assert_eq!("dds".parse::<Workers>(), Ok(Workers::Dds));
         assert_eq!("in-process".parse::<Workers>(), Ok(Workers::InProcess));
         assert!("grid".parse::<Workers>().is_err());

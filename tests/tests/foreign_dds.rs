@@ -2,8 +2,8 @@
 //!
 //! Needs Cyclone DDS's Python binding in a venv under target/, installed
 //! beforehand (outside netns, with network):
-//! `python3 -m venv target/pyvenv-dds/venv && target/pyvenv-dds/venv/bin/pip install cyclonedds`.
-//! Without it the test says so and passes vacuously.
+//! `scripts/test` (it installs cyclonedds into target/python-venv and sets FORAGING_TEST_PYTHON).
+//! Without it the test fails, saying so.
 
 use std::path::Path;
 use std::process::Command;
@@ -20,18 +20,19 @@ fn cyclone_dds_discovers_decodes_and_drives_a_robot() {
         return;
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let python = root.join("target/pyvenv-dds/venv/bin/python");
+    // scripts/test installs cyclonedds into target/python-venv and names it here.
+    let python = std::env::var_os("FORAGING_TEST_PYTHON")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| root.join("target/python-venv/bin/python"));
     let installed = Command::new(&python)
         .args(["-c", "import cyclonedds"])
         .status()
         .is_ok_and(|s| s.success());
-    if !installed {
-        eprintln!(
-            "skipped: no cyclonedds venv at {} (see this file's header)",
-            python.display()
-        );
-        return;
-    }
+    assert!(
+        installed,
+        "no Python with cyclonedds at {}: run scripts/test, which installs it",
+        python.display()
+    );
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");
     let sim = Node::start(

@@ -114,8 +114,8 @@ fn small_preset_validates_and_is_small() {
         .evolution_runs()
         .map(|r| r.generations * small.ea().population)
         .sum();
-    // 2 runs × 32 individuals × (80 + 40 + 40) generations.
-    assert_eq!(episodes, 2 * 32 * 160);
+    // 2 runs × 24 individuals × (30 + 16 + 16) generations.
+    assert_eq!(episodes, 2 * 24 * 62);
     assert!(small.post_evaluation().is_some());
 }
 

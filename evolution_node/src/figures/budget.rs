@@ -114,7 +114,7 @@ fn draw_panel<DB: DrawingBackend>(
         .y_desc("C_target")
         .label_style(palette::text(13.0))
         .axis_desc_style(palette::text(15.0))
-        .y_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| palette::axis_number(*v))
         .x_label_formatter(&|b| format!("{b:.0}"))
         .light_line_style(WHITE)
         .draw()?;

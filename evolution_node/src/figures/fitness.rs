@@ -119,7 +119,7 @@ fn draw_panel<DB: DrawingBackend>(
         .y_desc("best fitness")
         .label_style(palette::text(13.0))
         .axis_desc_style(palette::text(15.0))
-        .y_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| palette::axis_number(*v))
         .x_label_formatter(&|g| format!("{g:.0}"))
         .light_line_style(WHITE)
         .draw()?;

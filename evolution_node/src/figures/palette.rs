@@ -36,3 +36,13 @@ pub(super) fn text(size: f64) -> FontDesc<'static> {
 pub(super) fn title(size: f64) -> FontDesc<'static> {
     (FontFamily::Name(FAMILY), size, FontStyle::Bold).into_font()
 }
+
+/// An axis tick label: whole numbers without decimals, others with one, so that a
+/// small range (fitness 0..2) does not read "0 0 1 1 2".
+pub(super) fn axis_number(value: f64) -> String {
+    if value.fract() == 0.0 {
+        format!("{value:.0}")
+    } else {
+        format!("{value:.1}")
+    }
+}
