@@ -69,12 +69,14 @@ fn a_bad_config_names_the_field_and_fails() {
 }
 
 #[test]
-fn dds_workers_are_refused_with_a_clear_message() {
+fn unknown_workers_and_runs_are_refused_with_a_clear_message() {
+    // `--workers dds` itself opens a DDS participant: tests/tests/distributed.rs covers
+    // it inside the private network namespace.
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("tiny.toml"), TINY).unwrap();
-    let output = evolution_node(dir.path(), &["evolve", "tiny.toml", "--workers", "dds"]);
+    let output = evolution_node(dir.path(), &["evolve", "tiny.toml", "--workers", "cloud"]);
     assert!(!output.status.success());
-    assert!(String::from_utf8_lossy(&output.stderr).contains("not available in this build yet"));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("cloud"));
     let output = evolution_node(dir.path(), &["evolve", "tiny.toml", "--only", "dropper"]);
     assert!(String::from_utf8_lossy(&output.stderr).contains("no such runs"));
 }

@@ -59,77 +59,69 @@ const LEGEND_HEIGHT: u32 = 44;
 const SIDE_MARGIN: u32 = 20 + 60;
 const BOTTOM: u32 = 50;
 
+/// Narrowest figure: room for the legend whatever the number of budgets.
+const MIN_WIDTH: u32 = 560;
+
 impl Figure for SignificanceFigure<'_> {
     fn size(&self) -> (u32, u32) {
         let width = SIDE_MARGIN + 20 + CELL * self.budgets.len() as u32;
         let height = LEGEND_HEIGHT + BOTTOM + 12 + CELL * self.team_sizes.len() as u32;
-        (width, height)
+        (width.max(MIN_WIDTH), height)
     }
 
+    // Cells and labels are placed in pixels: a grid needs no axis arithmetic, and
+    // plotters' segmented ranges degenerate for a single row or column.
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
         let (legend, grid) = root.split_vertically(LEGEND_HEIGHT);
         draw_legend(&legend)?;
-        let columns = self.budgets.len();
-        let rows = self.team_sizes.len();
-        let mut chart = ChartBuilder::on(&grid)
-            .margin_left(20)
-            .margin_right(20)
-            .margin_top(6)
-            .margin_bottom(6)
-            .x_label_area_size(BOTTOM)
-            .y_label_area_size(60)
-            // plotters counts an integer range's end as a value: 0..n − 1 has n.
-            .build_cartesian_2d(
-                (0..columns - 1).into_segmented(),
-                (0..rows - 1).into_segmented(),
-            )?;
-        let budget_label = |v: &SegmentValue<usize>| label(self.budgets, v);
-        let size_label = |v: &SegmentValue<usize>| label(self.team_sizes, v);
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("evaluation budget Ẽ")
-            .y_desc("S")
-            .label_style(palette::text(12.0))
-            .axis_desc_style(palette::text(15.0))
-            .axis_style(WHITE)
-            .x_labels(columns)
-            .y_labels(rows)
-            .x_label_formatter(&budget_label)
-            .y_label_formatter(&size_label)
-            .draw()?;
-        // Cells in pixels, inset so that white gaps separate them.
-        let (base_x, base_y) = grid.get_base_pixel();
-        let pixel = |column: usize, row: usize| {
-            let (x, y) =
-                chart.backend_coord(&(SegmentValue::Exact(column), SegmentValue::Exact(row)));
-            (x - base_x, y - base_y)
+        let label_style = TextStyle::from(palette::text(12.0));
+        let desc_style = TextStyle::from(palette::text(15.0));
+        let (cell, top, left) = (CELL as i32, 6, SIDE_MARGIN as i32);
+        let rows = self.team_sizes.len() as i32;
+        let centred = |text: &str, style: &TextStyle, (x, y): (i32, i32)| -> DrawResult<DB> {
+            let (w, h) = grid.estimate_text_size(text, style)?;
+            grid.draw(&Text::new(
+                text.to_string(),
+                (x - w as i32 / 2, y - h as i32 / 2),
+                style.clone(),
+            ))
         };
-        for (row, ps) in self.p_values_adjusted.iter().enumerate() {
+        // The smallest S at the bottom, as on a y axis.
+        for (row, (s, ps)) in self
+            .team_sizes
+            .iter()
+            .zip(self.p_values_adjusted)
+            .enumerate()
+        {
+            let y = top + cell * (rows - 1 - row as i32);
+            centred(&s.to_string(), &label_style, (left - 16, y + cell / 2))?;
             for (column, &p) in ps.iter().enumerate() {
                 let colour = if p < SIGNIFICANCE_LEVEL {
                     palette::SIGNIFICANT
                 } else {
                     palette::NOT_SIGNIFICANT
                 };
-                let (left, bottom) = pixel(column, row);
-                let (right, top) = pixel(column + 1, row + 1);
+                let x = left + cell * column as i32;
                 let inset = [
-                    (left + CELL_GAP, top + CELL_GAP),
-                    (right - CELL_GAP, bottom - CELL_GAP),
+                    (x + CELL_GAP, y + CELL_GAP),
+                    (x + cell - CELL_GAP, y + cell - CELL_GAP),
                 ];
                 grid.draw(&Rectangle::new(inset, colour.filled()))?;
             }
         }
+        let bottom = top + cell * rows;
+        for (column, budget) in self.budgets.iter().enumerate() {
+            let x = left + cell * column as i32 + cell / 2;
+            centred(&budget.to_string(), &label_style, (x, bottom + 12))?;
+        }
+        let grid_centre = left + cell * self.budgets.len() as i32 / 2;
+        centred(
+            "evaluation budget Ẽ",
+            &desc_style,
+            (grid_centre, bottom + 36),
+        )?;
+        centred("S", &desc_style, (left - 50, top + cell * rows / 2))?;
         Ok(())
-    }
-}
-
-/// The axis label of a cell's centre: the budget or team size it stands for.
-fn label(values: &[u32], position: &SegmentValue<usize>) -> String {
-    match position {
-        SegmentValue::CenterOf(i) => values.get(*i).map_or(String::new(), u32::to_string),
-        SegmentValue::Exact(_) | SegmentValue::Last => String::new(),
     }
 }
 
