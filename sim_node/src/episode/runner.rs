@@ -4,7 +4,7 @@ use controller_node::{Network, WheelSpeeds};
 
 use super::scenario::Scenario;
 use super::stepper::{Episode, EpisodeError};
-use super::trace::{RobotRecord, TickRecord, Trace};
+use super::trace::{TickRecord, Trace};
 
 /// What an episode achieved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -37,22 +37,7 @@ pub fn run_episode_traced(
         ticks: Vec::with_capacity(scenario.ticks as usize + 1),
     };
     let result = drive(scenario, seed, controllers, |episode, commands| {
-        trace.ticks.push(TickRecord {
-            tick: episode.tick(),
-            deliveries: episode.deliveries(),
-            robots: episode
-                .robot_poses()
-                .iter()
-                .zip(commands)
-                .map(|(pose, command)| RobotRecord {
-                    pose: *pose,
-                    command: *command,
-                })
-                .collect(),
-            objects: (0..episode.object_count())
-                .map(|j| episode.object(j))
-                .collect(),
-        });
+        trace.ticks.push(TickRecord::of(episode, commands));
     })?;
     Ok((result, trace))
 }

@@ -5,6 +5,7 @@ use std::io::{self, Write};
 
 use controller_node::WheelSpeeds;
 
+use super::stepper::Episode;
 use crate::body::{Point, Pose};
 
 /// One robot at one tick.
@@ -30,6 +31,28 @@ pub struct TickRecord {
     pub robots: Vec<RobotRecord>,
     /// Every object, in object order.
     pub objects: Vec<ObjectRecord>,
+}
+
+impl TickRecord {
+    /// The episode's state now, with the commands its controllers computed from it.
+    pub fn of(episode: &Episode, commands: &[WheelSpeeds]) -> TickRecord {
+        TickRecord {
+            tick: episode.tick(),
+            deliveries: episode.deliveries(),
+            robots: episode
+                .robot_poses()
+                .iter()
+                .zip(commands)
+                .map(|(pose, command)| RobotRecord {
+                    pose: *pose,
+                    command: *command,
+                })
+                .collect(),
+            objects: (0..episode.object_count())
+                .map(|j| episode.object(j))
+                .collect(),
+        }
+    }
 }
 
 /// A whole episode, tick by tick (ticks 0..=T).

@@ -14,7 +14,7 @@ use super::error::SimNodeError;
 use super::messages;
 use super::recording::Recorder;
 use super::topics::SimTopics;
-use crate::episode::{Episode, RobotRecord, TICKS_PER_SECOND, TickRecord, Trace};
+use crate::episode::{Episode, TICKS_PER_SECOND, TickRecord, Trace};
 
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -187,23 +187,7 @@ impl Simulation {
         let Some(trace) = &mut self.trace else {
             return;
         };
-        let episode = &self.episode;
-        trace.ticks.push(TickRecord {
-            tick: episode.tick(),
-            deliveries: episode.deliveries(),
-            robots: episode
-                .robot_poses()
-                .iter()
-                .zip(commands)
-                .map(|(pose, command)| RobotRecord {
-                    pose: *pose,
-                    command: *command,
-                })
-                .collect(),
-            objects: (0..episode.object_count())
-                .map(|j| episode.object(j))
-                .collect(),
-        });
+        trace.ticks.push(TickRecord::of(&self.episode, commands));
     }
 }
 
