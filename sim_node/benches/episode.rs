@@ -9,6 +9,13 @@
 
 use std::hint::black_box;
 
+#[path = "../tests/support/genomes.rs"]
+mod genomes;
+
+fn random_network(salt: u64) -> Network {
+    genomes::pseudo_random_network(salt, 1.0)
+}
+
 use controller_node::Network;
 use sim_node::body::Point;
 use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
@@ -17,21 +24,6 @@ use sim_node::physics::{ArenaPhysics, PhysicsParams};
 use sim_node::sensors::{Scene, SensorReadings, sense};
 
 const REPETITIONS: usize = 5;
-
-/// A fixed pseudo-random genome in [−1, 1] (SplitMix64), as generation 1 of an EA draws.
-fn random_network(salt: u64) -> Network {
-    let mut state = salt.wrapping_mul(0x2545_F491_4F6C_DD1D);
-    let genes: Vec<f64> = (0..506)
-        .map(|_| {
-            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        })
-        .collect();
-    Network::from_genes(&genes).unwrap()
-}
 
 /// CPU time this thread has used, seconds.
 fn thread_cpu_seconds() -> f64 {

@@ -5,7 +5,11 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use controller_node::{Behaviour, Network, WheelSpeeds};
+#[path = "../tests/support/genomes.rs"]
+mod genomes;
+use genomes::pseudo_random_network as network;
+
+use controller_node::{Behaviour, WheelSpeeds};
 use sim_node::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use sim_node::episode::{Episode, Layout, Scenario, run_episode, run_episode_traced};
 
@@ -29,20 +33,6 @@ fn run(e: &mut Episode, ticks: u32, commands: &[WheelSpeeds]) {
     for _ in 0..ticks {
         e.step(commands).unwrap();
     }
-}
-
-fn network(salt: u64, scale: f64) -> Network {
-    let mut state = salt.wrapping_mul(0x2545_F491_4F6C_DD1D);
-    let genes: Vec<f64> = (0..506)
-        .map(|_| {
-            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            (((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * scale
-        })
-        .collect();
-    Network::from_genes(&genes).unwrap()
 }
 
 fn worst_overlap_mm(substeps: u32) -> (f64, u32) {

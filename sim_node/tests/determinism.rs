@@ -5,19 +5,13 @@ use controller_node::{Behaviour, Network};
 use rayon::prelude::*;
 use sim_node::episode::{Scenario, run_episode_traced};
 
+mod support {
+    pub mod genomes;
+}
+use support::genomes;
+
 fn network(salt: u64) -> Network {
-    // A fixed pseudo-random genome (SplitMix64), so the test needs no RNG crate.
-    let mut state = salt;
-    let genes: Vec<f64> = (0..506)
-        .map(|_| {
-            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        })
-        .collect();
-    Network::from_genes(&genes).unwrap()
+    genomes::pseudo_random_network(salt, 1.0)
 }
 
 fn trace_bytes(behaviour: Behaviour, robots: usize, seed: u64, net: &Network) -> Vec<u8> {
