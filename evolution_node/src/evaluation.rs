@@ -4,57 +4,54 @@
 use std::fmt;
 use std::str::FromStr;
 
-use controller_node::{GenomeError, Network};
-use sim_node::episode::{EpisodeError, Scenario, ScenarioError, run_episode};
+use sim_node::episode::{Scenario, ScenarioError};
+use sim_node::worker::{EvolutionSetting, FitnessError};
 use thiserror::Error;
 
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
 use crate::experiment::{Experiment, Simulation};
 
-/// The scenario a run's individuals are evaluated in: the behaviour's areas (SPEC §7),
-/// S* robots sharing the genome, the experiment's episode length, tick and sub-steps.
-pub fn evolution_scenario(simulation: &Simulation, identity: &RunIdentity) -> Scenario {
-    // The same construction `sim_node` workers use for the batches they receive.
-    crate::distributed::evolution_setting(simulation, identity).scenario()
+/// The setting of every episode of the run `identity`: its behaviour (which fixes the
+/// areas, SPEC §7) and S*, the experiment's sub-steps, episode length and tick rate.
+/// `sim_node` workers simulate the batches they receive in the same setting.
+pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> EvolutionSetting {
+    EvolutionSetting {
+        behaviour: identity.behaviour,
+        team_size: identity.team_size,
+        substeps: simulation.substeps_per_tick,
+        ticks: simulation.episode_ticks(),
+        ticks_per_second: simulation.ticks_per_second,
+    }
 }
 
-/// Why one in-process episode failed.
-#[derive(Debug, Error)]
-pub enum EpisodeFailure {
-    /// The genes do not make a network (wrong length, not finite).
-    #[error("the genome is not a controller")]
-    Genome(#[from] GenomeError),
-    /// The simulator refused or failed the episode.
-    #[error("the simulation failed")]
-    Simulation(#[from] EpisodeError),
+/// The scenario a run's individuals are evaluated in (see [`evolution_setting`]).
+pub fn evolution_scenario(simulation: &Simulation, identity: &RunIdentity) -> Scenario {
+    evolution_setting(simulation, identity).scenario()
 }
 
 /// Evaluates a generation in this process: every individual's episode with the real
-/// simulator, in parallel on the current rayon pool. The fitness is the episode's
-/// deliveries to the scenario's goal area (SPEC §7).
+/// simulator, in parallel on the current rayon pool. The fitness is
+/// [`EvolutionSetting::fitness`], the one a `sim_node` worker computes too: the
+/// episode's deliveries to the scenario's goal area (SPEC §7).
 #[derive(Debug, Clone)]
 pub struct InProcessEvaluator {
-    scenario: Scenario,
+    setting: EvolutionSetting,
 }
 
 impl InProcessEvaluator {
-    /// An evaluator of episodes of `scenario`, which must be simulable.
-    pub fn new(scenario: Scenario) -> Result<Self, ScenarioError> {
-        scenario.validate()?;
-        Ok(Self { scenario })
+    /// An evaluator of the episodes of `setting`, whose scenario must be simulable.
+    pub fn new(setting: EvolutionSetting) -> Result<Self, ScenarioError> {
+        setting.scenario().validate()?;
+        Ok(Self { setting })
     }
 
     /// The scenario every episode runs.
-    pub fn scenario(&self) -> &Scenario {
-        &self.scenario
+    pub fn scenario(&self) -> Scenario {
+        self.setting.scenario()
     }
 
-    /// One episode: the network is built once from the genome and shared by the team.
-    fn episode(&self, request: &EvaluationRequest<'_>) -> Result<f64, EpisodeFailure> {
-        let network = Network::from_genes(request.genome)?;
-        let team = vec![&network; self.scenario.robots];
-        let result = run_episode(&self.scenario, request.seed, &team)?;
-        Ok(f64::from(result.deliveries))
+    fn episode(&self, request: &EvaluationRequest<'_>) -> Result<f64, FitnessError> {
+        self.setting.fitness(request.seed, request.genome)
     }
 }
 
@@ -127,7 +124,7 @@ pub fn evaluator_for(
     identity: &RunIdentity,
 ) -> Result<Box<dyn Evaluator + Send + Sync>, EvaluatorSetupError> {
     match workers {
-        Workers::InProcess => Ok(Box::new(InProcessEvaluator::new(evolution_scenario(
+        Workers::InProcess => Ok(Box::new(InProcessEvaluator::new(evolution_setting(
             experiment.simulation(),
             identity,
         ))?)),
@@ -140,8 +137,9 @@ pub fn evaluator_for(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use controller_node::Behaviour;
+    use controller_node::{Behaviour, Network};
     use sim_node::arena::Area;
+    use sim_node::episode::run_episode;
 
     fn identity(behaviour: Behaviour, team_size: u32) -> RunIdentity {
         RunIdentity {
@@ -176,8 +174,9 @@ mod tests {
 
     #[test]
     fn fitness_is_the_episodes_deliveries_whatever_the_order() {
-        let scenario = evolution_scenario(&short(), &identity(Behaviour::Dropper, 2));
-        let evaluator = InProcessEvaluator::new(scenario).unwrap();
+        let setting = evolution_setting(&short(), &identity(Behaviour::Dropper, 2));
+        let scenario = setting.scenario();
+        let evaluator = InProcessEvaluator::new(setting).unwrap();
         let genomes: Vec<Vec<f64>> = (0..4)
             .map(|i| {
                 (0..506)
@@ -209,7 +208,7 @@ mod tests {
 
     #[test]
     fn a_short_genome_is_an_episode_error_of_that_individual() {
-        let evaluator = InProcessEvaluator::new(evolution_scenario(
+        let evaluator = InProcessEvaluator::new(evolution_setting(
             &short(),
             &identity(Behaviour::Generalist, 1),
         ))

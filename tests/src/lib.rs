@@ -17,12 +17,6 @@ use std::time::Duration;
 use controller_node::network::GENOME_LENGTH;
 use controller_node::{Behaviour, Genome, GenomeFile};
 
-/// The binaries of the node packages, as `(package, binary)`.
-const NODE_BINARIES: [(&str, &str); 2] = [
-    ("sim_node", "sim_node"),
-    ("controller_node", "controller_node"),
-];
-
 /// The directory of the running test's profile (`target/debug` or `target/release`).
 fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("the test executable's path");
@@ -33,27 +27,74 @@ fn profile_dir() -> PathBuf {
         .to_owned()
 }
 
-/// Path of node binary `name` (`sim_node`, `controller_node`), built first
-/// (once per test process) with `cargo build --offline`.
+/// Path of the workspace binary `name` (`sim_node`, `controller_node`,
+/// `evolution_node`), built first (once per test process) with
+/// `cargo build --workspace --bins --offline`: the workspace's feature set, the one
+/// `cargo test --workspace` builds with, so nothing is compiled twice.
 pub fn binary(name: &str) -> PathBuf {
     static BUILT: OnceLock<()> = OnceLock::new();
     let dir = profile_dir();
     BUILT.get_or_init(|| {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut command = Command::new(cargo);
-        command
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["build", "--offline", "--quiet"]);
-        for (package, bin) in NODE_BINARIES {
-            command.args(["-p", package, "--bin", bin]);
-        }
+        command.current_dir(env!("CARGO_MANIFEST_DIR")).args([
+            "build",
+            "--offline",
+            "--quiet",
+            "--workspace",
+            "--bins",
+        ]);
         if dir.file_name().is_some_and(|n| n == "release") {
             command.arg("--release");
         }
         let status = command.status().expect("running cargo build");
-        assert!(status.success(), "cargo build of the node binaries failed");
+        assert!(
+            status.success(),
+            "cargo build of the workspace binaries failed"
+        );
     });
     dir.join(name)
+}
+
+/// The Python interpreter with the test packages (`scripts/test` installs them into
+/// `target/python-venv` and names it in `FORAGING_TEST_PYTHON`); fails, saying so,
+/// when it cannot import `module`.
+pub fn test_python(module: &str) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let python = std::env::var_os("FORAGING_TEST_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target/python-venv/bin/python"));
+    let installed = Command::new(&python)
+        .args(["-c", &format!("import {module}")])
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(
+        installed,
+        "no Python with {module} at {}: run scripts/test, which installs it",
+        python.display()
+    );
+    python
+}
+
+/// Decodes every message of the bag at `path` with two independent Python readers
+/// (`mcap-ros2-support` with the bag's own schemas, and `rosbags` as rosbag2 tools
+/// would) and fails unless both read it, agree field by field and see the QoS.
+pub fn assert_python_reads_bag(path: &Path) {
+    let python = test_python("rosbags, mcap_ros2");
+    let script =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../msgs/tests/read_bag_with_python.py");
+    let output = Command::new(python)
+        .arg(script)
+        .arg(path)
+        .output()
+        .expect("running read_bag_with_python.py");
+    assert!(
+        output.status.success(),
+        "the Python readers refused {}:\n{}{}",
+        path.display(),
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
 }
 
 /// A genome file of `behaviour` whose genes are a fixed function of `seed`
@@ -186,25 +227,4 @@ pub fn dds_allowed(test: &str) -> bool {
         );
     }
     only_loopback
-}
-
-/// Path of the `evolution_node` binary, built first (once per test process)
-/// with `cargo build --offline`, like [`binary`].
-pub fn evolution_node_binary() -> PathBuf {
-    static BUILT: OnceLock<()> = OnceLock::new();
-    let dir = profile_dir();
-    BUILT.get_or_init(|| {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let mut command = Command::new(cargo);
-        command
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["build", "--offline", "--quiet", "-p", "evolution_node"])
-            .args(["--bin", "evolution_node"]);
-        if dir.file_name().is_some_and(|n| n == "release") {
-            command.arg("--release");
-        }
-        let status = command.status().expect("running cargo build");
-        assert!(status.success(), "cargo build of evolution_node failed");
-    });
-    dir.join("evolution_node")
 }

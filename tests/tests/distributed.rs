@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, binary, dds_allowed, evolution_node_binary};
+use integration_tests::{Node, assert_python_reads_bag, binary, dds_allowed};
 
 /// Longer than any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
@@ -35,7 +35,7 @@ fn experiment(dir: &Path, seconds: u32) -> PathBuf {
 /// Runs `evolution_node evolve` in `dir` with `workers`; the log's bytes.
 fn evolve(dir: &Path, experiment: &Path, workers: &str, domain: u16) -> Vec<u8> {
     std::fs::create_dir_all(dir).unwrap();
-    let status = Command::new(evolution_node_binary())
+    let status = Command::new(binary("evolution_node"))
         .current_dir(dir)
         .args(["evolve", experiment.to_str().unwrap(), "--workers", workers])
         .env("ROS_DOMAIN_ID", domain.to_string())
@@ -79,6 +79,8 @@ fn two_workers_write_the_in_process_log() {
         in_process == over_dds,
         "the DDS run's log differs from the in-process one"
     );
+    // The run log is a ROS 2 bag that rosbag2-based tools and Foxglove decode.
+    assert_python_reads_bag(&dir.path().join("dds").join(LOG));
 }
 
 #[test]

@@ -9,7 +9,7 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, binary, dds_allowed};
+use integration_tests::{Node, binary, dds_allowed, test_python};
 
 const TICKS: u32 = 50;
 const DOMAIN: u16 = 45;
@@ -19,20 +19,7 @@ fn cyclone_dds_discovers_decodes_and_drives_a_robot() {
     if !dds_allowed("cyclone_dds_discovers_decodes_and_drives_a_robot") {
         return;
     }
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    // scripts/test installs cyclonedds into target/python-venv and names it here.
-    let python = std::env::var_os("FORAGING_TEST_PYTHON")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| root.join("target/python-venv/bin/python"));
-    let installed = Command::new(&python)
-        .args(["-c", "import cyclonedds"])
-        .status()
-        .is_ok_and(|s| s.success());
-    assert!(
-        installed,
-        "no Python with cyclonedds at {}: run scripts/test, which installs it",
-        python.display()
-    );
+    let python = test_python("cyclonedds");
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");
     let sim = Node::start(

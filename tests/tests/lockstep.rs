@@ -7,7 +7,7 @@ use std::path::Path;
 use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
-use integration_tests::{Node, binary, dds_allowed, genome_file};
+use integration_tests::{Node, assert_python_reads_bag, binary, dds_allowed, genome_file};
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
 use sim_node::episode::{Scenario, TICK_SECONDS, run_episode_traced};
@@ -118,6 +118,8 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     assert_eq!(*last_time, u64::from(TICKS) * 100_000_000);
     let commands: Vec<(u64, WheelVelocities)> = reader.read_topic("/footbot_1/cmd_wheels").unwrap();
     assert_eq!(commands.len(), TICKS as usize);
+    // What rosbag2-based tools and Foxglove see: every message decodes the same.
+    assert_python_reads_bag(&dir.path().join("first.mcap"));
 
     // A re-run records the same bytes: log time is simulation time.
     let (_, _, bag_again) = dds_trial(dir.path(), &[&dropper, &collector], 42, "second");

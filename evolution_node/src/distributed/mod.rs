@@ -15,4 +15,4 @@ mod setting;
 pub use dispatcher::{DispatchConfig, Dispatcher, JobId};
 pub use error::DistributedError;
 pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};
-pub use setting::{dds_evaluator, evolution_setting};
+pub use setting::dds_evaluator;

@@ -1,6 +1,6 @@
 //! C_target against the evaluation budget, one panel per team size (Fig. 3).
 
-use super::output::{self, DrawResult, Figure};
+use super::output::{self, DrawResult, Panel, PanelRow};
 use super::{FigureError, palette};
 use crate::statistics::Summary;
 use plotters::coord::Shift;
@@ -36,7 +36,13 @@ pub fn budget_panels(path_stem: &Path, panels: &[BudgetPanel]) -> Result<(), Fig
         return Err(FigureError::Data("no budget panels".into()));
     }
     panels.iter().try_for_each(validate)?;
-    output::write(path_stem, &BudgetFigure { panels })
+    output::write(
+        path_stem,
+        &PanelRow {
+            panels,
+            panel_size: (PANEL_WIDTH, HEIGHT),
+        },
+    )
 }
 
 fn validate(panel: &BudgetPanel) -> Result<(), FigureError> {
@@ -64,24 +70,12 @@ fn validate(panel: &BudgetPanel) -> Result<(), FigureError> {
     Ok(())
 }
 
-struct BudgetFigure<'a> {
-    panels: &'a [BudgetPanel],
-}
-
 const PANEL_WIDTH: u32 = 440;
 const HEIGHT: u32 = 400;
 
-impl Figure for BudgetFigure<'_> {
-    fn size(&self) -> (u32, u32) {
-        (PANEL_WIDTH * self.panels.len() as u32, HEIGHT)
-    }
-
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
-        let areas = root.split_evenly((1, self.panels.len()));
-        for (area, panel) in areas.iter().zip(self.panels) {
-            draw_panel(area, panel)?;
-        }
-        Ok(())
+impl Panel for BudgetPanel {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        draw_panel(area, self)
     }
 }
 

@@ -1,6 +1,6 @@
 //! Best fitness over generations, mean ± std over runs (the paper's Fig. 2).
 
-use super::output::{self, DrawResult, Figure};
+use super::output::{self, DrawResult, Panel, PanelRow};
 use super::{FigureError, palette};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -32,13 +32,23 @@ pub fn fitness_curves(path_stem: &Path, series: &[FitnessSeries]) -> Result<(), 
     if series.is_empty() {
         return Err(FigureError::Data("no fitness series".into()));
     }
-    let mut behaviours: Vec<&str> = Vec::new();
+    let mut panels: Vec<BehaviourPanel> = Vec::new();
     for s in series {
-        if !behaviours.contains(&s.behaviour.as_str()) {
-            behaviours.push(&s.behaviour);
+        match panels.iter_mut().find(|p| p.behaviour == s.behaviour) {
+            Some(panel) => panel.members.push(s),
+            None => panels.push(BehaviourPanel {
+                behaviour: &s.behaviour,
+                members: vec![s],
+            }),
         }
     }
-    output::write(path_stem, &FitnessFigure { series, behaviours })
+    output::write(
+        path_stem,
+        &PanelRow {
+            panels: &panels,
+            panel_size: (PANEL_WIDTH, HEIGHT),
+        },
+    )
 }
 
 fn validate(s: &FitnessSeries) -> Result<(), FigureError> {
@@ -62,30 +72,18 @@ fn validate(s: &FitnessSeries) -> Result<(), FigureError> {
     Ok(())
 }
 
-struct FitnessFigure<'a> {
-    series: &'a [FitnessSeries],
-    behaviours: Vec<&'a str>,
+/// The panel of one behaviour: a line per team size.
+struct BehaviourPanel<'a> {
+    behaviour: &'a str,
+    members: Vec<&'a FitnessSeries>,
 }
 
 const PANEL_WIDTH: u32 = 520;
 const HEIGHT: u32 = 420;
 
-impl Figure for FitnessFigure<'_> {
-    fn size(&self) -> (u32, u32) {
-        (PANEL_WIDTH * self.behaviours.len() as u32, HEIGHT)
-    }
-
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
-        let panels = root.split_evenly((1, self.behaviours.len()));
-        for (area, behaviour) in panels.iter().zip(&self.behaviours) {
-            let members: Vec<&FitnessSeries> = self
-                .series
-                .iter()
-                .filter(|s| s.behaviour == *behaviour)
-                .collect();
-            draw_panel(area, behaviour, &members)?;
-        }
-        Ok(())
+impl Panel for BehaviourPanel<'_> {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        draw_panel(area, self.behaviour, &self.members)
     }
 }
 

@@ -19,6 +19,37 @@ pub(super) trait Figure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
 }
 
+/// One panel of a figure whose panels stand side by side.
+pub(super) trait Panel {
+    /// Draws the panel on `area`.
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
+}
+
+/// A figure made of equal panels in one row, left to right.
+pub(super) struct PanelRow<'a, P> {
+    /// The panels, in order.
+    pub panels: &'a [P],
+    /// Width and height of each panel, pixels.
+    pub panel_size: (u32, u32),
+}
+
+impl<P: Panel> Figure for PanelRow<'_, P> {
+    fn size(&self) -> (u32, u32) {
+        (
+            self.panel_size.0 * self.panels.len() as u32,
+            self.panel_size.1,
+        )
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        let areas = root.split_evenly((1, self.panels.len()));
+        for (area, panel) in areas.iter().zip(self.panels) {
+            panel.draw(area)?;
+        }
+        Ok(())
+    }
+}
+
 /// Writes `<stem>.svg` and `<stem>.png`, the PNG drawn from the SVG by resvg
 /// (anti-aliased, with the loaded font), so that both show the same figure.
 pub(super) fn write(stem: &Path, figure: &impl Figure) -> Result<(), FigureError> {

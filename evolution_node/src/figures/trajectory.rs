@@ -1,6 +1,6 @@
 //! The y coordinate over time of every robot of single trials (appendix A).
 
-use super::output::{self, DrawResult, Figure};
+use super::output::{self, DrawResult, Panel, PanelRow};
 use super::{FigureError, palette};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -55,11 +55,13 @@ pub fn trajectories(path_stem: &Path, panels: &[TrajectoryPanel]) -> Result<(), 
             }
         }
     }
-    output::write(path_stem, &TrajectoryFigure { panels })
-}
-
-struct TrajectoryFigure<'a> {
-    panels: &'a [TrajectoryPanel],
+    output::write(
+        path_stem,
+        &PanelRow {
+            panels,
+            panel_size: (PANEL_WIDTH, HEIGHT),
+        },
+    )
 }
 
 const PANEL_WIDTH: u32 = 620;
@@ -67,17 +69,9 @@ const HEIGHT: u32 = 440;
 /// Room right of each panel for the area names.
 const AREA_NAME_WIDTH: u32 = 56;
 
-impl Figure for TrajectoryFigure<'_> {
-    fn size(&self) -> (u32, u32) {
-        (PANEL_WIDTH * self.panels.len() as u32, HEIGHT)
-    }
-
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
-        let areas = root.split_evenly((1, self.panels.len()));
-        for (area, panel) in areas.iter().zip(self.panels) {
-            draw_panel(area, panel)?;
-        }
-        Ok(())
+impl Panel for TrajectoryPanel {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        draw_panel(area, self)
     }
 }
 
