@@ -38,6 +38,18 @@ pub struct TeamSizeAnalysis {
 }
 
 impl TeamSizeAnalysis {
+    /// Whether the break-even is only a tie: at the break-even budget and every
+    /// larger one the two medians are equal (e.g. both 0), so no budget shows the
+    /// specialists ahead. `false` when there is no break-even.
+    pub fn break_even_is_a_tie(&self) -> bool {
+        self.break_even.is_some_and(|from| {
+            self.comparisons
+                .iter()
+                .filter(|c| c.budget >= from)
+                .all(|c| c.specialist.median == c.generalist.median)
+        })
+    }
+
     /// The budgets, ascending.
     pub fn budgets(&self) -> Vec<u32> {
         self.comparisons.iter().map(|c| c.budget).collect()

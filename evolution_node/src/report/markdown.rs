@@ -109,16 +109,21 @@ impl Report<'_> {
         writeln!(out, "\n## Post-evaluation: break-even budget\n")?;
         writeln!(
             out,
-            "The smallest budget from which on the specialists' median C_target is at least the generalists' at every larger budget (SPEC §9); \"none\": the generalists lead at the largest budget.\n"
+            "The smallest budget from which on the specialists' median C_target is at least the generalists' at every larger budget (SPEC §9); \"none\": the generalists lead at the largest budget; \"(tie)\": the medians are equal at that and every larger budget, so no budget shows the specialists ahead.\n"
         )?;
         writeln!(out, "| S | break-even Ẽ | paper |")?;
         writeln!(out, "|---:|---:|---:|")?;
         for a in self.analyses {
             writeln!(
                 out,
-                "| {} | {} | {} |",
+                "| {} | {}{} | {} |",
                 a.team_size,
                 a.break_even.map_or("none".to_owned(), |b| b.to_string()),
+                if a.break_even_is_a_tie() {
+                    " (tie)"
+                } else {
+                    ""
+                },
                 paper_break_even(a.team_size).map_or("–".to_owned(), |b| b.to_string()),
             )?;
         }

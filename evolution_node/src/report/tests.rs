@@ -7,6 +7,7 @@ use super::*;
 use crate::pipeline::{post_evaluate_and_report, report_from_trial_table};
 use crate::postevaluation::fixtures::{full_archive, tiny_experiment};
 use crate::postevaluation::{ArchiveError, RunKey, Strategy, TrialRecord, trial_seed};
+use crate::statistics::Summary;
 
 /// S = 2, one run of 3 trials, budgets 10, 20, 30.
 fn three_budget_experiment() -> Experiment {
@@ -101,6 +102,7 @@ fn statistics_of_a_hand_made_table() {
     }
     // Specialists' median ≥ generalists' at 20 (3 ≥ 2) and 30 (6 ≥ 2), not at 10.
     assert_eq!(a.break_even, Some(20));
+    assert!(!a.break_even_is_a_tie());
 
     let csv = summary_csv(&analyses);
     let mut lines = csv.lines();
@@ -220,4 +222,44 @@ fn pipeline_writes_everything_and_the_same_bytes_twice() {
     report_from_trial_table(&experiment, &archive).unwrap();
     let second: Vec<Vec<u8>> = files.iter().map(|f| std::fs::read(f).unwrap()).collect();
     assert_eq!(first, second);
+}
+
+#[test]
+fn a_break_even_of_equal_medians_is_called_a_tie() {
+    let medians = |g: f64, s: f64| {
+        let summary = |m: f64| Summary {
+            median: m,
+            q1: 0.0,
+            q3: m,
+        };
+        (summary(g), summary(s))
+    };
+    let analysis = |pairs: &[(u32, f64, f64)], break_even| TeamSizeAnalysis {
+        team_size: 6,
+        comparisons: pairs
+            .iter()
+            .map(|&(budget, g, s)| {
+                let (generalist, specialist) = medians(g, s);
+                Comparison {
+                    budget,
+                    generalist,
+                    specialist,
+                    u: 0.0,
+                    p: 1.0,
+                    p_holm: 1.0,
+                }
+            })
+            .collect(),
+        break_even,
+    };
+    // Zeros everywhere: the rule gives the first budget, but nothing is ahead.
+    assert!(analysis(&[(10, 0.0, 0.0), (20, 0.0, 0.0)], Some(10)).break_even_is_a_tie());
+    // Ahead at one budget from the break-even on: a real crossing.
+    assert!(
+        !analysis(&[(10, 1.0, 0.0), (20, 1.0, 1.0), (30, 1.0, 2.0)], Some(20))
+            .break_even_is_a_tie()
+    );
+    // A tie before the break-even does not count.
+    assert!(analysis(&[(10, 1.0, 0.0), (20, 2.0, 2.0)], Some(20)).break_even_is_a_tie());
+    assert!(!analysis(&[(10, 1.0, 0.0)], None).break_even_is_a_tie());
 }
