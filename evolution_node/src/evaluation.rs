@@ -4,7 +4,7 @@
 use std::fmt;
 use std::str::FromStr;
 
-use sim_node::episode::{Scenario, ScenarioError};
+use sim_node::episode::ScenarioError;
 use sim_node::worker::{EvolutionSetting, FitnessError};
 use thiserror::Error;
 
@@ -24,11 +24,6 @@ pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> Evo
     }
 }
 
-/// The scenario a run's individuals are evaluated in (see [`evolution_setting`]).
-pub fn evolution_scenario(simulation: &Simulation, identity: &RunIdentity) -> Scenario {
-    evolution_setting(simulation, identity).scenario()
-}
-
 /// Evaluates a generation in this process: every individual's episode with the real
 /// simulator, in parallel on the current rayon pool. The fitness is
 /// [`EvolutionSetting::fitness`], the one a `sim_node` worker computes too: the
@@ -43,11 +38,6 @@ impl InProcessEvaluator {
     pub fn new(setting: EvolutionSetting) -> Result<Self, ScenarioError> {
         setting.scenario().validate()?;
         Ok(Self { setting })
-    }
-
-    /// The scenario every episode runs.
-    pub fn scenario(&self) -> Scenario {
-        self.setting.scenario()
     }
 
     fn episode(&self, request: &EvaluationRequest<'_>) -> Result<f64, FitnessError> {
@@ -161,7 +151,7 @@ mod tests {
     #[test]
     fn scenario_follows_the_behaviour_and_the_simulation() {
         // 3 s at 10 ticks/s = 30 ticks of 0.1 s; the collector's objects go cache → target.
-        let scenario = evolution_scenario(&short(), &identity(Behaviour::Collector, 3));
+        let scenario = evolution_setting(&short(), &identity(Behaviour::Collector, 3)).scenario();
         assert_eq!(scenario.robots, 3);
         assert_eq!(scenario.ticks, 30);
         assert_eq!(scenario.physics.substeps, 2);

@@ -59,7 +59,7 @@ fn team_key(trial: &Trial) -> TeamKey {
 
 /// The full task (source → target) with `team_size` robots, simulated as the
 /// experiment says (episode length, tick, sub-steps), as evolution's
-/// [`evolution_scenario`](crate::evaluation::evolution_scenario) is.
+/// [`evolution_setting`](crate::evaluation::evolution_setting) is.
 pub fn full_task_scenario(experiment: &Experiment, team_size: u32) -> Scenario {
     let simulation = experiment.simulation();
     let mut scenario =
