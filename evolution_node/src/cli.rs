@@ -7,6 +7,7 @@ use clap::{Args, Parser, Subcommand};
 use controller_node::Behaviour;
 use evolution_node::evaluation::Workers;
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
+use evolution_node::postevaluation::RecordPolicy;
 use evolution_node::runlog::{best_genome, best_of_run};
 use evolution_node::runner::evolve;
 
@@ -27,16 +28,20 @@ enum Command {
     /// cores, each recorded in <output_dir>/evolution/<behaviour>-s<S*>-run<r>/.
     Evolve(EvolveArgs),
     /// Evolves (as `evolve`), then post-evaluates and reports.
-    Run(EvolveArgs),
+    Run(RunArgs),
     /// Writes the best genome of one generation of a run as a genome file for
     /// controller_node.
     ExtractGenome(ExtractArgs),
     /// Post-evaluates the evolved runs on disk, then writes statistics, figures and
     /// report (what `run` does after evolving).
-    PostEvaluate(ExperimentArgs),
+    PostEvaluate(PostEvaluateArgs),
     /// Writes statistics, figures and report again from the trial table on disk,
     /// without re-running the trials.
     Report(ExperimentArgs),
+    /// Looks into, replays, re-simulates and draws MCAP bags (trial recordings,
+    /// evolution logs): `bag info|play|record|resim|render`.
+    #[command(subcommand)]
+    Bag(crate::bag_cli::BagCommand),
 }
 
 #[derive(Debug, Args)]
@@ -46,6 +51,32 @@ struct ExperimentArgs {
     /// Overrides a field of the experiment, as for `evolve`; repeatable.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<Override>,
+}
+
+/// Which post-evaluation trials are recorded to MCAP bags.
+#[derive(Debug, Args)]
+struct RecordArgs {
+    /// Records the post-evaluation trials to MCAP bags in
+    /// <output_dir>/post_evaluation/bags/S<S>/<strategy>/E<budget>/run<r>-trial<k>.mcap:
+    /// `all`, `failures` (only trials with C_target = 0) or `none`.
+    #[arg(long, value_enum, value_name = "WHICH", default_value = "all")]
+    record: RecordPolicy,
+}
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    #[command(flatten)]
+    evolve: EvolveArgs,
+    #[command(flatten)]
+    record: RecordArgs,
+}
+
+#[derive(Debug, Args)]
+struct PostEvaluateArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    #[command(flatten)]
+    record: RecordArgs,
 }
 
 #[derive(Debug, Args)]
@@ -128,28 +159,41 @@ impl Selection {
     }
 }
 
-/// Carries out the command.
-pub fn execute(cli: Cli) -> Result<()> {
+/// Carries out the command; `Ok(false)` when it ran but found a problem to report
+/// with a non-zero exit (`bag resim` finding a difference).
+pub fn execute(cli: Cli) -> Result<bool> {
     match cli.command {
+        Command::Bag(command) => crate::bag_cli::execute(command),
         Command::Evolve(args) => {
             evolve_experiment(&args)?;
-            Ok(())
+            Ok(true)
         }
         Command::Run(args) => {
-            let experiment = evolve_experiment(&args)?;
-            evolution_node::pipeline::after_evolution(&experiment, &mut std::io::stdout().lock())
-                .context("after evolution")
+            let experiment = evolve_experiment(&args.evolve)?;
+            evolution_node::pipeline::after_evolution(
+                &experiment,
+                args.record.record,
+                &mut std::io::stdout().lock(),
+            )
+            .context("after evolution")?;
+            Ok(true)
         }
-        Command::ExtractGenome(args) => extract_genome(&args),
+        Command::ExtractGenome(args) => extract_genome(&args).map(|()| true),
         Command::PostEvaluate(args) => {
-            let experiment = load_experiment(&args)?;
-            evolution_node::pipeline::after_evolution(&experiment, &mut std::io::stdout().lock())
-                .context("post-evaluation")
+            let experiment = load_experiment(&args.experiment)?;
+            evolution_node::pipeline::after_evolution(
+                &experiment,
+                args.record.record,
+                &mut std::io::stdout().lock(),
+            )
+            .context("post-evaluation")?;
+            Ok(true)
         }
         Command::Report(args) => {
             let experiment = load_experiment(&args)?;
             evolution_node::pipeline::report_again(&experiment, &mut std::io::stdout().lock())
-                .context("report")
+                .context("report")?;
+            Ok(true)
         }
     }
 }

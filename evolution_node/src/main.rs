@@ -1,5 +1,6 @@
 //! `evolution_node`: the experiment command line (evolve, run, extract genomes).
 
+mod bag_cli;
 mod cli;
 mod progress;
 
@@ -11,7 +12,8 @@ use clap::Parser;
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
     match cli::execute(args) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(1),
         Err(error) => {
             if error
                 .downcast_ref::<std::io::Error>()

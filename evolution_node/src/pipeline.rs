@@ -8,7 +8,8 @@ use thiserror::Error;
 
 use crate::experiment::Experiment;
 use crate::postevaluation::{
-    DiskArchive, PostEvaluationError, RunArchive, post_evaluate, read_trials, write_trials,
+    DiskArchive, PostEvaluationError, RecordPolicy, RunArchive, TrialBags, post_evaluate_recorded,
+    read_trials, write_trials,
 };
 use crate::report::{OutputPaths, ReportError, write_report};
 
@@ -24,13 +25,23 @@ pub enum PipelineError {
 }
 
 /// Called by `evolution_node run` once every evolutionary run of `experiment` is
-/// finished: post-evaluates the runs on disk (with a progress bar on stderr), writes
-/// the trial table, statistics, figures and report, and prints where they are to `out`.
-pub fn after_evolution(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
+/// finished: post-evaluates the runs on disk (with a progress bar on stderr),
+/// recording the trials `record` says to bags, writes the trial table, statistics,
+/// figures and report, and prints where they are to `out`.
+pub fn after_evolution(
+    experiment: &Experiment,
+    record: RecordPolicy,
+    out: &mut dyn Write,
+) -> Result<(), PipelineError> {
     let archive = DiskArchive::new(experiment);
     let progress = trial_progress_bar();
-    let paths = post_evaluate_and_report(experiment, &archive, &progress)?;
-    print_paths(experiment, &paths, out).map_err(PipelineError::Print)
+    let bags = TrialBags::of(experiment, record);
+    let paths = post_evaluate_and_report(experiment, &archive, &progress, &bags)?;
+    print_paths(experiment, &paths, out).map_err(PipelineError::Print)?;
+    if record != RecordPolicy::None && experiment.post_evaluation().is_some() {
+        writeln!(out, "  trial bags: {}", bags.dir.display()).map_err(PipelineError::Print)?;
+    }
+    Ok(())
 }
 
 /// `evolution_node report`: the statistics, figures and report again from the trial
@@ -72,15 +83,16 @@ fn print_paths(
 
 /// Post-evaluates `experiment`'s runs in `archive` (if it has a post-evaluation),
 /// writes the trial table, then the statistics, figures and report; returns where
-/// they are. `progress` counts the trials.
+/// they are. `progress` counts the trials; `bags` says which to record.
 pub fn post_evaluate_and_report(
     experiment: &Experiment,
     archive: &dyn RunArchive,
     progress: &ProgressBar,
+    bags: &TrialBags,
 ) -> Result<OutputPaths, ReportError> {
     let paths = OutputPaths::of(experiment);
     let records = if experiment.post_evaluation().is_some() {
-        let records = post_evaluate(experiment, archive, progress)?;
+        let records = post_evaluate_recorded(experiment, archive, progress, bags)?;
         if let Some(dir) = paths.trials.parent() {
             std::fs::create_dir_all(dir).map_err(|source| PostEvaluationError::Directory {
                 path: dir.to_owned(),

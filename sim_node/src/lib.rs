@@ -10,4 +10,5 @@ pub mod physics;
 pub mod placement;
 pub mod sensors;
 pub mod slope;
+pub mod trial;
 pub mod worker;

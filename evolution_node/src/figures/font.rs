@@ -20,7 +20,7 @@ pub const FONT_ENV: &str = "EVOLUTION_FIGURE_FONT";
 pub(super) const FAMILY: &str = "sans-serif";
 
 /// A font file loaded for the whole process.
-pub(super) struct Font {
+pub(crate) struct Font {
     /// The file's bytes.
     pub bytes: &'static [u8],
     /// The family name inside the file, e.g. "DejaVu Sans".
@@ -29,7 +29,7 @@ pub(super) struct Font {
 
 /// Loads the font and registers it with plotters, once per process; later
 /// calls return the first call's outcome.
-pub(super) fn load() -> Result<&'static Font, FigureError> {
+pub(crate) fn load() -> Result<&'static Font, FigureError> {
     static FONT: OnceLock<Result<Font, String>> = OnceLock::new();
     FONT.get_or_init(read_and_register)
         .as_ref()

@@ -15,7 +15,7 @@
 mod budget;
 mod error;
 mod fitness;
-mod font;
+pub(crate) mod font;
 mod output;
 mod palette;
 mod significance;

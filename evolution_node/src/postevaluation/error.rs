@@ -66,4 +66,13 @@ pub enum PostEvaluationError {
         #[source]
         source: std::io::Error,
     },
+    /// A trial's bag could not be written.
+    #[error("cannot record trial bag {}", path.display())]
+    Bag {
+        /// The bag.
+        path: PathBuf,
+        /// What went wrong.
+        #[source]
+        source: sim_node::trial::TrialError,
+    },
 }

@@ -6,6 +6,7 @@
 //! - [`trial_plan`] and [`trial_seed`]: which trials, in which order, with which seeds;
 //! - [`post_evaluate`]: runs them all in parallel, deterministically;
 //! - [`write_trials`] / [`read_trials`]: the trial table `trials.csv`;
+//! - [`TrialBags`] and [`trial_bag_path`]: which trials are recorded to MCAP, and where;
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
 //!   directories on disk.
 
@@ -13,6 +14,7 @@ mod archive;
 mod disk;
 mod error;
 mod plan;
+mod recording;
 mod seed;
 mod strategy;
 mod table;
@@ -27,7 +29,8 @@ pub use seed::trial_seed;
 pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;
-pub use trials::{TrialRecord, full_task_scenario, post_evaluate, trace_trial};
+pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
+pub use trials::{TrialRecord, full_task_scenario, post_evaluate, post_evaluate_recorded, trace_trial};
 
 #[cfg(test)]
 pub(crate) mod fixtures;

@@ -6,11 +6,12 @@ use std::collections::btree_map::Entry;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
+use sim_node::episode::{Scenario, Trace, run_episode_traced};
 
 use super::archive::RunArchive;
 use super::error::PostEvaluationError;
 use super::plan::{Trial, trial_plan};
+use super::recording::{TrialBags, run_trial};
 use super::strategy::Strategy;
 use super::team::Team;
 use crate::experiment::Experiment;
@@ -78,6 +79,17 @@ pub fn post_evaluate(
     archive: &dyn RunArchive,
     progress: &ProgressBar,
 ) -> Result<Vec<TrialRecord>, PostEvaluationError> {
+    post_evaluate_recorded(experiment, archive, progress, &TrialBags::none())
+}
+
+/// [`post_evaluate`], recording the trials to bags as `bags` says (the records
+/// are the same whatever it says).
+pub fn post_evaluate_recorded(
+    experiment: &Experiment,
+    archive: &dyn RunArchive,
+    progress: &ProgressBar,
+    bags: &TrialBags,
+) -> Result<Vec<TrialRecord>, PostEvaluationError> {
     if experiment.post_evaluation().is_none() {
         return Err(PostEvaluationError::NotConfigured(
             experiment.name().to_owned(),
@@ -97,10 +109,9 @@ pub fn post_evaluate(
         .map(|trial| {
             let team = &teams[&team_key(trial)];
             let scenario = full_task_scenario(experiment, trial.team_size);
-            let result = run_episode(&scenario, trial.seed, &team.controllers())
-                .map_err(|source| episode_error(trial, source))?;
+            let c_target = run_trial(experiment, &scenario, team, trial, bags)?;
             progress.inc(1);
-            Ok(TrialRecord::new(trial, result.deliveries))
+            Ok(TrialRecord::new(trial, c_target))
         })
         .collect();
     progress.finish();
@@ -120,7 +131,7 @@ pub fn trace_trial(
     Ok((result.deliveries, trace))
 }
 
-fn episode_error(trial: &Trial, source: sim_node::episode::EpisodeError) -> PostEvaluationError {
+pub(super) fn episode_error(trial: &Trial, source: sim_node::episode::EpisodeError) -> PostEvaluationError {
     PostEvaluationError::Episode {
         strategy: trial.strategy,
         team_size: trial.team_size,

@@ -193,7 +193,13 @@ fn pipeline_writes_everything_and_the_same_bytes_twice() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = tiny_experiment(dir.path());
     let archive = full_archive(&experiment);
-    let paths = post_evaluate_and_report(&experiment, &archive, &ProgressBar::hidden()).unwrap();
+    let paths = post_evaluate_and_report(
+        &experiment,
+        &archive,
+        &ProgressBar::hidden(),
+        &crate::postevaluation::TrialBags::none(),
+    )
+    .unwrap();
     assert_eq!(paths, OutputPaths::of(&experiment));
     let files = [
         paths.trials.clone(),

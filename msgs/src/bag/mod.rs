@@ -10,11 +10,13 @@
 mod error;
 mod qos;
 mod reader;
+mod scan;
 mod writer;
 
 pub use error::BagError;
 pub use qos::{Durability, Reliability, TopicQos};
 pub use reader::{BagMessage, BagMetadata, BagReader, BagStatistics, TopicInfo};
+pub use scan::BagScan;
 pub use writer::{BagCompression, BagOptions, BagWriter};
 
 /// MCAP profile of ROS 2 bags.

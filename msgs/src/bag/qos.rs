@@ -76,9 +76,55 @@ impl TopicQos {
     }
 }
 
+impl TopicQos {
+    /// Reads back the first profile of an `offered_qos_profiles` value (rosbag2's
+    /// YAML, as [`TopicQos::offered_qos_profiles_yaml`] writes it); `None` if it
+    /// names no reliability, durability or depth this type knows.
+    pub fn from_offered_qos_profiles_yaml(yaml: &str) -> Option<TopicQos> {
+        let value = |key: &str| {
+            yaml.lines()
+                .map(|l| l.trim_start_matches(['-', ' ']))
+                .find_map(|l| l.strip_prefix(key)?.strip_prefix(':').map(str::trim))
+        };
+        let reliability = match value("reliability")? {
+            "reliable" => Reliability::Reliable,
+            "best_effort" => Reliability::BestEffort,
+            _ => return None,
+        };
+        let durability = match value("durability")? {
+            "volatile" => Durability::Volatile,
+            "transient_local" => Durability::TransientLocal,
+            _ => return None,
+        };
+        let depth = value("depth")?.parse().ok()?;
+        Some(TopicQos {
+            reliability,
+            durability,
+            depth,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn yaml_reads_back() {
+        for qos in [
+            TopicQos::RELIABLE,
+            TopicQos::LATCHED,
+            TopicQos {
+                reliability: Reliability::BestEffort,
+                durability: Durability::Volatile,
+                depth: 16,
+            },
+        ] {
+            let yaml = qos.offered_qos_profiles_yaml();
+            assert_eq!(TopicQos::from_offered_qos_profiles_yaml(&yaml), Some(qos));
+        }
+        assert_eq!(TopicQos::from_offered_qos_profiles_yaml("- depth: x"), None);
+    }
 
     #[test]
     fn latched_yaml_is_rosbag2s() {

@@ -76,6 +76,11 @@ impl BagReader {
         Self { bytes }
     }
 
+    /// The file's bytes.
+    pub fn bytes(&self) -> &[u8] {
+        &self.bytes
+    }
+
     /// The messages, in file order (log-time order for bags written in it).
     ///
     /// # Errors
@@ -175,7 +180,15 @@ impl BagReader {
     }
 }
 
-impl BagMessage<'_> {
+impl<'a> BagMessage<'a> {
+    pub(super) fn new(message: mcap::Message<'a>) -> Self {
+        Self { message }
+    }
+
+    pub(super) fn message(&self) -> &mcap::Message<'a> {
+        &self.message
+    }
+
     /// Topic of the message.
     pub fn topic(&self) -> &str {
         &self.message.channel.topic
@@ -194,6 +207,15 @@ impl BagMessage<'_> {
     /// Sequence number within its channel.
     pub fn sequence(&self) -> u32 {
         self.message.sequence
+    }
+
+    /// The QoS its channel's `offered_qos_profiles` names, if it has a readable one.
+    pub fn offered_qos(&self) -> Option<super::TopicQos> {
+        self.message
+            .channel
+            .metadata
+            .get(QOS_METADATA_KEY)
+            .and_then(|yaml| super::TopicQos::from_offered_qos_profiles_yaml(yaml))
     }
 
     /// Schema name of the message's channel ("" if schemaless).

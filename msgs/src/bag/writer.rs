@@ -181,6 +181,18 @@ impl<W: Write + Seek> BagWriter<W> {
         Ok(())
     }
 
+    /// Closes the chunk being written and flushes the file: whatever was recorded
+    /// so far survives a crash of the writer (a reader recovers the file up to its
+    /// last complete chunk). Calling it at points fixed by the data (e.g. every
+    /// N ticks) keeps the bytes a pure function of the messages.
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] or [`BagError::Io`] if the chunk cannot be written.
+    pub fn flush(&mut self) -> Result<(), BagError> {
+        self.mcap.flush()?;
+        Ok(())
+    }
+
     /// Writes the last chunk, the summary (schemas, channels, statistics,
     /// indexes) and the footer, flushes, and returns the underlying writer.
     ///

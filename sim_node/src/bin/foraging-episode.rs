@@ -3,6 +3,7 @@
 //! ```text
 //! foraging-episode --genome best.json --robots 4 --seed 7 --trace trace.csv
 //! foraging-episode --dropper d.json --collector c.json --robots 4
+//! foraging-episode --genome best.json --robots 2 --seconds 3 --bag trial.mcap
 //! ```
 
 use std::fs::File;
@@ -16,6 +17,7 @@ use controller_node::{Behaviour, GenomeFile, Network};
 use sim_node::episode::{
     Scenario, TICK_SECONDS, TICKS_PER_SECOND, run_episode, run_episode_traced,
 };
+use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// The scenario an episode runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -61,6 +63,11 @@ struct Args {
     /// (tick,time,entity,x,y,heading,left,right,deliveries).
     #[arg(long, value_name = "FILE")]
     trace: Option<PathBuf>,
+    /// Record the trial to this MCAP bag: every topic the simulator node publishes
+    /// in lockstep, at the same log times, with the scenario, seed and genomes as
+    /// metadata (for `evolution_node bag info|play|resim|render`).
+    #[arg(long, value_name = "FILE")]
+    bag: Option<PathBuf>,
 }
 
 fn load(path: &PathBuf) -> Result<GenomeFile> {
@@ -78,7 +85,7 @@ fn main() -> ExitCode {
 }
 
 fn run(args: Args) -> Result<()> {
-    let (networks, default_robots, default_task): (Vec<Network>, usize, Task) =
+    let (networks, roles, default_robots, default_task): (Vec<Network>, Vec<Behaviour>, usize, Task) =
         match (&args.genome, &args.dropper, &args.collector) {
             (Some(path), _, _) => {
                 let file = load(path)?;
@@ -89,6 +96,7 @@ fn run(args: Args) -> Result<()> {
                 };
                 (
                     vec![Network::new(&file.genome)],
+                    vec![file.behaviour],
                     file.team_size as usize,
                     task,
                 )
@@ -100,6 +108,7 @@ fn run(args: Args) -> Result<()> {
                         Network::new(&dropper.genome),
                         Network::new(&collector.genome),
                     ],
+                    vec![Behaviour::Dropper, Behaviour::Collector],
                     2 * dropper.team_size as usize,
                     Task::Full,
                 )
@@ -119,9 +128,22 @@ fn run(args: Args) -> Result<()> {
     };
     let mut scenario = Scenario::for_behaviour(behaviour, robots).with_substeps(args.substeps);
     scenario.ticks = args.seconds * TICKS_PER_SECOND;
-    let controllers: Vec<&Network> = (0..robots)
-        .map(|i| &networks[(i * networks.len()) / robots.max(1)])
-        .collect();
+    let member = |i: usize| (i * networks.len()) / robots.max(1);
+    let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();
+    if let Some(path) = &args.bag {
+        let team: Vec<_> = (0..robots)
+            .map(|i| (networks[member(i)].genes(), roles[member(i)]))
+            .collect();
+        let metadata = TrialMetadata::new(&scenario, args.seed)
+            .with_team(&team)
+            .label("recorded_by", "foraging-episode");
+        let mut recorder = TrialRecorder::create(path, TopicNames::new("/", robots), Some(&metadata))
+            .with_context(|| format!("cannot create bag {}", path.display()))?;
+        record_trial(&scenario, args.seed, &controllers, &mut recorder)?;
+        recorder
+            .finish()
+            .with_context(|| format!("cannot write bag {}", path.display()))?;
+    }
     let result = match &args.trace {
         None => run_episode(&scenario, args.seed, &controllers)?,
         Some(path) => {

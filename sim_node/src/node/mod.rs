@@ -19,7 +19,6 @@ mod config;
 mod error;
 mod free_run;
 mod lockstep;
-mod messages;
 mod recording;
 mod simulation;
 mod topics;
@@ -31,7 +30,7 @@ use msgs::ros::{LogLevel, RosNode};
 pub use config::{ConfigError, Mode, SimArgs, SimConfig, Task};
 pub use error::SimNodeError;
 pub use lockstep::RESEND_INTERVAL;
-pub use messages::{ARENA_FRAME, base_link, robot_name};
+pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
 pub use simulation::SimOutcome;
 
 /// Default name of the simulator node.

@@ -1,44 +1,35 @@
 //! The simulator's bag: every topic it publishes and every command it acts on,
-//! logged at simulation time so that a re-run writes the same bytes.
+//! logged at simulation time so that a re-run writes the same bytes; the same
+//! [`TrialRecorder`] an in-process trial records with.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
-use msgs::RosMessage;
-use msgs::bag::{BagError, BagOptions, BagWriter, TopicQos};
+use msgs::bag::BagError;
+
+use crate::trial::{TopicNames, TrialMessage, TrialMetadata, TrialRecorder};
 
 /// An optional MCAP recording: without a path, recording does nothing.
 pub struct Recorder {
-    bag: Option<BagWriter<BufWriter<File>>>,
+    bag: Option<TrialRecorder>,
 }
 
 impl Recorder {
-    /// Records to `path`, or nowhere.
-    pub fn create(path: Option<&Path>) -> Result<Recorder, BagError> {
+    /// Records the topics `names` to `path` (with `metadata` first), or nowhere.
+    pub fn create(
+        path: Option<&Path>,
+        names: TopicNames,
+        metadata: &TrialMetadata,
+    ) -> Result<Recorder, BagError> {
         let bag = path
-            .map(|p| BagWriter::create(p, BagOptions::default()))
+            .map(|p| TrialRecorder::create(p, names, Some(metadata)))
             .transpose()?;
         Ok(Recorder { bag })
     }
 
-    /// Declares a latched topic before its first message.
-    pub fn declare_latched<T: RosMessage>(&mut self, topic: &str) -> Result<(), BagError> {
+    /// Records `message` at `sim_time_ns`.
+    pub fn record(&mut self, sim_time_ns: u64, message: &TrialMessage) -> Result<(), BagError> {
         match &mut self.bag {
-            Some(bag) => bag.declare_topic::<T>(topic, TopicQos::LATCHED),
-            None => Ok(()),
-        }
-    }
-
-    /// Records `msg` on `topic` at `sim_time_ns`.
-    pub fn record<T: RosMessage>(
-        &mut self,
-        topic: &str,
-        sim_time_ns: u64,
-        msg: &T,
-    ) -> Result<(), BagError> {
-        match &mut self.bag {
-            Some(bag) => bag.write(topic, sim_time_ns, msg),
+            Some(bag) => bag.record(sim_time_ns, message),
             None => Ok(()),
         }
     }

@@ -7,14 +7,14 @@ use std::time::{Duration, Instant};
 use controller_node::WheelSpeeds;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
-use msgs::ros::{RosNode, stamp_of_tick};
+use msgs::ros::RosNode;
 
 use super::config::SimConfig;
 use super::error::SimNodeError;
-use super::messages;
 use super::recording::Recorder;
 use super::topics::SimTopics;
-use crate::episode::{Episode, TICKS_PER_SECOND, TickRecord, Trace};
+use crate::episode::{Episode, TickRecord, Trace};
+use crate::trial::{TrialMessage, TrialMetadata, TrialSink, messages, stream};
 
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -48,11 +48,15 @@ impl Simulation {
     /// markers).
     pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
         let episode = Episode::new(&config.scenario, config.seed)?;
-        let mut recorder = Recorder::create(config.bag.as_deref())?;
-        let topics = SimTopics::create(node, config.scenario.robots, &mut recorder)?;
-        topics
-            .markers
-            .send(&mut recorder, 0, messages::arena_markers())?;
+        let topics = SimTopics::create(node, config.scenario.robots)?;
+        let metadata = TrialMetadata::new(&config.scenario, config.seed)
+            .label("recorded_by", "sim_node (over DDS; the controllers' genomes are not known to it)");
+        let mut recorder =
+            Recorder::create(config.bag.as_deref(), topics.names(node), &metadata)?;
+        stream::start(&mut Outgoing {
+            topics: &topics,
+            recorder: &mut recorder,
+        })?;
         let trace = config.trace.as_ref().map(|_| Trace {
             ticks: Vec::with_capacity(config.scenario.ticks as usize + 1),
         });
@@ -66,7 +70,17 @@ impl Simulation {
 
     /// Stamp of the current tick.
     pub fn stamp(&self) -> Time {
-        stamp_of_tick(self.episode.tick(), TICKS_PER_SECOND)
+        stream::stamp(&self.episode)
+    }
+
+    fn outgoing(&mut self) -> (&Episode, Outgoing<'_>) {
+        (
+            &self.episode,
+            Outgoing {
+                topics: &self.topics,
+                recorder: &mut self.recorder,
+            },
+        )
     }
 
     /// Waits until every robot's controller is connected, at most `timeout`.
@@ -91,38 +105,10 @@ impl Simulation {
         }
     }
 
-    /// Publishes (and records) the current tick's state; the robots' sensors
-    /// first, so controllers start computing while the rest goes out.
+    /// Publishes (and records) the current tick's state ([`stream::state`]).
     pub fn publish_state(&mut self, with_sensors: bool) -> Result<(), SimNodeError> {
-        let stamp = self.stamp();
-        let time = stamp_nanos(stamp);
-        let episode = &self.episode;
-        let recorder = &mut self.recorder;
-        if with_sensors {
-            for (i, robot) in self.topics.robots.iter().enumerate() {
-                let msg = messages::sensors(i, stamp, episode.sensors(i));
-                robot.sensors.send(recorder, time, msg)?;
-            }
-        }
-        self.topics
-            .clock
-            .send(recorder, time, messages::clock(stamp))?;
-        self.topics.tf.send(
-            recorder,
-            time,
-            messages::transforms(stamp, episode.robot_poses()),
-        )?;
-        self.topics
-            .objects
-            .send(recorder, time, messages::objects(stamp, episode))?;
-        for (i, robot) in self.topics.robots.iter().enumerate() {
-            let rays = episode.lidar_scan(i);
-            robot
-                .scan
-                .send(recorder, time, messages::scan(i, stamp, &rays))?;
-        }
-        let status = messages::status(stamp, episode, EpisodeStatus::STATE_RUNNING, String::new());
-        self.topics.status.send(recorder, time, status)
+        let (episode, mut out) = self.outgoing();
+        stream::state(episode, with_sensors, &mut out)
     }
 
     /// Publishes robot `i`'s current sensors again (unrecorded).
@@ -133,15 +119,15 @@ impl Simulation {
 
     /// Records the commands acted on, traces the tick and steps the episode.
     pub fn step(&mut self, commands: &[WheelVelocities]) -> Result<(), SimNodeError> {
-        let time = stamp_nanos(self.stamp());
-        let mut speeds = Vec::with_capacity(commands.len());
-        for (robot, command) in self.topics.robots.iter().zip(commands) {
-            self.recorder.record(&robot.commands_name, time, command)?;
-            speeds.push(WheelSpeeds {
+        let (episode, mut out) = self.outgoing();
+        stream::commands(episode, commands, &mut out)?;
+        let speeds: Vec<WheelSpeeds> = commands
+            .iter()
+            .map(|command| WheelSpeeds {
                 right: command.right,
                 left: command.left,
-            });
-        }
+            })
+            .collect();
         self.observe(&speeds);
         self.episode.step(&speeds)?;
         Ok(())
@@ -153,7 +139,6 @@ impl Simulation {
         config: &SimConfig,
         error: Option<&SimNodeError>,
     ) -> Result<(), SimNodeError> {
-        let stamp = self.stamp();
         let (state, message) = match error {
             None => {
                 self.publish_state(false)?;
@@ -169,10 +154,8 @@ impl Simulation {
             }
             Some(error) => (EpisodeStatus::STATE_ABORTED, error.to_string()),
         };
-        let status = messages::status(stamp, &self.episode, state, message);
-        self.topics
-            .status
-            .send(&mut self.recorder, stamp_nanos(stamp), status)?;
+        let (episode, mut out) = self.outgoing();
+        stream::end(episode, state, message, &mut out)?;
         self.recorder.finish()?;
         if let (Some(trace), Some(path)) = (&self.trace, &config.trace) {
             let file = std::io::BufWriter::new(std::fs::File::create(path)?);
@@ -191,7 +174,17 @@ impl Simulation {
     }
 }
 
-/// Nanoseconds of a (non-negative) stamp.
-pub fn stamp_nanos(stamp: Time) -> u64 {
-    u64::try_from(stamp.as_nanos()).unwrap_or(0)
+/// The node's sink: every message recorded, then published.
+struct Outgoing<'a> {
+    topics: &'a SimTopics,
+    recorder: &'a mut Recorder,
+}
+
+impl TrialSink for Outgoing<'_> {
+    type Error = SimNodeError;
+
+    fn send(&mut self, time_ns: u64, message: TrialMessage) -> Result<(), SimNodeError> {
+        self.recorder.record(time_ns, &message)?;
+        self.topics.publish(message)
+    }
 }

@@ -12,8 +12,8 @@ use msgs::visualization_msgs::MarkerArray;
 use serde::Serialize;
 
 use super::error::SimNodeError;
-use super::messages::robot_name;
-use super::recording::Recorder;
+use super::robot_name;
+use crate::trial::{TopicNames, TrialMessage, topic_name};
 
 /// A publisher and the topic's resolved name (the name it is recorded under).
 pub struct Outlet<T: Serialize> {
@@ -33,27 +33,11 @@ impl<T: RosMessage + Serialize + Clone + std::fmt::Debug> Outlet<T> {
         })
     }
 
-    /// Publishes `msg` and records it at `sim_time_ns`.
-    pub fn send(
-        &self,
-        recorder: &mut Recorder,
-        sim_time_ns: u64,
-        msg: T,
-    ) -> Result<(), SimNodeError> {
-        recorder.record(&self.name, sim_time_ns, &msg)?;
-        self.resend(msg)
-    }
-
-    /// Publishes `msg` again, unrecorded (lockstep's retry of a tick's sensors).
+    /// Publishes `msg` (unrecorded: the caller records).
     pub fn resend(&self, msg: T) -> Result<(), SimNodeError> {
         self.publisher.publish(msg).map_err(|e| {
             SimNodeError::Ros(RosError::Dds(format!("publish on {}: {e:?}", self.name)))
         })
-    }
-
-    /// The topic's resolved name.
-    pub fn name(&self) -> &str {
-        &self.name
     }
 
     /// Whether some subscription has matched this publisher.
@@ -70,8 +54,6 @@ pub struct RobotTopics {
     pub scan: Outlet<LaserScan>,
     /// `footbot_<i>/cmd_wheels`.
     pub commands: Subscription<WheelVelocities>,
-    /// Resolved name of `commands`.
-    pub commands_name: String,
 }
 
 impl RobotTopics {
@@ -99,17 +81,11 @@ pub struct SimTopics {
 }
 
 impl SimTopics {
-    /// Creates the topics of `robots` foot-bots in the node's namespace, and
-    /// declares the latched ones in the recording.
-    pub fn create(
-        node: &mut RosNode,
-        robots: usize,
-        recorder: &mut Recorder,
-    ) -> Result<SimTopics, SimNodeError> {
+    /// Creates the topics of `robots` foot-bots in the node's namespace.
+    pub fn create(node: &mut RosNode, robots: usize) -> Result<SimTopics, SimNodeError> {
         let control = qos::control();
         let telemetry = qos::telemetry();
         let markers = Outlet::new(node, "arena/markers", &qos::latched())?;
-        recorder.declare_latched::<MarkerArray>(markers.name())?;
         let mut robot_topics = Vec::with_capacity(robots);
         for i in 0..robots {
             let robot = robot_name(i);
@@ -118,7 +94,6 @@ impl SimTopics {
                 sensors: Outlet::new(node, &format!("{robot}/sensors"), &control)?,
                 scan: Outlet::new(node, &format!("{robot}/scan"), &telemetry)?,
                 commands: node.subscription::<WheelVelocities>(&commands_topic, &control)?,
-                commands_name: resolve(node, &commands_topic),
             });
         }
         Ok(SimTopics {
@@ -128,6 +103,32 @@ impl SimTopics {
             markers,
             status: Outlet::new(node, "episode/status", &telemetry)?,
             robots: robot_topics,
+        })
+    }
+
+    /// The resolved names of every topic, as they are recorded.
+    pub fn names(&self, node: &RosNode) -> TopicNames {
+        TopicNames::new(node.node().namespace(), self.robots.len())
+    }
+
+    /// Publishes one message of the trial's stream on its topic (commands are
+    /// received, not published: nothing to do for them).
+    pub fn publish(&self, message: TrialMessage) -> Result<(), SimNodeError> {
+        match message {
+            TrialMessage::Markers(m) => self.markers.resend(m),
+            TrialMessage::Clock(m) => self.clock.resend(m),
+            TrialMessage::Tf(m) => self.tf.resend(m),
+            TrialMessage::Objects(m) => self.objects.resend(m),
+            TrialMessage::Status(m) => self.status.resend(m),
+            TrialMessage::Sensors(i, m) => self.robot(i)?.sensors.resend(m),
+            TrialMessage::Scan(i, m) => self.robot(i)?.scan.resend(m),
+            TrialMessage::Command(..) => Ok(()),
+        }
+    }
+
+    fn robot(&self, i: usize) -> Result<&RobotTopics, SimNodeError> {
+        self.robots.get(i).ok_or_else(|| {
+            SimNodeError::Ros(RosError::Dds(format!("no topics for robot {i}")))
         })
     }
 
@@ -141,8 +142,5 @@ impl SimTopics {
 
 /// `name` relative to the node's namespace, as a full topic name.
 fn resolve(node: &RosNode, name: &str) -> String {
-    match node.node().namespace() {
-        "/" | "" => format!("/{name}"),
-        ns => format!("{ns}/{name}"),
-    }
+    topic_name(node.node().namespace(), name)
 }

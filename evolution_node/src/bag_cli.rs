@@ -1,0 +1,189 @@
+//! `evolution_node bag …`: the bag command line (info, play, record, resim, render).
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Subcommand};
+use evolution_node::bags::{
+    self, PlayOptions, RecordOptions, RenderOptions, ResimOptions, ResimOutcome,
+};
+
+/// Look into, replay, re-simulate and draw MCAP recordings.
+#[derive(Debug, Subcommand)]
+pub enum BagCommand {
+    /// Topics, types, message counts, duration, size, the recorded trial
+    /// (scenario, seed, team, identity, software version) and whether the file is
+    /// complete; for a file whose writer died, how many messages were recovered.
+    Info {
+        /// The bag (.mcap).
+        bag: PathBuf,
+    },
+    /// Publishes the bag onto DDS with its recorded timing and QoS (transient local
+    /// where recorded), `/clock` included: a subscriber on simulated time sees the
+    /// trial as it happened.
+    Play(PlayArgs),
+    /// Subscribes to DDS topics and writes what arrives to a bag, logged at each
+    /// message's own stamp.
+    Record(RecordArgs),
+    /// Re-runs the recorded trial from the bag's metadata and compares every
+    /// re-simulated message with the recorded one; prints "identical" or the first
+    /// difference (topic, tick, field, both values). Exits 1 on a difference.
+    Resim(ResimArgs),
+    /// Draws the trial: an animated GIF of the arena (areas, objects, robots
+    /// coloured by role: generalist blue, dropper pink, collector orange) and a
+    /// strip of frames as a PNG.
+    Render(RenderArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct PlayArgs {
+    /// The bag (.mcap).
+    bag: PathBuf,
+    /// Playback speed: 2 plays twice as fast as recorded.
+    #[arg(long, default_value_t = 1.0)]
+    rate: f64,
+    /// Starts again at the end, until interrupted.
+    #[arg(long = "loop")]
+    repeat: bool,
+    /// Plays only these topics (repeatable, or comma-separated).
+    #[arg(long, value_delimiter = ',')]
+    topics: Vec<String>,
+    /// Waits at most this many seconds for a subscriber on every played topic
+    /// before the first message.
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.0)]
+    wait_for_subscribers: f64,
+    /// DDS domain (default: ROS_DOMAIN_ID, else 0).
+    #[arg(long)]
+    domain: Option<u16>,
+}
+
+#[derive(Debug, Args)]
+pub struct RecordArgs {
+    /// The bag to write (.mcap).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Topics to record (repeatable, or comma-separated); default: every topic of
+    /// a trial with --robots robots.
+    #[arg(long, value_delimiter = ',')]
+    topics: Vec<String>,
+    /// Robots whose topics the default means.
+    #[arg(long, default_value_t = 2)]
+    robots: usize,
+    /// Stops after this many seconds (default: at Ctrl-C or SIGTERM).
+    #[arg(long, value_name = "SECONDS")]
+    duration: Option<f64>,
+    /// Stops once /episode/status says the episode finished or aborted.
+    #[arg(long)]
+    until_finished: bool,
+    /// DDS domain (default: ROS_DOMAIN_ID, else 0).
+    #[arg(long)]
+    domain: Option<u16>,
+}
+
+#[derive(Debug, Args)]
+pub struct ResimArgs {
+    /// The bag (.mcap) of one trial.
+    bag: PathBuf,
+    /// Genome files, for a bag that does not carry its team's (a DDS recording):
+    /// one for the whole team, or one per robot, in robot order.
+    #[arg(long = "genome", value_name = "FILE")]
+    genomes: Vec<PathBuf>,
+    /// Re-simulates with this many physics sub-steps per tick instead of the
+    /// recorded number ("what if"; the first difference shows where it tells).
+    #[arg(long)]
+    substeps: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The bag (.mcap) of one trial.
+    bag: PathBuf,
+    /// Output path without extension: writes <STEM>.gif and <STEM>-strip.png
+    /// (default: beside the bag).
+    #[arg(short, long, value_name = "STEM")]
+    output: Option<PathBuf>,
+    /// One animation frame every N ticks.
+    #[arg(long, value_name = "N", default_value_t = 5)]
+    every: usize,
+    /// Simulated seconds per second of animation.
+    #[arg(long, default_value_t = 4.0)]
+    speed: f64,
+    /// Frames in the strip, evenly spaced from start to end.
+    #[arg(long, value_name = "N", default_value_t = 6)]
+    strip_frames: usize,
+    /// Pixels per metre of arena.
+    #[arg(long, default_value_t = 60.0)]
+    scale: f64,
+}
+
+fn seconds(name: &str, value: f64) -> Result<Duration> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(Duration::from_secs_f64(value))
+    } else {
+        bail!("{name} must be a non-negative number of seconds, got {value}")
+    }
+}
+
+/// Carries out a `bag` command; `Ok(false)` when `resim` found a difference.
+pub fn execute(command: BagCommand) -> Result<bool> {
+    match command {
+        BagCommand::Info { bag } => {
+            print!("{}", bags::info(&bag)?);
+            Ok(true)
+        }
+        BagCommand::Play(args) => {
+            let options = PlayOptions {
+                bag: args.bag.clone(),
+                rate: args.rate,
+                repeat: args.repeat,
+                topics: args.topics,
+                wait_for_subscribers: seconds("--wait-for-subscribers", args.wait_for_subscribers)?,
+                domain: args.domain,
+            };
+            let published = bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
+            println!("published {published} messages");
+            Ok(true)
+        }
+        BagCommand::Record(args) => {
+            let options = RecordOptions {
+                output: args.output.clone(),
+                topics: args.topics,
+                robots: args.robots,
+                duration: args.duration.map(|d| seconds("--duration", d)).transpose()?,
+                until_finished: args.until_finished,
+                domain: args.domain,
+            };
+            let written = bags::record(&options)?;
+            println!("{}: {written} messages", args.output.display());
+            Ok(true)
+        }
+        BagCommand::Resim(args) => {
+            let options = ResimOptions {
+                genomes: args.genomes,
+                substeps: args.substeps,
+            };
+            let outcome = bags::resim(&args.bag, &options)?;
+            println!("{outcome}");
+            Ok(matches!(outcome, ResimOutcome::Identical { .. }))
+        }
+        BagCommand::Render(args) => {
+            let mut options = RenderOptions::beside(&args.bag);
+            if let Some(stem) = args.output {
+                options.stem = stem;
+            }
+            options.every = args.every;
+            options.speed = args.speed;
+            options.strip_frames = args.strip_frames;
+            options.scale = args.scale;
+            let out = bags::render(&args.bag, &options)?;
+            println!(
+                "{} ({} frames)\n{}",
+                out.gif.display(),
+                out.frames,
+                out.strip.display()
+            );
+            Ok(true)
+        }
+    }
+}

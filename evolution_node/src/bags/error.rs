@@ -1,0 +1,76 @@
+//! Why a `bag` command failed.
+
+use std::path::PathBuf;
+
+use msgs::bag::BagError;
+use sim_node::trial::{MetadataError, TrialError};
+
+/// Why a `bag` command could not do its work.
+#[derive(Debug, thiserror::Error)]
+pub enum BagToolError {
+    /// The file could not be read.
+    #[error("cannot read {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// The file is not an MCAP file (or not even its start is readable).
+    #[error("{} is not an MCAP bag: {source}", path.display())]
+    NotABag {
+        /// The file.
+        path: PathBuf,
+        /// What the reader said.
+        source: BagError,
+    },
+    /// The bag has no trial metadata (it is not a recording of one trial).
+    #[error("{} holds no trial metadata record: it is not a trial recording (an evolution log?)", path.display())]
+    NotATrial {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The trial metadata is unusable.
+    #[error("{}: {source}", path.display())]
+    Metadata {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        source: MetadataError,
+    },
+    /// The bag does not carry the genomes needed to re-run the trial.
+    #[error(
+        "{} does not carry its team's genomes (recorded over DDS?): pass --genome FILE (one for the whole team, or one per robot)",
+        path.display()
+    )]
+    NoGenomes {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A genome given on the command line does not fit.
+    #[error("{0}")]
+    Genomes(String),
+    /// A message could not be decoded, or has a type this tool does not know.
+    #[error("{0}")]
+    Message(String),
+    /// The trial could not be simulated.
+    #[error("re-simulating: {0}")]
+    Trial(#[from] TrialError),
+    /// A bag could not be written.
+    #[error("writing {}: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        source: BagError,
+    },
+    /// An image could not be drawn or written.
+    #[error("rendering: {0}")]
+    Render(String),
+    /// DDS failed.
+    #[error("DDS: {0}")]
+    Dds(String),
+    /// Bad options.
+    #[error("{0}")]
+    Usage(String),
+}

@@ -1,0 +1,24 @@
+//! The `bag` command line's work: look into a recording (`info`), re-run the
+//! trial it holds and compare (`resim`), draw it (`render`), publish it onto DDS
+//! with its timing and QoS (`play`), and record DDS topics into a bag (`record`).
+//!
+//! Every trial bag carries a [`TrialMetadata`](sim_node::trial::TrialMetadata)
+//! record; post-evaluation bags are laid out as [`trial_bag_path`] says (see
+//! `docs/BAGS.md`).
+
+mod decode;
+mod error;
+mod info;
+mod play;
+mod record;
+mod render;
+mod resim;
+
+pub use decode::{AnyMessage, KNOWN_TYPES};
+pub use error::BagToolError;
+pub use info::{BagInfo, info};
+pub use crate::postevaluation::{BAGS_DIR, RecordPolicy, trial_bag_path};
+pub use play::{PlayOptions, play};
+pub use record::{RecordOptions, record};
+pub use render::{RenderOptions, RenderOutput, render};
+pub use resim::{Difference, ResimOptions, ResimOutcome, resim};

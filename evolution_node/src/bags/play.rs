@@ -1,0 +1,190 @@
+//! `bag play`: publishes a bag's messages onto DDS with their recorded timing and
+//! QoS, `/clock` included, so that a subscriber on simulated time sees the trial
+//! as it happened.
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use msgs::bag::{Durability, Reliability, TopicQos};
+use msgs::ros::ros2_client::{Publisher, QosProfile};
+use msgs::ros::ros2_client::qos::{Durability as DdsDurability, History};
+use msgs::ros::{RosArgs, RosNode, shutdown_signal};
+use tokio::time::Instant;
+
+use super::decode::AnyMessage;
+use super::error::BagToolError;
+use super::info::open;
+
+/// How to play.
+#[derive(Debug, Clone)]
+pub struct PlayOptions {
+    /// The bag.
+    pub bag: PathBuf,
+    /// Speed: 2.0 plays twice as fast as recorded.
+    pub rate: f64,
+    /// Plays again from the start at the end, until interrupted.
+    pub repeat: bool,
+    /// Only these topics (all if empty).
+    pub topics: Vec<String>,
+    /// Before the first message, waits (at most this long) until every played
+    /// topic has a subscriber.
+    pub wait_for_subscribers: Duration,
+    /// DDS domain (default: `ROS_DOMAIN_ID`).
+    pub domain: Option<u16>,
+}
+
+macro_rules! publishers {
+    ($($variant:ident($ty:ty)),* $(,)?) => {
+        /// A publisher of one recorded type.
+        enum AnyPublisher {
+            $($variant(Publisher<$ty>),)*
+        }
+
+        impl AnyPublisher {
+            fn new(node: &mut RosNode, topic: &str, message: &AnyMessage, qos: &QosProfile) -> Result<AnyPublisher, BagToolError> {
+                let dds = |e: msgs::ros::RosError| BagToolError::Dds(format!("{topic}: {e}"));
+                Ok(match message {
+                    $(AnyMessage::$variant(_) => AnyPublisher::$variant(node.publisher::<$ty>(topic, qos).map_err(dds)?),)*
+                })
+            }
+
+            fn publish(&self, message: AnyMessage) -> Result<(), String> {
+                match (self, message) {
+                    $((AnyPublisher::$variant(p), AnyMessage::$variant(m)) => p.publish(m).map_err(|e| format!("{e:?}")),)*
+                    _ => Err("a topic changed type".into()),
+                }
+            }
+
+            fn matched(&self, node: &RosNode) -> bool {
+                match self {
+                    $(AnyPublisher::$variant(p) => p.get_subscription_count(node.node()) > 0,)*
+                }
+            }
+        }
+    };
+}
+
+publishers! {
+    Clock(msgs::rosgraph_msgs::Clock),
+    FootBotSensors(msgs::foraging_msgs::FootBotSensors),
+    WheelVelocities(msgs::foraging_msgs::WheelVelocities),
+    LaserScan(msgs::sensor_msgs::LaserScan),
+    TFMessage(msgs::tf2_msgs::TFMessage),
+    PoseArray(msgs::geometry_msgs::PoseArray),
+    MarkerArray(msgs::visualization_msgs::MarkerArray),
+    EpisodeStatus(msgs::foraging_msgs::EpisodeStatus),
+    GenerationStats(msgs::foraging_msgs::GenerationStats),
+}
+
+/// The DDS profile of a recorded QoS.
+pub(super) fn dds_qos(qos: TopicQos) -> QosProfile {
+    let mut profile = QosProfile::publisher_default();
+    profile = match qos.reliability {
+        Reliability::Reliable => {
+            profile.reliability_reliable(msgs::ros::ros2_client::qos::WhenFull::Wait(Duration::from_secs(1)))
+        }
+        Reliability::BestEffort => profile.reliability_best_effort(),
+    };
+    let durability = match qos.durability {
+        Durability::Volatile => DdsDurability::Volatile,
+        Durability::TransientLocal => DdsDurability::TransientLocal,
+    };
+    profile
+        .durability(durability)
+        .history(History::KeepLast {
+            depth: qos.depth.max(1) as usize,
+        })
+}
+
+/// Plays the bag; returns the number of messages published.
+pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
+    if !(options.rate > 0.0 && options.rate.is_finite()) {
+        return Err(BagToolError::Usage(format!("--rate must be positive, got {}", options.rate)));
+    }
+    let path: &Path = &options.bag;
+    let reader = open(path)?;
+    let not_a_bag = |source| BagToolError::NotABag {
+        path: path.to_owned(),
+        source,
+    };
+    let (recorded, _) = reader.recover_messages().map_err(not_a_bag)?;
+    let mut messages: Vec<(String, u64, AnyMessage)> = Vec::with_capacity(recorded.len());
+    let mut qos_of = std::collections::BTreeMap::new();
+    for message in &recorded {
+        let topic = message.topic();
+        if !options.topics.is_empty() && !options.topics.iter().any(|t| t == topic) {
+            continue;
+        }
+        qos_of.entry(topic.to_owned()).or_insert_with(|| message.offered_qos());
+        let decoded = AnyMessage::decode(message.schema_name(), message.cdr())?;
+        messages.push((topic.to_owned(), message.log_time(), decoded));
+    }
+    for wanted in &options.topics {
+        if !qos_of.contains_key(wanted) {
+            return Err(BagToolError::Usage(format!("{} has no topic {wanted}", path.display())));
+        }
+    }
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| BagToolError::Dds(format!("starting the async runtime: {e}")))?;
+    let ros = RosArgs::default();
+    let mut node = match options.domain {
+        Some(d) => RosNode::on_domain(d, "bag_play", "/", &ros),
+        None => RosNode::new("bag_play", "/", &ros),
+    }
+    .map_err(|e| BagToolError::Dds(e.to_string()))?;
+    runtime.spawn(node.spinner().map_err(|e| BagToolError::Dds(e.to_string()))?);
+    let mut publishers = std::collections::BTreeMap::new();
+    for (topic, _, message) in &messages {
+        if !publishers.contains_key(topic) {
+            let qos = qos_of.get(topic).copied().flatten().unwrap_or(TopicQos::RELIABLE);
+            publishers.insert(topic.clone(), AnyPublisher::new(&mut node, topic, message, &dds_qos(qos))?);
+        }
+    }
+    let result = runtime.block_on(async {
+        tokio::select! {
+            played = run(&node, &publishers, &messages, options) => played,
+            _ = shutdown_signal() => Ok(0),
+        }
+    });
+    drop(runtime);
+    drop(publishers);
+    drop(node);
+    result
+}
+
+async fn run(
+    node: &RosNode,
+    publishers: &std::collections::BTreeMap<String, AnyPublisher>,
+    messages: &[(String, u64, AnyMessage)],
+    options: &PlayOptions,
+) -> Result<u64, BagToolError> {
+    let deadline = Instant::now() + options.wait_for_subscribers;
+    while !options.wait_for_subscribers.is_zero()
+        && Instant::now() < deadline
+        && !publishers.values().all(|p| p.matched(node))
+    {
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    let mut published = 0;
+    loop {
+        let Some(first) = messages.first().map(|m| m.1) else {
+            return Ok(0);
+        };
+        let start = Instant::now();
+        for (topic, time, message) in messages {
+            let offset = Duration::from_secs_f64((time - first) as f64 * 1e-9 / options.rate);
+            tokio::time::sleep_until(start + offset).await;
+            publishers[topic]
+                .publish(message.clone())
+                .map_err(|e| BagToolError::Dds(format!("publishing on {topic}: {e}")))?;
+            published += 1;
+        }
+        if !options.repeat {
+            // Let reliable samples reach their readers before the node leaves.
+            tokio::time::sleep(Duration::from_millis(500)).await;
+            return Ok(published);
+        }
+    }
+}

@@ -1,0 +1,235 @@
+//! `bag record`: subscribes to DDS topics and writes what arrives to a bag — what
+//! a user runs beside real robots (or beside `sim_node`).
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use msgs::bag::{BagOptions, BagWriter, TopicQos};
+use msgs::builtin_interfaces::Time;
+use msgs::foraging_msgs::EpisodeStatus;
+use msgs::ros::ros2_client::Subscription;
+use msgs::ros::{RosArgs, RosNode, shutdown_signal};
+use sim_node::trial::TopicNames;
+use tokio::time::Instant;
+
+use super::decode::AnyMessage;
+use super::error::BagToolError;
+use super::play::dds_qos;
+
+/// What to record.
+#[derive(Debug, Clone)]
+pub struct RecordOptions {
+    /// The bag to write.
+    pub output: PathBuf,
+    /// Topics to record; empty: every topic of a trial with `robots` robots.
+    pub topics: Vec<String>,
+    /// Robots whose topics "every topic" means.
+    pub robots: usize,
+    /// Stops after this long (else at Ctrl-C / SIGTERM, or see `until_finished`).
+    pub duration: Option<Duration>,
+    /// Stops once an `/episode/status` says the episode finished or aborted.
+    pub until_finished: bool,
+    /// DDS domain (default: `ROS_DOMAIN_ID`).
+    pub domain: Option<u16>,
+}
+
+/// The type and QoS of a topic, known from its name (the stack's topics).
+fn topic_kind(topic: &str) -> Option<(&'static str, TopicQos)> {
+    use msgs::RosMessage;
+    let telemetry = TopicQos {
+        depth: 1,
+        ..TopicQos::RELIABLE
+    };
+    let control = TopicQos {
+        depth: 16,
+        ..TopicQos::RELIABLE
+    };
+    let last = topic.rsplit('/').next().unwrap_or("");
+    Some(match last {
+        "clock" => (msgs::rosgraph_msgs::Clock::TYPE_NAME, telemetry),
+        "sensors" => (msgs::foraging_msgs::FootBotSensors::TYPE_NAME, control),
+        "cmd_wheels" => (msgs::foraging_msgs::WheelVelocities::TYPE_NAME, control),
+        "scan" => (msgs::sensor_msgs::LaserScan::TYPE_NAME, telemetry),
+        "tf" => (msgs::tf2_msgs::TFMessage::TYPE_NAME, telemetry),
+        "objects" => (msgs::geometry_msgs::PoseArray::TYPE_NAME, telemetry),
+        "markers" => (msgs::visualization_msgs::MarkerArray::TYPE_NAME, TopicQos::LATCHED),
+        "status" => (EpisodeStatus::TYPE_NAME, telemetry),
+        "generation" => (msgs::foraging_msgs::GenerationStats::TYPE_NAME, TopicQos::RELIABLE),
+        _ => return None,
+    })
+}
+
+macro_rules! subscriptions {
+    ($($variant:ident($ty:ty)),* $(,)?) => {
+        enum AnySubscription {
+            $($variant(Subscription<$ty>),)*
+        }
+
+        impl AnySubscription {
+            fn new(node: &mut RosNode, topic: &str, type_name: &str, qos: TopicQos) -> Result<AnySubscription, BagToolError> {
+                use msgs::RosMessage;
+                let mut profile = dds_qos(qos);
+                profile = profile.history(msgs::ros::ros2_client::qos::History::KeepLast { depth: 1000 });
+                let dds = |e: msgs::ros::RosError| BagToolError::Dds(format!("{topic}: {e}"));
+                $(
+                    if type_name == <$ty>::TYPE_NAME {
+                        return Ok(AnySubscription::$variant(node.subscription::<$ty>(topic, &profile).map_err(dds)?));
+                    }
+                )*
+                Err(BagToolError::Usage(format!("{topic}: type {type_name} unknown")))
+            }
+
+            fn take(&self) -> Result<Option<AnyMessage>, String> {
+                match self {
+                    $(AnySubscription::$variant(s) => s
+                        .take()
+                        .map(|m| m.map(|(m, _)| AnyMessage::$variant(m)))
+                        .map_err(|e| format!("{e:?}")),)*
+                }
+            }
+        }
+
+        fn write_any(bag: &mut BagWriter, topic: &str, time: u64, message: &AnyMessage) -> Result<(), msgs::bag::BagError> {
+            match message {
+                $(AnyMessage::$variant(m) => bag.write(topic, time, m),)*
+            }
+        }
+    };
+}
+
+subscriptions! {
+    Clock(msgs::rosgraph_msgs::Clock),
+    FootBotSensors(msgs::foraging_msgs::FootBotSensors),
+    WheelVelocities(msgs::foraging_msgs::WheelVelocities),
+    LaserScan(msgs::sensor_msgs::LaserScan),
+    TFMessage(msgs::tf2_msgs::TFMessage),
+    PoseArray(msgs::geometry_msgs::PoseArray),
+    MarkerArray(msgs::visualization_msgs::MarkerArray),
+    EpisodeStatus(msgs::foraging_msgs::EpisodeStatus),
+    GenerationStats(msgs::foraging_msgs::GenerationStats),
+}
+
+/// The message's own time: its header stamp, `/clock`'s time, the first
+/// transform's stamp; `None` for a message without one (the markers).
+fn stamp_of(message: &AnyMessage) -> Option<Time> {
+    Some(match message {
+        AnyMessage::Clock(m) => m.clock,
+        AnyMessage::FootBotSensors(m) => m.header.stamp,
+        AnyMessage::WheelVelocities(m) => m.header.stamp,
+        AnyMessage::LaserScan(m) => m.header.stamp,
+        AnyMessage::TFMessage(m) => m.transforms.first()?.header.stamp,
+        AnyMessage::PoseArray(m) => m.header.stamp,
+        AnyMessage::EpisodeStatus(m) => m.header.stamp,
+        AnyMessage::GenerationStats(m) => m.header.stamp,
+        AnyMessage::MarkerArray(_) => return None,
+    })
+}
+
+/// Records until stopped; returns the number of messages written.
+///
+/// Log time is each message's own stamp (simulated time when the publisher runs
+/// on it), or the last stamp seen for a message without one, so a recording of
+/// `bag play` or of `sim_node` has the original's log times.
+pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
+    let topics: Vec<String> = if options.topics.is_empty() {
+        let names = TopicNames::new("/", options.robots);
+        let mut all = vec![names.markers, names.clock, names.tf, names.objects, names.status];
+        for robot in names.robots {
+            all.extend([robot.sensors, robot.scan, robot.commands]);
+        }
+        all
+    } else {
+        options.topics.clone()
+    };
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| BagToolError::Dds(format!("starting the async runtime: {e}")))?;
+    let ros = RosArgs::default();
+    let mut node = match options.domain {
+        Some(d) => RosNode::on_domain(d, "bag_record", "/", &ros),
+        None => RosNode::new("bag_record", "/", &ros),
+    }
+    .map_err(|e| BagToolError::Dds(e.to_string()))?;
+    runtime.spawn(node.spinner().map_err(|e| BagToolError::Dds(e.to_string()))?);
+    let write_error = |source| BagToolError::Write {
+        path: options.output.clone(),
+        source,
+    };
+    let mut bag = BagWriter::create(&options.output, BagOptions::default()).map_err(write_error)?;
+    let mut subscriptions = Vec::with_capacity(topics.len());
+    for topic in &topics {
+        let (type_name, qos) = topic_kind(topic).ok_or_else(|| {
+            BagToolError::Usage(format!(
+                "{topic}: not one of the stack's topics (clock, tf, objects, arena/markers, episode/status, footbot_<i>/sensors|scan|cmd_wheels, evolution/generation)"
+            ))
+        })?;
+        declare(&mut bag, topic, type_name, qos).map_err(write_error)?;
+        subscriptions.push((topic.clone(), AnySubscription::new(&mut node, topic, type_name, qos)?));
+    }
+    let result = runtime.block_on(async {
+        let deadline = options.duration.map(|d| Instant::now() + d);
+        let mut written = 0u64;
+        let mut last_time = 0u64;
+        let mut finished = false;
+        let work = async {
+            loop {
+                let mut idle = true;
+                for (topic, subscription) in &subscriptions {
+                    while let Some(message) = subscription.take().map_err(BagToolError::Dds)? {
+                        idle = false;
+                        if let Some(stamp) = stamp_of(&message) {
+                            last_time = u64::try_from(stamp.as_nanos()).unwrap_or(0);
+                        }
+                        if let AnyMessage::EpisodeStatus(s) = &message {
+                            finished |= s.state != EpisodeStatus::STATE_RUNNING;
+                        }
+                        write_any(&mut bag, topic, last_time, &message).map_err(write_error)?;
+                        written += 1;
+                    }
+                }
+                if (options.until_finished && finished) || deadline.is_some_and(|d| Instant::now() >= d) {
+                    return Ok::<u64, BagToolError>(written);
+                }
+                if idle {
+                    tokio::time::sleep(Duration::from_millis(2)).await;
+                }
+            }
+        };
+        let stopped = tokio::select! {
+            r = work => Some(r),
+            _ = shutdown_signal() => None,
+        };
+        match stopped {
+            Some(r) => r,
+            None => Ok(written),
+        }
+    });
+    drop(subscriptions);
+    drop(runtime);
+    drop(node);
+    let written = result?;
+    bag.finish().map_err(write_error)?;
+    Ok(written)
+}
+
+fn declare(bag: &mut BagWriter, topic: &str, type_name: &str, qos: TopicQos) -> Result<(), msgs::bag::BagError> {
+    use msgs::RosMessage;
+    macro_rules! by_type {
+        ($($ty:ty),*) => {
+            $(if type_name == <$ty>::TYPE_NAME { return bag.declare_topic::<$ty>(topic, qos); })*
+        };
+    }
+    by_type!(
+        msgs::rosgraph_msgs::Clock,
+        msgs::foraging_msgs::FootBotSensors,
+        msgs::foraging_msgs::WheelVelocities,
+        msgs::sensor_msgs::LaserScan,
+        msgs::tf2_msgs::TFMessage,
+        msgs::geometry_msgs::PoseArray,
+        msgs::visualization_msgs::MarkerArray,
+        EpisodeStatus,
+        msgs::foraging_msgs::GenerationStats
+    );
+    Ok(())
+}

@@ -1,0 +1,163 @@
+//! Post-evaluation bags: which trials are recorded, where each one's bag goes, and
+//! what its metadata says (see `docs/BAGS.md`).
+
+use std::path::{Path, PathBuf};
+
+use sim_node::episode::{Scenario, run_episode};
+use sim_node::trial::{TopicNames, TrialError, TrialMetadata, TrialRecorder, record_trial};
+
+use super::error::PostEvaluationError;
+use super::plan::Trial;
+use super::team::Team;
+use crate::experiment::Experiment;
+
+/// The folder of the post-evaluation bags, inside `<output_dir>/post_evaluation/`.
+pub const BAGS_DIR: &str = "bags";
+
+/// Which post-evaluation trials are recorded to bags.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum RecordPolicy {
+    /// None: only the trial table.
+    None,
+    /// Only the trials in which the team delivered nothing (C_target = 0): each is
+    /// run, and run again recorded if it failed.
+    Failures,
+    /// Every trial.
+    #[default]
+    All,
+}
+
+/// Where and which trials are recorded.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TrialBags {
+    /// The `bags/` folder.
+    pub dir: PathBuf,
+    /// Which trials.
+    pub policy: RecordPolicy,
+}
+
+impl TrialBags {
+    /// No recording.
+    pub fn none() -> TrialBags {
+        TrialBags {
+            dir: PathBuf::new(),
+            policy: RecordPolicy::None,
+        }
+    }
+
+    /// The experiment's `<output_dir>/post_evaluation/bags/` with `policy`.
+    pub fn of(experiment: &Experiment, policy: RecordPolicy) -> TrialBags {
+        TrialBags {
+            dir: experiment
+                .output_dir()
+                .join("post_evaluation")
+                .join(BAGS_DIR),
+            policy,
+        }
+    }
+}
+
+/// The bag of one trial, under the post-evaluation's `bags/` folder:
+/// `S<S>/<strategy>/E<budget>/run<r>-trial<k>.mcap`, e.g.
+/// `S8/specialist/E90/run2-trial7.mcap`: found by (S, strategy, Ẽ, run, trial) and
+/// played on its own.
+pub fn trial_bag_path(bags_dir: &Path, trial: &Trial) -> PathBuf {
+    bags_dir
+        .join(format!("S{}", trial.team_size))
+        .join(trial.strategy.name())
+        .join(format!("E{}", trial.budget))
+        .join(format!("run{}-trial{}.mcap", trial.run, trial.trial))
+}
+
+/// The metadata of `trial`'s bag: scenario, seed, the team's genomes embedded,
+/// each robot's role, the trial's identity and where its genomes come from.
+pub fn trial_metadata(
+    experiment: &Experiment,
+    scenario: &Scenario,
+    team: &Team,
+    trial: &Trial,
+) -> TrialMetadata {
+    let robots: Vec<_> = team
+        .networks
+        .iter()
+        .zip(team.roles())
+        .map(|(network, role)| (network.genes(), role))
+        .collect();
+    let sources: Vec<String> = team
+        .members
+        .iter()
+        .map(|m| format!("{} generation {}", m.run, m.generation))
+        .collect();
+    TrialMetadata::new(scenario, trial.seed)
+        .with_team(&robots)
+        .label("experiment", experiment.name())
+        .label("S", trial.team_size)
+        .label("strategy", trial.strategy.name())
+        .label("budget", trial.budget)
+        .label("run", trial.run)
+        .label("trial", trial.trial)
+        .label("genome_sources", sources.join("; "))
+}
+
+/// Runs `trial` with `team` and returns its C_target; records it to its bag as
+/// `bags` says.
+pub fn run_trial(
+    experiment: &Experiment,
+    scenario: &Scenario,
+    team: &Team,
+    trial: &Trial,
+    bags: &TrialBags,
+) -> Result<u32, PostEvaluationError> {
+    let episode_error = |source| super::trials::episode_error(trial, source);
+    let controllers = team.controllers();
+    if bags.policy != RecordPolicy::All {
+        let result = run_episode(scenario, trial.seed, &controllers).map_err(episode_error)?;
+        if bags.policy == RecordPolicy::None || result.deliveries > 0 {
+            return Ok(result.deliveries);
+        }
+    }
+    let path = trial_bag_path(&bags.dir, trial);
+    let bag_error = |source| PostEvaluationError::Bag {
+        path: path.clone(),
+        source,
+    };
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|source| PostEvaluationError::Directory {
+            path: dir.to_owned(),
+            source,
+        })?;
+    }
+    let metadata = trial_metadata(experiment, scenario, team, trial);
+    let names = TopicNames::new("/", scenario.robots);
+    let mut recorder = TrialRecorder::create(&path, names, Some(&metadata))
+        .map_err(|e| bag_error(TrialError::Bag(e)))?;
+    let result = match record_trial(scenario, trial.seed, &controllers, &mut recorder) {
+        Ok(result) => result,
+        Err(TrialError::Episode(source)) => return Err(episode_error(source)),
+        Err(other) => return Err(bag_error(other)),
+    };
+    recorder.finish().map_err(|e| bag_error(TrialError::Bag(e)))?;
+    Ok(result.deliveries)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::postevaluation::Strategy;
+
+    #[test]
+    fn a_trial_bag_is_named_by_its_identity() {
+        let trial = Trial {
+            team_size: 8,
+            strategy: Strategy::Specialist,
+            budget: 90,
+            run: 2,
+            trial: 7,
+            seed: 1,
+        };
+        assert_eq!(
+            trial_bag_path(Path::new("b"), &trial),
+            Path::new("b/S8/specialist/E90/run2-trial7.mcap")
+        );
+    }
+}

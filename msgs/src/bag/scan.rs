@@ -1,0 +1,149 @@
+//! [`BagScan`]: what a bag holds, read record by record from the start, so that a
+//! file whose writer died (no summary, no footer, a chunk cut short) is still
+//! read up to its last complete chunk.
+
+use std::collections::BTreeMap;
+
+use mcap::read::Options;
+
+use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo};
+use super::{BagError, QOS_METADATA_KEY};
+
+/// A bag read from its first byte to its last readable record.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BagScan {
+    /// Whether the file is whole: every record readable, the summary, footer
+    /// and closing magic present (a writer that finished it).
+    pub complete: bool,
+    /// Why the file is not complete (where reading stopped), if it is not.
+    pub problem: Option<String>,
+    /// Metadata records, in file order.
+    pub metadata: Vec<BagMetadata>,
+    /// Topics seen in the readable part, sorted by name, with the messages read
+    /// on each (not the summary's count, which an incomplete file lacks).
+    pub topics: Vec<TopicInfo>,
+    /// Messages read (for an incomplete file: recovered).
+    pub message_count: u64,
+    /// Earliest and latest log time of the messages read, ns.
+    pub time_range: Option<(u64, u64)>,
+    /// Chunks read.
+    pub chunk_count: u64,
+}
+
+impl BagScan {
+    /// The metadata record called `name`, if the bag has one.
+    pub fn metadata_named(&self, name: &str) -> Option<&BTreeMap<String, String>> {
+        self.metadata
+            .iter()
+            .find(|m| m.name == name)
+            .map(|m| &m.entries)
+    }
+}
+
+impl BagReader {
+    /// Reads the whole file record by record (see [`BagScan`]).
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] only if the file is not an MCAP file at all (no
+    /// leading magic); damage further on is reported in [`BagScan::problem`].
+    pub fn scan(&self) -> Result<BagScan, BagError> {
+        let bytes = self.bytes();
+        let mut metadata = Vec::new();
+        let mut chunk_count = 0;
+        let mut problem = None;
+        let mut data_end = false;
+        for record in mcap::read::LinearReader::new_with_options(bytes, Options::IgnoreEndMagic.into())? {
+            match record {
+                Ok(mcap::records::Record::Metadata(m)) => metadata.push(BagMetadata {
+                    name: m.name,
+                    entries: m.metadata,
+                }),
+                Ok(mcap::records::Record::Chunk { .. }) => chunk_count += 1,
+                Ok(mcap::records::Record::DataEnd(_)) => data_end = true,
+                Ok(_) => {}
+                Err(e) => {
+                    problem = Some(cut_short(e));
+                    break;
+                }
+            }
+        }
+        let (messages, error) = self.recover_messages()?;
+        if problem.is_none() {
+            problem = error.map(|e| cut_short_bag(&e));
+        }
+        let mut topics: BTreeMap<String, TopicInfo> = BTreeMap::new();
+        let mut time_range: Option<(u64, u64)> = None;
+        for message in &messages {
+            let channel = &message.message().channel;
+            let entry = topics
+                .entry(channel.topic.clone())
+                .or_insert_with(|| TopicInfo {
+                    topic: channel.topic.clone(),
+                    type_name: message.schema_name().to_owned(),
+                    schema_encoding: channel
+                        .schema
+                        .as_ref()
+                        .map(|s| s.encoding.clone())
+                        .unwrap_or_default(),
+                    message_encoding: channel.message_encoding.clone(),
+                    offered_qos_profiles: channel.metadata.get(QOS_METADATA_KEY).cloned(),
+                    message_count: 0,
+                });
+            entry.message_count += 1;
+            let t = message.log_time();
+            time_range = Some(time_range.map_or((t, t), |(a, b)| (a.min(t), b.max(t))));
+        }
+        let whole = problem.is_none()
+            && data_end
+            && mcap::read::footer(bytes).is_ok()
+            && bytes.ends_with(mcap::MAGIC)
+            && matches!(mcap::Summary::read(bytes), Ok(Some(_)));
+        if !whole && problem.is_none() {
+            problem = Some("the file ends before its summary and footer".to_owned());
+        }
+        Ok(BagScan {
+            complete: whole,
+            problem,
+            metadata,
+            topics: topics.into_values().collect(),
+            message_count: messages.len() as u64,
+            time_range,
+            chunk_count,
+        })
+    }
+
+    /// Every message up to the first damaged record, in file order, and what
+    /// stopped the reading (`None` if the file was read to its end).
+    ///
+    /// # Errors
+    /// [`BagError::Mcap`] if the file is not an MCAP file at all.
+    pub fn recover_messages(&self) -> Result<(Vec<BagMessage<'_>>, Option<BagError>), BagError> {
+        let stream = mcap::MessageStream::new_with_options(self.bytes(), Options::IgnoreEndMagic.into())?;
+        let mut messages = Vec::new();
+        for message in stream {
+            match message {
+                Ok(m) => messages.push(BagMessage::new(m)),
+                Err(e) => return Ok((messages, Some(e.into()))),
+            }
+        }
+        Ok((messages, None))
+    }
+}
+
+fn cut_short(error: mcap::McapError) -> String {
+    match error {
+        mcap::McapError::UnexpectedEof | mcap::McapError::UnexpectedEoc => {
+            "the file ends inside a record (its writer stopped mid-chunk)".to_owned()
+        }
+        other => format!("damaged record: {other}"),
+    }
+}
+
+fn cut_short_bag(error: &BagError) -> String {
+    match error {
+        BagError::Mcap(mcap::McapError::UnexpectedEof | mcap::McapError::UnexpectedEoc) => {
+            "the file ends inside a record (its writer stopped mid-chunk)".to_owned()
+        }
+        other => format!("damaged record: {other}"),
+    }
+}

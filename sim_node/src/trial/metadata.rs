@@ -1,0 +1,283 @@
+//! [`TrialMetadata`]: what a trial's bag carries so that `bag resim` can re-run it.
+
+use std::collections::BTreeMap;
+use std::str::FromStr;
+
+use controller_node::Behaviour;
+use controller_node::network::GENOME_LENGTH;
+
+use crate::arena::Area;
+use crate::episode::Scenario;
+
+/// Name of the bag's metadata record describing its trial.
+pub const TRIAL_METADATA: &str = "trial";
+
+/// The version of the software that wrote a bag: the workspace's crate version.
+pub fn software_version() -> String {
+    format!("foraging {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// Keys this module writes itself; a label may not use them.
+const RESERVED: [&str; 13] = [
+    "software_version",
+    "seed",
+    "robots",
+    "objects",
+    "ticks",
+    "initial_area",
+    "goal_area",
+    "substeps",
+    "tick_seconds",
+    "solver_iterations",
+    "genomes",
+    "robot_genomes",
+    "roles",
+];
+
+/// A trial's identity and everything needed to re-run it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialMetadata {
+    /// What was simulated.
+    pub scenario: Scenario,
+    /// The episode's seed.
+    pub seed: u64,
+    /// The distinct genomes of the team (empty when the recorder did not know
+    /// them, e.g. a DDS recording whose controllers run elsewhere).
+    pub genomes: Vec<Vec<f64>>,
+    /// For each robot, the index of its genome in `genomes` (empty as `genomes`).
+    pub robot_genomes: Vec<usize>,
+    /// For each robot, the behaviour its genome was evolved for (may be empty).
+    pub roles: Vec<Behaviour>,
+    /// Free labels: the trial's identity (S, strategy, budget, run, trial, where
+    /// the genomes come from), shown by `bag info`.
+    pub labels: BTreeMap<String, String>,
+    /// [`software_version`] of the writer.
+    pub software_version: String,
+}
+
+/// Why a bag's trial metadata cannot be used.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum MetadataError {
+    /// A key is missing.
+    #[error("the trial metadata has no `{0}`")]
+    Missing(&'static str),
+    /// A value does not parse.
+    #[error("the trial metadata's `{key}` is not valid: {value:?}")]
+    Bad {
+        /// The key.
+        key: &'static str,
+        /// Its value (cut to 80 characters).
+        value: String,
+    },
+}
+
+impl TrialMetadata {
+    /// Metadata of `scenario` and `seed` with no genomes and no labels.
+    pub fn new(scenario: &Scenario, seed: u64) -> TrialMetadata {
+        TrialMetadata {
+            scenario: *scenario,
+            seed,
+            genomes: Vec::new(),
+            robot_genomes: Vec::new(),
+            roles: Vec::new(),
+            labels: BTreeMap::new(),
+            software_version: software_version(),
+        }
+    }
+
+    /// The team: each robot's genome (the same slice for robots that share one).
+    pub fn with_team(mut self, robots: &[(&[f64; GENOME_LENGTH], Behaviour)]) -> TrialMetadata {
+        self.genomes.clear();
+        self.robot_genomes.clear();
+        self.roles.clear();
+        for (genes, role) in robots {
+            let index = match self.genomes.iter().position(|g| g.as_slice() == genes.as_slice()) {
+                Some(index) => index,
+                None => {
+                    self.genomes.push(genes.to_vec());
+                    self.genomes.len() - 1
+                }
+            };
+            self.robot_genomes.push(index);
+            self.roles.push(*role);
+        }
+        self
+    }
+
+    /// Adds the label `key` = `value` (reserved keys are prefixed with `label.`).
+    pub fn label(mut self, key: &str, value: impl ToString) -> TrialMetadata {
+        let key = if RESERVED.contains(&key) || key.starts_with("genome_") {
+            format!("label.{key}")
+        } else {
+            key.to_owned()
+        };
+        self.labels.insert(key, value.to_string());
+        self
+    }
+
+    /// Robot `i`'s genome, if the bag has the team's.
+    pub fn robot_genome(&self, robot: usize) -> Option<&[f64]> {
+        self.genomes
+            .get(*self.robot_genomes.get(robot)?)
+            .map(Vec::as_slice)
+    }
+
+    /// The metadata record's entries. Floats are written in their shortest
+    /// round-tripping form, so they read back bit for bit.
+    pub fn to_entries(&self) -> BTreeMap<String, String> {
+        let s = &self.scenario;
+        let mut entries = self.labels.clone();
+        let mut put = |k: &str, v: String| {
+            entries.insert(k.to_owned(), v);
+        };
+        put("software_version", self.software_version.clone());
+        put("seed", self.seed.to_string());
+        put("robots", s.robots.to_string());
+        put("objects", s.objects.to_string());
+        put("ticks", s.ticks.to_string());
+        put("initial_area", s.initial_area.name().to_owned());
+        put("goal_area", s.goal_area.name().to_owned());
+        put("substeps", s.physics.substeps.to_string());
+        put("tick_seconds", format!("{:?}", s.physics.tick_seconds));
+        put("solver_iterations", s.physics.solver_iterations.to_string());
+        put("genomes", self.genomes.len().to_string());
+        for (k, genes) in self.genomes.iter().enumerate() {
+            let text: Vec<String> = genes.iter().map(|g| format!("{g:?}")).collect();
+            put(&format!("genome_{k}"), text.join(","));
+        }
+        put("robot_genomes", join(&self.robot_genomes));
+        let roles: Vec<&str> = self.roles.iter().map(|r| r.name()).collect();
+        put("roles", roles.join(","));
+        entries
+    }
+
+    /// Reads back [`TrialMetadata::to_entries`].
+    pub fn from_entries(entries: &BTreeMap<String, String>) -> Result<TrialMetadata, MetadataError> {
+        let get = |key: &'static str| entries.get(key).ok_or(MetadataError::Missing(key));
+        let bad = |key: &'static str, value: &str| MetadataError::Bad {
+            key,
+            value: value.chars().take(80).collect(),
+        };
+        fn parse<T: FromStr>(
+            key: &'static str,
+            value: &str,
+            bad: impl Fn(&'static str, &str) -> MetadataError,
+        ) -> Result<T, MetadataError> {
+            value.parse().map_err(|_| bad(key, value))
+        }
+        let area = |key: &'static str| -> Result<Area, MetadataError> {
+            let value = get(key)?;
+            Area::ALL
+                .into_iter()
+                .find(|a| a.name() == value)
+                .ok_or_else(|| bad(key, value))
+        };
+        let mut scenario = Scenario::full_task(parse("robots", get("robots")?, bad)?);
+        scenario.objects = parse("objects", get("objects")?, bad)?;
+        scenario.ticks = parse("ticks", get("ticks")?, bad)?;
+        scenario.initial_area = area("initial_area")?;
+        scenario.goal_area = area("goal_area")?;
+        scenario.physics.substeps = parse("substeps", get("substeps")?, bad)?;
+        scenario.physics.tick_seconds = parse("tick_seconds", get("tick_seconds")?, bad)?;
+        scenario.physics.solver_iterations =
+            parse("solver_iterations", get("solver_iterations")?, bad)?;
+        let count: usize = parse("genomes", get("genomes")?, bad)?;
+        let mut genomes = Vec::with_capacity(count);
+        for k in 0..count {
+            let key = format!("genome_{k}");
+            let text = entries.get(&key).ok_or(MetadataError::Missing("genome_<k>"))?;
+            let genes: Result<Vec<f64>, _> = text.split(',').map(str::parse).collect();
+            match genes {
+                Ok(g) if g.len() == GENOME_LENGTH => genomes.push(g),
+                _ => return Err(bad("genome_<k>", text)),
+            }
+        }
+        let list = |key: &'static str| -> Vec<&str> {
+            entries
+                .get(key)
+                .map(|v| v.split(',').filter(|s| !s.is_empty()).collect())
+                .unwrap_or_default()
+        };
+        let robot_genomes: Vec<usize> = list("robot_genomes")
+            .into_iter()
+            .map(|v| match v.parse::<usize>() {
+                Ok(i) if i < genomes.len() => Ok(i),
+                _ => Err(bad("robot_genomes", v)),
+            })
+            .collect::<Result<_, _>>()?;
+        if !genomes.is_empty() && robot_genomes.len() != scenario.robots {
+            return Err(bad("robot_genomes", get("robot_genomes")?));
+        }
+        let roles = list("roles")
+            .into_iter()
+            .map(|v| v.parse().map_err(|_| bad("roles", v)))
+            .collect::<Result<_, _>>()?;
+        let labels = entries
+            .iter()
+            .filter(|(k, _)| !RESERVED.contains(&k.as_str()) && !k.starts_with("genome_"))
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect();
+        Ok(TrialMetadata {
+            scenario,
+            seed: parse("seed", get("seed")?, bad)?,
+            genomes,
+            robot_genomes,
+            roles,
+            labels,
+            software_version: get("software_version")?.clone(),
+        })
+    }
+}
+
+fn join(values: &[usize]) -> String {
+    let text: Vec<String> = values.iter().map(usize::to_string).collect();
+    text.join(",")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn metadata_reads_back_bit_for_bit() {
+        let genes_a = [0.1f64; GENOME_LENGTH];
+        let mut genes_b = [-1.0 / 3.0; GENOME_LENGTH];
+        genes_b[7] = f64::MIN_POSITIVE;
+        let mut scenario = Scenario::full_task(4).with_substeps(3);
+        scenario.ticks = 42;
+        scenario.physics.tick_seconds = 0.125;
+        let metadata = TrialMetadata::new(&scenario, 0xDEAD_BEEF_0123)
+            .with_team(&[
+                (&genes_a, Behaviour::Dropper),
+                (&genes_a, Behaviour::Dropper),
+                (&genes_b, Behaviour::Collector),
+                (&genes_b, Behaviour::Collector),
+            ])
+            .label("strategy", "specialists")
+            .label("seed", "shadowed");
+        assert_eq!(metadata.genomes.len(), 2);
+        let back = TrialMetadata::from_entries(&metadata.to_entries()).unwrap();
+        assert_eq!(back, metadata);
+        assert_eq!(back.robot_genome(3).unwrap()[7], f64::MIN_POSITIVE);
+        assert_eq!(back.labels["label.seed"], "shadowed");
+    }
+
+    #[test]
+    fn broken_metadata_is_named() {
+        let mut entries = TrialMetadata::new(&Scenario::full_task(2), 1).to_entries();
+        entries.insert("goal_area".into(), "moon".into());
+        assert_eq!(
+            TrialMetadata::from_entries(&entries),
+            Err(MetadataError::Bad {
+                key: "goal_area",
+                value: "moon".into()
+            })
+        );
+        entries.remove("seed");
+        entries.insert("goal_area".into(), "target".into());
+        assert_eq!(
+            TrialMetadata::from_entries(&entries),
+            Err(MetadataError::Missing("seed"))
+        );
+    }
+}

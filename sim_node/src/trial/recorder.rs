@@ -1,0 +1,139 @@
+//! [`TrialRecorder`]: a trial's message stream into an MCAP bag.
+
+use std::fs::File;
+use std::io::{BufWriter, Seek, Write};
+use std::path::Path;
+
+use msgs::RosMessage;
+use msgs::bag::{BagError, BagOptions, BagWriter, Durability, Reliability, TopicQos};
+use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
+use msgs::geometry_msgs::PoseArray;
+use msgs::rosgraph_msgs::Clock;
+use msgs::sensor_msgs::LaserScan;
+use msgs::tf2_msgs::TFMessage;
+use msgs::visualization_msgs::MarkerArray;
+
+use super::message::{TrialMessage, TrialSink};
+use super::metadata::TrialMetadata;
+use super::names::TopicNames;
+
+/// The bag's chunk is closed and flushed after the status of every tick that is a
+/// multiple of this (5 s of simulated time): a writer killed mid-trial leaves a
+/// bag readable up to the last such tick. Fixed by the data, so the bytes stay a
+/// pure function of the messages.
+pub const FLUSH_EVERY_TICKS: u32 = 50;
+
+/// What `msgs::ros::qos::control` offers: sensors and commands.
+const CONTROL: TopicQos = TopicQos {
+    reliability: Reliability::Reliable,
+    durability: Durability::Volatile,
+    depth: 16,
+};
+/// What `msgs::ros::qos::telemetry` offers: clock, tf, objects, scans, status.
+const TELEMETRY: TopicQos = TopicQos {
+    reliability: Reliability::Reliable,
+    durability: Durability::Volatile,
+    depth: 1,
+};
+
+/// Records a trial's messages on their topics, with the QoS the simulator node
+/// offers on each (the arena markers transient local).
+pub struct TrialRecorder<W: Write + Seek = BufWriter<File>> {
+    bag: BagWriter<W>,
+    names: TopicNames,
+}
+
+impl TrialRecorder<BufWriter<File>> {
+    /// Creates (or truncates) the bag at `path` for the topics `names`, with
+    /// `metadata` (if any) as its first record.
+    pub fn create(
+        path: &Path,
+        names: TopicNames,
+        metadata: Option<&TrialMetadata>,
+    ) -> Result<Self, BagError> {
+        let file = BufWriter::new(File::create(path)?);
+        Self::new(file, names, metadata)
+    }
+}
+
+impl<W: Write + Seek> TrialRecorder<W> {
+    /// A recorder writing to `writer`: the metadata, then every topic declared,
+    /// in a fixed order; flushed, so even an empty trial's bag names its trial.
+    pub fn new(
+        writer: W,
+        names: TopicNames,
+        metadata: Option<&TrialMetadata>,
+    ) -> Result<Self, BagError> {
+        let mut bag = BagWriter::new(writer, BagOptions::default())?;
+        if let Some(metadata) = metadata {
+            bag.add_metadata(super::metadata::TRIAL_METADATA, metadata.to_entries())?;
+        }
+        bag.declare_topic::<MarkerArray>(&names.markers, TopicQos::LATCHED)?;
+        bag.declare_topic::<Clock>(&names.clock, TELEMETRY)?;
+        bag.declare_topic::<TFMessage>(&names.tf, TELEMETRY)?;
+        bag.declare_topic::<PoseArray>(&names.objects, TELEMETRY)?;
+        bag.declare_topic::<EpisodeStatus>(&names.status, TELEMETRY)?;
+        for robot in &names.robots {
+            bag.declare_topic::<FootBotSensors>(&robot.sensors, CONTROL)?;
+            bag.declare_topic::<LaserScan>(&robot.scan, TELEMETRY)?;
+            bag.declare_topic::<WheelVelocities>(&robot.commands, CONTROL)?;
+        }
+        bag.flush()?;
+        Ok(TrialRecorder { bag, names })
+    }
+
+    /// Records `message` at `time_ns`.
+    pub fn record(&mut self, time_ns: u64, message: &TrialMessage) -> Result<(), BagError> {
+        let names = &self.names;
+        let bag = &mut self.bag;
+        match message {
+            TrialMessage::Markers(m) => bag.write(&names.markers, time_ns, m),
+            TrialMessage::Sensors(i, m) => write_robot(bag, names, *i, |r| &r.sensors, time_ns, m),
+            TrialMessage::Clock(m) => bag.write(&names.clock, time_ns, m),
+            TrialMessage::Tf(m) => bag.write(&names.tf, time_ns, m),
+            TrialMessage::Objects(m) => bag.write(&names.objects, time_ns, m),
+            TrialMessage::Scan(i, m) => write_robot(bag, names, *i, |r| &r.scan, time_ns, m),
+            TrialMessage::Command(i, m) => {
+                write_robot(bag, names, *i, |r| &r.commands, time_ns, m)
+            }
+            TrialMessage::Status(m) => {
+                bag.write(&names.status, time_ns, m)?;
+                if m.tick.is_multiple_of(FLUSH_EVERY_TICKS) || m.state != EpisodeStatus::STATE_RUNNING
+                {
+                    bag.flush()?;
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Writes the summary and closes the bag; returns the writer.
+    pub fn finish(self) -> Result<W, BagError> {
+        self.bag.finish()
+    }
+}
+
+impl<W: Write + Seek> TrialSink for TrialRecorder<W> {
+    type Error = BagError;
+
+    fn send(&mut self, time_ns: u64, message: TrialMessage) -> Result<(), BagError> {
+        self.record(time_ns, &message)
+    }
+}
+
+fn write_robot<W: Write + Seek, T: RosMessage>(
+    bag: &mut BagWriter<W>,
+    names: &TopicNames,
+    robot: usize,
+    topic: impl Fn(&super::names::RobotTopicNames) -> &String,
+    time_ns: u64,
+    msg: &T,
+) -> Result<(), BagError> {
+    match names.robots.get(robot) {
+        Some(r) => bag.write(topic(r), time_ns, msg),
+        None => Err(BagError::Io(std::io::Error::other(format!(
+            "robot {robot} is not one of the {} robots the bag was made for",
+            names.robots.len()
+        )))),
+    }
+}
