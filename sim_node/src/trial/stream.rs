@@ -14,9 +14,15 @@ use super::message::{TrialMessage, TrialSink};
 use super::messages;
 use crate::episode::{Episode, TICKS_PER_SECOND};
 
-/// Stamp of the episode's current tick.
+/// Stamp of the episode's current tick: tick × the scenario's tick length.
 pub fn stamp(episode: &Episode) -> Time {
-    stamp_of_tick(episode.tick(), TICKS_PER_SECOND)
+    let tick_seconds = episode.scenario().physics.tick_seconds;
+    let ticks_per_second = if tick_seconds > 0.0 {
+        (1.0 / tick_seconds).round() as u32
+    } else {
+        TICKS_PER_SECOND
+    };
+    stamp_of_tick(episode.tick(), ticks_per_second.max(1))
 }
 
 /// Nanoseconds of a (non-negative) stamp.
