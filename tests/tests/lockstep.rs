@@ -3,6 +3,7 @@
 //! missing or dying controller ends the episode with a clear error, never a
 //! hang. Run inside `../shared/netns`; each test has its own ROS_DOMAIN_ID.
 
+use std::io::Cursor;
 use std::path::Path;
 use std::time::Duration;
 
@@ -11,6 +12,7 @@ use integration_tests::{Node, assert_python_reads_bag, binary, dds_allowed, geno
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
 use sim_node::episode::{Scenario, TICK_SECONDS, run_episode_traced};
+use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// Long enough for any trial here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
@@ -120,6 +122,30 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     assert_eq!(commands.len(), TICKS as usize);
     // What rosbag2-based tools and Foxglove see: every message decodes the same.
     assert_python_reads_bag(&dir.path().join("first.mcap"));
+
+    // The same trial recorded in process (as post-evaluation records it): the same
+    // messages on the same topics, with the same QoS, at the same log times.
+    let names = TopicNames::new("/", 2);
+    let metadata = TrialMetadata::new(&scenario, SEED);
+    let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
+    let recorded = record_trial(&scenario, SEED, &[&net_d, &net_c], &mut recorder).unwrap();
+    assert_eq!(recorded, result);
+    let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
+    assert_eq!(in_process.topics().unwrap(), reader.topics().unwrap());
+    let stream = |bag: &BagReader| -> Vec<(String, u64, Vec<u8>)> {
+        bag.messages()
+            .unwrap()
+            .map(|m| {
+                let m = m.unwrap();
+                (m.topic().to_owned(), m.log_time(), m.cdr().to_vec())
+            })
+            .collect()
+    };
+    let (ours, dds) = (stream(&in_process), stream(&reader));
+    assert_eq!(ours.len(), dds.len());
+    for (k, (a, b)) in ours.iter().zip(&dds).enumerate() {
+        assert!(a == b, "message {k}: in process {} at {}, over DDS {} at {}", a.0, a.1, b.0, b.1);
+    }
 
     // A re-run records the same bytes: log time is simulation time.
     let (_, _, bag_again) = dds_trial(dir.path(), &[&dropper, &collector], 42, "second");

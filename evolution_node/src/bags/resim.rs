@@ -118,7 +118,10 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
     if let Some(difference) = compare.found {
         return Ok(ResimOutcome::Different(difference));
     }
-    result?;
+    let used_up = !scan.complete && compare.next == recorded.len();
+    if !used_up {
+        result?;
+    }
     if let Some(extra) = recorded.get(compare.next) {
         return Ok(ResimOutcome::Different(Difference {
             index: compare.next,

@@ -48,6 +48,7 @@ impl BagReader {
     /// leading magic); damage further on is reported in [`BagScan::problem`].
     pub fn scan(&self) -> Result<BagScan, BagError> {
         let bytes = self.bytes();
+        check_magic(bytes)?;
         let mut metadata = Vec::new();
         let mut chunk_count = 0;
         let mut problem = None;
@@ -118,6 +119,7 @@ impl BagReader {
     /// # Errors
     /// [`BagError::Mcap`] if the file is not an MCAP file at all.
     pub fn recover_messages(&self) -> Result<(Vec<BagMessage<'_>>, Option<BagError>), BagError> {
+        check_magic(self.bytes())?;
         let stream = mcap::MessageStream::new_with_options(self.bytes(), Options::IgnoreEndMagic.into())?;
         let mut messages = Vec::new();
         for message in stream {
@@ -127,6 +129,15 @@ impl BagReader {
             }
         }
         Ok((messages, None))
+    }
+}
+
+/// An MCAP file starts with the magic bytes.
+fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
+    if bytes.starts_with(mcap::MAGIC) {
+        Ok(())
+    } else {
+        Err(BagError::Mcap(mcap::McapError::BadMagic))
     }
 }
 
@@ -145,5 +156,80 @@ fn cut_short_bag(error: &BagError) -> String {
             "the file ends inside a record (its writer stopped mid-chunk)".to_owned()
         }
         other => format!("damaged record: {other}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::io::Cursor;
+
+    use super::*;
+    use crate::bag::{BagOptions, BagWriter};
+    use crate::rosgraph_msgs::Clock;
+
+    /// A bag of 3 chunks of 4 clock messages each, a metadata record first.
+    fn three_chunks() -> Vec<u8> {
+        let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default()).unwrap();
+        bag.add_metadata("trial", BTreeMap::from([("seed".into(), "7".into())]))
+            .unwrap();
+        for chunk in 0..3u64 {
+            for k in 0..4u64 {
+                let ns = (chunk * 4 + k) * 100_000_000;
+                let clock = Clock {
+                    clock: crate::builtin_interfaces::Time {
+                        sec: (ns / 1_000_000_000) as i32,
+                        nanosec: (ns % 1_000_000_000) as u32,
+                    },
+                };
+                bag.write("/clock", ns, &clock).unwrap();
+            }
+            bag.flush().unwrap();
+        }
+        let bytes = bag.finish().unwrap().into_inner();
+        bytes
+    }
+
+    #[test]
+    fn a_whole_bag_is_complete() {
+        let bytes = three_chunks();
+        let scan = BagReader::from_bytes(bytes).scan().unwrap();
+        assert!(scan.complete, "{:?}", scan.problem);
+        assert_eq!(scan.message_count, 12);
+        assert_eq!(scan.chunk_count, 3);
+        assert_eq!(scan.time_range, Some((0, 1_100_000_000)));
+        assert_eq!(scan.metadata_named("trial").unwrap()["seed"], "7");
+    }
+
+    #[test]
+    fn a_bag_cut_anywhere_is_read_up_to_its_last_complete_chunk() {
+        let bytes = three_chunks();
+        let mut seen = Vec::new();
+        for len in mcap::MAGIC.len()..bytes.len() {
+            let scan = BagReader::from_bytes(bytes[..len].to_vec()).scan().unwrap();
+            assert!(!scan.complete, "cut at {len} of {} taken for whole", bytes.len());
+            assert!(scan.problem.is_some());
+            // Whole chunks only: 0, 4, 8 or 12 messages, never a part of one.
+            assert_eq!(scan.message_count % 4, 0, "cut at {len}");
+            if let Some(&last) = seen.last() {
+                assert!(scan.message_count >= last, "fewer messages with more bytes");
+            }
+            seen.push(scan.message_count);
+            // The metadata record, flushed first, is there once written.
+            if scan.message_count > 0 {
+                assert!(scan.metadata_named("trial").is_some());
+            }
+        }
+        // Every chunk is recovered once the file holds it, before the summary.
+        assert_eq!(seen.last(), Some(&12));
+        assert!(seen.contains(&4) && seen.contains(&8));
+    }
+
+    #[test]
+    fn a_file_that_is_not_mcap_is_refused() {
+        let reader = BagReader::from_bytes(b"not a bag".to_vec());
+        assert!(matches!(
+            reader.scan(),
+            Err(BagError::Mcap(mcap::McapError::BadMagic))
+        ));
     }
 }

@@ -1,0 +1,144 @@
+//! `bag play` onto DDS: a foreign DDS implementation (Eclipse Cyclone DDS, from
+//! Python) receives what it publishes, typed and in order, and `bag record`
+//! records it back to the same messages at the same log times. Run inside
+//! `../shared/netns`; each test has its own ROS_DOMAIN_ID.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Duration;
+
+use integration_tests::{Node, binary, dds_allowed, test_python};
+use msgs::bag::BagReader;
+
+const LIMIT: Duration = Duration::from_secs(120);
+
+fn reference_bag() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../bags/reference/s2-specialists.mcap")
+}
+
+/// (topic, log time, CDR bytes) of every message on `topics`, in file order.
+fn messages(bag: &BagReader, topics: &[&str]) -> Vec<(String, u64, Vec<u8>)> {
+    bag.messages()
+        .unwrap()
+        .map(|m| m.unwrap())
+        .filter(|m| topics.contains(&m.topic()))
+        .map(|m| (m.topic().to_owned(), m.log_time(), m.cdr().to_vec()))
+        .collect()
+}
+
+#[test]
+fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order() {
+    if !dds_allowed("a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order") {
+        return;
+    }
+    let domain = 51;
+    let python = test_python("cyclonedds");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bag_play_subscriber.py");
+    let expected = BagReader::open(reference_bag()).unwrap();
+    let sensors: Vec<(u64, msgs::foraging_msgs::FootBotSensors)> =
+        expected.read_topic("/footbot_0/sensors").unwrap();
+    let clock: Vec<(u64, msgs::rosgraph_msgs::Clock)> = expected.read_topic("/clock").unwrap();
+    let subscriber = Command::new(python)
+        .arg(&script)
+        .args([domain.to_string(), sensors.len().to_string()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let player = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "play",
+            reference_bag().to_str().unwrap(),
+            "--rate",
+            "2",
+            "--topics",
+            "/clock,/footbot_0/sensors",
+            "--wait-for-subscribers",
+            // A raw DDS reader is not on the ROS graph that the player counts
+            // subscribers in: it waits this long, then plays.
+            "10",
+        ],
+        domain,
+    );
+    let (status, stdout) = player.wait(LIMIT).expect("bag play ended in time");
+    assert!(status.success(), "bag play failed: {stdout}");
+    let out = subscriber.wait_with_output().unwrap();
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "the Cyclone DDS subscriber failed:\n{said}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Each line: topic, stamp (ns) and, for sensors, the first light reading.
+    let lines: Vec<&str> = said.lines().collect();
+    let got_sensors: Vec<(u64, f64)> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("sensors "))
+        .map(|l| {
+            let (t, v) = l.split_once(' ').unwrap();
+            (t.parse().unwrap(), v.parse().unwrap())
+        })
+        .collect();
+    let want: Vec<(u64, f64)> = sensors
+        .iter()
+        .map(|(_, s)| (u64::try_from(s.header.stamp.as_nanos()).unwrap(), s.light[0]))
+        .collect();
+    assert_eq!(got_sensors, want, "sensors: every one, in order, with the recorded values");
+    let got_clock: Vec<u64> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("clock "))
+        .map(|t| t.parse().unwrap())
+        .collect();
+    assert!(!got_clock.is_empty() && got_clock.windows(2).all(|w| w[0] < w[1]), "clock not increasing: {got_clock:?}");
+    let all_clock: Vec<u64> = clock.iter().map(|(_, c)| u64::try_from(c.clock.as_nanos()).unwrap()).collect();
+    assert!(got_clock.iter().all(|t| all_clock.contains(t)));
+}
+
+#[test]
+fn bag_record_records_what_bag_play_publishes() {
+    if !dds_allowed("bag_record_records_what_bag_play_publishes") {
+        return;
+    }
+    let domain = 52;
+    let dir = tempfile::tempdir().unwrap();
+    let output = dir.path().join("recorded.mcap");
+    let topics = ["/footbot_0/sensors", "/footbot_1/cmd_wheels", "/episode/status", "/arena/markers"];
+    let recorder = Node::start(
+        &binary("evolution_node"),
+        &["bag", "record", "-o", output.to_str().unwrap(), "--topics", &topics.join(","), "--until-finished"],
+        domain,
+    );
+    let player = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "play",
+            reference_bag().to_str().unwrap(),
+            "--rate",
+            "2",
+            "--topics",
+            &topics.join(","),
+            "--wait-for-subscribers",
+            "30",
+        ],
+        domain,
+    );
+    let (status, _) = player.wait(LIMIT).expect("bag play ended in time");
+    assert!(status.success());
+    let (status, stdout) = recorder.wait(LIMIT).expect("bag record stopped at the end of the episode");
+    assert!(status.success(), "bag record failed: {stdout}");
+    let recorded = BagReader::open(&output).unwrap();
+    let expected = BagReader::open(reference_bag()).unwrap();
+    // The control topics (keep last 16, reliable) and the status: every message,
+    // in order, same bytes, same log times (the messages' own stamps).
+    for topic in ["/footbot_0/sensors", "/footbot_1/cmd_wheels"] {
+        assert_eq!(messages(&recorded, &[topic]), messages(&expected, &[topic]), "{topic}");
+    }
+    let markers = messages(&recorded, &["/arena/markers"]);
+    assert_eq!(markers.len(), 1);
+    assert_eq!(markers[0].2, messages(&expected, &["/arena/markers"])[0].2);
+    let status: Vec<(u64, msgs::foraging_msgs::EpisodeStatus)> = recorded.read_topic("/episode/status").unwrap();
+    assert_eq!(status.last().unwrap().1.state, msgs::foraging_msgs::EpisodeStatus::STATE_FINISHED);
+}
