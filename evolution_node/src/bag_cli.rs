@@ -141,7 +141,8 @@ pub fn execute(command: BagCommand) -> Result<bool> {
                 wait_for_subscribers: seconds("--wait-for-subscribers", args.wait_for_subscribers)?,
                 domain: args.domain,
             };
-            let published = bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
+            let published =
+                bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
             println!("published {published} messages");
             Ok(true)
         }
@@ -150,7 +151,10 @@ pub fn execute(command: BagCommand) -> Result<bool> {
                 output: args.output.clone(),
                 topics: args.topics,
                 robots: args.robots,
-                duration: args.duration.map(|d| seconds("--duration", d)).transpose()?,
+                duration: args
+                    .duration
+                    .map(|d| seconds("--duration", d))
+                    .transpose()?,
                 until_finished: args.until_finished,
                 domain: args.domain,
             };

@@ -28,7 +28,8 @@ fn messages(bag: &BagReader, topics: &[&str]) -> Vec<(String, u64, Vec<u8>)> {
 
 #[test]
 fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order() {
-    if !dds_allowed("a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order") {
+    if !dds_allowed("a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order")
+    {
         return;
     }
     let domain = 51;
@@ -83,16 +84,30 @@ fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order(
         .collect();
     let want: Vec<(u64, f64)> = sensors
         .iter()
-        .map(|(_, s)| (u64::try_from(s.header.stamp.as_nanos()).unwrap(), s.light[0]))
+        .map(|(_, s)| {
+            (
+                u64::try_from(s.header.stamp.as_nanos()).unwrap(),
+                s.light[0],
+            )
+        })
         .collect();
-    assert_eq!(got_sensors, want, "sensors: every one, in order, with the recorded values");
+    assert_eq!(
+        got_sensors, want,
+        "sensors: every one, in order, with the recorded values"
+    );
     let got_clock: Vec<u64> = lines
         .iter()
         .filter_map(|l| l.strip_prefix("clock "))
         .map(|t| t.parse().unwrap())
         .collect();
-    assert!(!got_clock.is_empty() && got_clock.windows(2).all(|w| w[0] < w[1]), "clock not increasing: {got_clock:?}");
-    let all_clock: Vec<u64> = clock.iter().map(|(_, c)| u64::try_from(c.clock.as_nanos()).unwrap()).collect();
+    assert!(
+        !got_clock.is_empty() && got_clock.windows(2).all(|w| w[0] < w[1]),
+        "clock not increasing: {got_clock:?}"
+    );
+    let all_clock: Vec<u64> = clock
+        .iter()
+        .map(|(_, c)| u64::try_from(c.clock.as_nanos()).unwrap())
+        .collect();
     assert!(got_clock.iter().all(|t| all_clock.contains(t)));
 }
 
@@ -104,10 +119,23 @@ fn bag_record_records_what_bag_play_publishes() {
     let domain = 52;
     let dir = tempfile::tempdir().unwrap();
     let output = dir.path().join("recorded.mcap");
-    let topics = ["/footbot_0/sensors", "/footbot_1/cmd_wheels", "/episode/status", "/arena/markers"];
+    let topics = [
+        "/footbot_0/sensors",
+        "/footbot_1/cmd_wheels",
+        "/episode/status",
+        "/arena/markers",
+    ];
     let recorder = Node::start(
         &binary("evolution_node"),
-        &["bag", "record", "-o", output.to_str().unwrap(), "--topics", &topics.join(","), "--until-finished"],
+        &[
+            "bag",
+            "record",
+            "-o",
+            output.to_str().unwrap(),
+            "--topics",
+            &topics.join(","),
+            "--until-finished",
+        ],
         domain,
     );
     let player = Node::start(
@@ -127,18 +155,28 @@ fn bag_record_records_what_bag_play_publishes() {
     );
     let (status, _) = player.wait(LIMIT).expect("bag play ended in time");
     assert!(status.success());
-    let (status, stdout) = recorder.wait(LIMIT).expect("bag record stopped at the end of the episode");
+    let (status, stdout) = recorder
+        .wait(LIMIT)
+        .expect("bag record stopped at the end of the episode");
     assert!(status.success(), "bag record failed: {stdout}");
     let recorded = BagReader::open(&output).unwrap();
     let expected = BagReader::open(reference_bag()).unwrap();
     // The control topics (keep last 16, reliable) and the status: every message,
     // in order, same bytes, same log times (the messages' own stamps).
     for topic in ["/footbot_0/sensors", "/footbot_1/cmd_wheels"] {
-        assert_eq!(messages(&recorded, &[topic]), messages(&expected, &[topic]), "{topic}");
+        assert_eq!(
+            messages(&recorded, &[topic]),
+            messages(&expected, &[topic]),
+            "{topic}"
+        );
     }
     let markers = messages(&recorded, &["/arena/markers"]);
     assert_eq!(markers.len(), 1);
     assert_eq!(markers[0].2, messages(&expected, &["/arena/markers"])[0].2);
-    let status: Vec<(u64, msgs::foraging_msgs::EpisodeStatus)> = recorded.read_topic("/episode/status").unwrap();
-    assert_eq!(status.last().unwrap().1.state, msgs::foraging_msgs::EpisodeStatus::STATE_FINISHED);
+    let status: Vec<(u64, msgs::foraging_msgs::EpisodeStatus)> =
+        recorded.read_topic("/episode/status").unwrap();
+    assert_eq!(
+        status.last().unwrap().1.state,
+        msgs::foraging_msgs::EpisodeStatus::STATE_FINISHED
+    );
 }

@@ -29,7 +29,11 @@ fn text(bytes: &[u8]) -> String {
 /// `bag info` of `path`: its stdout, which must succeed.
 fn info(path: &Path) -> String {
     let out = bag(&["info", path.to_str().unwrap()]);
-    assert!(out.status.success(), "bag info failed: {}", text(&out.stderr));
+    assert!(
+        out.status.success(),
+        "bag info failed: {}",
+        text(&out.stderr)
+    );
     text(&out.stdout)
 }
 
@@ -64,7 +68,10 @@ fn assert_javascript_reads_bag(path: &Path) {
 
 /// The number in `label N` of `text`.
 fn number_after(text: &str, label: &str) -> u64 {
-    let rest = &text[text.find(label).unwrap_or_else(|| panic!("no {label:?} in {text}")) + label.len()..];
+    let rest = &text[text
+        .find(label)
+        .unwrap_or_else(|| panic!("no {label:?} in {text}"))
+        + label.len()..];
     rest.trim_start()
         .split(|c: char| !c.is_ascii_digit())
         .next()
@@ -77,8 +84,14 @@ fn the_reference_bag_is_complete_and_resimulates_identically() {
     let path = reference_bag();
     let report = info(&path);
     assert!(report.contains("state:     complete"), "{report}");
-    assert!(report.contains("/arena/markers") && report.contains("(transient local)"), "{report}");
-    assert!(report.contains("genomes:  2 embedded; robots: dropper, collector"), "{report}");
+    assert!(
+        report.contains("/arena/markers") && report.contains("(transient local)"),
+        "{report}"
+    );
+    assert!(
+        report.contains("genomes:  2 embedded; robots: dropper, collector"),
+        "{report}"
+    );
     let out = resim(&path, &[]);
     let said = text(&out.stdout);
     assert!(
@@ -86,7 +99,10 @@ fn the_reference_bag_is_complete_and_resimulates_identically() {
         "the reference bag no longer re-simulates (physics changed? run scripts/make-reference-bag): {said}{}",
         text(&out.stderr)
     );
-    assert_eq!(number_after(&said, "identical:"), number_after(&report, "messages:"));
+    assert_eq!(
+        number_after(&said, "identical:"),
+        number_after(&report, "messages:")
+    );
 }
 
 #[test]
@@ -96,7 +112,10 @@ fn resim_reports_the_first_difference_when_the_physics_changes() {
     let said = text(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{said}{}", text(&out.stderr));
     assert!(said.starts_with("first difference at message "), "{said}");
-    assert!(said.contains("(tick ") && said.contains(": recorded ") && said.contains(", re-simulated "), "{said}");
+    assert!(
+        said.contains("(tick ") && said.contains(": recorded ") && said.contains(", re-simulated "),
+        "{said}"
+    );
     // The markers and tick 0 are the same: the difference comes after tick 0.
     assert!(number_after(&said, "(tick") >= 1, "{said}");
 }
@@ -111,18 +130,34 @@ fn independent_readers_decode_every_message_of_the_reference_bag() {
 fn render_draws_an_animation_and_a_frame_strip() {
     let dir = tempfile::tempdir().unwrap();
     let stem = dir.path().join("trial");
-    let out = bag(&["render", reference_bag().to_str().unwrap(), "-o", stem.to_str().unwrap(), "--every", "10", "--strip-frames", "3"]);
+    let out = bag(&[
+        "render",
+        reference_bag().to_str().unwrap(),
+        "-o",
+        stem.to_str().unwrap(),
+        "--every",
+        "10",
+        "--strip-frames",
+        "3",
+    ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let gif = std::fs::read(dir.path().join("trial.gif")).unwrap();
     let png = std::fs::read(dir.path().join("trial-strip.png")).unwrap();
     assert!(gif.starts_with(b"GIF89a"), "not a GIF");
     assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "not a PNG");
     // 50 ticks, a frame every 10 from tick 0, and the last: 0, 10, ..., 50.
-    assert!(text(&out.stdout).contains("(6 frames)"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).contains("(6 frames)"),
+        "{}",
+        text(&out.stdout)
+    );
     // Three panels side by side: the strip is three panels wide (width in the IHDR).
     let width = u32::from_be_bytes(png[16..20].try_into().unwrap());
     let height = u32::from_be_bytes(png[20..24].try_into().unwrap());
-    assert!(width > height / 2 && width < 3 * height, "{width} × {height}");
+    assert!(
+        width > height / 2 && width < 3 * height,
+        "{width} × {height}"
+    );
 }
 
 #[test]
@@ -132,7 +167,10 @@ fn missing_and_damaged_files_get_clear_errors() {
     let out = bag(&["info", missing.to_str().unwrap()]);
     assert!(!out.status.success());
     let err = text(&out.stderr);
-    assert!(err.contains("cannot read") && err.contains("nope.mcap"), "{err}");
+    assert!(
+        err.contains("cannot read") && err.contains("nope.mcap"),
+        "{err}"
+    );
     let junk = dir.path().join("junk.mcap");
     std::fs::write(&junk, b"this is not a bag at all").unwrap();
     for command in ["info", "resim", "render", "play"] {
@@ -148,7 +186,11 @@ fn missing_and_damaged_files_get_clear_errors() {
 fn wait_for_size(path: &Path, bytes: u64) {
     let start = Instant::now();
     while std::fs::metadata(path).map_or(0, |m| m.len()) < bytes {
-        assert!(start.elapsed() < Duration::from_secs(60), "{} did not grow", path.display());
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "{} did not grow",
+            path.display()
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -191,7 +233,12 @@ fn a_trial_bag_whose_writer_is_killed_mid_trial_is_read_to_its_last_chunk() {
     let out = resim(&path, &[]);
     let said = text(&out.stdout);
     assert!(out.status.success(), "{said}{}", text(&out.stderr));
-    assert!(said.starts_with(&format!("identical: {recovered} messages (the bag is incomplete")), "{said}");
+    assert!(
+        said.starts_with(&format!(
+            "identical: {recovered} messages (the bag is incomplete"
+        )),
+        "{said}"
+    );
 }
 
 /// A tiny experiment in `dir`: 2 s episodes, 2 sub-steps; post-evaluation of S = 2
@@ -245,7 +292,11 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
     let experiment = tiny_experiment(dir.path(), 4);
     let out = evolution_node(&["run", experiment.to_str().unwrap(), "--record", "all"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    assert!(text(&out.stdout).contains("trial bags:"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).contains("trial bags:"),
+        "{}",
+        text(&out.stdout)
+    );
     let bags = dir.path().join("out/post_evaluation/bags");
     for strategy in ["generalist", "specialist"] {
         for budget in [2, 4] {
@@ -257,22 +308,41 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
     }
     let one = bags.join("S2/specialist/E4/run0-trial1.mcap");
     let report = info(&one);
-    for label in ["S: 2", "strategy: specialist", "budget: 4", "run: 0", "trial: 1", "experiment: tiny"] {
+    for label in [
+        "S: 2",
+        "strategy: specialist",
+        "budget: 4",
+        "run: 0",
+        "trial: 1",
+        "experiment: tiny",
+    ] {
         assert!(report.contains(label), "{label:?} not in {report}");
     }
     assert!(report.contains("robots: dropper, collector"), "{report}");
-    assert!(report.contains("20 ticks of 0.1 s, 2 physics sub-steps"), "{report}");
+    assert!(
+        report.contains("20 ticks of 0.1 s, 2 physics sub-steps"),
+        "{report}"
+    );
     // The trial table's C_target is the bag's final status.
     let table = std::fs::read_to_string(dir.path().join("out/post_evaluation/trials.csv")).unwrap();
     assert!(table.lines().count() == 1 + 8, "{table}");
     let out = resim(&one, &[]);
-    assert!(text(&out.stdout).starts_with("identical: "), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).starts_with("identical: "),
+        "{}",
+        text(&out.stdout)
+    );
     assert_python_reads_bag(&one);
     assert_javascript_reads_bag(&one);
 
     // `--record none` writes none, and the same trial table.
     std::fs::remove_dir_all(&bags).unwrap();
-    let out = evolution_node(&["post-evaluate", experiment.to_str().unwrap(), "--record", "none"]);
+    let out = evolution_node(&[
+        "post-evaluate",
+        experiment.to_str().unwrap(),
+        "--record",
+        "none",
+    ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert!(!bags.exists());
     let again = std::fs::read_to_string(dir.path().join("out/post_evaluation/trials.csv")).unwrap();
@@ -281,7 +351,14 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
     // A post-evaluation killed mid-run (trials made long to catch one being
     // written) leaves bags that are whole, or readable up to their last chunk.
     let mut writer = Command::new(binary("evolution_node"))
-        .args(["post-evaluate", experiment.to_str().unwrap(), "--record", "all", "--set", "simulation.episode_seconds=20000"])
+        .args([
+            "post-evaluate",
+            experiment.to_str().unwrap(),
+            "--record",
+            "all",
+            "--set",
+            "simulation.episode_seconds=20000",
+        ])
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
@@ -299,7 +376,12 @@ fn an_evolution_killed_mid_run_leaves_a_complete_log() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = tiny_experiment(dir.path(), 100_000);
     let mut writer = Command::new(binary("evolution_node"))
-        .args(["evolve", experiment.to_str().unwrap(), "--only", "generalist"])
+        .args([
+            "evolve",
+            experiment.to_str().unwrap(),
+            "--only",
+            "generalist",
+        ])
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();

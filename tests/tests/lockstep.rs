@@ -144,7 +144,14 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     let (ours, dds) = (stream(&in_process), stream(&reader));
     assert_eq!(ours.len(), dds.len());
     for (k, (a, b)) in ours.iter().zip(&dds).enumerate() {
-        assert!(a == b, "message {k}: in process {} at {}, over DDS {} at {}", a.0, a.1, b.0, b.1);
+        assert!(
+            a == b,
+            "message {k}: in process {} at {}, over DDS {} at {}",
+            a.0,
+            a.1,
+            b.0,
+            b.1
+        );
     }
 
     // A re-run records the same bytes: log time is simulation time.

@@ -15,6 +15,10 @@ macro_rules! any_message {
     ($($variant:ident($ty:ty)),* $(,)?) => {
         /// A decoded message of one of the stack's recorded types.
         #[derive(Debug, Clone, PartialEq)]
+        #[expect(
+            clippy::large_enum_variant,
+            reason = "a tool's message, decoded once and moved on: not worth a box each"
+        )]
         pub enum AnyMessage {
             $(
                 #[doc = concat!("`", stringify!($ty), "`.")]

@@ -62,7 +62,11 @@ impl fmt::Display for BagInfo {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let scan = &self.scan;
         writeln!(f, "bag:       {}", self.path.display())?;
-        writeln!(f, "size:      {} bytes ({} chunks)", self.size, scan.chunk_count)?;
+        writeln!(
+            f,
+            "size:      {} bytes ({} chunks)",
+            self.size, scan.chunk_count
+        )?;
         if scan.complete {
             writeln!(f, "state:     complete")?;
         } else {

@@ -14,10 +14,10 @@ mod record;
 mod render;
 mod resim;
 
+pub use crate::postevaluation::{BAGS_DIR, RecordPolicy, trial_bag_path};
 pub use decode::{AnyMessage, KNOWN_TYPES};
 pub use error::BagToolError;
 pub use info::{BagInfo, info};
-pub use crate::postevaluation::{BAGS_DIR, RecordPolicy, trial_bag_path};
 pub use play::{PlayOptions, play};
 pub use record::{RecordOptions, record};
 pub use render::{RenderOptions, RenderOutput, render};

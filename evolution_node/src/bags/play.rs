@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use msgs::bag::{Durability, Reliability, TopicQos};
-use msgs::ros::ros2_client::{Publisher, QosProfile};
 use msgs::ros::ros2_client::qos::{Durability as DdsDurability, History};
+use msgs::ros::ros2_client::{Publisher, QosProfile};
 use msgs::ros::{RosArgs, RosNode, shutdown_signal};
 use tokio::time::Instant;
 
@@ -80,26 +80,27 @@ publishers! {
 pub(super) fn dds_qos(qos: TopicQos) -> QosProfile {
     let mut profile = QosProfile::publisher_default();
     profile = match qos.reliability {
-        Reliability::Reliable => {
-            profile.reliability_reliable(msgs::ros::ros2_client::qos::WhenFull::Wait(Duration::from_secs(1)))
-        }
+        Reliability::Reliable => profile.reliability_reliable(
+            msgs::ros::ros2_client::qos::WhenFull::Wait(Duration::from_secs(1)),
+        ),
         Reliability::BestEffort => profile.reliability_best_effort(),
     };
     let durability = match qos.durability {
         Durability::Volatile => DdsDurability::Volatile,
         Durability::TransientLocal => DdsDurability::TransientLocal,
     };
-    profile
-        .durability(durability)
-        .history(History::KeepLast {
-            depth: qos.depth.max(1) as usize,
-        })
+    profile.durability(durability).history(History::KeepLast {
+        depth: qos.depth.max(1) as usize,
+    })
 }
 
 /// Plays the bag; returns the number of messages published.
 pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
     if !(options.rate > 0.0 && options.rate.is_finite()) {
-        return Err(BagToolError::Usage(format!("--rate must be positive, got {}", options.rate)));
+        return Err(BagToolError::Usage(format!(
+            "--rate must be positive, got {}",
+            options.rate
+        )));
     }
     let path: &Path = &options.bag;
     let reader = open(path)?;
@@ -115,13 +116,18 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
         if !options.topics.is_empty() && !options.topics.iter().any(|t| t == topic) {
             continue;
         }
-        qos_of.entry(topic.to_owned()).or_insert_with(|| message.offered_qos());
+        qos_of
+            .entry(topic.to_owned())
+            .or_insert_with(|| message.offered_qos());
         let decoded = AnyMessage::decode(message.schema_name(), message.cdr())?;
         messages.push((topic.to_owned(), message.log_time(), decoded));
     }
     for wanted in &options.topics {
         if !qos_of.contains_key(wanted) {
-            return Err(BagToolError::Usage(format!("{} has no topic {wanted}", path.display())));
+            return Err(BagToolError::Usage(format!(
+                "{} has no topic {wanted}",
+                path.display()
+            )));
         }
     }
     let runtime = tokio::runtime::Builder::new_current_thread()
@@ -134,12 +140,22 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
         None => RosNode::new("bag_play", "/", &ros),
     }
     .map_err(|e| BagToolError::Dds(e.to_string()))?;
-    runtime.spawn(node.spinner().map_err(|e| BagToolError::Dds(e.to_string()))?);
+    runtime.spawn(
+        node.spinner()
+            .map_err(|e| BagToolError::Dds(e.to_string()))?,
+    );
     let mut publishers = std::collections::BTreeMap::new();
     for (topic, _, message) in &messages {
         if !publishers.contains_key(topic) {
-            let qos = qos_of.get(topic).copied().flatten().unwrap_or(TopicQos::RELIABLE);
-            publishers.insert(topic.clone(), AnyPublisher::new(&mut node, topic, message, &dds_qos(qos))?);
+            let qos = qos_of
+                .get(topic)
+                .copied()
+                .flatten()
+                .unwrap_or(TopicQos::RELIABLE);
+            publishers.insert(
+                topic.clone(),
+                AnyPublisher::new(&mut node, topic, message, &dds_qos(qos))?,
+            );
         }
     }
     let result = runtime.block_on(async {

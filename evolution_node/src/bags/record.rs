@@ -52,9 +52,15 @@ fn topic_kind(topic: &str) -> Option<(&'static str, TopicQos)> {
         "scan" => (msgs::sensor_msgs::LaserScan::TYPE_NAME, telemetry),
         "tf" => (msgs::tf2_msgs::TFMessage::TYPE_NAME, telemetry),
         "objects" => (msgs::geometry_msgs::PoseArray::TYPE_NAME, telemetry),
-        "markers" => (msgs::visualization_msgs::MarkerArray::TYPE_NAME, TopicQos::LATCHED),
+        "markers" => (
+            msgs::visualization_msgs::MarkerArray::TYPE_NAME,
+            TopicQos::LATCHED,
+        ),
         "status" => (EpisodeStatus::TYPE_NAME, telemetry),
-        "generation" => (msgs::foraging_msgs::GenerationStats::TYPE_NAME, TopicQos::RELIABLE),
+        "generation" => (
+            msgs::foraging_msgs::GenerationStats::TYPE_NAME,
+            TopicQos::RELIABLE,
+        ),
         _ => return None,
     })
 }
@@ -133,7 +139,13 @@ fn stamp_of(message: &AnyMessage) -> Option<Time> {
 pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     let topics: Vec<String> = if options.topics.is_empty() {
         let names = TopicNames::new("/", options.robots);
-        let mut all = vec![names.markers, names.clock, names.tf, names.objects, names.status];
+        let mut all = vec![
+            names.markers,
+            names.clock,
+            names.tf,
+            names.objects,
+            names.status,
+        ];
         for robot in names.robots {
             all.extend([robot.sensors, robot.scan, robot.commands]);
         }
@@ -151,7 +163,10 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
         None => RosNode::new("bag_record", "/", &ros),
     }
     .map_err(|e| BagToolError::Dds(e.to_string()))?;
-    runtime.spawn(node.spinner().map_err(|e| BagToolError::Dds(e.to_string()))?);
+    runtime.spawn(
+        node.spinner()
+            .map_err(|e| BagToolError::Dds(e.to_string()))?,
+    );
     let write_error = |source| BagToolError::Write {
         path: options.output.clone(),
         source,
@@ -165,7 +180,10 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
             ))
         })?;
         declare(&mut bag, topic, type_name, qos).map_err(write_error)?;
-        subscriptions.push((topic.clone(), AnySubscription::new(&mut node, topic, type_name, qos)?));
+        subscriptions.push((
+            topic.clone(),
+            AnySubscription::new(&mut node, topic, type_name, qos)?,
+        ));
     }
     let result = runtime.block_on(async {
         let deadline = options.duration.map(|d| Instant::now() + d);
@@ -188,7 +206,9 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
                         written += 1;
                     }
                 }
-                if (options.until_finished && finished) || deadline.is_some_and(|d| Instant::now() >= d) {
+                if (options.until_finished && finished)
+                    || deadline.is_some_and(|d| Instant::now() >= d)
+                {
                     return Ok::<u64, BagToolError>(written);
                 }
                 if idle {
@@ -213,7 +233,12 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     Ok(written)
 }
 
-fn declare(bag: &mut BagWriter, topic: &str, type_name: &str, qos: TopicQos) -> Result<(), msgs::bag::BagError> {
+fn declare(
+    bag: &mut BagWriter,
+    topic: &str,
+    type_name: &str,
+    qos: TopicQos,
+) -> Result<(), msgs::bag::BagError> {
     use msgs::RosMessage;
     macro_rules! by_type {
         ($($ty:ty),*) => {

@@ -70,9 +70,14 @@ struct Snapshot {
 
 /// Draws the trial of the bag at `path`.
 pub fn render(path: &Path, options: &RenderOptions) -> Result<RenderOutput, BagToolError> {
-    if options.every == 0 || options.strip_frames == 0 || !(options.speed > 0.0) || !(options.scale >= 10.0) {
+    if options.every == 0
+        || options.strip_frames == 0
+        || !(options.speed.is_finite() && options.speed > 0.0)
+        || !(options.scale.is_finite() && options.scale >= 10.0)
+    {
         return Err(BagToolError::Usage(
-            "--every and --strip-frames must be at least 1, --speed positive, --scale at least 10".into(),
+            "--every and --strip-frames must be at least 1, --speed positive, --scale at least 10"
+                .into(),
         ));
     }
     let reader = open(path)?;
@@ -106,7 +111,11 @@ pub fn render(path: &Path, options: &RenderOptions) -> Result<RenderOutput, BagT
     let picks: Vec<&Snapshot> = (0..options.strip_frames)
         .map(|k| {
             let last = snapshots.len() - 1;
-            let at = if options.strip_frames == 1 { last } else { k * last / (options.strip_frames - 1) };
+            let at = if options.strip_frames == 1 {
+                last
+            } else {
+                k * last / (options.strip_frames - 1)
+            };
             &snapshots[at]
         })
         .collect();
@@ -159,7 +168,11 @@ fn snapshots(reader: &msgs::bag::BagReader) -> Result<Vec<Snapshot>, msgs::bag::
                 });
             }
             AnyMessage::PoseArray(poses) if topic.ends_with("/objects") => {
-                objects = poses.poses.iter().map(|p| (p.position.x, p.position.y)).collect();
+                objects = poses
+                    .poses
+                    .iter()
+                    .map(|p| (p.position.x, p.position.y))
+                    .collect();
                 if let Some(last) = out.last_mut().filter(|s| s.time_ns == message.log_time()) {
                     last.objects.clone_from(&objects);
                 }
@@ -279,7 +292,8 @@ fn rasterise(svg: &str, font: &font::Font) -> Result<tiny_skia::Pixmap, BagToolE
     let fonts = options.fontdb_mut();
     fonts.load_font_data(font.bytes.to_vec());
     fonts.set_sans_serif_family(font.family.clone());
-    let tree = usvg::Tree::from_str(svg, &options).map_err(|e| BagToolError::Render(e.to_string()))?;
+    let tree =
+        usvg::Tree::from_str(svg, &options).map_err(|e| BagToolError::Render(e.to_string()))?;
     let size = tree.size().to_int_size();
     let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
         .ok_or_else(|| BagToolError::Render(format!("cannot allocate a {size:?} image")))?;
@@ -297,13 +311,16 @@ fn write_gif(
     all: &[Snapshot],
 ) -> Result<(), BagToolError> {
     let io = |e: std::io::Error| BagToolError::Render(format!("{}: {e}", path.display()));
-    let gif_error = |e: gif::EncodingError| BagToolError::Render(format!("{}: {e}", path.display()));
+    let gif_error =
+        |e: gif::EncodingError| BagToolError::Render(format!("{}: {e}", path.display()));
     let file = BufWriter::new(File::create(path).map_err(io)?);
     let tick_s = match all {
         [a, b, ..] => (b.time_ns - a.time_ns) as f64 * 1e-9,
         _ => 0.1,
     };
-    let delay = ((options.every as f64 * tick_s / options.speed) * 100.0).round().clamp(2.0, 6000.0) as u16;
+    let delay = ((options.every as f64 * tick_s / options.speed) * 100.0)
+        .round()
+        .clamp(2.0, 6000.0) as u16;
     let mut encoder: Option<gif::Encoder<BufWriter<File>>> = None;
     let mut file = Some(file);
     for snapshot in frames {

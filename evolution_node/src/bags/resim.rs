@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use controller_node::{GenomeFile, Network};
 use msgs::RosMessage;
 use msgs::bag::BagMessage;
-use sim_node::trial::{TRIAL_METADATA, TopicNames, TrialMessage, TrialMetadata, TrialSink, record_trial};
+use sim_node::trial::{
+    TRIAL_METADATA, TopicNames, TrialMessage, TrialMetadata, TrialSink, record_trial,
+};
 
 use super::decode::{AnyMessage, first_difference};
 use super::error::BagToolError;
@@ -64,7 +66,10 @@ impl fmt::Display for ResimOutcome {
             } => {
                 write!(f, "identical: {messages} messages")?;
                 if *incomplete {
-                    write!(f, " (the bag is incomplete: its recovered messages compared)")?;
+                    write!(
+                        f,
+                        " (the bag is incomplete: its recovered messages compared)"
+                    )?;
                 }
                 Ok(())
             }
@@ -106,7 +111,14 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
         .find_map(|m| m.topic().strip_suffix("/clock").map(str::to_owned))
         .unwrap_or_default();
     let mut compare = Compare {
-        names: TopicNames::new(if namespace.is_empty() { "/" } else { &namespace }, metadata.scenario.robots),
+        names: TopicNames::new(
+            if namespace.is_empty() {
+                "/"
+            } else {
+                &namespace
+            },
+            metadata.scenario.robots,
+        ),
         recorded: &recorded,
         next: 0,
         tick_ns: metadata.scenario.physics.tick_seconds * 1e9,
@@ -114,7 +126,12 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
         found: None,
         scratch: Vec::new(),
     };
-    let result = record_trial(&metadata.scenario, metadata.seed, &controllers, &mut compare);
+    let result = record_trial(
+        &metadata.scenario,
+        metadata.seed,
+        &controllers,
+        &mut compare,
+    );
     if let Some(difference) = compare.found {
         return Ok(ResimOutcome::Different(difference));
     }
@@ -164,9 +181,11 @@ fn team(
     }
     (0..robots)
         .map(|i| {
-            let genes = metadata.robot_genome(i).ok_or_else(|| BagToolError::NoGenomes {
-                path: path.to_owned(),
-            })?;
+            let genes = metadata
+                .robot_genome(i)
+                .ok_or_else(|| BagToolError::NoGenomes {
+                    path: path.to_owned(),
+                })?;
             Network::from_genes(genes).map_err(|e| BagToolError::Genomes(format!("robot {i}: {e}")))
         })
         .collect()
@@ -199,7 +218,14 @@ impl Compare<'_, '_> {
         (time_ns as f64 / self.tick_ns).round() as u64
     }
 
-    fn differ(&mut self, topic: &str, time_ns: u64, field: String, recorded: String, resimulated: String) -> Stop {
+    fn differ(
+        &mut self,
+        topic: &str,
+        time_ns: u64,
+        field: String,
+        recorded: String,
+        resimulated: String,
+    ) -> Stop {
         self.found = Some(Difference {
             index: self.next,
             topic: topic.to_owned(),
@@ -224,9 +250,13 @@ impl TrialSink for Compare<'_, '_> {
 
     fn send(&mut self, time_ns: u64, message: TrialMessage) -> Result<(), Stop> {
         let names = &self.names;
-        let robot = |i: usize| names.robots.get(i).cloned().unwrap_or_else(|| {
-            TopicNames::new("/", i + 1).robots[i].clone()
-        });
+        let robot = |i: usize| {
+            names
+                .robots
+                .get(i)
+                .cloned()
+                .unwrap_or_else(|| TopicNames::new("/", i + 1).robots[i].clone())
+        };
         let mut out = std::mem::take(&mut self.scratch);
         let (topic, type_name) = match &message {
             TrialMessage::Markers(m) => (names.markers.clone(), encode(m, &mut out)),
@@ -258,16 +288,31 @@ impl TrialSink for Compare<'_, '_> {
         }
         if recorded.log_time() != time_ns {
             let r = recorded.log_time().to_string();
-            return Err(self.differ(&topic, time_ns, "log time (ns)".into(), r, time_ns.to_string()));
+            return Err(self.differ(
+                &topic,
+                time_ns,
+                "log time (ns)".into(),
+                r,
+                time_ns.to_string(),
+            ));
         }
         if recorded.cdr() != self.scratch.as_slice() {
             let ours = AnyMessage::decode(type_name, &self.scratch).map(|m| m.to_json());
-            let theirs = AnyMessage::decode(recorded.schema_name(), recorded.cdr()).map(|m| m.to_json());
+            let theirs =
+                AnyMessage::decode(recorded.schema_name(), recorded.cdr()).map(|m| m.to_json());
             let (field, r, s) = match (theirs, ours) {
                 (Ok(a), Ok(b)) => first_difference(&a, &b).unwrap_or_else(|| {
-                    ("bytes (values print alike)".into(), String::new(), String::new())
+                    (
+                        "bytes (values print alike)".into(),
+                        String::new(),
+                        String::new(),
+                    )
                 }),
-                _ => ("bytes".into(), format!("{} bytes", recorded.cdr().len()), format!("{} bytes", self.scratch.len())),
+                _ => (
+                    "bytes".into(),
+                    format!("{} bytes", recorded.cdr().len()),
+                    format!("{} bytes", self.scratch.len()),
+                ),
             };
             return Err(self.differ(&topic, time_ns, field, r, s));
         }

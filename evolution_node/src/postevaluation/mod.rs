@@ -25,12 +25,14 @@ pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
 pub use plan::{Trial, trial_plan};
+pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
 pub use seed::trial_seed;
 pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;
-pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
-pub use trials::{TrialRecord, full_task_scenario, post_evaluate, post_evaluate_recorded, trace_trial};
+pub use trials::{
+    TrialRecord, full_task_scenario, post_evaluate, post_evaluate_recorded, trace_trial,
+};
 
 #[cfg(test)]
 pub(crate) mod fixtures;

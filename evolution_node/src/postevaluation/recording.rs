@@ -136,7 +136,9 @@ pub fn run_trial(
         Err(TrialError::Episode(source)) => return Err(episode_error(source)),
         Err(other) => return Err(bag_error(other)),
     };
-    recorder.finish().map_err(|e| bag_error(TrialError::Bag(e)))?;
+    recorder
+        .finish()
+        .map_err(|e| bag_error(TrialError::Bag(e)))?;
     Ok(result.deliveries)
 }
 

@@ -263,13 +263,15 @@ fn disk_archive_reads_what_the_runner_wrote() {
     }
     // The whole pipeline from disk, printing where its results are.
     let mut printed = Vec::new();
-    crate::pipeline::after_evolution(&experiment, super::RecordPolicy::All, &mut printed)
-        .unwrap();
+    crate::pipeline::after_evolution(&experiment, super::RecordPolicy::All, &mut printed).unwrap();
     let printed = String::from_utf8(printed).unwrap();
     assert!(printed.starts_with("tiny: report in "), "{printed}");
     // Every trial recorded, each in its own bag, found by its identity.
     let bags = super::TrialBags::of(&experiment, super::RecordPolicy::All);
-    assert!(printed.contains(&bags.dir.display().to_string()), "{printed}");
+    assert!(
+        printed.contains(&bags.dir.display().to_string()),
+        "{printed}"
+    );
     for trial in super::trial_plan(&experiment) {
         let path = super::trial_bag_path(&bags.dir, &trial);
         assert!(path.is_file(), "{} missing", path.display());

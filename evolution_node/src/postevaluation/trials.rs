@@ -131,7 +131,10 @@ pub fn trace_trial(
     Ok((result.deliveries, trace))
 }
 
-pub(super) fn episode_error(trial: &Trial, source: sim_node::episode::EpisodeError) -> PostEvaluationError {
+pub(super) fn episode_error(
+    trial: &Trial,
+    source: sim_node::episode::EpisodeError,
+) -> PostEvaluationError {
     PostEvaluationError::Episode {
         strategy: trial.strategy,
         team_size: trial.team_size,

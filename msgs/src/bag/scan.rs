@@ -53,7 +53,9 @@ impl BagReader {
         let mut chunk_count = 0;
         let mut problem = None;
         let mut data_end = false;
-        for record in mcap::read::LinearReader::new_with_options(bytes, Options::IgnoreEndMagic.into())? {
+        for record in
+            mcap::read::LinearReader::new_with_options(bytes, Options::IgnoreEndMagic.into())?
+        {
             match record {
                 Ok(mcap::records::Record::Metadata(m)) => metadata.push(BagMetadata {
                     name: m.name,
@@ -120,7 +122,8 @@ impl BagReader {
     /// [`BagError::Mcap`] if the file is not an MCAP file at all.
     pub fn recover_messages(&self) -> Result<(Vec<BagMessage<'_>>, Option<BagError>), BagError> {
         check_magic(self.bytes())?;
-        let stream = mcap::MessageStream::new_with_options(self.bytes(), Options::IgnoreEndMagic.into())?;
+        let stream =
+            mcap::MessageStream::new_with_options(self.bytes(), Options::IgnoreEndMagic.into())?;
         let mut messages = Vec::new();
         for message in stream {
             match message {
@@ -185,8 +188,7 @@ mod tests {
             }
             bag.flush().unwrap();
         }
-        let bytes = bag.finish().unwrap().into_inner();
-        bytes
+        bag.finish().unwrap().into_inner()
     }
 
     #[test]
@@ -206,7 +208,11 @@ mod tests {
         let mut seen = Vec::new();
         for len in mcap::MAGIC.len()..bytes.len() {
             let scan = BagReader::from_bytes(bytes[..len].to_vec()).scan().unwrap();
-            assert!(!scan.complete, "cut at {len} of {} taken for whole", bytes.len());
+            assert!(
+                !scan.complete,
+                "cut at {len} of {} taken for whole",
+                bytes.len()
+            );
             assert!(scan.problem.is_some());
             // Whole chunks only: 0, 4, 8 or 12 messages, never a part of one.
             assert_eq!(scan.message_count % 4, 0, "cut at {len}");

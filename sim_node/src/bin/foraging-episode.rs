@@ -85,36 +85,40 @@ fn main() -> ExitCode {
 }
 
 fn run(args: Args) -> Result<()> {
-    let (networks, roles, default_robots, default_task): (Vec<Network>, Vec<Behaviour>, usize, Task) =
-        match (&args.genome, &args.dropper, &args.collector) {
-            (Some(path), _, _) => {
-                let file = load(path)?;
-                let task = match file.behaviour {
-                    Behaviour::Generalist => Task::Full,
-                    Behaviour::Dropper => Task::Dropper,
-                    Behaviour::Collector => Task::Collector,
-                };
-                (
-                    vec![Network::new(&file.genome)],
-                    vec![file.behaviour],
-                    file.team_size as usize,
-                    task,
-                )
-            }
-            (None, Some(d), Some(c)) => {
-                let (dropper, collector) = (load(d)?, load(c)?);
-                (
-                    vec![
-                        Network::new(&dropper.genome),
-                        Network::new(&collector.genome),
-                    ],
-                    vec![Behaviour::Dropper, Behaviour::Collector],
-                    2 * dropper.team_size as usize,
-                    Task::Full,
-                )
-            }
-            _ => bail!("give --genome, or --dropper and --collector"),
-        };
+    let (networks, roles, default_robots, default_task): (
+        Vec<Network>,
+        Vec<Behaviour>,
+        usize,
+        Task,
+    ) = match (&args.genome, &args.dropper, &args.collector) {
+        (Some(path), _, _) => {
+            let file = load(path)?;
+            let task = match file.behaviour {
+                Behaviour::Generalist => Task::Full,
+                Behaviour::Dropper => Task::Dropper,
+                Behaviour::Collector => Task::Collector,
+            };
+            (
+                vec![Network::new(&file.genome)],
+                vec![file.behaviour],
+                file.team_size as usize,
+                task,
+            )
+        }
+        (None, Some(d), Some(c)) => {
+            let (dropper, collector) = (load(d)?, load(c)?);
+            (
+                vec![
+                    Network::new(&dropper.genome),
+                    Network::new(&collector.genome),
+                ],
+                vec![Behaviour::Dropper, Behaviour::Collector],
+                2 * dropper.team_size as usize,
+                Task::Full,
+            )
+        }
+        _ => bail!("give --genome, or --dropper and --collector"),
+    };
     let robots = args.robots.unwrap_or(default_robots);
     if networks.len() == 2 && !robots.is_multiple_of(2) {
         bail!(
@@ -137,8 +141,9 @@ fn run(args: Args) -> Result<()> {
         let metadata = TrialMetadata::new(&scenario, args.seed)
             .with_team(&team)
             .label("recorded_by", "foraging-episode");
-        let mut recorder = TrialRecorder::create(path, TopicNames::new("/", robots), Some(&metadata))
-            .with_context(|| format!("cannot create bag {}", path.display()))?;
+        let mut recorder =
+            TrialRecorder::create(path, TopicNames::new("/", robots), Some(&metadata))
+                .with_context(|| format!("cannot create bag {}", path.display()))?;
         record_trial(&scenario, args.seed, &controllers, &mut recorder)?;
         recorder
             .finish()

@@ -27,10 +27,10 @@ use std::time::Instant;
 
 use msgs::ros::{LogLevel, RosNode};
 
+pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
 pub use config::{ConfigError, Mode, SimArgs, SimConfig, Task};
 pub use error::SimNodeError;
 pub use lockstep::RESEND_INTERVAL;
-pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
 pub use simulation::SimOutcome;
 
 /// Default name of the simulator node.

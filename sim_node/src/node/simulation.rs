@@ -49,10 +49,11 @@ impl Simulation {
     pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
         let episode = Episode::new(&config.scenario, config.seed)?;
         let topics = SimTopics::create(node, config.scenario.robots)?;
-        let metadata = TrialMetadata::new(&config.scenario, config.seed)
-            .label("recorded_by", "sim_node (over DDS; the controllers' genomes are not known to it)");
-        let mut recorder =
-            Recorder::create(config.bag.as_deref(), topics.names(node), &metadata)?;
+        let metadata = TrialMetadata::new(&config.scenario, config.seed).label(
+            "recorded_by",
+            "sim_node (over DDS; the controllers' genomes are not known to it)",
+        );
+        let mut recorder = Recorder::create(config.bag.as_deref(), topics.names(node), &metadata)?;
         stream::start(&mut Outgoing {
             topics: &topics,
             recorder: &mut recorder,

@@ -127,9 +127,9 @@ impl SimTopics {
     }
 
     fn robot(&self, i: usize) -> Result<&RobotTopics, SimNodeError> {
-        self.robots.get(i).ok_or_else(|| {
-            SimNodeError::Ros(RosError::Dds(format!("no topics for robot {i}")))
-        })
+        self.robots
+            .get(i)
+            .ok_or_else(|| SimNodeError::Ros(RosError::Dds(format!("no topics for robot {i}"))))
     }
 
     /// The robots whose controller has not appeared yet.

@@ -9,6 +9,11 @@ use msgs::visualization_msgs::MarkerArray;
 
 /// One message of a trial, with the robot it concerns where it has one.
 #[derive(Debug, Clone, PartialEq)]
+#[expect(
+    clippy::large_enum_variant,
+    reason = "a message is built once per tick and moved to its sink: boxing the \
+              sensors would allocate on the episode's hot path"
+)]
 pub enum TrialMessage {
     /// `/arena/markers` (latched), once at the start.
     Markers(MarkerArray),

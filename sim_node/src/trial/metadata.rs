@@ -91,7 +91,11 @@ impl TrialMetadata {
         self.robot_genomes.clear();
         self.roles.clear();
         for (genes, role) in robots {
-            let index = match self.genomes.iter().position(|g| g.as_slice() == genes.as_slice()) {
+            let index = match self
+                .genomes
+                .iter()
+                .position(|g| g.as_slice() == genes.as_slice())
+            {
                 Some(index) => index,
                 None => {
                     self.genomes.push(genes.to_vec());
@@ -152,7 +156,9 @@ impl TrialMetadata {
     }
 
     /// Reads back [`TrialMetadata::to_entries`].
-    pub fn from_entries(entries: &BTreeMap<String, String>) -> Result<TrialMetadata, MetadataError> {
+    pub fn from_entries(
+        entries: &BTreeMap<String, String>,
+    ) -> Result<TrialMetadata, MetadataError> {
         let get = |key: &'static str| entries.get(key).ok_or(MetadataError::Missing(key));
         let bad = |key: &'static str, value: &str| MetadataError::Bad {
             key,
@@ -185,7 +191,9 @@ impl TrialMetadata {
         let mut genomes = Vec::with_capacity(count);
         for k in 0..count {
             let key = format!("genome_{k}");
-            let text = entries.get(&key).ok_or(MetadataError::Missing("genome_<k>"))?;
+            let text = entries
+                .get(&key)
+                .ok_or(MetadataError::Missing("genome_<k>"))?;
             let genes: Result<Vec<f64>, _> = text.split(',').map(str::parse).collect();
             match genes {
                 Ok(g) if g.len() == GENOME_LENGTH => genomes.push(g),

@@ -93,12 +93,11 @@ impl<W: Write + Seek> TrialRecorder<W> {
             TrialMessage::Tf(m) => bag.write(&names.tf, time_ns, m),
             TrialMessage::Objects(m) => bag.write(&names.objects, time_ns, m),
             TrialMessage::Scan(i, m) => write_robot(bag, names, *i, |r| &r.scan, time_ns, m),
-            TrialMessage::Command(i, m) => {
-                write_robot(bag, names, *i, |r| &r.commands, time_ns, m)
-            }
+            TrialMessage::Command(i, m) => write_robot(bag, names, *i, |r| &r.commands, time_ns, m),
             TrialMessage::Status(m) => {
                 bag.write(&names.status, time_ns, m)?;
-                if m.tick.is_multiple_of(FLUSH_EVERY_TICKS) || m.state != EpisodeStatus::STATE_RUNNING
+                if m.tick.is_multiple_of(FLUSH_EVERY_TICKS)
+                    || m.state != EpisodeStatus::STATE_RUNNING
                 {
                     bag.flush()?;
                 }
