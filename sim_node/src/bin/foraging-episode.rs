@@ -17,7 +17,8 @@ use controller_node::{Behaviour, GenomeFile, Network};
 use sim_node::episode::{
     Scenario, TICK_SECONDS, TICKS_PER_SECOND, run_episode, run_episode_traced,
 };
-use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
+use msgs::bag::{BagCompression, BagOptions};
+use sim_node::trial::{TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// The scenario an episode runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -68,6 +69,20 @@ struct Args {
     /// metadata (for `evolution_node bag info|play|resim|render`).
     #[arg(long, value_name = "FILE")]
     bag: Option<PathBuf>,
+    /// Chunk compression of the bag.
+    #[arg(long, value_enum, default_value = "lz4", requires = "bag")]
+    compression: Compression,
+}
+
+/// Chunk compression of a bag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Compression {
+    /// LZ4: fast (the default of trial bags).
+    Lz4,
+    /// Zstandard: about a third smaller, several times the CPU.
+    Zstd,
+    /// Uncompressed.
+    None,
 }
 
 fn load(path: &PathBuf) -> Result<GenomeFile> {
@@ -134,24 +149,36 @@ fn run(args: Args) -> Result<()> {
     scenario.ticks = args.seconds * TICKS_PER_SECOND;
     let member = |i: usize| (i * networks.len()) / robots.max(1);
     let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();
-    if let Some(path) = &args.bag {
+    let recorded = if let Some(path) = &args.bag {
         let team: Vec<_> = (0..robots)
             .map(|i| (networks[member(i)].genes(), roles[member(i)]))
             .collect();
         let metadata = TrialMetadata::new(&scenario, args.seed)
             .with_team(&team)
             .label("recorded_by", "foraging-episode");
-        let mut recorder =
-            TrialRecorder::create(path, TopicNames::new("/", robots), Some(&metadata))
-                .with_context(|| format!("cannot create bag {}", path.display()))?;
-        record_trial(&scenario, args.seed, &controllers, &mut recorder)?;
+        let options = BagOptions {
+            compression: match args.compression {
+                Compression::Lz4 => BagCompression::Lz4,
+                Compression::Zstd => BagCompression::Zstd,
+                Compression::None => BagCompression::None,
+            },
+            ..TRIAL_BAG_OPTIONS
+        };
+        let names = TopicNames::new("/", robots);
+        let mut recorder = TrialRecorder::create_with(path, names, Some(&metadata), options)
+            .with_context(|| format!("cannot create bag {}", path.display()))?;
+        let result = record_trial(&scenario, args.seed, &controllers, &mut recorder)?;
         recorder
             .finish()
             .with_context(|| format!("cannot write bag {}", path.display()))?;
-    }
-    let result = match &args.trace {
-        None => run_episode(&scenario, args.seed, &controllers)?,
-        Some(path) => {
+        Some(result)
+    } else {
+        None
+    };
+    let result = match (&args.trace, recorded) {
+        (None, Some(result)) => result,
+        (None, None) => run_episode(&scenario, args.seed, &controllers)?,
+        (Some(path), _) => {
             let (result, trace) = run_episode_traced(&scenario, args.seed, &controllers)?;
             let file = File::create(path)
                 .with_context(|| format!("cannot create trace file {}", path.display()))?;

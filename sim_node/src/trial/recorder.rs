@@ -5,7 +5,9 @@ use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
 use msgs::RosMessage;
-use msgs::bag::{BagError, BagOptions, BagWriter, Durability, Reliability, TopicQos};
+use msgs::bag::{
+    BagCompression, BagError, BagOptions, BagWriter, Durability, Reliability, TopicQos,
+};
 use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
 use msgs::geometry_msgs::PoseArray;
 use msgs::rosgraph_msgs::Clock;
@@ -22,6 +24,14 @@ use super::names::TopicNames;
 /// bag readable up to the last such tick. Fixed by the data, so the bytes stay a
 /// pure function of the messages.
 pub const FLUSH_EVERY_TICKS: u32 = 50;
+
+/// How trial bags are written: LZ4 chunks of at most 1 MiB. Zstandard makes
+/// files about a third smaller but costs more than the simulation itself
+/// (BENCHMARKS.md, "Trial bags").
+pub const TRIAL_BAG_OPTIONS: BagOptions = BagOptions {
+    compression: BagCompression::Lz4,
+    chunk_size: 1024 * 1024,
+};
 
 /// What `msgs::ros::qos::control` offers: sensors and commands.
 const CONTROL: TopicQos = TopicQos {
@@ -45,14 +55,24 @@ pub struct TrialRecorder<W: Write + Seek = BufWriter<File>> {
 
 impl TrialRecorder<BufWriter<File>> {
     /// Creates (or truncates) the bag at `path` for the topics `names`, with
-    /// `metadata` (if any) as its first record.
+    /// `metadata` (if any) as its first record, in [`TRIAL_BAG_OPTIONS`].
     pub fn create(
         path: &Path,
         names: TopicNames,
         metadata: Option<&TrialMetadata>,
     ) -> Result<Self, BagError> {
+        Self::create_with(path, names, metadata, TRIAL_BAG_OPTIONS)
+    }
+
+    /// [`TrialRecorder::create`] with other chunk options.
+    pub fn create_with(
+        path: &Path,
+        names: TopicNames,
+        metadata: Option<&TrialMetadata>,
+        options: BagOptions,
+    ) -> Result<Self, BagError> {
         let file = BufWriter::new(File::create(path)?);
-        Self::new(file, names, metadata)
+        Self::with_options(file, names, metadata, options)
     }
 }
 
@@ -64,7 +84,17 @@ impl<W: Write + Seek> TrialRecorder<W> {
         names: TopicNames,
         metadata: Option<&TrialMetadata>,
     ) -> Result<Self, BagError> {
-        let mut bag = BagWriter::new(writer, BagOptions::default())?;
+        Self::with_options(writer, names, metadata, TRIAL_BAG_OPTIONS)
+    }
+
+    /// [`TrialRecorder::new`] with other chunk options.
+    pub fn with_options(
+        writer: W,
+        names: TopicNames,
+        metadata: Option<&TrialMetadata>,
+        options: BagOptions,
+    ) -> Result<Self, BagError> {
+        let mut bag = BagWriter::new(writer, options)?;
         if let Some(metadata) = metadata {
             bag.add_metadata(super::metadata::TRIAL_METADATA, metadata.to_entries())?;
         }
