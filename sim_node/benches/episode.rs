@@ -17,6 +17,7 @@ fn random_network(salt: u64) -> Network {
 }
 
 use controller_node::Network;
+use sim_node::arena::Floor;
 use sim_node::body::Point;
 use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
 use sim_node::locomotion::drive_target;
@@ -74,15 +75,18 @@ fn physics_floor_ms(trace: &Trace, substeps: u32, repetitions: usize) -> f64 {
         .map(|t| {
             t.robots
                 .iter()
-                .map(|r| drive_target(r.pose, r.command))
+                .map(|r| drive_target(r.pose, r.command, Floor::Areas))
                 .collect()
         })
         .collect();
     time_ms(repetitions, |_| {
-        let mut physics = ArenaPhysics::new(PhysicsParams {
-            substeps,
-            ..PhysicsParams::default()
-        });
+        let mut physics = ArenaPhysics::new(
+            PhysicsParams {
+                substeps,
+                ..PhysicsParams::default()
+            },
+            Floor::Areas,
+        );
         for object in start.objects.iter().flatten() {
             physics.add_object(*object);
         }

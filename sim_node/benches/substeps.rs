@@ -1,10 +1,13 @@
-//! What fewer physics sub-steps per tick change in behaviour (issue 2): the rule scenes
-//! of `tests/rules.rs` and random episodes, at 1, 2, 5 and 10 sub-steps, side by side.
+//! What fewer physics sub-steps per tick change in behaviour (issues 2 and 9): the rule
+//! scenes of `tests/rules.rs`, ARGoS's reference scenes and random episodes, at 1, 2, 5
+//! and 10 sub-steps, side by side (engine dynamics2d, 10 solver passes).
 //!
 //! `cargo bench -p sim_node --bench substeps`
 
 use std::f64::consts::FRAC_PI_2;
 
+#[path = "../tests/support/argos.rs"]
+mod argos;
 #[path = "../tests/support/genomes.rs"]
 mod genomes;
 use genomes::pseudo_random_network as network;
@@ -12,6 +15,7 @@ use genomes::pseudo_random_network as network;
 use controller_node::{Behaviour, WheelSpeeds};
 use sim_node::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use sim_node::episode::{Episode, Layout, Scenario, run_episode, run_episode_traced};
+use sim_node::physics::PhysicsParams;
 
 const STILL: WheelSpeeds = WheelSpeeds {
     left: 0.0,
@@ -77,14 +81,23 @@ fn main() {
     let mut rows: Vec<(&str, &str, Vec<String>)> = vec![
         ("uphill climb in 1 s (m)", "0.200", vec![]),
         ("downhill descent in 0.5 s (m)", "0.750", vec![]),
-        ("object slide on slope in 1 s (m)", "0.500", vec![]),
+        ("object slide on slope in 1 s (m)", "0.48894", vec![]),
         (
             "object rest y after sliding from y = 4",
             "just below 2",
             vec![],
         ),
         ("object pushed in 1 s at 0.5 m/s (m)", "≈ 0.5", vec![]),
-        ("robot shoved by a robot at 1 m/s in 1 s (m)", "≪ 1", vec![]),
+        (
+            "robot shoved by a robot at 1 m/s in 1 s (m)",
+            "≈ 0.41",
+            vec![],
+        ),
+        (
+            "ARGoS reference scenes: worst distance from ARGoS at any tick (mm)",
+            "0",
+            vec![],
+        ),
         (
             "worst overlap, 12 random 8-robot episodes (mm)",
             "small",
@@ -144,21 +157,21 @@ fn main() {
 
         let a = Pose {
             x: 0.3,
-            y: 5.5,
+            y: 5.75,
             heading: 0.0,
         };
         let object = Point {
             x: 0.3 + ROBOT_RADIUS + OBJECT_RADIUS + 0.001,
-            y: 5.5,
+            y: 5.75,
         };
         let c = Pose {
             x: 0.3,
-            y: 3.5,
+            y: 5.25,
             heading: 0.0,
         };
         let b = Pose {
-            x: 0.3 + 2.0 * ROBOT_RADIUS + 0.001,
-            y: 3.5,
+            x: 0.3 + 2.0 * ROBOT_RADIUS + 0.13,
+            y: 5.25,
             heading: 0.0,
         };
         let mut e = scene(substeps, vec![a, c, b], vec![object]);
@@ -179,16 +192,27 @@ fn main() {
             .push(format!("{:.4}", e.object(0).unwrap().x - object.x));
         rows[5].2.push(format!("{:.4}", e.robot_poses()[2].x - b.x));
 
+        let physics = PhysicsParams {
+            substeps,
+            ..PhysicsParams::default()
+        };
+        let worst = argos::SCENES
+            .iter()
+            .flat_map(|name| argos::deviations(name, physics).into_values())
+            .map(|d| d.max_error)
+            .fold(0.0, f64::max);
+        rows[6].2.push(format!("{:.1}", worst * 1e3));
+
         let (overlap, deliveries) = worst_overlap_mm(substeps);
-        rows[6].2.push(format!("{overlap:.1}"));
-        rows[7].2.push(deliveries.to_string());
+        rows[7].2.push(format!("{overlap:.1}"));
+        rows[8].2.push(deliveries.to_string());
 
         let net = network(99, 1.0);
         let scenario = Scenario::full_task(8).with_substeps(substeps);
         let total: u32 = (0..20)
             .map(|seed| run_episode(&scenario, seed, &[&net; 8]).unwrap().deliveries)
             .sum();
-        rows[8].2.push(format!("{:.2}", f64::from(total) / 20.0));
+        rows[9].2.push(format!("{:.2}", f64::from(total) / 20.0));
     }
     for (name, expected, values) in rows {
         println!("| {name} | {expected} | {} |", values.join(" | "));

@@ -1,4 +1,5 @@
-//! The foraging simulator: arena, foot-bots and objects (rapier2d), sensors and episodes.
+//! The foraging simulator: arena, foot-bots and objects (ARGoS dynamics2d physics),
+//! sensors, episodes, and constructed scenes.
 #![deny(missing_docs)]
 
 pub mod arena;
@@ -8,6 +9,7 @@ pub mod locomotion;
 pub mod node;
 pub mod physics;
 pub mod placement;
+pub mod scene;
 pub mod sensors;
 pub mod slope;
 pub mod worker;

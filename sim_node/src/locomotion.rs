@@ -3,6 +3,7 @@
 
 use controller_node::WheelSpeeds;
 
+use crate::arena::Floor;
 use crate::body::{MAX_WHEEL_SPEED, Pose, WHEEL_DISTANCE};
 use crate::physics::DriveTarget;
 use crate::slope::wheel_speed_factor;
@@ -23,15 +24,18 @@ pub fn clamp_command(command: WheelSpeeds) -> WheelSpeeds {
     }
 }
 
-/// The drive target for a robot at `pose` (as at the tick's start) commanded `command`:
-/// wheel speeds clamped to [0, 1] and scaled by the slope factor, then
-/// v = (v_r + v_l)/2 along the heading and ω = (v_r − v_l)/0.14.
-pub fn drive_target(pose: Pose, command: WheelSpeeds) -> DriveTarget {
+/// The drive target for a robot at `pose` (as at the tick's start) commanded `command`
+/// on `floor`: wheel speeds clamped to [0, 1] and scaled by the slope factor (on the
+/// paper's areas), then v = (v_r + v_l)/2 along the heading and ω = (v_r − v_l)/0.14.
+pub fn drive_target(pose: Pose, command: WheelSpeeds, floor: Floor) -> DriveTarget {
     let command = clamp_command(command);
-    let factor = wheel_speed_factor(pose);
+    let factor = match floor {
+        Floor::Areas => wheel_speed_factor(pose),
+        Floor::Flat => 1.0,
+    };
     let (left, right) = (command.left * factor, command.right * factor);
     let speed = (right + left) / 2.0;
-    let (sin, cos) = pose.heading.sin_cos();
+    let (sin, cos) = libm::sincos(pose.heading);
     DriveTarget {
         vx: speed * cos,
         vy: speed * sin,
@@ -56,7 +60,7 @@ mod tests {
             heading: 0.0,
         };
         assert_eq!(
-            drive_target(flat, wheels(0.4, 0.4)),
+            drive_target(flat, wheels(0.4, 0.4), Floor::Areas),
             DriveTarget {
                 vx: 0.4,
                 vy: 0.0,
@@ -64,7 +68,7 @@ mod tests {
             }
         );
         // v_r = 0.3, v_l = 0.1: v = 0.2, ω = 0.2 / 0.14 rad/s, counter-clockwise.
-        let t = drive_target(flat, wheels(0.1, 0.3));
+        let t = drive_target(flat, wheels(0.1, 0.3), Floor::Areas);
         assert!((t.vx - 0.2).abs() < 1e-15 && (t.omega - 0.2 / 0.14).abs() < 1e-12);
     }
 
@@ -83,6 +87,7 @@ mod tests {
                 heading: FRAC_PI_2,
             },
             wheels(1.0, 1.0),
+            Floor::Areas,
         );
         assert!((up.vy - 0.2).abs() < 1e-12);
         let down = drive_target(
@@ -92,6 +97,7 @@ mod tests {
                 heading: -FRAC_PI_2,
             },
             wheels(1.0, 1.0),
+            Floor::Areas,
         );
         assert!((down.vy + 1.5).abs() < 1e-12);
     }

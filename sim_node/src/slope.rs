@@ -16,7 +16,7 @@ pub fn wheel_speed_factor(pose: Pose) -> f64 {
     if Area::at(pose.y) != Area::Slope {
         return 1.0;
     }
-    let uphill = pose.heading.sin();
+    let uphill = libm::sin(pose.heading);
     if uphill > 0.0 {
         UPHILL_SPEED_FACTOR
     } else if uphill < 0.0 {

@@ -85,7 +85,11 @@ fn downhill_a_robot_drives_at_one_and_a_half_times_its_wheel_speed() {
 
 #[test]
 fn on_flat_ground_a_robot_drives_at_its_wheel_speed_and_turns_on_the_spot() {
-    // Heading +x in the source at 1 m/s: 1 m in 1 s. Then v_r = 0.07, v_l = 0: ω = 0.5 rad/s.
+    // Heading +x in the source at 1 m/s. From rest the drive's 15 N on 1.68 kg (body and
+    // gripper) adds 0.0893 m/s per 0.01 s sub-step, positions moving before velocities
+    // (Chipmunk): tick 1 ends at 0.893 m/s, tick 2 covers 0.00893 + 0.00982 + 8 × 0.01
+    // = 0.09875 m and ends at 1 m/s; ticks 3..11 cover 0.1 m each: 0.99875 m from tick 1
+    // to 11. Then v_r = 0.07, v_l = 0: ω = 0.5 rad/s, reached in one sub-step (150 N·m).
     let mut episode = scene(
         Behaviour::Generalist,
         vec![Pose {
@@ -98,7 +102,8 @@ fn on_flat_ground_a_robot_drives_at_its_wheel_speed_and_turns_on_the_spot() {
     run(&mut episode, 1, &[FULL]);
     let x0 = episode.robot_poses()[0].x;
     run(&mut episode, 10, &[FULL]);
-    assert!((episode.robot_poses()[0].x - x0 - 1.0).abs() < 1e-3);
+    let moved = episode.robot_poses()[0].x - x0;
+    assert!((moved - 0.99875).abs() < 1e-5, "moved {moved} m");
     let turn = WheelSpeeds {
         left: 0.0,
         right: 0.07,
@@ -111,9 +116,12 @@ fn on_flat_ground_a_robot_drives_at_its_wheel_speed_and_turns_on_the_spot() {
 
 #[test]
 fn an_object_released_on_the_slope_slides_into_the_cache_and_stays() {
-    // Released at y = 4: slides at 0.5 m/s, crosses y = 2 after about 4 s, then floor
-    // friction stops it within ~1 cm (see the physics unit tests): it rests in the cache
-    // just below the slope's foot and is not delivered (the goal is the target).
+    // Released at y = 4: floor friction (1.49 N on 0.1 kg: 0.149 m/s per 0.01 s sub-step)
+    // takes it to the slope's 0.5 m/s in 4 sub-steps, positions moving before
+    // velocities: the first second covers 0 + 0.00149 + 0.00298 + 0.00447 + 96 × 0.005
+    // = 0.48894 m. It crosses y = 2 after about 4 s, then friction stops it within
+    // ~1 cm: it rests in the cache just below the slope's foot and is not delivered (the
+    // goal is the target).
     let robot = Pose {
         x: 1.8,
         y: 5.8,
@@ -127,7 +135,7 @@ fn an_object_released_on_the_slope_slides_into_the_cache_and_stays() {
     run(&mut episode, 10, &[STILL]);
     let y1 = episode.object(0).unwrap().y;
     assert!(
-        (4.0 - y1 - 0.5).abs() < 0.01,
+        (4.0 - y1 - 0.48894).abs() < 1e-9,
         "slid {} m in the first second",
         4.0 - y1
     );
@@ -196,28 +204,31 @@ fn a_dropper_delivers_an_object_as_soon_as_it_slides_into_the_cache() {
 }
 
 #[test]
-fn a_robot_pushes_an_object_readily_but_cannot_shove_a_robot() {
-    // Robot A drives +x at 0.5 m/s with an object touching its front: the object's
-    // friction (1.49 N) is far below A's drive (15 N), so after 1 s both have moved
-    // ~0.5 m. Robot B, commanded to stand still, holds its ground with the same 15 N that
-    // C pushes with: C barely gains.
+fn a_robot_pushes_an_object_readily_and_shoves_a_standing_robot_on() {
+    // On the flat source. Robot A drives +x at 0.5 m/s with an object touching its
+    // front: the object's floor friction (1.49 N) is a tenth of A's drive (15 N), so
+    // after 1 s both have moved ~0.5 m. Robot C drives +x at 1 m/s into robot B, which
+    // stands 0.13 m ahead and is commanded to stand still: as in ARGoS (scene `shove`)
+    // the impact is perfectly inelastic (equal masses: both at 0.5 m/s), and then C's
+    // 15 N drive and B's 15 N brake cancel, so the pair moves on at 0.5 m/s. C reaches
+    // B after ~0.17 s, so B is shoved ≈ 0.5 m/s × 0.83 s ≈ 0.41 m in the first second.
     let a = Pose {
         x: 0.3,
-        y: 5.5,
+        y: 5.75,
         heading: 0.0,
     };
     let object = Point {
         x: 0.3 + ROBOT_RADIUS + OBJECT_RADIUS + 0.001,
-        y: 5.5,
+        y: 5.75,
     };
     let c = Pose {
         x: 0.3,
-        y: 3.5,
+        y: 5.25,
         heading: 0.0,
     };
     let b = Pose {
-        x: 0.3 + 2.0 * ROBOT_RADIUS + 0.001,
-        y: 3.5,
+        x: 0.3 + 2.0 * ROBOT_RADIUS + 0.13,
+        y: 5.25,
         heading: 0.0,
     };
     let half = WheelSpeeds {
@@ -229,7 +240,14 @@ fn a_robot_pushes_an_object_readily_but_cannot_shove_a_robot() {
     let pushed = episode.object(0).unwrap().x - object.x;
     assert!(pushed > 0.45, "object pushed only {pushed} m");
     let shoved = episode.robot_poses()[2].x - b.x;
-    // Unopposed, C would have covered ~1 m × 0.2 (the slope's uphill/downhill factors do
-    // not apply across the slope) — here 1 m/s along x for 1 s. Opposed, far less.
-    assert!(shoved < 0.25, "robot B was shoved {shoved} m");
+    assert!(
+        (shoved - 0.41).abs() < 0.05,
+        "robot B was shoved {shoved} m"
+    );
+    let ([vb, _], _) = episode.physics().robot_velocity(2);
+    let ([vc, _], _) = episode.physics().robot_velocity(1);
+    assert!(
+        (vb - 0.5).abs() < 0.02 && (vc - 0.5).abs() < 0.02,
+        "B {vb}, C {vc} m/s"
+    );
 }

@@ -8,6 +8,17 @@ pub const ARENA_LENGTH: f64 = 6.0;
 /// Wall height, metres (SPEC §1). Walls are seen by proximity sensors and the LiDAR.
 pub const WALL_HEIGHT: f64 = 0.5;
 
+/// What the floor of an episode is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Floor {
+    /// The paper's arena: target, cache, slope and source, with the slope's rules
+    /// (robots slowed uphill and sped up downhill, objects sliding down) and deliveries.
+    Areas,
+    /// A flat floor with no areas: no slope rules, no deliveries or respawns (the
+    /// constructed scenes that hold the physics against ARGoS's).
+    Flat,
+}
+
 /// One of the four areas along y (SPEC §1). Downhill is −y.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Area {

@@ -3,6 +3,7 @@
 //! ```text
 //! foraging-episode --genome best.json --robots 4 --seed 7 --trace trace.csv
 //! foraging-episode --dropper d.json --collector c.json --robots 4
+//! foraging-episode --scene wall45.toml --trace wall45.csv --trace-format argos
 //! ```
 
 use std::fs::File;
@@ -14,8 +15,10 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, ValueEnum};
 use controller_node::{Behaviour, GenomeFile, Network};
 use sim_node::episode::{
-    Scenario, TICK_SECONDS, TICKS_PER_SECOND, run_episode, run_episode_traced,
+    Scenario, TICK_SECONDS, TICKS_PER_SECOND, Trace, run_episode, run_episode_traced,
 };
+use sim_node::physics::{Engine, PhysicsParams};
+use sim_node::scene::Scene;
 
 /// The scenario an episode runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -28,14 +31,38 @@ enum Task {
     Collector,
 }
 
+/// Which physics engine computes the contacts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum EngineArg {
+    /// ARGoS's dynamics2d (Chipmunk 6.0.2) contact model: the default.
+    Dynamics2d,
+    /// The first pass's rapier2d world, kept for comparison.
+    Rapier,
+}
+
+/// Trace file layout.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum TraceFormat {
+    /// tick,time,entity,x,y,heading,left,right,deliveries (full precision).
+    Ours,
+    /// tick,entity,x,y,heading with fb<i>/cyl<j>, as ARGoS's reference recordings.
+    Argos,
+}
+
 /// Run one foraging episode in process from genome files, print the deliveries, and
 /// optionally write every tick's poses, wheel speeds and object positions as CSV.
+/// With --scene, run a constructed scene instead: bodies at given poses with constant
+/// wheel commands and no controllers (docs/SCENES.md).
 #[derive(Debug, Parser)]
 #[command(version)]
 struct Args {
     /// Genome file driving every robot (a homogeneous team).
-    #[arg(long, conflicts_with_all = ["dropper", "collector"], required_unless_present_all = ["dropper", "collector"])]
+    #[arg(long, conflicts_with_all = ["dropper", "collector", "scene"], required_unless_present_any = ["dropper", "collector", "scene"])]
     genome: Option<PathBuf>,
+    /// Run this constructed scene file (TOML; docs/SCENES.md) instead of an episode:
+    /// no controllers, constant wheel commands; its ticks and sub-steps apply.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["dropper", "collector", "task", "robots", "seconds"])]
+    scene: Option<PathBuf>,
     /// Dropper genome of a specialist team: robots 0 .. S/2 (needs --collector).
     #[arg(long, requires = "collector")]
     dropper: Option<PathBuf>,
@@ -51,9 +78,15 @@ struct Args {
     /// Episode seed: fixes initial poses, object positions and respawns.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Physics sub-steps per 0.1 s control tick.
-    #[arg(long, default_value_t = 10)]
+    /// Physics sub-steps per 0.1 s control tick (a scene file's own value wins).
+    #[arg(long, default_value_t = PhysicsParams::default().substeps)]
     substeps: u32,
+    /// Solver passes per sub-step.
+    #[arg(long, default_value_t = PhysicsParams::default().solver_iterations)]
+    iterations: usize,
+    /// Physics engine.
+    #[arg(long, value_enum, default_value_t = EngineArg::Dynamics2d)]
+    engine: EngineArg,
     /// Episode length in seconds.
     #[arg(long, default_value_t = 60)]
     seconds: u32,
@@ -61,6 +94,65 @@ struct Args {
     /// (tick,time,entity,x,y,heading,left,right,deliveries).
     #[arg(long, value_name = "FILE")]
     trace: Option<PathBuf>,
+    /// Layout of the trace file.
+    #[arg(long, value_enum, default_value_t = TraceFormat::Ours, requires = "trace")]
+    trace_format: TraceFormat,
+}
+
+impl Args {
+    fn physics(&self) -> PhysicsParams {
+        PhysicsParams {
+            substeps: self.substeps,
+            solver_iterations: self.iterations,
+            engine: match self.engine {
+                EngineArg::Dynamics2d => Engine::Dynamics2d,
+                EngineArg::Rapier => Engine::Rapier,
+            },
+            ..PhysicsParams::default()
+        }
+    }
+
+    fn write_trace(&self, trace: &Trace) -> Result<()> {
+        let Some(path) = &self.trace else {
+            return Ok(());
+        };
+        let file = File::create(path)
+            .with_context(|| format!("cannot create trace file {}", path.display()))?;
+        let out = BufWriter::new(file);
+        match self.trace_format {
+            TraceFormat::Ours => trace.write_csv(TICK_SECONDS, out),
+            TraceFormat::Argos => trace.write_argos_csv(out),
+        }
+        .with_context(|| format!("cannot write {}", path.display()))
+    }
+}
+
+fn run_scene(args: &Args, path: &std::path::Path) -> Result<()> {
+    let scene = Scene::read(path)?;
+    let trace = scene
+        .run(args.physics(), args.seed)
+        .with_context(|| format!("scene {} cannot be simulated", path.display()))?;
+    args.write_trace(&trace)?;
+    let last = trace.ticks.last().expect("a trace holds tick 0");
+    println!(
+        "scene {}: {} robots, {} objects, {} ticks",
+        path.display(),
+        last.robots.len(),
+        last.objects.len(),
+        last.tick
+    );
+    for (i, r) in last.robots.iter().enumerate() {
+        println!(
+            "  footbot_{i}: ({:.4}, {:.4}) heading {:.4}",
+            r.pose.x, r.pose.y, r.pose.heading
+        );
+    }
+    for (j, o) in last.objects.iter().enumerate() {
+        if let Some(p) = o {
+            println!("  object_{j}: ({:.4}, {:.4})", p.x, p.y);
+        }
+    }
+    Ok(())
 }
 
 fn load(path: &PathBuf) -> Result<GenomeFile> {
@@ -78,6 +170,9 @@ fn main() -> ExitCode {
 }
 
 fn run(args: Args) -> Result<()> {
+    if let Some(path) = &args.scene {
+        return run_scene(&args, path);
+    }
     let (networks, default_robots, default_task): (Vec<Network>, usize, Task) =
         match (&args.genome, &args.dropper, &args.collector) {
             (Some(path), _, _) => {
@@ -117,20 +212,17 @@ fn run(args: Args) -> Result<()> {
         Task::Dropper => Behaviour::Dropper,
         Task::Collector => Behaviour::Collector,
     };
-    let mut scenario = Scenario::for_behaviour(behaviour, robots).with_substeps(args.substeps);
+    let mut scenario = Scenario::for_behaviour(behaviour, robots);
+    scenario.physics = args.physics();
     scenario.ticks = args.seconds * TICKS_PER_SECOND;
     let controllers: Vec<&Network> = (0..robots)
         .map(|i| &networks[(i * networks.len()) / robots.max(1)])
         .collect();
     let result = match &args.trace {
         None => run_episode(&scenario, args.seed, &controllers)?,
-        Some(path) => {
+        Some(_) => {
             let (result, trace) = run_episode_traced(&scenario, args.seed, &controllers)?;
-            let file = File::create(path)
-                .with_context(|| format!("cannot create trace file {}", path.display()))?;
-            trace
-                .write_csv(TICK_SECONDS, BufWriter::new(file))
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            args.write_trace(&trace)?;
             result
         }
     };

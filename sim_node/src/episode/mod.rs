@@ -5,11 +5,15 @@
 //! receives commands over DDS drives the very same stepper, so both paths give the
 //! same result bit for bit.
 
+mod freeze;
 mod runner;
 mod scenario;
 mod stepper;
 mod trace;
 
+pub use freeze::{
+    FREEZE_MAX_TICK_MOTION, FREEZE_MIN_TARGET_SPEED, FREEZE_MIN_TICKS, FreezeTime, freeze_time,
+};
 pub use runner::{EpisodeResult, run_episode, run_episode_traced};
 pub use scenario::{
     EPISODE_SECONDS, Scenario, ScenarioError, TICK_SECONDS, TICKS_PER_SECOND, goal_area,

@@ -4,7 +4,7 @@
 use controller_node::Behaviour;
 use thiserror::Error;
 
-use crate::arena::Area;
+use crate::arena::{Area, Floor};
 use crate::body::OBJECT_COUNT;
 use crate::physics::PhysicsParams;
 
@@ -45,6 +45,8 @@ pub struct Scenario {
     pub objects: usize,
     /// Control ticks to simulate (600 for 60 s).
     pub ticks: u32,
+    /// The paper's areas with the slope's rules and deliveries, or a flat floor.
+    pub floor: Floor,
     /// How the physics is stepped.
     pub physics: PhysicsParams,
 }
@@ -73,6 +75,7 @@ impl Scenario {
             robots,
             objects: OBJECT_COUNT,
             ticks: EPISODE_SECONDS * TICKS_PER_SECOND,
+            floor: Floor::Areas,
             physics: PhysicsParams::default(),
         }
     }

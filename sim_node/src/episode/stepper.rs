@@ -7,7 +7,7 @@ use rand_chacha::ChaCha8Rng;
 use thiserror::Error;
 
 use super::scenario::{Scenario, ScenarioError};
-use crate::arena::Area;
+use crate::arena::{Area, Floor};
 use crate::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use crate::locomotion::drive_target;
 use crate::physics::ArenaPhysics;
@@ -204,7 +204,7 @@ impl Episode {
         rng: ChaCha8Rng,
         layout: &Layout,
     ) -> Result<Episode, EpisodeError> {
-        let mut physics = ArenaPhysics::new(scenario.physics);
+        let mut physics = ArenaPhysics::new(scenario.physics, scenario.floor);
         for at in &layout.objects {
             physics.add_object(*at);
         }
@@ -306,12 +306,16 @@ impl Episode {
             return Err(EpisodeError::Finished(self.scenario.ticks));
         }
         for (robot, (pose, command)) in self.poses.iter().zip(commands).enumerate() {
-            self.physics.set_drive(robot, drive_target(*pose, *command));
+            self.physics
+                .set_drive(robot, drive_target(*pose, *command, self.scenario.floor));
         }
         self.physics.step_tick();
         self.tick += 1;
         self.read_robot_poses();
-        let delivered = self.deliver_and_respawn();
+        let delivered = match self.scenario.floor {
+            Floor::Areas => self.deliver_and_respawn(),
+            Floor::Flat => 0,
+        };
         self.deliveries += delivered;
         self.observe();
         Ok(TickReport {

@@ -103,4 +103,28 @@ impl Trace {
         }
         out.flush()
     }
+
+    /// Writes the trace in the format of ARGoS's reference recordings
+    /// (`tick,entity,x,y,heading`; robots `fb<i>`, objects `cyl<j>`, 9 decimals), so a
+    /// scene's trajectories can be compared with ARGoS's line by line. Objects waiting
+    /// to respawn are left out.
+    pub fn write_argos_csv<W: Write>(&self, mut out: W) -> io::Result<()> {
+        writeln!(out, "tick,entity,x,y,heading")?;
+        for record in &self.ticks {
+            for (i, robot) in record.robots.iter().enumerate() {
+                let Pose { x, y, heading } = robot.pose;
+                writeln!(out, "{},fb{i},{x:.9},{y:.9},{heading:.9}", record.tick)?;
+            }
+            for (j, object) in record.objects.iter().enumerate() {
+                if let Some(p) = object {
+                    writeln!(
+                        out,
+                        "{},cyl{j},{:.9},{:.9},0.000000000",
+                        record.tick, p.x, p.y
+                    )?;
+                }
+            }
+        }
+        out.flush()
+    }
 }

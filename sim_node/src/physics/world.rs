@@ -1,24 +1,45 @@
-//! [`ArenaPhysics`]: one rapier2d world that owns the arena's bodies and steps itself.
+//! [`ArenaPhysics`]: the world of one episode — walls, foot-bots and objects — stepped
+//! one control tick at a time by the chosen [`Engine`].
 
-use rapier2d::prelude::*;
+use glam::DVec2;
 
-use super::drive::{capped_angular_impulse, capped_impulse};
+use super::disc::Disc;
+use super::disc_world::DiscWorld;
+use super::rapier_world::RapierWorld;
+use super::servo::Servo;
 use super::{
-    CONTACT_FRICTION, DriveTarget, OBJECT_MAX_FRICTION_FORCE, OBJECT_MAX_FRICTION_TORQUE,
-    OBJECT_SLIDE_VELOCITY, ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE, WALL_THICKNESS,
+    DriveTarget, FOOTBOT_FRICTION, OBJECT_FRICTION, OBJECT_MAX_FRICTION_FORCE,
+    OBJECT_MAX_FRICTION_TORQUE, OBJECT_MOMENT_OF_INERTIA, OBJECT_SLIDE_VELOCITY,
+    ROBOT_DYNAMIC_MASS, ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE, ROBOT_MOMENT_OF_INERTIA,
+    SOLVER_ITERATIONS,
 };
-use crate::arena::{ARENA_LENGTH, ARENA_WIDTH, Area};
-use crate::body::{OBJECT_MASS, OBJECT_RADIUS, Point, Pose, ROBOT_MASS, ROBOT_RADIUS};
+use crate::arena::{Area, Floor};
+use crate::body::{OBJECT_MASS, OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
+
+/// Which physics computes the contacts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Engine {
+    /// ARGoS's dynamics2d as Chipmunk 6.0.2 steps it: drives and floor friction are
+    /// force-limited velocity servos solved with the contacts by sequential impulses,
+    /// friction per material and multiplied, overlaps within 0.1 m left alone.
+    #[default]
+    Dynamics2d,
+    /// The first pass's rapier2d world (drives as impulses outside the solver, friction
+    /// 0.5 for every pair), kept to measure what the change did.
+    Rapier,
+}
 
 /// How the physics is stepped.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PhysicsParams {
     /// Length of one control tick, seconds (SPEC §5: 0.1 s).
     pub tick_seconds: f64,
-    /// Physics sub-steps per tick (SPEC §5: 10, as ARGoS dynamics2d).
+    /// Physics sub-steps per tick (ARGoS dynamics2d: 10).
     pub substeps: u32,
-    /// Solver iterations rapier runs inside each sub-step.
+    /// Solver passes in each sub-step (ARGoS dynamics2d: 10).
     pub solver_iterations: usize,
+    /// Which physics.
+    pub engine: Engine,
 }
 
 impl Default for PhysicsParams {
@@ -26,64 +47,92 @@ impl Default for PhysicsParams {
         PhysicsParams {
             tick_seconds: 0.1,
             substeps: 10,
-            solver_iterations: 1,
+            solver_iterations: SOLVER_ITERATIONS,
+            engine: Engine::Dynamics2d,
         }
     }
 }
 
-/// Where the bodies of one episode live: a rapier2d world with the four walls, the
-/// foot-bots and the objects, stepped one control tick at a time.
-pub struct ArenaPhysics {
-    world: PhysicsWorld,
-    params: PhysicsParams,
-    substep_dt: f64,
-    robots: Vec<RigidBodyHandle>,
-    drives: Vec<DriveTarget>,
-    objects: Vec<RigidBodyHandle>,
-    robot_inertia: f64,
-    object_inertia: f64,
+impl PhysicsParams {
+    /// The first pass's physics exactly: rapier2d, 10 sub-steps, 1 solver iteration.
+    pub fn first_pass() -> PhysicsParams {
+        PhysicsParams {
+            solver_iterations: 1,
+            engine: Engine::Rapier,
+            ..PhysicsParams::default()
+        }
+    }
 }
 
-fn vector(x: f64, y: f64) -> Vector {
-    Vector::new(x as Real, y as Real)
+/// Where the bodies of one episode live: the four walls, the foot-bots and the objects,
+/// stepped one control tick at a time.
+pub struct ArenaPhysics {
+    params: PhysicsParams,
+    world: World,
+}
+
+enum World {
+    Discs(Box<DiscBodies>),
+    Rapier(Box<RapierWorld>),
+}
+
+/// The [`Engine::Dynamics2d`] world with the arena's bookkeeping: which disc is which.
+struct DiscBodies {
+    world: DiscWorld,
+    robots: Vec<usize>,
+    objects: Vec<usize>,
+}
+
+/// The floor's velocity under `p` on the paper's arena: the slope carries objects down.
+fn areas_ground_velocity(p: DVec2) -> DVec2 {
+    if Area::at(p.y) == Area::Slope {
+        DVec2::new(0.0, OBJECT_SLIDE_VELOCITY)
+    } else {
+        DVec2::ZERO
+    }
+}
+
+fn flat_ground_velocity(_: DVec2) -> DVec2 {
+    DVec2::ZERO
+}
+
+macro_rules! dispatch {
+    ($self:expr, $discs:ident => $d:expr, $rapier:ident => $r:expr) => {
+        match &$self.world {
+            World::Discs($discs) => $d,
+            World::Rapier($rapier) => $r,
+        }
+    };
+}
+
+macro_rules! dispatch_mut {
+    ($self:expr, $discs:ident => $d:expr, $rapier:ident => $r:expr) => {
+        match &mut $self.world {
+            World::Discs($discs) => $d,
+            World::Rapier($rapier) => $r,
+        }
+    };
 }
 
 impl ArenaPhysics {
-    /// An empty arena: four walls, no robots, no objects.
-    pub fn new(params: PhysicsParams) -> ArenaPhysics {
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
-        let substep_dt = params.tick_seconds / f64::from(params.substeps.max(1));
-        world.integration_parameters.dt = substep_dt as Real;
-        world.integration_parameters.num_solver_iterations = params.solver_iterations.max(1);
-
-        let walls = world.insert_body(RigidBodyBuilder::fixed());
-        let half = (WALL_THICKNESS / 2.0) as Real;
-        let (w, l) = (ARENA_WIDTH as Real, ARENA_LENGTH as Real);
-        // Each wall's inner face lies on the arena's boundary.
-        let slabs = [
-            (w / 2.0, -half, w / 2.0 + 2.0 * half, half),
-            (w / 2.0, l + half, w / 2.0 + 2.0 * half, half),
-            (-half, l / 2.0, half, l / 2.0 + 2.0 * half),
-            (w + half, l / 2.0, half, l / 2.0 + 2.0 * half),
-        ];
-        for (cx, cy, hx, hy) in slabs {
-            let collider = ColliderBuilder::cuboid(hx, hy)
-                .translation(Vector::new(cx, cy))
-                .friction(CONTACT_FRICTION as Real)
-                .restitution(0.0);
-            world.insert_collider(collider, Some(walls));
-        }
-        ArenaPhysics {
-            world,
-            params,
-            substep_dt,
-            robots: Vec::new(),
-            drives: Vec::new(),
-            objects: Vec::new(),
-            robot_inertia: ROBOT_MASS * ROBOT_RADIUS * ROBOT_RADIUS / 2.0,
-            object_inertia: OBJECT_MASS * OBJECT_RADIUS * OBJECT_RADIUS / 2.0,
-        }
+    /// An empty arena on `floor`: four walls, no robots, no objects.
+    pub fn new(params: PhysicsParams, floor: Floor) -> ArenaPhysics {
+        let world = match params.engine {
+            Engine::Dynamics2d => {
+                let dt = params.tick_seconds / f64::from(params.substeps.max(1));
+                let ground = match floor {
+                    Floor::Areas => areas_ground_velocity,
+                    Floor::Flat => flat_ground_velocity,
+                };
+                World::Discs(Box::new(DiscBodies {
+                    world: DiscWorld::new(dt, params.solver_iterations.max(1), ground),
+                    robots: Vec::new(),
+                    objects: Vec::new(),
+                }))
+            }
+            Engine::Rapier => World::Rapier(Box::new(RapierWorld::new(params, floor))),
+        };
+        ArenaPhysics { params, world }
     }
 
     /// The parameters this world steps with.
@@ -91,238 +140,117 @@ impl ArenaPhysics {
         self.params
     }
 
-    fn insert_disc(
-        &mut self,
-        x: f64,
-        y: f64,
-        heading: f64,
-        radius: f64,
-        mass: f64,
-    ) -> RigidBodyHandle {
-        let body = RigidBodyBuilder::dynamic()
-            .translation(vector(x, y))
-            .rotation(heading as Real);
-        let collider = ColliderBuilder::ball(radius as Real)
-            .mass(mass as Real)
-            .friction(CONTACT_FRICTION as Real)
-            .restitution(0.0);
-        self.world.insert(body, collider).0
-    }
-
     /// Adds a foot-bot at `pose`, at rest; returns its index.
     pub fn add_robot(&mut self, pose: Pose) -> usize {
-        let handle = self.insert_disc(pose.x, pose.y, pose.heading, ROBOT_RADIUS, ROBOT_MASS);
-        self.robots.push(handle);
-        self.drives.push(DriveTarget::default());
-        self.robots.len() - 1
+        dispatch_mut!(self, d => {
+            let disc = Disc::new(
+                DVec2::new(pose.x, pose.y),
+                pose.heading,
+                ROBOT_RADIUS,
+                ROBOT_DYNAMIC_MASS,
+                ROBOT_MOMENT_OF_INERTIA,
+                FOOTBOT_FRICTION,
+            );
+            let servo = Servo::new(ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE);
+            let index = d.world.add(disc, servo, false);
+            d.robots.push(index);
+            d.robots.len() - 1
+        }, r => r.add_robot(pose))
     }
 
     /// Adds an object at `at`, at rest; returns its index.
     pub fn add_object(&mut self, at: Point) -> usize {
-        let handle = self.insert_disc(at.x, at.y, 0.0, OBJECT_RADIUS, OBJECT_MASS);
-        self.objects.push(handle);
-        self.objects.len() - 1
+        dispatch_mut!(self, d => {
+            let disc = Disc::new(
+                DVec2::new(at.x, at.y),
+                0.0,
+                OBJECT_RADIUS,
+                OBJECT_MASS,
+                OBJECT_MOMENT_OF_INERTIA,
+                OBJECT_FRICTION,
+            );
+            let servo = Servo::new(OBJECT_MAX_FRICTION_FORCE, OBJECT_MAX_FRICTION_TORQUE);
+            let index = d.world.add(disc, servo, true);
+            d.objects.push(index);
+            d.objects.len() - 1
+        }, r => r.add_object(at))
     }
 
     /// Number of robots.
     pub fn robot_count(&self) -> usize {
-        self.robots.len()
+        dispatch!(self, d => d.robots.len(), r => r.robot_count())
     }
 
     /// Number of objects (parked ones included).
     pub fn object_count(&self) -> usize {
-        self.objects.len()
+        dispatch!(self, d => d.objects.len(), r => r.object_count())
     }
 
-    /// Sets the velocity robot `robot`'s drive aims at until the next call.
+    /// Sets the velocity robot `robot`'s drive aims at until the next call (ARGoS sets
+    /// its control body's velocity once per tick).
     pub fn set_drive(&mut self, robot: usize, target: DriveTarget) {
-        self.drives[robot] = target;
+        dispatch_mut!(self, d => {
+            let servo = &mut d.world.servos[d.robots[robot]];
+            servo.target_v = DVec2::new(target.vx, target.vy);
+            servo.target_w = target.omega;
+        }, r => r.set_drive(robot, target))
     }
 
-    /// Robot `robot`'s pose now.
+    /// Robot `robot`'s pose now (heading in (−π, π]).
     pub fn robot_pose(&self, robot: usize) -> Pose {
-        let body = &self.world.bodies[self.robots[robot]];
-        let t = body.translation();
-        Pose {
-            x: f64::from(t.x),
-            y: f64::from(t.y),
-            heading: f64::from(body.rotation().angle()),
-        }
+        dispatch!(self, d => {
+            let disc = &d.world.discs[d.robots[robot]];
+            Pose { x: disc.p.x, y: disc.p.y, heading: disc.a }
+        }, r => r.robot_pose(robot))
     }
 
     /// Robot `robot`'s linear velocity (m/s) and angular velocity (rad/s) now.
     pub fn robot_velocity(&self, robot: usize) -> ([f64; 2], f64) {
-        let body = &self.world.bodies[self.robots[robot]];
-        let v = body.linvel();
-        ([f64::from(v.x), f64::from(v.y)], f64::from(body.angvel()))
+        dispatch!(self, d => {
+            let disc = &d.world.discs[d.robots[robot]];
+            ([disc.v.x, disc.v.y], disc.w)
+        }, r => r.robot_velocity(robot))
     }
 
     /// Object `object`'s centre now (meaningless while it is parked).
     pub fn object_position(&self, object: usize) -> Point {
-        let t = self.world.bodies[self.objects[object]].translation();
-        Point {
-            x: f64::from(t.x),
-            y: f64::from(t.y),
-        }
+        dispatch!(self, d => {
+            let p = d.world.discs[d.objects[object]].p;
+            Point { x: p.x, y: p.y }
+        }, r => r.object_position(object))
     }
 
     /// Object `object`'s linear velocity, m/s.
     pub fn object_velocity(&self, object: usize) -> [f64; 2] {
-        let v = self.world.bodies[self.objects[object]].linvel();
-        [f64::from(v.x), f64::from(v.y)]
+        dispatch!(self, d => {
+            let v = d.world.discs[d.objects[object]].v;
+            [v.x, v.y]
+        }, r => r.object_velocity(object))
     }
 
     /// Whether object `object` takes part in the physics (false while parked).
     pub fn object_is_active(&self, object: usize) -> bool {
-        self.world.bodies[self.objects[object]].is_enabled()
+        dispatch!(self, d => d.world.discs[d.objects[object]].enabled, r => r.object_is_active(object))
     }
 
     /// Takes object `object` out of the world (delivered, waiting for a free spot).
     pub fn park_object(&mut self, object: usize) {
-        self.world.bodies[self.objects[object]].set_enabled(false);
+        dispatch_mut!(self, d => d.world.disable(d.objects[object]), r => r.park_object(object))
     }
 
     /// Puts object `object` at `at`, at rest, taking part in the physics.
     pub fn place_object(&mut self, object: usize, at: Point) {
-        let body = &mut self.world.bodies[self.objects[object]];
-        body.set_enabled(true);
-        body.set_position(Pose2::new(vector(at.x, at.y), 0.0), true);
-        body.set_linvel(Vector::ZERO, true);
-        body.set_angvel(0.0, true);
+        dispatch_mut!(self, d => d.world.place(d.objects[object], DVec2::new(at.x, at.y)),
+            r => r.place_object(object, at))
     }
 
-    /// Advances the world by one control tick: `substeps` rapier steps, each preceded by
-    /// the drives' and the floor friction's capped impulses.
+    /// Advances the world by one control tick of `substeps` sub-steps.
     pub fn step_tick(&mut self) {
-        for _ in 0..self.params.substeps.max(1) {
-            self.apply_drives();
-            self.apply_floor_friction();
-            self.world.step();
-        }
-    }
-
-    fn apply_drives(&mut self) {
-        let dt = self.substep_dt;
-        for (handle, target) in self.robots.iter().zip(&self.drives) {
-            // Read through `Index`: `IndexMut` marks a body as modified by the user, which
-            // costs rapier work at the next step even if nothing changed.
-            let body = &self.world.bodies[*handle];
-            let v = body.linvel();
-            let j = capped_impulse(
-                ROBOT_MASS,
-                [f64::from(v.x), f64::from(v.y)],
-                [target.vx, target.vy],
-                ROBOT_MAX_DRIVE_FORCE,
-                dt,
-            );
-            let jw = capped_angular_impulse(
-                self.robot_inertia,
-                f64::from(body.angvel()),
-                target.omega,
-                ROBOT_MAX_DRIVE_TORQUE,
-                dt,
-            );
-            if j != [0.0, 0.0] || jw != 0.0 {
-                let body = &mut self.world.bodies[*handle];
-                body.apply_impulse(vector(j[0], j[1]), true);
-                body.apply_torque_impulse(jw as Real, true);
+        let substeps = self.params.substeps.max(1);
+        dispatch_mut!(self, d => {
+            for _ in 0..substeps {
+                d.world.step();
             }
-        }
-    }
-
-    fn apply_floor_friction(&mut self) {
-        let dt = self.substep_dt;
-        for handle in &self.objects {
-            let body = &self.world.bodies[*handle];
-            if !body.is_enabled() {
-                continue;
-            }
-            let y = f64::from(body.translation().y);
-            let target_vy = if Area::at(y) == Area::Slope {
-                OBJECT_SLIDE_VELOCITY
-            } else {
-                0.0
-            };
-            let v = body.linvel();
-            let (vx, vy) = (f64::from(v.x), f64::from(v.y));
-            let omega = f64::from(body.angvel());
-            if vx == 0.0 && vy == target_vy && omega == 0.0 {
-                continue;
-            }
-            let j = capped_impulse(
-                OBJECT_MASS,
-                [vx, vy],
-                [0.0, target_vy],
-                OBJECT_MAX_FRICTION_FORCE,
-                dt,
-            );
-            let jw = capped_angular_impulse(
-                self.object_inertia,
-                omega,
-                0.0,
-                OBJECT_MAX_FRICTION_TORQUE,
-                dt,
-            );
-            let body = &mut self.world.bodies[*handle];
-            body.apply_impulse(vector(j[0], j[1]), true);
-            body.apply_torque_impulse(jw as Real, true);
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn settle(physics: &mut ArenaPhysics, ticks: u32) {
-        for _ in 0..ticks {
-            physics.step_tick();
-        }
-    }
-
-    #[test]
-    fn a_driven_robot_on_open_floor_moves_at_the_commanded_speed() {
-        let mut physics = ArenaPhysics::new(PhysicsParams::default());
-        physics.add_robot(Pose {
-            x: 1.0,
-            y: 1.0,
-            heading: std::f64::consts::FRAC_PI_2,
-        });
-        physics.set_drive(
-            0,
-            DriveTarget {
-                vx: 0.0,
-                vy: 0.5,
-                omega: 0.0,
-            },
-        );
-        // 1.6 kg to 0.5 m/s needs 0.8 N·s; 15 N × 0.01 s = 0.15 N·s per sub-step, so it
-        // reaches full speed within the first tick (6 sub-steps) and then holds it.
-        settle(&mut physics, 1);
-        let p0 = physics.robot_pose(0);
-        settle(&mut physics, 10);
-        let p1 = physics.robot_pose(0);
-        assert!(
-            (p1.y - p0.y - 0.5).abs() < 1e-3,
-            "moved {} in 1 s",
-            p1.y - p0.y
-        );
-        assert!((p1.x - 1.0).abs() < 1e-4);
-    }
-
-    #[test]
-    fn an_object_released_on_flat_ground_stops_almost_at_once() {
-        let mut physics = ArenaPhysics::new(PhysicsParams::default());
-        physics.add_object(Point { x: 1.0, y: 5.5 });
-        // Give it 0.5 m/s. Friction removes at most 1.49 N × 0.01 s / 0.1 kg = 0.149 m/s
-        // per sub-step before rapier integrates, so the sub-steps run at 0.351, 0.202 and
-        // 0.053 m/s, then 0: it slides 0.01 s × 0.606 m/s = 6.06 mm and stops within
-        // 0.04 s (the continuous-time figure would be 0.5²/(2 × 14.9) = 8.4 mm).
-        let handle = physics.objects[0];
-        physics.world.bodies[handle].set_linvel(Vector::new(0.5, 0.0), true);
-        settle(&mut physics, 1);
-        let p = physics.object_position(0);
-        assert_eq!(physics.object_velocity(0), [0.0, 0.0]);
-        assert!((p.x - 1.0 - 0.00606).abs() < 1e-5, "slid to x = {}", p.x);
+        }, r => r.step_tick())
     }
 }

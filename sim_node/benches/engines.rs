@@ -1,0 +1,229 @@
+//! The physics settings side by side (issue 9): for each engine and stepping, the
+//! episode's CPU time at S = 2 and 8, how far ARGoS's reference scenes end up from
+//! ARGoS's trajectories, and the freeze metric with random and with the committed
+//! evolved genomes — so that the default is chosen on evidence.
+//!
+//! `cargo bench -p sim_node --bench engines` (single thread; thread CPU time, medians
+//! of alternating rounds). `-- --quick` runs fewer episodes.
+
+use std::hint::black_box;
+use std::path::Path;
+
+#[path = "../tests/support/argos.rs"]
+mod argos;
+#[path = "../tests/support/genomes.rs"]
+mod genomes;
+
+use controller_node::{GenomeFile, Network};
+use sim_node::arena::Floor;
+use sim_node::episode::{FreezeTime, Scenario, freeze_time, run_episode, run_episode_traced};
+use sim_node::physics::{Engine, PhysicsParams};
+
+fn thread_cpu_seconds() -> f64 {
+    let mut now = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes one timespec to the pointer it is given.
+    let status = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut now) };
+    assert_eq!(status, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
+    now.tv_sec as f64 + now.tv_nsec as f64 * 1e-9
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// A team: one network per robot.
+struct Team {
+    label: &'static str,
+    scenario: Scenario,
+    networks: Vec<Network>,
+}
+
+impl Team {
+    fn controllers(&self) -> Vec<&Network> {
+        let n = self.scenario.robots;
+        (0..n)
+            .map(|i| &self.networks[i * self.networks.len() / n])
+            .collect()
+    }
+}
+
+fn genome(name: &str) -> Network {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../docs/reproduction/genomes")
+        .join(name);
+    Network::new(&GenomeFile::load(&path).unwrap().genome)
+}
+
+fn teams(physics: PhysicsParams) -> Vec<Team> {
+    let with = |mut s: Scenario| {
+        s.physics = physics;
+        s
+    };
+    vec![
+        Team {
+            label: "random, S = 2",
+            scenario: with(Scenario::full_task(2)),
+            networks: vec![genomes::pseudo_random_network(0, 1.0)],
+        },
+        Team {
+            label: "random, S = 8",
+            scenario: with(Scenario::full_task(8)),
+            networks: vec![genomes::pseudo_random_network(0, 1.0)],
+        },
+        Team {
+            label: "evolved generalist S = 8",
+            scenario: with(Scenario::full_task(8)),
+            networks: vec![genome("generalist-s8-run0-g140.json")],
+        },
+        Team {
+            label: "evolved specialists S = 8",
+            scenario: with(Scenario::full_task(8)),
+            networks: vec![
+                genome("dropper-s4-run0-g70.json"),
+                genome("collector-s4-run0-g70.json"),
+            ],
+        },
+    ]
+}
+
+/// Median over `rounds` of the mean CPU milliseconds per episode over `episodes` seeds.
+fn episode_ms(team: &Team, episodes: u64, rounds: usize) -> f64 {
+    let controllers = team.controllers();
+    median(
+        (0..rounds)
+            .map(|_| {
+                let start = thread_cpu_seconds();
+                for seed in 0..episodes {
+                    black_box(run_episode(&team.scenario, seed, &controllers).unwrap());
+                }
+                (thread_cpu_seconds() - start) * 1e3 / episodes as f64
+            })
+            .collect(),
+    )
+}
+
+fn freeze(team: &Team, episodes: u64) -> (FreezeTime, u32) {
+    let controllers = team.controllers();
+    let mut time = FreezeTime::default();
+    let mut deliveries = 0;
+    for seed in 0..episodes {
+        let (result, trace) = run_episode_traced(&team.scenario, seed, &controllers).unwrap();
+        time.add(freeze_time(&trace, Floor::Areas));
+        deliveries += result.deliveries;
+    }
+    (time, deliveries)
+}
+
+fn worst_argos_error(physics: PhysicsParams) -> (f64, &'static str) {
+    let mut worst = (0.0, "");
+    for name in argos::SCENES {
+        for d in argos::deviations(name, physics).values() {
+            if d.max_error > worst.0 {
+                worst = (d.max_error, name);
+            }
+        }
+    }
+    worst
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let (episodes, rounds, freeze_episodes) = if quick { (3, 3, 5) } else { (10, 7, 20) };
+    let settings = [
+        ("dynamics2d", PhysicsParams::default()),
+        (
+            "dynamics2d",
+            PhysicsParams {
+                substeps: 5,
+                ..PhysicsParams::default()
+            },
+        ),
+        (
+            "dynamics2d",
+            PhysicsParams {
+                substeps: 2,
+                ..PhysicsParams::default()
+            },
+        ),
+        (
+            "dynamics2d",
+            PhysicsParams {
+                solver_iterations: 4,
+                ..PhysicsParams::default()
+            },
+        ),
+        ("rapier (first pass)", PhysicsParams::first_pass()),
+    ];
+
+    println!("## ARGoS reference scenes: largest distance from ARGoS's trajectory at any tick\n");
+    println!("| engine | sub-steps | iterations | worst error (m) | in scene |");
+    println!("|---|---|---|---|---|");
+    for (label, p) in settings {
+        let (error, scene) = worst_argos_error(p);
+        println!(
+            "| {label} | {} | {} | {error:.2e} | {scene} |",
+            p.substeps, p.solver_iterations
+        );
+    }
+
+    println!(
+        "\n## CPU ms per 60 s episode, full task, one thread (median of {rounds} alternating rounds × {episodes} seeds)\n"
+    );
+    let labels: Vec<&str> = teams(PhysicsParams::default())
+        .iter()
+        .map(|t| t.label)
+        .collect();
+    println!(
+        "| engine | sub-steps | iterations | {} |",
+        labels.join(" | ")
+    );
+    println!("|---|---|---|{}", "---|".repeat(labels.len()));
+    // Alternate the settings inside every round so that machine load hits all alike.
+    let all: Vec<Vec<Team>> = settings.iter().map(|(_, p)| teams(*p)).collect();
+    let mut samples = vec![vec![Vec::new(); labels.len()]; settings.len()];
+    for _ in 0..rounds {
+        for (s, teams) in all.iter().enumerate() {
+            for (t, team) in teams.iter().enumerate() {
+                samples[s][t].push(episode_ms(team, episodes, 1));
+            }
+        }
+    }
+    for ((label, p), row) in settings.iter().zip(samples) {
+        let cells: Vec<String> = row
+            .into_iter()
+            .map(|xs| format!("{:.2}", median(xs)))
+            .collect();
+        println!(
+            "| {label} | {} | {} | {} |",
+            p.substeps,
+            p.solver_iterations,
+            cells.join(" | ")
+        );
+    }
+
+    println!(
+        "\n## Freeze metric ({freeze_episodes} episodes each): share of robot-time told to move ≥ 0.1 m/s but moving < 1 cm per tick for ≥ 2 s / of it, the share not explained by being boxed in (mean deliveries per episode)\n"
+    );
+    println!("| engine | sub-steps | {} |", labels.join(" | "));
+    println!("|---|---|{}", "---|".repeat(labels.len()));
+    for ((label, p), teams) in settings.iter().zip(&all) {
+        let cells: Vec<String> = teams
+            .iter()
+            .map(|team| {
+                let (time, deliveries) = freeze(team, freeze_episodes);
+                format!(
+                    "{:.1} % / {:.1} % ({:.2})",
+                    100.0 * time.share(),
+                    100.0 * time.unexplained_share(),
+                    deliveries as f64 / freeze_episodes as f64
+                )
+            })
+            .collect();
+        println!("| {label} | {} | {} |", p.substeps, cells.join(" | "));
+    }
+    let _ = Engine::Dynamics2d;
+}

@@ -1,0 +1,232 @@
+//! [`DiscWorld`]: the arena's discs and walls stepped as ARGoS's dynamics2d engine steps
+//! them with Chipmunk 6.0.2 (`cpSpaceStep`), specialised to what the arena holds.
+
+use glam::DVec2;
+
+use super::contact::{Contact, Other, WALLS};
+use super::disc::Disc;
+use super::servo::Servo;
+use super::{COLLISION_BIAS, COLLISION_PERSISTENCE, COLLISION_SLOP, WALL_FRICTION};
+
+/// The accumulated impulses of a pair's last contact, kept for warm-starting the pair
+/// when it touches again within [`COLLISION_PERSISTENCE`] sub-steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CachedImpulse {
+    key: u32,
+    stamp: u64,
+    jn: f64,
+    jt: f64,
+}
+
+/// Discs (each with its velocity servo) and the four walls.
+#[derive(Debug, Clone)]
+pub(super) struct DiscWorld {
+    pub discs: Vec<Disc>,
+    pub servos: Vec<Servo>,
+    /// Which servos drive their body towards the ground's velocity (floor friction)
+    /// rather than a commanded one (a drive).
+    on_ground: Vec<bool>,
+    /// The velocity of the ground under a point: zero, or the slope's slide.
+    ground_velocity: fn(DVec2) -> DVec2,
+    dt: f64,
+    iterations: usize,
+    bias_coef: f64,
+    stamp: u64,
+    contacts: Vec<Contact>,
+    cache: Vec<CachedImpulse>,
+    next_cache: Vec<CachedImpulse>,
+    in_contact: Vec<bool>,
+    /// Disc indices sorted by y, for the sweep.
+    by_y: Vec<usize>,
+}
+
+impl DiscWorld {
+    /// An empty world stepped in sub-steps of `dt` seconds with `iterations` solver
+    /// passes each.
+    pub fn new(dt: f64, iterations: usize, ground_velocity: fn(DVec2) -> DVec2) -> DiscWorld {
+        DiscWorld {
+            discs: Vec::new(),
+            servos: Vec::new(),
+            on_ground: Vec::new(),
+            ground_velocity,
+            dt,
+            iterations,
+            // Chipmunk's `cpSpaceStep`: biasCoef = 1 − collisionBias^dt.
+            bias_coef: 1.0 - libm::pow(COLLISION_BIAS, dt),
+            stamp: 0,
+            contacts: Vec::new(),
+            cache: Vec::new(),
+            next_cache: Vec::new(),
+            in_contact: Vec::new(),
+            by_y: Vec::new(),
+        }
+    }
+
+    /// Adds a disc held by `servo`, towards the ground's velocity if `on_ground` (floor
+    /// friction), else towards the velocity set on the servo (a drive); returns its index.
+    pub fn add(&mut self, disc: Disc, mut servo: Servo, on_ground: bool) -> usize {
+        servo.pre_step(self.dt);
+        self.discs.push(disc);
+        self.servos.push(servo);
+        self.on_ground.push(on_ground);
+        self.in_contact.push(false);
+        self.discs.len() - 1
+    }
+
+    /// One `cpSpaceStep`: integrate positions, find contacts, pre-step, warm-start, then
+    /// `iterations` passes over the contacts and the servos of the bodies they touch.
+    /// A body that touches nothing feels only its servo, which one pass settles exactly;
+    /// its further passes would change nothing, so they are skipped.
+    pub fn step(&mut self) {
+        self.stamp += 1;
+        let dt = self.dt;
+        for disc in self.discs.iter_mut().filter(|d| d.enabled) {
+            disc.integrate_position(dt);
+        }
+        for ((disc, servo), on_ground) in
+            self.discs.iter().zip(&mut self.servos).zip(&self.on_ground)
+        {
+            if *on_ground && disc.enabled {
+                servo.target_v = (self.ground_velocity)(disc.p);
+            }
+        }
+        self.find_contacts();
+        for contact in &mut self.contacts {
+            contact.pre_step(&self.discs, dt, COLLISION_SLOP, self.bias_coef);
+        }
+        for contact in &self.contacts {
+            contact.warm_start(&mut self.discs);
+        }
+        for (i, (disc, servo)) in self.discs.iter_mut().zip(&mut self.servos).enumerate() {
+            if !disc.enabled || servo.is_idle(disc) {
+                continue;
+            }
+            servo.warm_start(disc);
+            if !self.in_contact[i] {
+                servo.solve(disc);
+            }
+        }
+        if !self.contacts.is_empty() {
+            let with_bias = self.contacts.iter().any(Contact::has_bias);
+            for _ in 0..self.iterations {
+                for contact in &mut self.contacts {
+                    contact.solve(&mut self.discs, with_bias);
+                }
+                for (i, servo) in self.servos.iter_mut().enumerate() {
+                    if self.in_contact[i] {
+                        servo.solve(&mut self.discs[i]);
+                    }
+                }
+            }
+        }
+        self.remember_impulses();
+    }
+
+    /// Every overlapping pair, in a fixed order (by key: disc pairs by index, each
+    /// disc's walls after its pairs), warm-started from the pair's cached impulses.
+    /// Candidate pairs come from a sweep along y over the discs kept sorted by y.
+    fn find_contacts(&mut self) {
+        self.contacts.clear();
+        self.in_contact.iter_mut().for_each(|c| *c = false);
+        let n = self.discs.len();
+        if self.by_y.len() != n {
+            self.by_y = (0..n).collect();
+        }
+        let discs = &self.discs;
+        // Insertion sort: the order barely changes between sub-steps.
+        for i in 1..n {
+            let mut k = i;
+            while k > 0 && discs[self.by_y[k - 1]].p.y > discs[self.by_y[k]].p.y {
+                self.by_y.swap(k - 1, k);
+                k -= 1;
+            }
+        }
+        let max_radius = discs.iter().map(|d| d.radius).fold(0.0, f64::max);
+        for (k, &i) in self.by_y.iter().enumerate() {
+            let di = &discs[i];
+            if !di.enabled {
+                continue;
+            }
+            let reach_y = di.p.y + di.radius + max_radius;
+            for &j in &self.by_y[k + 1..] {
+                let dj = &discs[j];
+                if dj.p.y >= reach_y {
+                    break;
+                }
+                if !dj.enabled || (dj.p.x - di.p.x).abs() >= di.radius + dj.radius {
+                    continue;
+                }
+                let (a, b) = if i < j { (i, j) } else { (j, i) };
+                if let Some(c) = Contact::between_discs(discs, a, b) {
+                    self.contacts.push(c);
+                }
+            }
+            for wall in 0..WALLS.len() {
+                if let Some(c) = Contact::with_wall(di, i, wall, WALL_FRICTION) {
+                    self.contacts.push(c);
+                }
+            }
+        }
+        self.contacts.sort_unstable_by_key(|c| c.key);
+        let mut cached = self.cache.iter().peekable();
+        let oldest = self.stamp.saturating_sub(COLLISION_PERSISTENCE);
+        // Contacts and cache are both sorted by key: one merge finds each pair's impulses.
+        for contact in &mut self.contacts {
+            while cached.next_if(|c| c.key < contact.key).is_some() {}
+            if let Some(c) = cached.next_if(|c| c.key == contact.key)
+                && c.stamp >= oldest
+            {
+                contact.jn_acc = c.jn;
+                contact.jt_acc = c.jt;
+            }
+            self.in_contact[contact.a] = true;
+            if let Other::Disc(b) = contact.b {
+                self.in_contact[b] = true;
+            }
+        }
+    }
+
+    /// The cache after this step: this step's contacts, and older pairs still within the
+    /// persistence window, sorted by key.
+    fn remember_impulses(&mut self) {
+        let oldest = self.stamp.saturating_sub(COLLISION_PERSISTENCE);
+        self.next_cache.clear();
+        let mut old = self.cache.iter().filter(|c| c.stamp >= oldest).peekable();
+        for contact in &self.contacts {
+            while let Some(c) = old.next_if(|c| c.key < contact.key) {
+                self.next_cache.push(*c);
+            }
+            old.next_if(|c| c.key == contact.key);
+            self.next_cache.push(CachedImpulse {
+                key: contact.key,
+                stamp: self.stamp,
+                jn: contact.jn_acc,
+                jt: contact.jt_acc,
+            });
+        }
+        self.next_cache.extend(old);
+        std::mem::swap(&mut self.cache, &mut self.next_cache);
+    }
+
+    /// Takes disc `i` out of the world (its cached contacts age out on their own).
+    pub fn disable(&mut self, i: usize) {
+        self.discs[i].enabled = false;
+        self.servos[i].reset();
+    }
+
+    /// Puts disc `i` at `p`, at rest, in the world.
+    pub fn place(&mut self, i: usize, p: DVec2) {
+        let disc = &mut self.discs[i];
+        disc.enabled = true;
+        disc.p = p;
+        disc.a = 0.0;
+        disc.v = DVec2::ZERO;
+        disc.w = 0.0;
+        disc.v_bias = DVec2::ZERO;
+        disc.w_bias = 0.0;
+        self.servos[i].reset();
+        // A respawned object is a new body to its old partners (walls included).
+        self.cache
+            .retain(|c| (c.key >> 16) as usize != i && (c.key & 0xFFFF) as usize != i);
+    }
+}
