@@ -15,7 +15,7 @@ use crate::progress::Bars;
 /// Evolves foraging controllers as in "The Evaluation Cost of Task Specialization in
 /// Evolutionary Multi-Robot Systems": generalists against dropper/collector specialists.
 #[derive(Debug, Parser)]
-#[command(name = "evolution_node", version, about, long_about = None)]
+#[command(name = "evolution_node", version = msgs::SOFTWARE_VERSION, about, long_about = None)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -16,6 +16,9 @@
 //! [`encode_cdr`] / [`decode_cdr`] convert to and from the serialized form stored
 //! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile.
 //!
+//! [`version`] is the one place the software's version string comes from: every
+//! binary's `--version` and every artefact the stack writes record it.
+//!
 //! With the feature `ros2`, every type also implements `ros2_client::Message`,
 //! and [`ros`] holds the plumbing every node shares.
 #![deny(missing_docs)]
@@ -35,9 +38,11 @@ pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
+pub mod version;
 pub mod visualization_msgs;
 
 pub use cdr::{
     CDR_BE_HEADER, CDR_LE_HEADER, CdrError, decode_cdr, encode_cdr, encode_cdr_into, try_encode_cdr,
 };
 pub use message::{RosMessage, SCHEMA_SEPARATOR};
+pub use version::{SOFTWARE_VERSION, software, software_version};

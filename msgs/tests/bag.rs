@@ -6,7 +6,9 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 
 use common::*;
-use msgs::bag::{BagError, BagMetadata, BagOptions, BagReader, BagWriter, TopicQos};
+use msgs::bag::{
+    BagError, BagMetadata, BagOptions, BagReader, BagWriter, SOFTWARE_METADATA, TopicQos,
+};
 use msgs::foraging_msgs::FootBotSensors;
 use msgs::geometry_msgs::PoseArray;
 use msgs::rosgraph_msgs::Clock;
@@ -94,7 +96,7 @@ fn summary_lists_topics_qos_and_statistics() {
             stats.channel_count,
             stats.metadata_count
         ),
-        (4, 5, 1)
+        (4, 5, 2)
     );
     assert_eq!(
         (stats.message_start_time, stats.message_end_time),
@@ -131,11 +133,44 @@ fn summary_lists_topics_qos_and_statistics() {
     assert_eq!(topics[2].message_count, 3);
 
     let metadata = bag.metadata().unwrap();
+    let software = BagMetadata {
+        name: SOFTWARE_METADATA.into(),
+        entries: msgs::bag::software_metadata(),
+    };
     let expected = BagMetadata {
         name: "experiment".into(),
         entries: BTreeMap::from([("seed".into(), "7".into())]),
     };
-    assert_eq!(metadata, [expected]);
+    assert_eq!(metadata, [software, expected]);
+}
+
+#[test]
+fn every_bag_names_the_software_that_wrote_it() {
+    let bytes = record(BagOptions::default());
+    // The header's library field, as any MCAP reader shows it.
+    let header = mcap::read::LinearReader::new(&bytes)
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap();
+    let mcap::records::Record::Header(header) = header else {
+        panic!("the first record is not the header: {header:?}");
+    };
+    assert_eq!(header.profile, "ros2");
+    assert_eq!(
+        header.library,
+        format!(
+            "foraging {}; {}",
+            msgs::SOFTWARE_VERSION,
+            mcap::LIBRARY_IDENTIFIER
+        )
+    );
+    // The metadata record, first of all.
+    let metadata = BagReader::from_bytes(bytes).metadata().unwrap();
+    assert_eq!(metadata[0].name, SOFTWARE_METADATA);
+    assert_eq!(metadata[0].entries["name"], "foraging");
+    assert_eq!(metadata[0].entries["version"], msgs::SOFTWARE_VERSION);
+    assert_eq!(metadata[0].entries["commit"], msgs::version::GIT_COMMIT);
 }
 
 #[test]

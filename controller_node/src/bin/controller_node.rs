@@ -17,6 +17,7 @@ use msgs::ros::{LogLevel, RosArgs, RosNode, shutdown_signal};
 #[derive(Debug, Parser)]
 #[command(
     name = "controller_node",
+    version = msgs::SOFTWARE_VERSION,
     about = "One foot-bot's ANN controller as a ROS 2 node"
 )]
 struct Args {

@@ -1,6 +1,6 @@
 //! The genome file: one genome and what it is, as a versioned JSON document.
 //!
-//! # Format `foraging-genome`, version 1
+//! # Format `foraging-genome`, version 2
 //!
 //! A UTF-8 JSON object with exactly these fields, written in this order, pretty
 //! printed with two-space indents and one gene per line, then a newline:
@@ -8,7 +8,8 @@
 //! | field | JSON type | meaning |
 //! |---|---|---|
 //! | `format` | string | always `"foraging-genome"` |
-//! | `version` | integer | always `1` |
+//! | `version` | integer | `2` (this build also reads `1`) |
+//! | `software` | string, optional | the software that wrote the file, e.g. `"foraging 0.1.0 (commit 5052858a1b2c)"` ([`msgs::software`]) |
 //! | `behaviour` | string | `"generalist"`, `"dropper"` or `"collector"` (SPEC §7) |
 //! | `team_size` | integer | S*, the number of robots the genome was evolved with |
 //! | `run` | integer | the evolutionary run, as numbered by the experiment |
@@ -32,8 +33,10 @@
 //!
 //! Numbers are written in the shortest form that reads back to the same `f64`, so a
 //! file round-trips bit for bit, and the same genome file always has the same bytes.
-//! JSON has no NaN or infinity, so neither can be a gene. Readers of version 1
-//! refuse unknown fields. `docs/GENOME_FORMAT.md` has a complete example.
+//! JSON has no NaN or infinity, so neither can be a gene. Readers refuse unknown
+//! fields. Version 1 is version 2 without `software` (which it must not have): this
+//! build reads both and writes version 2. `docs/GENOME_FORMAT.md` has a complete
+//! example.
 
 use std::fs;
 use std::io::{self, Write};
@@ -119,7 +122,7 @@ pub enum GenomeFileError {
     },
     /// The `version` field is one this build cannot read.
     #[error(
-        "genome file {}: unknown version {found}; this build reads version {}",
+        "genome file {}: unknown version {found}; this build reads versions 1 and {}",
         path.display(),
         GenomeFile::VERSION
     )]
@@ -176,8 +179,10 @@ pub enum GenomeFileError {
 impl GenomeFile {
     /// The `format` tag of every genome file.
     pub const FORMAT: &'static str = "foraging-genome";
-    /// The format version this build writes and reads.
-    pub const VERSION: u64 = 1;
+    /// The format version this build writes; it reads this one and version 1.
+    pub const VERSION: u64 = 2;
+    /// The format versions this build reads.
+    pub const VERSIONS_READ: [u64; 2] = [1, 2];
 
     /// Reads and checks a genome file.
     ///
@@ -186,6 +191,18 @@ impl GenomeFile {
     /// syntax, then format tag, then version, then the other fields, then layout,
     /// then genes.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, GenomeFileError> {
+        Self::load_with_software(path).map(|(file, _)| file)
+    }
+
+    /// Reads and checks a genome file as [`load`](Self::load) does, and also returns
+    /// its `software` field: which software wrote it (`None` for version-1 files and
+    /// version-2 files written without it).
+    ///
+    /// # Errors
+    /// As [`load`](Self::load).
+    pub fn load_with_software(
+        path: impl AsRef<Path>,
+    ) -> Result<(Self, Option<String>), GenomeFileError> {
         let path = path.as_ref();
         let bytes = fs::read(path).map_err(|error| GenomeFileError::Read {
             path: path.to_owned(),
@@ -194,7 +211,8 @@ impl GenomeFile {
         Self::from_json(&bytes, path)
     }
 
-    /// Writes the genome file, replacing any file at `path`.
+    /// Writes the genome file (version [`VERSION`](Self::VERSION), naming this build
+    /// in `software`), replacing any file at `path`.
     ///
     /// The document goes to a temporary file in the same directory, is flushed to
     /// disk, then renamed over `path`: a crash leaves the old file or the new one,
@@ -219,9 +237,10 @@ impl GenomeFile {
 
     /// The document's text. The fitness must be finite (`save` checks it).
     fn to_json(&self) -> String {
-        let document = DocumentV1 {
+        let document = Document {
             format: Self::FORMAT.to_owned(),
             version: Self::VERSION,
+            software: Some(msgs::software()),
             behaviour: self.behaviour,
             team_size: self.team_size,
             run: self.run,
@@ -237,8 +256,9 @@ impl GenomeFile {
         text
     }
 
-    /// Parses and checks a document read from `path` (named in errors only).
-    fn from_json(bytes: &[u8], path: &Path) -> Result<Self, GenomeFileError> {
+    /// Parses and checks a document read from `path` (named in errors only); returns
+    /// it with its `software` field.
+    fn from_json(bytes: &[u8], path: &Path) -> Result<(Self, Option<String>), GenomeFileError> {
         let json_error = |error: serde_json::Error| match error.classify() {
             Category::Eof => GenomeFileError::Truncated {
                 path: path.to_owned(),
@@ -258,14 +278,19 @@ impl GenomeFile {
                 found: header.format,
             });
         }
-        if header.version != Self::VERSION {
+        if !Self::VERSIONS_READ.contains(&header.version) {
             return Err(GenomeFileError::UnknownVersion {
                 path: path.to_owned(),
                 found: header.version,
             });
         }
 
-        let document: DocumentV1 = serde_json::from_slice(bytes).map_err(json_error)?;
+        let document: Document = serde_json::from_slice(bytes).map_err(json_error)?;
+        if header.version == 1 && document.software.is_some() {
+            return Err(json_error(serde::de::Error::custom(
+                "unknown field `software` (a version-1 document has none; it came with version 2)",
+            )));
+        }
         if document.layout != Layout::v1() {
             return Err(GenomeFileError::WrongLayout {
                 path: path.to_owned(),
@@ -288,7 +313,7 @@ impl GenomeFile {
             error,
         })?;
 
-        Ok(Self {
+        let file = Self {
             behaviour: document.behaviour,
             team_size: document.team_size,
             run: document.run,
@@ -296,7 +321,8 @@ impl GenomeFile {
             fitness: document.fitness,
             seed: document.seed,
             genome,
-        })
+        };
+        Ok((file, document.software))
     }
 }
 
@@ -307,12 +333,16 @@ struct Header {
     version: u64,
 }
 
-/// The document of version 1, field for field (the order is the written order).
+/// The document of version 2, field for field (the order is the written order);
+/// version 1 is the same without `software`.
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct DocumentV1 {
+struct Document {
     format: String,
     version: u64,
+    /// The software that wrote the file (optional; version 2 only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    software: Option<String>,
     behaviour: Behaviour,
     team_size: u32,
     run: u32,
@@ -439,9 +469,10 @@ mod tests {
         // Genes are i/8 − 1, so genes 0, 1, 2 are −1, −0.875, −0.75 and the last
         // (505) is 505/8 − 1 = 62.125: all exact in binary, so printed exactly.
         let text = example().to_json();
-        let head = r#"{
+        let head = &r#"{
   "format": "foraging-genome",
-  "version": 1,
+  "version": 2,
+  "software": "SOFTWARE",
   "behaviour": "dropper",
   "team_size": 3,
   "run": 4,
@@ -472,11 +503,12 @@ mod tests {
     -1.0,
     -0.875,
     -0.75,
-"#;
+"#
+        .replace("SOFTWARE", &msgs::software());
         assert!(text.starts_with(head), "{text}");
         assert!(text.ends_with("    62.125\n  ]\n}\n"), "{text}");
-        // 30 lines of header and layout, one per gene, then "  ]" and "}".
-        assert_eq!(text.lines().count(), 30 + GENOME_LENGTH + 2);
+        // 31 lines of header and layout, one per gene, then "  ]" and "}".
+        assert_eq!(text.lines().count(), 31 + GENOME_LENGTH + 2);
     }
 
     #[test]
@@ -543,7 +575,7 @@ mod tests {
 
     #[test]
     fn nan_and_infinite_literals_are_invalid_json_located_by_line() {
-        // Gene 2 is on line 33: "genes" opens on line 30, gene 0 is on line 31.
+        // Gene 2 is on line 34: "genes" opens on line 31, gene 0 is on line 32.
         let text = example().to_json();
         for (literal, name) in [
             ("NaN", "nan.json"),
@@ -556,7 +588,7 @@ mod tests {
                 matches!(error, GenomeFileError::Invalid { .. }),
                 "{message}"
             );
-            assert!(message.contains("line 33"), "{message}");
+            assert!(message.contains("line 34"), "{message}");
         }
     }
 
@@ -575,16 +607,72 @@ mod tests {
 
     #[test]
     fn unknown_version_is_refused_before_the_other_fields() {
-        // A version-2 document may have other fields: only the version is reported.
+        // A version-3 document may have other fields: only the version is reported.
         let mut value = example_value();
-        value["version"] = json!(2);
+        value["version"] = json!(3);
         value["something_new"] = json!(true);
-        let (error, message) = load_value("v2.json", &value);
+        let (error, message) = load_value("v3.json", &value);
         assert!(matches!(
             error,
-            GenomeFileError::UnknownVersion { found: 2, .. }
+            GenomeFileError::UnknownVersion { found: 3, .. }
         ));
-        assert!(message.contains("unknown version 2"), "{message}");
+        assert!(message.contains("unknown version 3"), "{message}");
+        for version in [0, 4] {
+            let mut value = example_value();
+            value["version"] = json!(version);
+            let (error, _) = load_value("other.json", &value);
+            assert!(matches!(error, GenomeFileError::UnknownVersion { .. }));
+        }
+    }
+
+    #[test]
+    fn a_saved_file_names_the_software_that_wrote_it() {
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join("g.json");
+        example().save(&path).unwrap();
+        let (file, software) = GenomeFile::load_with_software(&path).unwrap();
+        assert_eq!(file, example());
+        assert_eq!(software, Some(msgs::software()));
+        assert_eq!(example_value()["version"], json!(2));
+        assert_eq!(example_value()["software"], json!(msgs::software()));
+    }
+
+    #[test]
+    fn version_1_files_still_load_and_version_2_may_omit_the_software() {
+        // A version-1 file is a version-2 one without `software`.
+        let mut value = example_value();
+        value.as_object_mut().unwrap().remove("software");
+        for version in [1, 2] {
+            value["version"] = json!(version);
+            let directory = tempfile::tempdir().unwrap();
+            let path = directory.path().join("old.json");
+            fs::write(&path, serde_json::to_string_pretty(&value).unwrap()).unwrap();
+            let (file, software) = GenomeFile::load_with_software(&path).unwrap();
+            assert_eq!((file, software), (example(), None), "version {version}");
+        }
+    }
+
+    #[test]
+    fn a_version_1_file_with_software_is_invalid() {
+        let mut value = example_value();
+        value["version"] = json!(1);
+        let (error, message) = load_value("v1_software.json", &value);
+        assert!(
+            matches!(error, GenomeFileError::Invalid { .. }),
+            "{message}"
+        );
+        assert!(message.contains("software"), "{message}");
+    }
+
+    #[test]
+    fn software_must_be_a_string() {
+        let mut value = example_value();
+        value["software"] = json!(7);
+        let (error, message) = load_value("software.json", &value);
+        assert!(
+            matches!(error, GenomeFileError::Invalid { .. }),
+            "{message}"
+        );
     }
 
     #[test]
@@ -685,8 +773,12 @@ mod tests {
             .nth(1)
             .and_then(|rest| rest.split("```\n<!-- example genome file: end -->").next())
             .expect("docs/GENOME_FORMAT.md has the marked example");
-        let file =
+        let (file, software) =
             GenomeFile::from_json(example.as_bytes(), Path::new("GENOME_FORMAT.md")).unwrap();
+        assert_eq!(
+            software.as_deref(),
+            Some("foraging 0.1.0 (commit 5052858a1b2c)")
+        );
         assert_eq!(file.behaviour, Behaviour::Generalist);
         assert_eq!((file.team_size, file.run, file.generation), (2, 1, 1000));
         assert_eq!((file.fitness, file.seed), (9.0, 42));

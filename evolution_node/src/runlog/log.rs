@@ -268,9 +268,11 @@ mod tests {
             ("ros2msg", "cdr")
         );
         let metadata = bag.metadata().unwrap();
-        assert_eq!(metadata[0].name, EXPERIMENT_METADATA);
-        assert_eq!(metadata[0].entries["config"], "name = \"x\"\n");
-        assert_eq!(metadata[1].entries["behaviour"], "dropper");
+        assert_eq!(metadata[0].name, msgs::bag::SOFTWARE_METADATA);
+        assert_eq!(metadata[0].entries["version"], msgs::SOFTWARE_VERSION);
+        assert_eq!(metadata[1].name, EXPERIMENT_METADATA);
+        assert_eq!(metadata[1].entries["config"], "name = \"x\"\n");
+        assert_eq!(metadata[2].entries["behaviour"], "dropper");
         let times: Vec<u64> = bag
             .read_topic::<GenerationMessage>(GENERATION_TOPIC)
             .unwrap()

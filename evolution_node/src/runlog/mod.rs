@@ -4,8 +4,8 @@
 //!
 //! | file | what |
 //! |---|---|
-//! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) |
-//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`GENERATION_TOPIC`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`] |
+//! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) under a comment line naming the software that started the run ([`config_file_text`]) |
+//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`GENERATION_TOPIC`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`]; the software that wrote it as metadata `software` (as every bag) |
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
 //! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
@@ -15,6 +15,7 @@
 //! moment and resumed writes the same bytes as one never interrupted.
 
 mod atomic;
+mod config_file;
 mod error;
 mod layout;
 mod log;
@@ -22,6 +23,7 @@ mod record;
 mod stats_csv;
 
 pub(crate) use atomic::write_atomically;
+pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_text};
 pub use error::RunLogError;
 pub use layout::{
     CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, STATS_FILE, run_dir, run_dir_name,

@@ -13,8 +13,8 @@ use crate::ea::{Evaluator, Evolution, GenerationStats};
 use crate::evaluation::{Workers, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::runlog::{
-    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, SNAPSHOT_EVERY, run_dir, run_dir_name,
-    write_atomically, write_log,
+    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, SNAPSHOT_EVERY, config_file_text,
+    config_of_file_text, run_dir, run_dir_name, write_atomically, write_log,
 };
 
 /// How a run ended.
@@ -94,7 +94,7 @@ fn open(
 ) -> Result<Opening, RunError> {
     if !files.checkpoint.exists() {
         std::fs::create_dir_all(&files.dir).map_err(|e| RunError::io(&files.dir, e))?;
-        write_atomically(&files.config, config.as_bytes())
+        write_atomically(&files.config, config_file_text(config).as_bytes())
             .map_err(|e| RunError::io(&files.config, e))?;
         let journal = Journal::create(&files.journal)?;
         let evolution = Evolution::new(*experiment.ea(), run.identity)?;
@@ -103,7 +103,8 @@ fn open(
     }
     let stored =
         std::fs::read_to_string(&files.config).map_err(|e| RunError::io(&files.config, e))?;
-    if stored != config {
+    // The software line says which build started the run; any build may resume it.
+    if config_of_file_text(&stored) != config {
         return Err(RunError::ConfigMismatch {
             dir: files.dir.clone(),
         });
@@ -299,7 +300,7 @@ mod tests {
         );
         assert_eq!(
             std::fs::read_to_string(dir.join(CONFIG_FILE)).unwrap(),
-            experiment.to_toml_string().unwrap()
+            crate::runlog::config_file_text(&experiment.to_toml_string().unwrap())
         );
         assert_eq!(
             std::fs::read_to_string(dir.join(STATS_FILE))
@@ -349,6 +350,24 @@ mod tests {
             read_generations(&dir).unwrap()
         );
         assert!(!log.is_empty());
+    }
+
+    #[test]
+    fn a_run_started_by_another_build_of_the_software_resumes() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let run = first_run(&experiment);
+        assert!(evolve_run(&experiment, &run, &Failing, false, &SilentProgress).is_err());
+        let config = dir_of(&experiment).join(CONFIG_FILE);
+        let text = std::fs::read_to_string(&config).unwrap();
+        assert!(text.contains(msgs::SOFTWARE_VERSION), "{text}");
+        let older = text.replace(msgs::SOFTWARE_VERSION, "0.0.9 (commit unknown)");
+        std::fs::write(&config, &older).unwrap();
+        let evaluator = ParallelEvaluator::new(synthetic);
+        let resumed = evolve_run(&experiment, &run, &evaluator, true, &SilentProgress).unwrap();
+        assert_eq!(resumed, RunOutcome::Evolved { resumed_after: 0 });
+        // config.toml still names the build that started the run.
+        assert_eq!(std::fs::read_to_string(&config).unwrap(), older);
     }
 
     #[test]

@@ -7,7 +7,10 @@ use std::path::Path;
 
 use mcap::records::{MessageHeader, Metadata};
 
-use super::{BagError, MESSAGE_ENCODING, PROFILE, QOS_METADATA_KEY, SCHEMA_ENCODING, TopicQos};
+use super::{
+    BagError, MESSAGE_ENCODING, PROFILE, QOS_METADATA_KEY, SCHEMA_ENCODING, SOFTWARE_METADATA,
+    TopicQos, software_metadata,
+};
 use crate::{RosMessage, encode_cdr_into};
 
 /// Chunk compression of a bag.
@@ -49,6 +52,11 @@ impl BagOptions {
         };
         mcap::WriteOptions::new()
             .profile(PROFILE)
+            .library(format!(
+                "{}; {}",
+                crate::software(),
+                mcap::LIBRARY_IDENTIFIER
+            ))
             .compression(compression)
             .chunk_size(Some(self.chunk_size))
             // Multi-threaded zstd frames differ from single-threaded ones; one
@@ -93,17 +101,20 @@ impl BagWriter<BufWriter<File>> {
 }
 
 impl<W: Write + Seek> BagWriter<W> {
-    /// Starts a bag on any seekable writer (a file, a `Cursor<Vec<u8>>`).
+    /// Starts a bag on any seekable writer (a file, a `Cursor<Vec<u8>>`): the
+    /// header, then the [`SOFTWARE_METADATA`] record naming this build.
     ///
     /// # Errors
     /// [`BagError::Mcap`] if the MCAP header cannot be written.
     pub fn new(writer: W, options: BagOptions) -> Result<Self, BagError> {
-        Ok(Self {
+        let mut bag = Self {
             mcap: options.to_mcap().create(writer)?,
             schemas: HashMap::new(),
             channels: HashMap::new(),
             scratch: Vec::with_capacity(1024),
-        })
+        };
+        bag.add_metadata(SOFTWARE_METADATA, software_metadata())?;
+        Ok(bag)
     }
 
     /// Registers `topic` with message type `T` and the QoS its publisher offers.

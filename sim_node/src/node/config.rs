@@ -36,7 +36,11 @@ pub enum Task {
 /// Command line of the simulator node. Every flag can also be given as a ROS
 /// parameter: `-p real_time_factor:=2.0` is `--real-time-factor=2.0`.
 #[derive(Debug, Clone, Parser)]
-#[command(name = "sim_node", about = "The foraging simulator as a ROS 2 node")]
+#[command(
+    name = "sim_node",
+    version = msgs::SOFTWARE_VERSION,
+    about = "The foraging simulator as a ROS 2 node"
+)]
 pub struct SimArgs {
     /// Pacing of the episode.
     #[arg(long, value_enum, default_value = "lockstep")]

@@ -12,6 +12,7 @@ use super::node::{WorkerOptions, default_worker_name};
 #[derive(Debug, Clone, Parser)]
 #[command(
     name = "sim_node",
+    version = msgs::SOFTWARE_VERSION,
     about = "Simulation worker of distributed evolution"
 )]
 pub struct WorkerArgs {
