@@ -7,7 +7,9 @@
    bag's schemas, i.e. what a rosbag2-based tool sees.
 
 Both must decode every message to the same values (compared field by field,
-floats bit for bit), agree with the bag's statistics, and see the QoS metadata. Prints one line per topic; exits non-zero on any failure.
+floats bit for bit), agree with the bag's statistics, and see the QoS metadata;
+the bag must name the software that wrote it (header `library`, metadata
+`software`). Prints one line per topic; exits non-zero on any failure.
 
     pip install rosbags mcap mcap-ros2-support
     python3 msgs/tests/read_bag_with_python.py BAG.mcap
@@ -54,7 +56,13 @@ def read_with_mcap_ros2(path):
     with open(path, 'rb') as f:
         reader = make_reader(f, decoder_factories=[DecoderFactory()])
         summary = reader.get_summary()
-        assert reader.get_header().profile == 'ros2', reader.get_header().profile
+        header = reader.get_header()
+        assert header.profile == 'ros2', header.profile
+        # Every bag names the software that wrote it, in the header and in a metadata record.
+        software = [m.metadata for m in reader.iter_metadata() if m.name == 'software']
+        assert len(software) == 1, software
+        assert set(software[0]) == {'name', 'version', 'commit'}, software
+        assert header.library.startswith(f"foraging {software[0]['version']}; "), header.library
         stats = summary.statistics
         for schema, channel, message, decoded in reader.iter_decoded_messages():
             assert schema.encoding == 'ros2msg' and channel.message_encoding == 'cdr'

@@ -31,7 +31,7 @@ enum Task {
 /// Run one foraging episode in process from genome files, print the deliveries, and
 /// optionally write every tick's poses, wheel speeds and object positions as CSV.
 #[derive(Debug, Parser)]
-#[command(version = msgs::SOFTWARE_VERSION)]
+#[command(name = "foraging-episode", version = msgs::SOFTWARE_VERSION)]
 struct Args {
     /// Genome file driving every robot (a homogeneous team).
     #[arg(long, conflicts_with_all = ["dropper", "collector"], required_unless_present_all = ["dropper", "collector"])]
