@@ -19,7 +19,7 @@
 //! | `layout` | object | what the genes are; must equal the object below |
 //! | `genes` | array of 506 numbers | the weights, in the layout of SPEC §6 |
 //!
-//! The `layout` object of version 1 is
+//! The `layout` object (the same in versions 1 and 2) is
 //!
 //! ```json
 //! {
@@ -650,6 +650,27 @@ mod tests {
             let (file, software) = GenomeFile::load_with_software(&path).unwrap();
             assert_eq!((file, software), (example(), None), "version {version}");
         }
+    }
+
+    #[test]
+    fn a_version_1_file_written_before_version_2_still_loads() {
+        // testdata/version-1.json: a best generalist of docs/reproduction, as the
+        // software wrote it before version 2 existed. Saved again it becomes version
+        // 2 with the same genes.
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/genome/testdata/version-1.json");
+        let text = fs::read_to_string(&path).unwrap();
+        assert!(text.contains("\"version\": 1,\n"));
+        let (file, software) = GenomeFile::load_with_software(&path).unwrap();
+        assert_eq!(software, None);
+        assert_eq!(
+            (file.behaviour, file.team_size, file.run, file.generation),
+            (Behaviour::Generalist, 6, 0, 140)
+        );
+        let directory = tempfile::tempdir().unwrap();
+        let again = directory.path().join("again.json");
+        file.save(&again).unwrap();
+        let (reloaded, software) = GenomeFile::load_with_software(&again).unwrap();
+        assert_eq!((reloaded, software), (file, Some(msgs::software())));
     }
 
     #[test]
