@@ -18,18 +18,20 @@ fn main() {
     let workspace = Path::new(&manifest)
         .parent()
         .expect("msgs lies in the workspace");
-    let commit = match std::env::var("FORAGING_GIT_COMMIT") {
-        Ok(given) if !given.trim().is_empty() => given.trim().to_owned(),
+    // Where the commit came from (`env`, `git` or `none`), for the crate's tests.
+    let (commit, source) = match std::env::var("FORAGING_GIT_COMMIT") {
+        Ok(given) if !given.trim().is_empty() => (given.trim().to_owned(), "env"),
         _ => match commit::commit_of(workspace) {
             Some((commit, watched)) => {
                 for path in watched {
                     println!("cargo::rerun-if-changed={}", path.display());
                 }
-                commit
+                (commit, "git")
             }
-            None => commit::UNKNOWN_COMMIT.to_owned(),
+            None => (commit::UNKNOWN_COMMIT.to_owned(), "none"),
         },
     };
+    println!("cargo::rustc-env=FORAGING_GIT_COMMIT_SOURCE={source}");
     // The first 12 digits of a commit id (always 12, unlike `git rev-parse --short`,
     // which grows with the repository); anything else as it is.
     let short = if commit::is_commit_id(&commit) {

@@ -60,21 +60,27 @@ mod tests {
 
     #[test]
     fn the_embedded_commit_is_the_checkout_s_head() {
-        // Built from this checkout (no FORAGING_GIT_COMMIT override): the commit is
-        // HEAD's, and its first 12 digits are in the version string.
+        // Built from a git checkout: the commit is HEAD's, and its first 12 digits
+        // are in the version string; built from a tarball: "unknown".
         let workspace = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .parent()
             .unwrap();
-        if std::env::var_os("FORAGING_GIT_COMMIT").is_some() {
-            return;
-        }
-        match commit::commit_of(workspace) {
-            Some((head, watched)) => {
+        match env!("FORAGING_GIT_COMMIT_SOURCE") {
+            "git" => {
+                let (head, watched) = commit::commit_of(workspace).expect("a checkout");
                 assert_eq!(GIT_COMMIT, head);
                 assert!(SOFTWARE_VERSION.contains(&head[..12]), "{SOFTWARE_VERSION}");
                 assert!(watched.iter().any(|p| p.ends_with("HEAD")), "{watched:?}");
             }
-            None => assert_eq!(GIT_COMMIT, commit::UNKNOWN_COMMIT),
+            "none" => {
+                assert_eq!(commit::commit_of(workspace), None);
+                assert_eq!(GIT_COMMIT, commit::UNKNOWN_COMMIT);
+                assert_eq!(
+                    SOFTWARE_VERSION,
+                    format!("{CRATE_VERSION} (commit unknown)")
+                );
+            }
+            source => assert_eq!(source, "env", "FORAGING_GIT_COMMIT set by the packager"),
         }
     }
 
