@@ -54,7 +54,7 @@ enum TraceFormat {
 /// With --scene, run a constructed scene instead: bodies at given poses with constant
 /// wheel commands and no controllers (docs/SCENES.md).
 #[derive(Debug, Parser)]
-#[command(version)]
+#[command(name = "foraging-episode", version = msgs::SOFTWARE_VERSION)]
 struct Args {
     /// Genome file driving every robot (a homogeneous team).
     #[arg(long, conflicts_with_all = ["dropper", "collector", "scene"], required_unless_present_any = ["dropper", "collector", "scene"])]
