@@ -1,14 +1,20 @@
 //! The command line: raw flags (clap) → one validated experiment → the library.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use controller_node::Behaviour;
+use evolution_node::cluster::{
+    EXIT_STOPPED, ExperimentStatus, SlurmOptions, submit, write_batch_scripts,
+};
 use evolution_node::evaluation::Workers;
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
+use evolution_node::postevaluation::Part;
 use evolution_node::runlog::{best_genome, best_of_run};
-use evolution_node::runner::evolve;
+use evolution_node::runner::{RunOutcome, evolve_until};
 
 use crate::progress::Bars;
 
@@ -32,11 +38,94 @@ enum Command {
     /// controller_node.
     ExtractGenome(ExtractArgs),
     /// Post-evaluates the evolved runs on disk, then writes statistics, figures and
-    /// report (what `run` does after evolving).
-    PostEvaluate(ExperimentArgs),
+    /// report (what `run` does after evolving); with `--part`, only one (S, budget)
+    /// part, into its own table.
+    PostEvaluate(PostEvaluateArgs),
     /// Writes statistics, figures and report again from the trial table on disk,
-    /// without re-running the trials.
-    Report(ExperimentArgs),
+    /// without re-running the trials; with `--merge-parts`, first merges the parts'
+    /// tables into the trial table.
+    Report(ReportArgs),
+    /// Says, from the output directory alone, which runs are finished, partial (to
+    /// which generation) or not started, which post-evaluation parts are done, and
+    /// what is missing.
+    Status(ExperimentArgs),
+    /// Writes Slurm batch scripts for what of the experiment is missing (a job array of
+    /// the runs, one of the post-evaluation parts, the report job) under
+    /// <output_dir>/slurm/, and with --submit submits them, chained.
+    Slurm(SlurmArgs),
+}
+
+/// The exit code of `evolve`/`run` stopped by SIGUSR1 or SIGTERM at a generation
+/// boundary (the runs are resumable).
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "stopped by a signal after the current generations; the runs are checkpointed, `--resume` continues them"
+)]
+pub struct Stopped;
+
+impl Stopped {
+    /// The process exit code for it.
+    pub const EXIT_CODE: u8 = EXIT_STOPPED;
+}
+
+#[derive(Debug, Args)]
+struct PostEvaluateArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// Post-evaluates only the trials of one team size S and budget, `s<S>-b<budget>`
+    /// (e.g. `s2-b10`), into <output_dir>/post_evaluation/parts/trials-<part>.csv,
+    /// and writes no report (`report --merge-parts` does, once every part is done).
+    #[arg(long, value_name = "PART")]
+    part: Option<Part>,
+    /// Worker threads (default: RAYON_NUM_THREADS, else one per core). The results
+    /// do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    threads: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+struct ReportArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// Merges the tables of every post-evaluation part (`post-evaluate --part`) into
+    /// <output_dir>/post_evaluation/trials.csv first: the same bytes as an in-process
+    /// post-evaluation. Fails, naming it, if a part is missing.
+    #[arg(long)]
+    merge_parts: bool,
+}
+
+#[derive(Debug, Args)]
+struct SlurmArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// The partition to run in (sbatch --partition).
+    #[arg(long, value_name = "P")]
+    partition: Option<String>,
+    /// The account to charge (sbatch --account).
+    #[arg(long, value_name = "A")]
+    account: Option<String>,
+    /// Time limit of each evolution task (default: estimated from the episode costs
+    /// in BENCHMARKS.md, twice the estimate plus 10 minutes). Before it, Slurm sends
+    /// SIGUSR1; the run checkpoints and its task is requeued.
+    #[arg(long, value_name = "HH:MM:SS")]
+    time: Option<String>,
+    /// Time limit of each post-evaluation task and of the report job (default:
+    /// estimated as for --time).
+    #[arg(long, value_name = "HH:MM:SS")]
+    post_evaluation_time: Option<String>,
+    /// CPUs of each task, which are also its threads.
+    #[arg(long, value_name = "N", default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..))]
+    cpus_per_task: u32,
+    /// Memory of each task (sbatch --mem; default 1G).
+    #[arg(long, value_name = "M")]
+    mem: Option<String>,
+    /// Further sbatch options for every job, written as `#SBATCH <option>` lines,
+    /// e.g. `--extra-sbatch --qos=long`; repeatable.
+    #[arg(long, value_name = "OPTION", allow_hyphen_values = true)]
+    extra_sbatch: Vec<String>,
+    /// Submits the scripts with sbatch (else only writes them and says how).
+    #[arg(long)]
+    submit: bool,
 }
 
 #[derive(Debug, Args)]
@@ -66,8 +155,9 @@ struct EvolveArgs {
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
     /// Evolves only the runs of this behaviour (generalist, dropper, collector),
-    /// optionally of one team size S* (e.g. `generalist:4`); repeatable.
-    #[arg(long, value_name = "BEHAVIOUR[:S*]")]
+    /// optionally of one team size S* (e.g. `generalist:4`) and one run (0-based,
+    /// e.g. `generalist:4:1`); repeatable.
+    #[arg(long, value_name = "BEHAVIOUR[:S*[:RUN]]")]
     only: Vec<Selection>,
     /// Where the episodes are simulated: `in-process` (threads of this process) or
     /// `dds` (sim_node workers over DDS).
@@ -92,31 +182,41 @@ struct ExtractArgs {
     output: PathBuf,
 }
 
-/// `--only behaviour[:S*]`.
+/// `--only behaviour[:S*[:run]]`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Selection {
     behaviour: Behaviour,
     team_size: Option<u32>,
+    run: Option<u32>,
 }
 
 impl std::str::FromStr for Selection {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
-        let (name, size) = match text.split_once(':') {
-            Some((name, size)) => (name, Some(size)),
-            None => (text, None),
-        };
+        let mut fields = text.split(':');
+        let name = fields.next().unwrap_or_default();
         let behaviour = name.parse::<Behaviour>().map_err(|e| e.to_string())?;
-        let team_size = size
-            .map(|s| {
-                s.parse::<u32>()
-                    .map_err(|_| format!("S* {s:?} in {text:?} is not a whole number"))
-            })
-            .transpose()?;
+        let mut number = |what: &str| {
+            fields
+                .next()
+                .map(|s| {
+                    s.parse::<u32>()
+                        .map_err(|_| format!("{what} {s:?} in {text:?} is not a whole number"))
+                })
+                .transpose()
+        };
+        let team_size = number("S*")?;
+        let run = number("run")?;
+        if fields.next().is_some() {
+            return Err(format!(
+                "{text:?} has too many fields: BEHAVIOUR[:S*[:RUN]]"
+            ));
+        }
         Ok(Self {
             behaviour,
             team_size,
+            run,
         })
     }
 }
@@ -125,6 +225,18 @@ impl Selection {
     fn matches(&self, run: &EvolutionRun) -> bool {
         self.behaviour == run.identity.behaviour
             && self.team_size.is_none_or(|s| s == run.identity.team_size)
+            && self.run.is_none_or(|r| r == run.identity.run)
+    }
+
+    fn describe(&self) -> String {
+        let mut text = self.behaviour.to_string();
+        if let Some(size) = self.team_size {
+            text.push_str(&format!(":{size}"));
+        }
+        if let Some(run) = self.run {
+            text.push_str(&format!(":{run}"));
+        }
+        text
     }
 }
 
@@ -141,17 +253,117 @@ pub fn execute(cli: Cli) -> Result<()> {
                 .context("after evolution")
         }
         Command::ExtractGenome(args) => extract_genome(&args),
-        Command::PostEvaluate(args) => {
-            let experiment = load_experiment(&args)?;
-            evolution_node::pipeline::after_evolution(&experiment, &mut std::io::stdout().lock())
-                .context("post-evaluation")
-        }
+        Command::PostEvaluate(args) => post_evaluate(&args),
         Command::Report(args) => {
-            let experiment = load_experiment(&args)?;
-            evolution_node::pipeline::report_again(&experiment, &mut std::io::stdout().lock())
-                .context("report")
+            let experiment = load_experiment(&args.experiment)?;
+            let out = &mut std::io::stdout().lock();
+            if args.merge_parts {
+                evolution_node::pipeline::merge_and_report(&experiment, out)
+            } else {
+                evolution_node::pipeline::report_again(&experiment, out)
+            }
+            .context("report")
         }
+        Command::Status(args) => {
+            let experiment = load_experiment(&args)?;
+            let status = ExperimentStatus::read(&experiment)
+                .with_context(|| format!("status of {}", experiment.name()))?;
+            print!("{status}");
+            Ok(())
+        }
+        Command::Slurm(args) => slurm(&args),
     }
+}
+
+fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
+    let experiment = load_experiment(&args.experiment)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.map_or(0, |n| n as usize))
+        .build()
+        .context("cannot start the worker threads")?;
+    pool.install(|| {
+        let out = &mut std::io::stdout();
+        match args.part {
+            Some(part) => evolution_node::pipeline::post_evaluate_part(&experiment, part, out),
+            None => evolution_node::pipeline::after_evolution(&experiment, out),
+        }
+    })
+    .context("post-evaluation")
+}
+
+fn slurm(args: &SlurmArgs) -> Result<()> {
+    let experiment = load_experiment(&args.experiment)?;
+    let options = SlurmOptions {
+        partition: args.partition.clone(),
+        account: args.account.clone(),
+        time: args.time.clone(),
+        post_evaluation_time: args.post_evaluation_time.clone(),
+        cpus_per_task: args.cpus_per_task,
+        mem: args.mem.clone(),
+        extra_sbatch: args.extra_sbatch.clone(),
+        binary: std::env::current_exe().context("cannot find this program's own path")?,
+        workdir: std::env::current_dir().context("cannot read the current directory")?,
+    };
+    let status = ExperimentStatus::read(&experiment)
+        .with_context(|| format!("status of {}", experiment.name()))?;
+    if status.complete() {
+        println!(
+            "{}: nothing to do, every run, the trial table and the report are there",
+            experiment.name()
+        );
+        return Ok(());
+    }
+    let scripts = write_batch_scripts(&experiment, &options).context("writing the batch scripts")?;
+    let cpus = options.cpus_per_task;
+    println!(
+        "{}: batch scripts in {} (≈ {:.1} core-hours, estimated from BENCHMARKS.md)",
+        experiment.name(),
+        scripts.dir.display(),
+        scripts.core_hours
+    );
+    if let Some(evolve) = &scripts.evolve {
+        println!(
+            "  evolution:       {} array tasks ({} CPUs, --time {} each): {}",
+            evolve.tasks.len(),
+            cpus,
+            evolve.time,
+            evolve.path.display()
+        );
+    }
+    if let Some(post) = &scripts.post_evaluate {
+        println!(
+            "  post-evaluation: {} array tasks ({} CPUs, --time {} each): {}",
+            post.tasks.len(),
+            cpus,
+            post.time,
+            post.path.display()
+        );
+    }
+    println!("  report:          {}", scripts.report.path.display());
+    if !args.submit {
+        println!(
+            "submit them (chained) with `{}`, or pass --submit",
+            scripts.submit.display()
+        );
+        return Ok(());
+    }
+    let jobs = submit(&scripts).context("submitting to Slurm")?;
+    if let Some(id) = &jobs.evolve {
+        println!("submitted evolution job array {id}");
+    }
+    if let Some(id) = &jobs.post_evaluate {
+        println!("submitted post-evaluation job array {id} (after the evolution)");
+    }
+    println!("submitted report job {}", jobs.report);
+    println!(
+        "watch: squeue -j {} ; {} status {}   (in {})",
+        jobs.ids().join(","),
+        options.binary.display(),
+        args.experiment.experiment.display(),
+        options.workdir.display()
+    );
+    println!("logs:  {}", scripts.dir.join("logs").display());
+    Ok(())
 }
 
 fn load_experiment(args: &ExperimentArgs) -> Result<Experiment> {
@@ -166,12 +378,8 @@ fn selected_runs(experiment: &Experiment, only: &[Selection]) -> Result<Vec<Evol
     for selection in only {
         if !runs.iter().any(|run| selection.matches(run)) {
             bail!(
-                "--only {}{}: the experiment evolves no such runs",
-                selection.behaviour,
-                selection
-                    .team_size
-                    .map(|s| format!(":{s}"))
-                    .unwrap_or_default()
+                "--only {}: the experiment evolves no such runs",
+                selection.describe()
             );
         }
     }
@@ -197,8 +405,28 @@ fn evolve_experiment(args: &EvolveArgs) -> Result<Experiment> {
         pool.current_num_threads(),
         experiment.output_dir().join("evolution").display()
     ));
-    pool.install(|| evolve(&experiment, &runs, args.workers, args.resume, &bars))
+    // SIGUSR1 (Slurm's warning before a time limit or preemption) and SIGTERM stop
+    // every run after its current generation, checkpointed.
+    let stop = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGUSR1, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register(signal, Arc::clone(&stop))
+            .context("cannot install the signal handlers")?;
+    }
+    let outcomes = pool
+        .install(|| {
+            evolve_until(
+                &experiment,
+                &runs,
+                args.workers,
+                args.resume,
+                &bars,
+                &stop,
+            )
+        })
         .with_context(|| format!("evolving {}", experiment.name()))?;
+    if stop.load(Ordering::SeqCst) && outcomes.contains(&RunOutcome::Stopped) {
+        return Err(Stopped.into());
+    }
     Ok(experiment)
 }
 

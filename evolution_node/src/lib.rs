@@ -1,5 +1,6 @@
 //! Evolution of foraging controllers: the EA, experiments, post-evaluation and statistics.
 #![deny(missing_docs)]
+pub mod cluster;
 pub mod distributed;
 pub mod ea;
 pub mod evaluation;

@@ -20,6 +20,10 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             let mut stderr = std::io::stderr().lock();
+            if error.downcast_ref::<cli::Stopped>().is_some() {
+                let _ = writeln!(stderr, "{error}");
+                return ExitCode::from(cli::Stopped::EXIT_CODE);
+            }
             let _ = writeln!(stderr, "error: {error}");
             for cause in error.chain().skip(1) {
                 let _ = writeln!(stderr, "  caused by: {cause}");

@@ -8,7 +8,8 @@ use thiserror::Error;
 
 use crate::experiment::Experiment;
 use crate::postevaluation::{
-    DiskArchive, PostEvaluationError, RunArchive, post_evaluate, read_trials, write_trials,
+    DiskArchive, Part, PostEvaluationError, RunArchive, evaluate_trials, merge_parts,
+    post_evaluate, read_trials, write_part, write_trials,
 };
 use crate::report::{OutputPaths, ReportError, write_report};
 
@@ -38,6 +39,59 @@ pub fn after_evolution(experiment: &Experiment, out: &mut dyn Write) -> Result<(
 pub fn report_again(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
     let archive = DiskArchive::new(experiment);
     let paths = report_from_trial_table(experiment, &archive)?;
+    print_paths(experiment, &paths, out).map_err(PipelineError::Print)
+}
+
+/// `evolution_node post-evaluate --part`: runs one part (S, Ẽ) of the
+/// post-evaluation from the runs on disk and writes its table (see
+/// [`Part::table`]); prints where it is. The report waits for every part
+/// ([`merge_and_report`]).
+pub fn post_evaluate_part(
+    experiment: &Experiment,
+    part: Part,
+    out: &mut dyn Write,
+) -> Result<(), PipelineError> {
+    let part = part
+        .check(experiment)
+        .map_err(|e| ReportError::from(PostEvaluationError::from(e)))?;
+    let archive = DiskArchive::new(experiment);
+    let progress = trial_progress_bar();
+    let records = evaluate_trials(experiment, &archive, &part.trials(experiment), &progress)
+        .map_err(ReportError::from)?;
+    let path = write_part(experiment, part, &records).map_err(ReportError::from)?;
+    writeln!(
+        out,
+        "{}: part {part} of the post-evaluation ({} trials) in {}",
+        experiment.name(),
+        records.len(),
+        path.display()
+    )
+    .map_err(PipelineError::Print)
+}
+
+/// `evolution_node report --merge-parts`: merges the tables of every part of the
+/// post-evaluation into `trials.csv` (the same bytes as an in-process
+/// post-evaluation's), then writes statistics, figures and report as
+/// [`after_evolution`] does; prints where they are.
+pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
+    let archive = DiskArchive::new(experiment);
+    let paths = OutputPaths::of(experiment);
+    let records = if experiment.post_evaluation().is_some() {
+        let records = merge_parts(experiment).map_err(ReportError::from)?;
+        if let Some(dir) = paths.trials.parent() {
+            std::fs::create_dir_all(dir)
+                .map_err(|source| PostEvaluationError::Directory {
+                    path: dir.to_owned(),
+                    source,
+                })
+                .map_err(ReportError::from)?;
+        }
+        write_trials(&paths.trials, &records).map_err(ReportError::from)?;
+        records
+    } else {
+        Vec::new()
+    };
+    let paths = write_report(experiment, &archive, &records)?;
     print_paths(experiment, &paths, out).map_err(PipelineError::Print)
 }
 

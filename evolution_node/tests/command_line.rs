@@ -126,3 +126,75 @@ fn extract_genome_writes_the_generations_best_for_controller_node() {
     assert!(!output.status.success());
     assert!(String::from_utf8_lossy(&output.stderr).contains("no generation 9"));
 }
+
+#[test]
+fn slurm_writes_an_array_task_per_run_and_says_clearly_when_sbatch_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("tiny.toml"),
+        TINY.replace("runs = 1", "runs = 3"),
+    )
+    .unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_evolution_node"))
+        .current_dir(dir.path())
+        .args([
+            "slurm",
+            "tiny.toml",
+            "--submit",
+            "--cpus-per-task",
+            "2",
+            "--partition",
+            "short",
+            "--extra-sbatch",
+            "--qos=long",
+        ])
+        .env("PATH", dir.path().join("no-such-dir"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success());
+    assert!(
+        stderr.contains("`sbatch` was not found on the PATH") && stderr.contains("submit.sh"),
+        "{stderr}"
+    );
+    let slurm = dir.path().join("out/slurm");
+    let evolve = std::fs::read_to_string(slurm.join("evolve.sbatch")).unwrap();
+    for line in [
+        "#SBATCH --array=0-2",
+        "runs=(collector:1:0 collector:1:1 collector:1:2)",
+        "#SBATCH --partition=short",
+        "#SBATCH --qos=long",
+        "#SBATCH --cpus-per-task=2",
+        "#SBATCH --requeue",
+        "#SBATCH --signal=B:USR1@",
+        "--resume --threads 2 --only \"$run\"",
+        "scontrol requeue",
+    ] {
+        assert!(evolve.contains(line), "{line} missing from:\n{evolve}");
+    }
+    // No post-evaluation: no such array; the report job writes the report.
+    assert!(!slurm.join("post-evaluate.sbatch").exists());
+    let report = std::fs::read_to_string(slurm.join("report.sbatch")).unwrap();
+    assert!(report.contains("report") && report.contains("--merge-parts"), "{report}");
+    // The jobs read the resolved experiment.
+    let copy = std::fs::read_to_string(slurm.join("experiment.toml")).unwrap();
+    assert!(copy.contains("runs = 3"), "{copy}");
+
+    // `--only` takes a run, and refuses one the experiment does not have.
+    let output = evolution_node(
+        dir.path(),
+        &["evolve", "tiny.toml", "--only", "collector:1:7"],
+    );
+    assert!(!output.status.success());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("--only collector:1:7"), "{stderr}");
+    let output = evolution_node(
+        dir.path(),
+        &["evolve", "tiny.toml", "--only", "collector:1:2"],
+    );
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let status = evolution_node(dir.path(), &["status", "tiny.toml"]);
+    let status = String::from_utf8_lossy(&status.stdout);
+    assert!(status.contains("1 finished, 0 partial, 2 not started"), "{status}");
+    assert!(status.contains("finished     collector-s1-run2 (3/3 generations)"), "{status}");
+}

@@ -158,3 +158,64 @@ fn one_thread_and_two_threads_write_the_same_bytes() {
     run_to_end(two.path(), &["--threads", "2"]);
     assert_same_files(one.path(), two.path());
 }
+
+/// Generations done of each run, as `evolution_node status` prints them
+/// (`partial      dropper-s1-run0 (5/12 generations)`).
+fn status_generations(dir: &Path) -> Vec<(String, usize)> {
+    let output = Command::new(env!("CARGO_BIN_EXE_evolution_node"))
+        .current_dir(dir)
+        .args(["status", "tiny.toml"])
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|line| {
+            let run = RUNS.iter().find(|r| line.contains(&format!(" {r} ")))?;
+            let done = line.split('(').nth(1)?.split('/').next()?.parse().ok()?;
+            Some(((*run).to_owned(), done))
+        })
+        .collect()
+}
+
+#[test]
+fn sigusr1_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same_bytes() {
+    let (reference, _) = workspace("usr1-reference");
+    run_to_end(reference.path(), &["--threads", "2"]);
+
+    let (stopped, _) = workspace("usr1-stopped");
+    let mut child = evolve(stopped.path(), &["--threads", "2"]).spawn().unwrap();
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while journalled(stopped.path()) < 6 {
+        assert!(child.try_wait().unwrap().is_none(), "finished before the signal");
+        assert!(Instant::now() < deadline, "the evolution never got going");
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let signalled = Command::new("kill")
+        .args(["-USR1", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(signalled.success());
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(75), "{stderr}");
+    assert!(stderr.contains("stopped by a signal"), "{stderr}");
+    // At a generation boundary: every run's checkpoint is at its journal's end.
+    let done = status_generations(stopped.path());
+    assert_eq!(done.len(), RUNS.len(), "{done:?}");
+    for (run, generations) in &done {
+        let lines = std::fs::read(
+            stopped
+                .path()
+                .join("out/evolution")
+                .join(run)
+                .join("generations.jsonl"),
+        )
+        .map(|b| b.iter().filter(|&&c| c == b'\n').count())
+        .unwrap_or(0);
+        assert_eq!(lines, *generations, "{run}: journal and checkpoint disagree");
+    }
+    assert!(done.iter().any(|(_, g)| *g < 12), "nothing was left to do: {done:?}");
+    run_to_end(stopped.path(), &["--threads", "2", "--resume"]);
+    assert_same_files(reference.path(), stopped.path());
+}

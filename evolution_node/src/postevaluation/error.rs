@@ -6,6 +6,7 @@ use sim_node::episode::EpisodeError;
 use thiserror::Error;
 
 use super::archive::ArchiveError;
+use super::parts::PartError;
 use super::strategy::Strategy;
 
 /// Why a post-evaluation could not be done or its table not be read or written.
@@ -66,4 +67,7 @@ pub enum PostEvaluationError {
         #[source]
         source: std::io::Error,
     },
+    /// A part of a split post-evaluation is missing or wrong.
+    #[error(transparent)]
+    Part(#[from] PartError),
 }

@@ -6,12 +6,15 @@
 //! - [`trial_plan`] and [`trial_seed`]: which trials, in which order, with which seeds;
 //! - [`post_evaluate`]: runs them all in parallel, deterministically;
 //! - [`write_trials`] / [`read_trials`]: the trial table `trials.csv`;
+//! - [`Part`]: the post-evaluation split by (S, Ẽ) for separate processes (cluster
+//!   jobs), whose tables [`merge_parts`] joins into the same `trials.csv`;
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
 //!   directories on disk.
 
 mod archive;
 mod disk;
 mod error;
+mod parts;
 mod plan;
 mod seed;
 mod strategy;
@@ -22,12 +25,15 @@ mod trials;
 pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
+pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
 pub use plan::{Trial, trial_plan};
 pub use seed::trial_seed;
 pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;
-pub use trials::{TrialRecord, full_task_scenario, post_evaluate, trace_trial};
+pub use trials::{
+    TrialRecord, evaluate_trials, full_task_scenario, post_evaluate, trace_trial,
+};
 
 #[cfg(test)]
 pub(crate) mod fixtures;

@@ -83,9 +83,20 @@ pub fn post_evaluate(
             experiment.name().to_owned(),
         ));
     }
-    let plan = trial_plan(experiment);
+    evaluate_trials(experiment, archive, &trial_plan(experiment), progress)
+}
+
+/// Runs `plan` (trials of [`trial_plan`]`(experiment)`, e.g. one
+/// [`Part`](super::Part) of it) as [`post_evaluate`] does and returns the records in
+/// `plan`'s order; each record is the same as in a run of the whole plan.
+pub fn evaluate_trials(
+    experiment: &Experiment,
+    archive: &dyn RunArchive,
+    plan: &[Trial],
+    progress: &ProgressBar,
+) -> Result<Vec<TrialRecord>, PostEvaluationError> {
     let mut teams: BTreeMap<TeamKey, Team> = BTreeMap::new();
-    for trial in &plan {
+    for trial in plan {
         if let Entry::Vacant(slot) = teams.entry(team_key(trial)) {
             let &(team_size, strategy, budget, run) = slot.key();
             slot.insert(Team::load(archive, strategy, team_size, budget, run)?);

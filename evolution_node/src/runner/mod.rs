@@ -12,6 +12,8 @@ mod checkpoint;
 mod error;
 mod journal;
 mod run;
+mod state;
 
 pub use error::RunError;
-pub use run::{Progress, RunOutcome, SilentProgress, evolve, evolve_run};
+pub use run::{Progress, RunOutcome, SilentProgress, evolve, evolve_run, evolve_until};
+pub use state::{RunState, run_state};

@@ -218,7 +218,28 @@ pub fn evolve(
     resume: bool,
     progress: &dyn Progress,
 ) -> Result<Vec<RunOutcome>, RunError> {
-    let stop = AtomicBool::new(false);
+    evolve_until(
+        experiment,
+        runs,
+        workers,
+        resume,
+        progress,
+        &AtomicBool::new(false),
+    )
+}
+
+/// As [`evolve`], and every run also stops after its current generation once `stop`
+/// is set (e.g. by a signal handler: a cluster's warning before preemption or the
+/// time limit), leaving its directory resumable; those runs end as
+/// [`RunOutcome::Stopped`]. Resumed, they write the bytes of uninterrupted runs.
+pub fn evolve_until(
+    experiment: &Experiment,
+    runs: &[EvolutionRun],
+    workers: Workers,
+    resume: bool,
+    progress: &dyn Progress,
+    stop: &AtomicBool,
+) -> Result<Vec<RunOutcome>, RunError> {
     let results: Vec<Result<RunOutcome, RunError>> = runs
         .par_iter()
         .with_max_len(1)
@@ -228,7 +249,7 @@ pub fn evolve(
                 .map_err(RunError::from)
                 .and_then(|evaluator| {
                     let dir = run_dir(experiment, id.behaviour, id.team_size, id.run);
-                    evolve_in(dir, experiment, run, &*evaluator, resume, progress, &stop)
+                    evolve_in(dir, experiment, run, &*evaluator, resume, progress, stop)
                 });
             if result.is_err() {
                 stop.store(true, Ordering::Relaxed);

@@ -1,0 +1,266 @@
+//! `evolution_node status`: how far an experiment is, from its output directory alone
+//! (with or without a cluster): which runs are finished, which partial (to which
+//! generation), which not started; which parts of the post-evaluation are done; whether
+//! the trial table and the report are written.
+
+use std::fmt;
+use std::path::PathBuf;
+
+use crate::experiment::Experiment;
+use crate::postevaluation::{Part, parts};
+use crate::report::OutputPaths;
+use crate::runlog::{run_dir, run_dir_name};
+use crate::runner::{RunError, RunState, run_state};
+
+/// One evolutionary run and its state.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RunStatus {
+    /// The run directory's name, e.g. `generalist-s2-run0`.
+    pub name: String,
+    /// E*, the run's generations.
+    pub generations: u32,
+    /// How far it is.
+    pub state: RunState,
+}
+
+/// One part of the post-evaluation and whether its table is there.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PartStatus {
+    /// The part.
+    pub part: Part,
+    /// Trials in the part.
+    pub trials: usize,
+    /// Whether its table is written.
+    pub done: bool,
+}
+
+/// The state of every output of an experiment.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ExperimentStatus {
+    /// The experiment's name.
+    pub name: String,
+    /// Every evolutionary run, in the experiment's order.
+    pub runs: Vec<RunStatus>,
+    /// The parts of the post-evaluation (empty without one).
+    pub parts: Vec<PartStatus>,
+    /// `trials.csv`, if the experiment post-evaluates, and whether it is written.
+    pub trials: Option<(PathBuf, bool)>,
+    /// `report.md` and whether it is written.
+    pub report: (PathBuf, bool),
+}
+
+impl ExperimentStatus {
+    /// Reads the state of `experiment`'s outputs from its output directory. Fails only
+    /// on a checkpoint that cannot be read.
+    pub fn read(experiment: &Experiment) -> Result<Self, RunError> {
+        let runs = experiment
+            .evolution_runs()
+            .map(|run| {
+                let id = run.identity;
+                let dir = run_dir(experiment, id.behaviour, id.team_size, id.run);
+                Ok(RunStatus {
+                    name: run_dir_name(id.behaviour, id.team_size, id.run),
+                    generations: run.generations,
+                    state: run_state(&dir)?,
+                })
+            })
+            .collect::<Result<Vec<_>, RunError>>()?;
+        let parts = parts(experiment)
+            .into_iter()
+            .map(|part| PartStatus {
+                part,
+                trials: part.trials(experiment).len(),
+                done: part.table(experiment).is_file(),
+            })
+            .collect();
+        let paths = OutputPaths::of(experiment);
+        let written = |path: PathBuf| {
+            let done = path.is_file();
+            (path, done)
+        };
+        Ok(Self {
+            name: experiment.name().to_owned(),
+            runs,
+            parts,
+            trials: experiment
+                .post_evaluation()
+                .map(|_| written(paths.trials.clone())),
+            report: written(paths.report),
+        })
+    }
+
+    /// Whether every run is finished, the trial table (if any) and the report written.
+    pub fn complete(&self) -> bool {
+        self.runs.iter().all(|r| r.state == RunState::Finished)
+            && self.trials.as_ref().is_none_or(|(_, done)| *done)
+            && self.report.1
+    }
+
+    /// What is still to do, one line each: runs not finished, parts not done (when the
+    /// trial table is not written), the trial table, the report.
+    pub fn missing(&self) -> Vec<String> {
+        let mut missing: Vec<String> = self
+            .runs
+            .iter()
+            .filter(|r| r.state != RunState::Finished)
+            .map(|r| format!("run {}", r.name))
+            .collect();
+        if let Some((path, done)) = &self.trials {
+            if !done {
+                missing.extend(
+                    self.parts
+                        .iter()
+                        .filter(|p| !p.done)
+                        .map(|p| format!("post-evaluation part {}", p.part)),
+                );
+                missing.push(format!("trial table {}", path.display()));
+            }
+        }
+        if !self.report.1 {
+            missing.push(format!("report {}", self.report.0.display()));
+        }
+        missing
+    }
+}
+
+impl fmt::Display for ExperimentStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let count = |wanted: fn(&RunState) -> bool| {
+            self.runs.iter().filter(|r| wanted(&r.state)).count()
+        };
+        writeln!(
+            f,
+            "{}: {} evolutionary runs: {} finished, {} partial, {} not started",
+            self.name,
+            self.runs.len(),
+            count(|s| *s == RunState::Finished),
+            count(|s| matches!(s, RunState::Partial { .. })),
+            count(|s| *s == RunState::NotStarted),
+        )?;
+        for run in &self.runs {
+            let (state, done) = match run.state {
+                RunState::Finished => ("finished", run.generations),
+                RunState::Partial { generations } => ("partial", generations),
+                RunState::NotStarted => ("not started", 0),
+            };
+            writeln!(
+                f,
+                "  {state:<12} {} ({done}/{} generations)",
+                run.name, run.generations
+            )?;
+        }
+        if let Some((path, done)) = &self.trials {
+            if *done {
+                writeln!(f, "post-evaluation: done ({})", path.display())?;
+            } else {
+                writeln!(
+                    f,
+                    "post-evaluation: {} of {} parts done",
+                    self.parts.iter().filter(|p| p.done).count(),
+                    self.parts.len()
+                )?;
+                for part in &self.parts {
+                    let state = if part.done { "done" } else { "missing" };
+                    writeln!(f, "  {state:<12} {} ({} trials)", part.part, part.trials)?;
+                }
+            }
+        }
+        let (path, done) = &self.report;
+        writeln!(
+            f,
+            "report: {} ({})",
+            if *done { "written" } else { "missing" },
+            path.display()
+        )?;
+        let missing = self.missing();
+        if missing.is_empty() {
+            writeln!(f, "complete: nothing missing")
+        } else {
+            writeln!(f, "missing ({}):", missing.len())?;
+            for item in missing {
+                writeln!(f, "  {item}")?;
+            }
+            Ok(())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator};
+    use crate::postevaluation::{TrialRecord, write_part};
+    use crate::runner::{SilentProgress, evolve_run};
+    use std::sync::atomic::{AtomicU32, Ordering};
+
+    fn experiment(dir: &std::path::Path) -> Experiment {
+        Experiment::from_toml_str(
+            &format!(
+                "name = \"st\"\nseed = 9\noutput_dir = {:?}\nruns = 1\n[ea]\npopulation = 4\n[behaviours.generalist]\nteam_sizes = [2]\ngenerations = 4\n[behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n[behaviours.collector]\nteam_sizes = [1]\ngenerations = 2\n[post_evaluation]\nteam_sizes = [2]\ntrials = 2\nbudgets = [2, 4]\n",
+                dir.display()
+            ),
+            &[],
+        )
+        .unwrap()
+    }
+
+    /// Synthetic fitness for `generations` generations, then a failure.
+    struct FailAfter(AtomicU32);
+    impl Evaluator for FailAfter {
+        fn evaluate(&self, requests: &[EvaluationRequest<'_>]) -> Result<Vec<f64>, EvaluationError> {
+            if self.0.fetch_sub(1, Ordering::Relaxed) == 0 {
+                return Err(EvaluationError::Backend("stopped".into()));
+            }
+            Ok(requests.iter().map(|r| r.genome[0]).collect())
+        }
+    }
+
+    #[test]
+    fn status_lists_exactly_what_is_missing() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = experiment(tmp.path());
+        let runs: Vec<_> = experiment.evolution_runs().collect();
+        // generalist: 3 of 4 generations; dropper: finished; collector: not started.
+        let partial = FailAfter(AtomicU32::new(3));
+        assert!(evolve_run(&experiment, &runs[0], &partial, false, &SilentProgress).is_err());
+        let whole = ParallelEvaluator::new(|r: &EvaluationRequest| {
+            Ok::<_, std::convert::Infallible>(r.genome[0])
+        });
+        evolve_run(&experiment, &runs[1], &whole, false, &SilentProgress).unwrap();
+        let part: Part = "s2-b4".parse().unwrap();
+        let records: Vec<_> = part
+            .trials(&experiment)
+            .iter()
+            .map(|t| TrialRecord::new(t, 1))
+            .collect();
+        write_part(&experiment, part, &records).unwrap();
+
+        let status = ExperimentStatus::read(&experiment).unwrap();
+        let states: Vec<_> = status.runs.iter().map(|r| (r.name.as_str(), r.state)).collect();
+        assert_eq!(
+            states,
+            [
+                ("generalist-s2-run0", RunState::Partial { generations: 3 }),
+                ("dropper-s1-run0", RunState::Finished),
+                ("collector-s1-run0", RunState::NotStarted),
+            ]
+        );
+        let out = tmp.path().display().to_string();
+        assert_eq!(
+            status.missing(),
+            [
+                "run generalist-s2-run0".to_owned(),
+                "run collector-s1-run0".to_owned(),
+                "post-evaluation part s2-b2".to_owned(),
+                format!("trial table {out}/post_evaluation/trials.csv"),
+                format!("report {out}/report.md"),
+            ]
+        );
+        assert!(!status.complete());
+        let text = status.to_string();
+        assert!(text.contains("partial      generalist-s2-run0 (3/4 generations)"), "{text}");
+        assert!(text.contains("1 finished, 1 partial, 1 not started"), "{text}");
+        assert!(text.contains("done         s2-b4 (4 trials)"), "{text}");
+        assert!(text.contains("missing      s2-b2 (4 trials)"), "{text}");
+    }
+}

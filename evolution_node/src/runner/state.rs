@@ -1,0 +1,39 @@
+//! How far a run directory is, read from its files alone (for `evolution_node status`).
+
+use std::path::Path;
+
+use super::checkpoint::RunCheckpoint;
+use super::error::RunError;
+use crate::runlog::CHECKPOINT_FILE;
+
+/// The state of one run directory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunState {
+    /// No checkpoint: the run has not started (or was killed before its first
+    /// checkpoint, which is the same: it starts from scratch).
+    NotStarted,
+    /// Started, not finished: `generations` generations are evaluated and recorded;
+    /// `--resume` continues it from the next one.
+    Partial {
+        /// Generations done, from 1.
+        generations: u32,
+    },
+    /// Every generation is evaluated and the log and CSV are written.
+    Finished,
+}
+
+/// The state of the run directory `dir` (which need not exist), from its checkpoint.
+pub fn run_state(dir: &Path) -> Result<RunState, RunError> {
+    let path = dir.join(CHECKPOINT_FILE);
+    if !path.exists() {
+        return Ok(RunState::NotStarted);
+    }
+    let checkpoint = RunCheckpoint::load(&path)?;
+    Ok(if checkpoint.finished {
+        RunState::Finished
+    } else {
+        RunState::Partial {
+            generations: checkpoint.evolution.generation - 1,
+        }
+    })
+}
