@@ -275,6 +275,22 @@ fn log_of(dir: &Path, prefix: &str) -> String {
         .collect()
 }
 
+/// A child process ended when dropped (also when a test fails).
+struct KillOnDrop(std::process::Child);
+
+impl KillOnDrop {
+    fn stop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
 #[test]
 #[ignore = "needs the test Slurm cluster (scripts/slurm-cluster start; scripts/test runs it)"]
 fn the_grid_on_slurm_writes_the_bytes_of_the_in_process_run() {
@@ -320,8 +336,18 @@ fn a_task_warned_by_slurm_checkpoints_requeues_and_resumes_to_the_same_bytes() {
     // shell what Slurm sends before a time limit or preemption (--signal=B:USR1).
     wait_for_generations(dir.path(), RUNS[0], 3);
     let task = format!("{array}_0");
-    let output = bounded("scancel", &["--signal=USR1", "--batch", &task]);
-    assert!(output.status.success(), "scancel: {}", text(&output.stderr));
+    // scancel retries while the task is in a transition (being launched, or already
+    // requeued by the signal and held back), so it is not waited for: the effect is.
+    let mut scancel = KillOnDrop(
+        Command::new("scancel")
+            .args(["--signal=USR1", "--batch", &task])
+            .env("SLURM_CONF", slurm_conf())
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap(),
+    );
     // The task requeues itself; Slurm holds a requeued job back for a while
     // (BeginTime); let it start again at once.
     let deadline = Instant::now() + JOB_DEADLINE;
@@ -329,6 +355,8 @@ fn a_task_warned_by_slurm_checkpoints_requeues_and_resumes_to_the_same_bytes() {
         let record = task_record(&array, 0);
         let restarts: u32 = field(&record, "Restarts").parse().unwrap_or(0);
         if restarts >= 1 && field(&record, "JobState") == "PENDING" {
+            // No retry of scancel may reach the task once it runs again.
+            scancel.stop();
             let job = field(&record, "JobId").to_owned();
             bounded("scontrol", &["update", &format!("jobid={job}"), "starttime=now"]);
             break;
@@ -346,7 +374,7 @@ fn a_task_warned_by_slurm_checkpoints_requeues_and_resumes_to_the_same_bytes() {
     }
     let record = task_record(&array, 0);
     assert_eq!(field(&record, "JobState"), "COMPLETED");
-    assert!(field(&record, "Restarts").parse::<u32>().unwrap() >= 1);
+    assert_eq!(field(&record, "Restarts"), "1", "{record:?}");
     let log = log_of(dir.path(), "evolve");
     assert!(log.contains("stopped at a generation boundary; requeueing"), "{log}");
     assert!(log.contains("generalist-s2-run0: resumed after generation"), "{log}");
