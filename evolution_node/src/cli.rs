@@ -8,7 +8,8 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use controller_node::Behaviour;
 use evolution_node::cluster::{
-    EXIT_STOPPED, ExperimentStatus, SlurmOptions, submit, write_batch_scripts,
+    EXIT_STOPPED, ExperimentStatus, SlurmOptions, ensure_not_queued, job_names, submit,
+    write_batch_scripts,
 };
 use evolution_node::evaluation::Workers;
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
@@ -313,7 +314,13 @@ fn slurm(args: &SlurmArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let scripts = write_batch_scripts(&experiment, &options).context("writing the batch scripts")?;
+    if args.submit {
+        // Before the scripts and the experiment copy are rewritten under their feet.
+        ensure_not_queued(&job_names(&experiment), &options.workdir)
+            .context("submitting to Slurm")?;
+    }
+    let scripts =
+        write_batch_scripts(&experiment, &options).context("writing the batch scripts")?;
     let cpus = options.cpus_per_task;
     println!(
         "{}: batch scripts in {} (≈ {:.1} core-hours, estimated from BENCHMARKS.md)",
@@ -406,24 +413,24 @@ fn evolve_experiment(args: &EvolveArgs) -> Result<Experiment> {
         experiment.output_dir().join("evolution").display()
     ));
     // SIGUSR1 (Slurm's warning before a time limit or preemption) and SIGTERM stop
-    // every run after its current generation, checkpointed.
+    // every run after its current generation, checkpointed. Once evolution is over
+    // (`run` goes on to post-evaluate), they end the process at once, with the
+    // shell's code for death by the signal.
     let stop = Arc::new(AtomicBool::new(false));
+    let evolved = Arc::new(AtomicBool::new(false));
     for signal in [signal_hook::consts::SIGUSR1, signal_hook::consts::SIGTERM] {
-        signal_hook::flag::register(signal, Arc::clone(&stop))
-            .context("cannot install the signal handlers")?;
+        signal_hook::flag::register_conditional_shutdown(
+            signal,
+            128 + signal,
+            Arc::clone(&evolved),
+        )
+        .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&stop)))
+        .context("cannot install the signal handlers")?;
     }
     let outcomes = pool
-        .install(|| {
-            evolve_until(
-                &experiment,
-                &runs,
-                args.workers,
-                args.resume,
-                &bars,
-                &stop,
-            )
-        })
+        .install(|| evolve_until(&experiment, &runs, args.workers, args.resume, &bars, &stop))
         .with_context(|| format!("evolving {}", experiment.name()))?;
+    evolved.store(true, Ordering::SeqCst);
     if stop.load(Ordering::SeqCst) && outcomes.contains(&RunOutcome::Stopped) {
         return Err(Stopped.into());
     }

@@ -35,6 +35,20 @@ fn help_explains_every_option() {
     for option in ["--set", "--resume", "--threads", "--only", "--workers"] {
         assert!(text.contains(option), "{option} missing from:\n{text}");
     }
+    let output = evolution_node(dir.path(), &["slurm", "--help"]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    for option in [
+        "--partition",
+        "--account",
+        "--time",
+        "--post-evaluation-time",
+        "--cpus-per-task",
+        "--mem",
+        "--extra-sbatch",
+        "--submit",
+    ] {
+        assert!(text.contains(option), "{option} missing from:\n{text}");
+    }
     let output = evolution_node(dir.path(), &["extract-genome", "--help"]);
     let text = String::from_utf8_lossy(&output.stdout);
     for option in ["--generation", "--best-of-run", "--output"] {
@@ -175,7 +189,10 @@ fn slurm_writes_an_array_task_per_run_and_says_clearly_when_sbatch_is_missing() 
     // No post-evaluation: no such array; the report job writes the report.
     assert!(!slurm.join("post-evaluate.sbatch").exists());
     let report = std::fs::read_to_string(slurm.join("report.sbatch")).unwrap();
-    assert!(report.contains("report") && report.contains("--merge-parts"), "{report}");
+    assert!(
+        report.contains("report") && report.contains("--merge-parts"),
+        "{report}"
+    );
     // The jobs read the resolved experiment.
     let copy = std::fs::read_to_string(slurm.join("experiment.toml")).unwrap();
     assert!(copy.contains("runs = 3"), "{copy}");
@@ -192,9 +209,19 @@ fn slurm_writes_an_array_task_per_run_and_says_clearly_when_sbatch_is_missing() 
         dir.path(),
         &["evolve", "tiny.toml", "--only", "collector:1:2"],
     );
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let status = evolution_node(dir.path(), &["status", "tiny.toml"]);
     let status = String::from_utf8_lossy(&status.stdout);
-    assert!(status.contains("1 finished, 0 partial, 2 not started"), "{status}");
-    assert!(status.contains("finished     collector-s1-run2 (3/3 generations)"), "{status}");
+    assert!(
+        status.contains("1 finished, 0 partial, 2 not started"),
+        "{status}"
+    );
+    assert!(
+        status.contains("finished     collector-s1-run2 (3/3 generations)"),
+        "{status}"
+    );
 }

@@ -187,7 +187,10 @@ fn sigusr1_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same
     let mut child = evolve(stopped.path(), &["--threads", "2"]).spawn().unwrap();
     let deadline = Instant::now() + Duration::from_secs(300);
     while journalled(stopped.path()) < 6 {
-        assert!(child.try_wait().unwrap().is_none(), "finished before the signal");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "finished before the signal"
+        );
         assert!(Instant::now() < deadline, "the evolution never got going");
         std::thread::sleep(Duration::from_millis(2));
     }
@@ -213,9 +216,15 @@ fn sigusr1_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same
         )
         .map(|b| b.iter().filter(|&&c| c == b'\n').count())
         .unwrap_or(0);
-        assert_eq!(lines, *generations, "{run}: journal and checkpoint disagree");
+        assert_eq!(
+            lines, *generations,
+            "{run}: journal and checkpoint disagree"
+        );
     }
-    assert!(done.iter().any(|(_, g)| *g < 12), "nothing was left to do: {done:?}");
+    assert!(
+        done.iter().any(|(_, g)| *g < 12),
+        "nothing was left to do: {done:?}"
+    );
     run_to_end(stopped.path(), &["--threads", "2", "--resume"]);
     assert_same_files(reference.path(), stopped.path());
 }

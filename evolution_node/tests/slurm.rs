@@ -215,9 +215,13 @@ fn task_record(array: &str, task: usize) -> Vec<(String, String)> {
 }
 
 fn journalled(dir: &Path, run: &str) -> usize {
-    std::fs::read(dir.join("out/evolution").join(run).join("generations.jsonl"))
-        .map(|b| b.iter().filter(|&&c| c == b'\n').count())
-        .unwrap_or(0)
+    std::fs::read(
+        dir.join("out/evolution")
+            .join(run)
+            .join("generations.jsonl"),
+    )
+    .map(|b| b.iter().filter(|&&c| c == b'\n').count())
+    .unwrap_or(0)
 }
 
 /// Waits (bounded) until `run`'s journal holds at least `generations` lines.
@@ -258,7 +262,11 @@ fn assert_same_results(reference: &Path, dir: &Path) {
             std::fs::read(reference.join(&file)).unwrap(),
             std::fs::read(dir.join(&file)).unwrap_or_default(),
         );
-        assert!(left == right, "{} differs from the in-process run", file.display());
+        assert!(
+            left == right,
+            "{} differs from the in-process run",
+            file.display()
+        );
     }
 }
 
@@ -299,6 +307,14 @@ fn the_grid_on_slurm_writes_the_bytes_of_the_in_process_run() {
     let (jobs, stdout) = submit(dir.path());
     assert!(stdout.contains("6 array tasks"), "{stdout}");
     assert!(stdout.contains("2 array tasks"), "{stdout}");
+    // While it is under way, the same experiment is not submitted twice here.
+    let twice = evolution_node(dir.path(), &["slurm", "exp.toml", "--submit"]);
+    assert!(!twice.status.success());
+    assert!(
+        text(&twice.stderr).contains("still queued or running"),
+        "{}",
+        text(&twice.stderr)
+    );
     let deadline = Instant::now() + JOB_DEADLINE;
     let report = wait_until_done(&jobs.report, deadline);
     let evolve = states(jobs.evolve.as_deref().unwrap());
@@ -315,11 +331,16 @@ fn the_grid_on_slurm_writes_the_bytes_of_the_in_process_run() {
     assert_same_results(reference, dir.path());
     // The two parts' tables were merged into trials.csv.
     let parts = dir.path().join("out/post_evaluation/parts");
-    assert!(parts.join("trials-s2-b20.csv").is_file() && parts.join("trials-s2-b120.csv").is_file());
+    assert!(
+        parts.join("trials-s2-b20.csv").is_file() && parts.join("trials-s2-b120.csv").is_file()
+    );
 
     // `status` of the finished directory: nothing missing; `slurm` again: nothing to do.
     let status = text(&evolution_node(dir.path(), &["status", "exp.toml"]).stdout);
-    assert!(status.contains("6 finished, 0 partial, 0 not started"), "{status}");
+    assert!(
+        status.contains("6 finished, 0 partial, 0 not started"),
+        "{status}"
+    );
     assert!(status.contains("complete: nothing missing"), "{status}");
     let again = text(&evolution_node(dir.path(), &["slurm", "exp.toml", "--submit"]).stdout);
     assert!(again.contains("nothing to do"), "{again}");
@@ -358,7 +379,10 @@ fn a_task_warned_by_slurm_checkpoints_requeues_and_resumes_to_the_same_bytes() {
             // No retry of scancel may reach the task once it runs again.
             scancel.stop();
             let job = field(&record, "JobId").to_owned();
-            bounded("scontrol", &["update", &format!("jobid={job}"), "starttime=now"]);
+            bounded(
+                "scontrol",
+                &["update", &format!("jobid={job}"), "starttime=now"],
+            );
             break;
         }
         assert!(
@@ -366,7 +390,10 @@ fn a_task_warned_by_slurm_checkpoints_requeues_and_resumes_to_the_same_bytes() {
             "the task finished without being requeued (was the signal too late?)\n{}",
             log_of(dir.path(), "evolve")
         );
-        assert!(Instant::now() < deadline, "the task was never requeued: {record:?}");
+        assert!(
+            Instant::now() < deadline,
+            "the task was never requeued: {record:?}"
+        );
         std::thread::sleep(Duration::from_millis(200));
     }
     for state in wait_until_done(&jobs.report, Instant::now() + JOB_DEADLINE) {
@@ -376,8 +403,14 @@ fn a_task_warned_by_slurm_checkpoints_requeues_and_resumes_to_the_same_bytes() {
     assert_eq!(field(&record, "JobState"), "COMPLETED");
     assert_eq!(field(&record, "Restarts"), "1", "{record:?}");
     let log = log_of(dir.path(), "evolve");
-    assert!(log.contains("stopped at a generation boundary; requeueing"), "{log}");
-    assert!(log.contains("generalist-s2-run0: resumed after generation"), "{log}");
+    assert!(
+        log.contains("stopped at a generation boundary; requeueing"),
+        "{log}"
+    );
+    assert!(
+        log.contains("generalist-s2-run0: resumed after generation"),
+        "{log}"
+    );
     assert_same_results(reference, dir.path());
 }
 
@@ -399,7 +432,11 @@ fn a_killed_task_shows_in_status_and_a_resubmission_finishes_with_the_same_bytes
     let evolve = wait_until_done(&array, deadline);
     let killed = field(&task_record(&array, 1), "JobState").to_owned();
     assert_ne!(killed, "COMPLETED", "the kill came too late");
-    assert_eq!(evolve.iter().filter(|s| *s == "COMPLETED").count(), 5, "{evolve:?}");
+    assert_eq!(
+        evolve.iter().filter(|s| *s == "COMPLETED").count(),
+        5,
+        "{evolve:?}"
+    );
     wait_until_done(jobs.post_evaluate.as_deref().unwrap(), deadline);
     wait_until_done(&jobs.report, deadline);
 
@@ -424,7 +461,10 @@ fn a_killed_task_shows_in_status_and_a_resubmission_finishes_with_the_same_bytes
         ],
         "{status}"
     );
-    assert!(status.contains("5 finished, 1 partial, 0 not started"), "{status}");
+    assert!(
+        status.contains("5 finished, 1 partial, 0 not started"),
+        "{status}"
+    );
     let partial = status
         .lines()
         .find(|l| l.contains("generalist-s2-run1"))
@@ -433,7 +473,10 @@ fn a_killed_task_shows_in_status_and_a_resubmission_finishes_with_the_same_bytes
 
     // Submitted again: only the missing run, then the post-evaluation and report.
     let (jobs, stdout) = submit(dir.path());
-    assert!(stdout.contains("evolution:       1 array tasks"), "{stdout}");
+    assert!(
+        stdout.contains("evolution:       1 array tasks"),
+        "{stdout}"
+    );
     for state in wait_until_done(&jobs.report, Instant::now() + JOB_DEADLINE) {
         assert_eq!(state, "COMPLETED", "{}", log_of(dir.path(), ""));
     }

@@ -21,7 +21,8 @@ pub use resources::{
 };
 pub use scripts::{
     BatchScript, BatchScripts, EVOLVE_SCRIPT, EXIT_STOPPED, EXPERIMENT_COPY, POST_EVALUATE_SCRIPT,
-    REPORT_SCRIPT, SUBMIT_SCRIPT, ScriptError, SlurmOptions, WARNING_SIGNAL, write_batch_scripts,
+    REPORT_SCRIPT, SUBMIT_SCRIPT, ScriptError, SlurmOptions, WARNING_SIGNAL, job_names,
+    write_batch_scripts,
 };
 pub use status::{ExperimentStatus, PartStatus, RunStatus};
-pub use submit::{SubmitError, Submitted, submit};
+pub use submit::{SubmitError, Submitted, ensure_not_queued, submit};

@@ -125,6 +125,27 @@ pub struct BatchScripts {
     pub submit: PathBuf,
     /// Estimated core-hours of the scripted work (see [`super::resources`]).
     pub core_hours: f64,
+    /// The jobs' names (`<experiment>-evolve`, `-post-evaluate`, `-report`).
+    pub job_names: [String; 3],
+    /// The directory the jobs run in.
+    pub workdir: PathBuf,
+}
+
+/// The names of the jobs of `experiment`: `<name>-evolve`, `<name>-post-evaluate`,
+/// `<name>-report` (the name's characters other than letters, digits, `-`, `_` as `_`).
+pub fn job_names(experiment: &Experiment) -> [String; 3] {
+    let name: String = experiment
+        .name()
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    ["evolve", "post-evaluate", "report"].map(|kind| format!("{name}-{kind}"))
 }
 
 fn check_value(option: &'static str, value: &str) -> Result<(), ScriptError> {
@@ -234,7 +255,7 @@ pub fn write_batch_scripts(
     let cpus = options.cpus_per_task;
     let binary = quoted(&options.binary)?;
     let exp = quoted(&experiment_copy)?;
-    let name = experiment.name().replace(|c: char| !c.is_ascii_alphanumeric() && c != '-' && c != '_', "_");
+    let [evolve_name, post_name, report_name] = job_names(experiment);
     let mut core_seconds = 0.0;
 
     // The evolutionary runs not finished.
@@ -279,7 +300,7 @@ pub fn write_batch_scripts(
         common_header(
             &mut text,
             options,
-            &format!("{name}-evolve"),
+            &evolve_name,
             &time,
             &logs,
             "evolve-%A_%a.out",
@@ -367,7 +388,7 @@ exit "$status"
         common_header(
             &mut text,
             options,
-            &format!("{name}-post-evaluate"),
+            &post_name,
             &time,
             &logs,
             "post-evaluate-%A_%a.out",
@@ -396,10 +417,10 @@ exit "$status"
     common_header(
         &mut text,
         options,
-        &format!("{name}-report"),
+        &report_name,
         &time,
         &logs,
-            "report-%j.out",
+        "report-%j.out",
     )?;
     let _ = writeln!(text, "exec {binary} report {exp} --merge-parts");
     let report_path = dir.join(REPORT_SCRIPT);
@@ -411,7 +432,10 @@ exit "$status"
     };
 
     let submit = dir.join(SUBMIT_SCRIPT);
-    write_file(&submit, &submit_script(evolve.is_some(), post_evaluate.is_some()))?;
+    write_file(
+        &submit,
+        &submit_script(evolve.is_some(), post_evaluate.is_some()),
+    )?;
     Ok(BatchScripts {
         dir,
         evolve,
@@ -419,6 +443,8 @@ exit "$status"
         report,
         submit,
         core_hours: core_seconds / 3600.0,
+        job_names: job_names(experiment),
+        workdir: options.workdir.clone(),
     })
 }
 

@@ -105,16 +105,14 @@ impl ExperimentStatus {
             .filter(|r| r.state != RunState::Finished)
             .map(|r| format!("run {}", r.name))
             .collect();
-        if let Some((path, done)) = &self.trials {
-            if !done {
-                missing.extend(
-                    self.parts
-                        .iter()
-                        .filter(|p| !p.done)
-                        .map(|p| format!("post-evaluation part {}", p.part)),
-                );
-                missing.push(format!("trial table {}", path.display()));
-            }
+        if let Some((path, false)) = &self.trials {
+            missing.extend(
+                self.parts
+                    .iter()
+                    .filter(|p| !p.done)
+                    .map(|p| format!("post-evaluation part {}", p.part)),
+            );
+            missing.push(format!("trial table {}", path.display()));
         }
         if !self.report.1 {
             missing.push(format!("report {}", self.report.0.display()));
@@ -125,9 +123,8 @@ impl ExperimentStatus {
 
 impl fmt::Display for ExperimentStatus {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let count = |wanted: fn(&RunState) -> bool| {
-            self.runs.iter().filter(|r| wanted(&r.state)).count()
-        };
+        let count =
+            |wanted: fn(&RunState) -> bool| self.runs.iter().filter(|r| wanted(&r.state)).count();
         writeln!(
             f,
             "{}: {} evolutionary runs: {} finished, {} partial, {} not started",
@@ -207,7 +204,10 @@ mod tests {
     /// Synthetic fitness for `generations` generations, then a failure.
     struct FailAfter(AtomicU32);
     impl Evaluator for FailAfter {
-        fn evaluate(&self, requests: &[EvaluationRequest<'_>]) -> Result<Vec<f64>, EvaluationError> {
+        fn evaluate(
+            &self,
+            requests: &[EvaluationRequest<'_>],
+        ) -> Result<Vec<f64>, EvaluationError> {
             if self.0.fetch_sub(1, Ordering::Relaxed) == 0 {
                 return Err(EvaluationError::Backend("stopped".into()));
             }
@@ -236,7 +236,11 @@ mod tests {
         write_part(&experiment, part, &records).unwrap();
 
         let status = ExperimentStatus::read(&experiment).unwrap();
-        let states: Vec<_> = status.runs.iter().map(|r| (r.name.as_str(), r.state)).collect();
+        let states: Vec<_> = status
+            .runs
+            .iter()
+            .map(|r| (r.name.as_str(), r.state))
+            .collect();
         assert_eq!(
             states,
             [
@@ -258,8 +262,14 @@ mod tests {
         );
         assert!(!status.complete());
         let text = status.to_string();
-        assert!(text.contains("partial      generalist-s2-run0 (3/4 generations)"), "{text}");
-        assert!(text.contains("1 finished, 1 partial, 1 not started"), "{text}");
+        assert!(
+            text.contains("partial      generalist-s2-run0 (3/4 generations)"),
+            "{text}"
+        );
+        assert!(
+            text.contains("1 finished, 1 partial, 1 not started"),
+            "{text}"
+        );
         assert!(text.contains("done         s2-b4 (4 trials)"), "{text}");
         assert!(text.contains("missing      s2-b2 (4 trials)"), "{text}");
     }

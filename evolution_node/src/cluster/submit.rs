@@ -27,8 +27,8 @@ pub enum SubmitError {
     /// `sbatch` could not be started.
     #[error("cannot start sbatch")]
     Start(#[source] std::io::Error),
-    /// `sbatch` refused the script.
-    #[error("sbatch {script} failed ({status}): {stderr}")]
+    /// `sbatch` refused the script (or `squeue` failed).
+    #[error("{script} failed ({status}): {stderr}")]
     Refused {
         /// The script.
         script: String,
@@ -37,14 +37,24 @@ pub enum SubmitError {
         /// What it said.
         stderr: String,
     },
-    /// `sbatch` did not answer in time.
-    #[error("sbatch {script} did not answer within {} s; is the Slurm controller up?", SBATCH_TIMEOUT.as_secs())]
+    /// `sbatch` or `squeue` did not answer in time.
+    #[error("{script} did not answer within {} s; is the Slurm controller up?", SBATCH_TIMEOUT.as_secs())]
     Timeout {
         /// The script.
         script: String,
     },
+    /// Jobs of an earlier submission of this experiment are still queued or running:
+    /// two tasks must never write one run directory.
+    #[error(
+        "jobs of this experiment are still queued or running here ({}): wait for them or `scancel` them, then submit again",
+        jobs.join(", ")
+    )]
+    AlreadyQueued {
+        /// Their ids.
+        jobs: Vec<String>,
+    },
     /// `sbatch --parsable` printed no job id.
-    #[error("sbatch {script} printed no job id: {stdout:?}")]
+    #[error("{script} printed no job id: {stdout:?}")]
     NoJobId {
         /// The script.
         script: String,
@@ -82,15 +92,59 @@ fn on_path(program: &str) -> bool {
         std::env::split_paths(&paths).any(|dir| {
             let file = dir.join(program);
             file.is_file()
-                && std::fs::metadata(&file)
-                    .is_ok_and(|m| std::os::unix::fs::PermissionsExt::mode(&m.permissions()) & 0o111 != 0)
+                && std::fs::metadata(&file).is_ok_and(|m| {
+                    std::os::unix::fs::PermissionsExt::mode(&m.permissions()) & 0o111 != 0
+                })
         })
+    })
+}
+
+/// Reads `pipe` to its end on a thread.
+fn drain<R: std::io::Read + Send + 'static>(pipe: Option<R>) -> std::thread::JoinHandle<Vec<u8>> {
+    std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        if let Some(mut pipe) = pipe {
+            let _ = pipe.read_to_end(&mut bytes);
+        }
+        bytes
+    })
+}
+
+/// Runs `command` to its end, at most [`SBATCH_TIMEOUT`]; `what` names it in errors.
+fn run_bounded(mut command: Command, what: &str) -> Result<std::process::Output, SubmitError> {
+    let mut child = command
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(SubmitError::Start)?;
+    let deadline = Instant::now() + SBATCH_TIMEOUT;
+    // The pipes are small: read them while waiting, so a talkative child cannot block.
+    let out_reader = drain(child.stdout.take());
+    let err_reader = drain(child.stderr.take());
+    let status = loop {
+        if let Some(status) = child.try_wait().map_err(SubmitError::Start)? {
+            break status;
+        }
+        if Instant::now() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(SubmitError::Timeout {
+                script: what.to_owned(),
+            });
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    Ok(std::process::Output {
+        status,
+        stdout: out_reader.join().unwrap_or_default(),
+        stderr: err_reader.join().unwrap_or_default(),
     })
 }
 
 /// Runs `sbatch --parsable [--dependency=afterok:after] script` and returns the job id.
 fn sbatch(script: &Path, after: Option<&str>) -> Result<String, SubmitError> {
-    let name = script.display().to_string();
+    let name = format!("sbatch {}", script.display());
     let mut command = Command::new("sbatch");
     command.arg("--parsable");
     if let Some(after) = after {
@@ -98,26 +152,8 @@ fn sbatch(script: &Path, after: Option<&str>) -> Result<String, SubmitError> {
             .arg("--kill-on-invalid-dep=yes")
             .arg(format!("--dependency=afterok:{after}"));
     }
-    let mut child = command
-        .arg(script)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .map_err(SubmitError::Start)?;
-    let deadline = Instant::now() + SBATCH_TIMEOUT;
-    loop {
-        if child.try_wait().map_err(SubmitError::Start)?.is_some() {
-            break;
-        }
-        if Instant::now() > deadline {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(SubmitError::Timeout { script: name });
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let output = child.wait_with_output().map_err(SubmitError::Start)?;
+    command.arg(script);
+    let output = run_bounded(command, &name)?;
     let stdout = String::from_utf8_lossy(&output.stdout).trim().to_owned();
     if !output.status.success() {
         return Err(SubmitError::Refused {
@@ -137,6 +173,46 @@ fn sbatch(script: &Path, after: Option<&str>) -> Result<String, SubmitError> {
     Ok(id.to_owned())
 }
 
+/// Fails with [`SubmitError::AlreadyQueued`] if jobs of this user named as `names`
+/// ([`job_names`](super::job_names)) are pending or running in `workdir`: an earlier
+/// submission of the same experiment still under way. Nothing to check (Ok) where
+/// `squeue` is not on the PATH.
+pub fn ensure_not_queued(names: &[String], workdir: &Path) -> Result<(), SubmitError> {
+    if !on_path("squeue") {
+        return Ok(());
+    }
+    let jobs = queued(names, workdir)?;
+    if jobs.is_empty() {
+        Ok(())
+    } else {
+        Err(SubmitError::AlreadyQueued { jobs })
+    }
+}
+
+/// The jobs of this user, pending or running, with one of `names` and working in
+/// `workdir`.
+fn queued(names: &[String], workdir: &Path) -> Result<Vec<String>, SubmitError> {
+    let mut command = Command::new("squeue");
+    command.args(["--noheader", "--me", "--format=%i|%j|%Z"]);
+    let output = run_bounded(command, "squeue")?;
+    if !output.status.success() {
+        return Err(SubmitError::Refused {
+            script: "squeue".to_owned(),
+            status: output.status.to_string(),
+            stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned(),
+        });
+    }
+    Ok(String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|line| {
+            let mut fields = line.splitn(3, '|');
+            let (id, name, dir) = (fields.next()?, fields.next()?, fields.next()?);
+            (names.iter().any(|n| n == name.trim()) && Path::new(dir.trim()) == workdir)
+                .then(|| id.trim().to_owned())
+        })
+        .collect())
+}
+
 /// Submits `scripts`: the evolution array, then the post-evaluation array after it
 /// ends well, then the report after that (`--kill-on-invalid-dep=yes`: a failed
 /// predecessor cancels its followers, so a resubmission starts clean).
@@ -146,6 +222,7 @@ pub fn submit(scripts: &BatchScripts) -> Result<Submitted, SubmitError> {
             submit: scripts.submit.clone(),
         });
     }
+    ensure_not_queued(&scripts.job_names, &scripts.workdir)?;
     let evolve = scripts
         .evolve
         .as_ref()

@@ -31,9 +31,7 @@ pub use seed::trial_seed;
 pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;
-pub use trials::{
-    TrialRecord, evaluate_trials, full_task_scenario, post_evaluate, trace_trial,
-};
+pub use trials::{TrialRecord, evaluate_trials, full_task_scenario, post_evaluate, trace_trial};
 
 #[cfg(test)]
 pub(crate) mod fixtures;

@@ -131,10 +131,9 @@ pub fn parts(experiment: &Experiment) -> Vec<Part> {
     post.team_sizes()
         .iter()
         .flat_map(|&team_size| {
-            post.budgets().iter().map(move |&budget| Part {
-                team_size,
-                budget,
-            })
+            post.budgets()
+                .iter()
+                .map(move |&budget| Part { team_size, budget })
         })
         .collect()
 }
@@ -180,7 +179,11 @@ fn trial_of(record: &TrialRecord) -> Trial {
     }
 }
 
-fn read_part(experiment: &Experiment, part: Part, path: &Path) -> Result<Vec<TrialRecord>, PostEvaluationError> {
+fn read_part(
+    experiment: &Experiment,
+    part: Part,
+    path: &Path,
+) -> Result<Vec<TrialRecord>, PostEvaluationError> {
     if !path.exists() {
         return Err(PartError::Missing {
             part,
@@ -286,7 +289,10 @@ mod tests {
         let (whole, joined) = (tmp.path().join("whole.csv"), tmp.path().join("joined.csv"));
         write_trials(&whole, &expected).unwrap();
         write_trials(&joined, &merged).unwrap();
-        assert_eq!(std::fs::read(whole).unwrap(), std::fs::read(joined).unwrap());
+        assert_eq!(
+            std::fs::read(whole).unwrap(),
+            std::fs::read(joined).unwrap()
+        );
     }
 
     #[test]
@@ -300,7 +306,10 @@ mod tests {
         };
         std::fs::remove_file(part.table(&experiment)).unwrap();
         let error = merge_parts(&experiment).unwrap_err().to_string();
-        assert!(error.contains("part s4-b10") && error.contains("missing"), "{error}");
+        assert!(
+            error.contains("part s4-b10") && error.contains("missing"),
+            "{error}"
+        );
         // Another part's rows under this part's name.
         let other = Part {
             team_size: 2,
