@@ -231,7 +231,8 @@ pub fn evolve(
 /// As [`evolve`], and every run also stops after its current generation once `stop`
 /// is set (e.g. by a signal handler: a cluster's warning before preemption or the
 /// time limit), leaving its directory resumable; those runs end as
-/// [`RunOutcome::Stopped`]. Resumed, they write the bytes of uninterrupted runs.
+/// [`RunOutcome::Stopped`]. Resumed, they write the bytes of uninterrupted runs. A
+/// failing run sets `stop` too (the others stop, and the failure is returned).
 pub fn evolve_until(
     experiment: &Experiment,
     runs: &[EvolutionRun],
