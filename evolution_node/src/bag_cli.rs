@@ -125,12 +125,17 @@ fn seconds(name: &str, value: f64) -> Result<Duration> {
     }
 }
 
-/// Carries out a `bag` command; `Ok(false)` when `resim` found a difference.
-pub fn execute(command: BagCommand) -> Result<bool> {
+/// `bag resim` found a difference (already printed): exit status 1.
+#[derive(Debug, thiserror::Error)]
+#[error("the re-simulation differs from the recording")]
+pub struct Differs;
+
+/// Carries out a `bag` command; [`Differs`] when `resim` found a difference.
+pub fn execute(command: BagCommand) -> Result<()> {
     match command {
         BagCommand::Info { bag } => {
             print!("{}", bags::info(&bag)?);
-            Ok(true)
+            Ok(())
         }
         BagCommand::Play(args) => {
             let options = PlayOptions {
@@ -144,7 +149,7 @@ pub fn execute(command: BagCommand) -> Result<bool> {
             let published =
                 bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
             println!("published {published} messages");
-            Ok(true)
+            Ok(())
         }
         BagCommand::Record(args) => {
             let options = RecordOptions {
@@ -160,7 +165,7 @@ pub fn execute(command: BagCommand) -> Result<bool> {
             };
             let written = bags::record(&options)?;
             println!("{}: {written} messages", args.output.display());
-            Ok(true)
+            Ok(())
         }
         BagCommand::Resim(args) => {
             let options = ResimOptions {
@@ -169,7 +174,10 @@ pub fn execute(command: BagCommand) -> Result<bool> {
             };
             let outcome = bags::resim(&args.bag, &options)?;
             println!("{outcome}");
-            Ok(matches!(outcome, ResimOutcome::Identical { .. }))
+            match outcome {
+                ResimOutcome::Identical { .. } => Ok(()),
+                ResimOutcome::Different(_) => Err(Differs.into()),
+            }
         }
         BagCommand::Render(args) => {
             let mut options = RenderOptions::beside(&args.bag);
@@ -187,7 +195,7 @@ pub fn execute(command: BagCommand) -> Result<bool> {
                 out.frames,
                 out.strip.display()
             );
-            Ok(true)
+            Ok(())
         }
     }
 }

@@ -1,4 +1,5 @@
-//! `evolution_node`: the experiment command line (evolve, run, extract genomes).
+//! `evolution_node`: the experiment command line (evolve, run, extract genomes) and
+//! the `bag` command line.
 
 mod bag_cli;
 mod cli;
@@ -12,8 +13,7 @@ use clap::Parser;
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
     match cli::execute(args) {
-        Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => ExitCode::from(1),
+        Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             if error
                 .downcast_ref::<std::io::Error>()
@@ -22,6 +22,10 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             let mut stderr = std::io::stderr().lock();
+            if error.downcast_ref::<cli::Stopped>().is_some() {
+                let _ = writeln!(stderr, "{error}");
+                return ExitCode::from(cli::Stopped::EXIT_CODE);
+            }
             let _ = writeln!(stderr, "error: {error}");
             for cause in error.chain().skip(1) {
                 let _ = writeln!(stderr, "  caused by: {cause}");

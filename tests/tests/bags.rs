@@ -396,4 +396,5 @@ fn an_evolution_killed_mid_run_leaves_a_complete_log() {
     assert!(report.contains("/evolution/generation"), "{report}");
     assert!(number_after(&report, "messages:") >= 1, "{report}");
     assert!(report.contains("metadata:  experiment, run"), "{report}");
+    assert!(report.contains("software:  foraging "), "{report}");
 }

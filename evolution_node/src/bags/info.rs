@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use msgs::bag::{BagReader, BagScan, Durability, TopicQos};
+use msgs::bag::{BagReader, BagScan, Durability, SOFTWARE_METADATA, TopicQos};
 use sim_node::trial::{TRIAL_METADATA, TrialMetadata};
 
 use super::error::BagToolError;
@@ -138,11 +138,20 @@ impl fmt::Display for BagInfo {
                 writeln!(f, "  written by {}", trial.software_version)?;
             }
             None => {
-                let names: Vec<&str> = scan.metadata.iter().map(|m| m.name.as_str()).collect();
+                let names: Vec<&str> = scan
+                    .metadata
+                    .iter()
+                    .map(|m| m.name.as_str())
+                    .filter(|n| *n != SOFTWARE_METADATA)
+                    .collect();
                 if !names.is_empty() {
                     writeln!(f, "metadata:  {}", names.join(", "))?;
                 }
             }
+        }
+        if let Some(software) = scan.metadata_named(SOFTWARE_METADATA) {
+            let get = |k: &str| software.get(k).map_or("?", String::as_str);
+            writeln!(f, "software:  {} {}", get("name"), get("version"))?;
         }
         Ok(())
     }

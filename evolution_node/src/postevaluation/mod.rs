@@ -7,12 +7,15 @@
 //! - [`post_evaluate`]: runs them all in parallel, deterministically;
 //! - [`write_trials`] / [`read_trials`]: the trial table `trials.csv`;
 //! - [`TrialBags`] and [`trial_bag_path`]: which trials are recorded to MCAP, and where;
+//! - [`Part`]: the post-evaluation split by (S, Ẽ) for separate processes (cluster
+//!   jobs), whose tables [`merge_parts`] joins into the same `trials.csv`;
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
 //!   directories on disk.
 
 mod archive;
 mod disk;
 mod error;
+mod parts;
 mod plan;
 mod recording;
 mod seed;
@@ -24,6 +27,7 @@ mod trials;
 pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
+pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
 pub use plan::{Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
 pub use seed::trial_seed;
@@ -31,7 +35,8 @@ pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;
 pub use trials::{
-    TrialRecord, full_task_scenario, post_evaluate, post_evaluate_recorded, trace_trial,
+    TrialRecord, evaluate_trials, full_task_scenario, post_evaluate, post_evaluate_recorded,
+    trace_trial,
 };
 
 #[cfg(test)]

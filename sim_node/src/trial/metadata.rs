@@ -6,19 +6,21 @@ use std::str::FromStr;
 use controller_node::Behaviour;
 use controller_node::network::GENOME_LENGTH;
 
-use crate::arena::Area;
+use crate::arena::{Area, Floor};
 use crate::episode::Scenario;
+use crate::physics::Engine;
 
 /// Name of the bag's metadata record describing its trial.
 pub const TRIAL_METADATA: &str = "trial";
 
-/// The version of the software that wrote a bag: the workspace's crate version.
+/// The software that wrote a bag, e.g. `foraging 0.1.0 (commit 5052858a1b2c)`
+/// ([`msgs::software`]; the bag's `software` record has it in parts too).
 pub fn software_version() -> String {
-    format!("foraging {}", env!("CARGO_PKG_VERSION"))
+    msgs::software()
 }
 
 /// Keys this module writes itself; a label may not use them.
-const RESERVED: [&str; 13] = [
+const RESERVED: [&str; 15] = [
     "software_version",
     "seed",
     "robots",
@@ -29,6 +31,8 @@ const RESERVED: [&str; 13] = [
     "substeps",
     "tick_seconds",
     "solver_iterations",
+    "engine",
+    "floor",
     "genomes",
     "robot_genomes",
     "roles",
@@ -144,6 +148,15 @@ impl TrialMetadata {
         put("substeps", s.physics.substeps.to_string());
         put("tick_seconds", format!("{:?}", s.physics.tick_seconds));
         put("solver_iterations", s.physics.solver_iterations.to_string());
+        put("engine", engine_name(s.physics.engine).to_owned());
+        put(
+            "floor",
+            match s.floor {
+                Floor::Areas => "areas",
+                Floor::Flat => "flat",
+            }
+            .to_owned(),
+        );
         put("genomes", self.genomes.len().to_string());
         for (k, genes) in self.genomes.iter().enumerate() {
             let text: Vec<String> = genes.iter().map(|g| format!("{g:?}")).collect();
@@ -187,6 +200,16 @@ impl TrialMetadata {
         scenario.physics.tick_seconds = parse("tick_seconds", get("tick_seconds")?, bad)?;
         scenario.physics.solver_iterations =
             parse("solver_iterations", get("solver_iterations")?, bad)?;
+        let engine = get("engine")?;
+        scenario.physics.engine = [Engine::Dynamics2d, Engine::Rapier]
+            .into_iter()
+            .find(|e| engine_name(*e) == engine)
+            .ok_or_else(|| bad("engine", engine))?;
+        scenario.floor = match get("floor")?.as_str() {
+            "areas" => Floor::Areas,
+            "flat" => Floor::Flat,
+            other => return Err(bad("floor", other)),
+        };
         let count: usize = parse("genomes", get("genomes")?, bad)?;
         let mut genomes = Vec::with_capacity(count);
         for k in 0..count {
@@ -237,6 +260,14 @@ impl TrialMetadata {
     }
 }
 
+/// The name of a physics engine in the metadata.
+fn engine_name(engine: Engine) -> &'static str {
+    match engine {
+        Engine::Dynamics2d => "dynamics2d",
+        Engine::Rapier => "rapier",
+    }
+}
+
 fn join(values: &[usize]) -> String {
     let text: Vec<String> = values.iter().map(usize::to_string).collect();
     text.join(",")
@@ -254,6 +285,7 @@ mod tests {
         let mut scenario = Scenario::full_task(4).with_substeps(3);
         scenario.ticks = 42;
         scenario.physics.tick_seconds = 0.125;
+        scenario.physics.engine = Engine::Rapier;
         let metadata = TrialMetadata::new(&scenario, 0xDEAD_BEEF_0123)
             .with_team(&[
                 (&genes_a, Behaviour::Dropper),
