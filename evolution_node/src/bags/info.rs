@@ -111,14 +111,16 @@ impl fmt::Display for BagInfo {
                 writeln!(f, "trial:")?;
                 writeln!(
                     f,
-                    "  scenario: {} robots, {} objects, {} → {}, {} ticks of {} s, {} physics sub-steps",
+                    "  scenario: {} robots, {} objects, {} → {}, {} ticks of {} s, {} physics sub-steps ({:?}, {} solver iterations)",
                     s.robots,
                     s.objects,
                     s.initial_area.name(),
                     s.goal_area.name(),
                     s.ticks,
                     s.physics.tick_seconds,
-                    s.physics.substeps
+                    s.physics.substeps,
+                    s.physics.engine,
+                    s.physics.solver_iterations
                 )?;
                 writeln!(f, "  seed:     {}", trial.seed)?;
                 if trial.genomes.is_empty() {
