@@ -53,7 +53,7 @@ impl Team {
 
 fn genome(name: &str) -> Network {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../docs/reproduction/genomes")
+        .join("../docs/reproduction/first-pass/genomes")
         .join(name);
     Network::new(&GenomeFile::load(&path).unwrap().genome)
 }
