@@ -209,13 +209,13 @@ fn kill_9(child: &mut std::process::Child) {
 fn a_trial_bag_whose_writer_is_killed_mid_trial_is_read_to_its_last_chunk() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("killed.mcap");
-    let genomes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/reproduction/genomes");
+    let genomes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../bags/reference");
     // A trial far too long to end by itself.
     let mut writer = Command::new(binary("foraging-episode"))
         .arg("--dropper")
-        .arg(genomes.join("dropper-s3-run0-g70.json"))
+        .arg(genomes.join("dropper.json"))
         .arg("--collector")
-        .arg(genomes.join("collector-s3-run0-g70.json"))
+        .arg(genomes.join("collector.json"))
         .args(["--robots", "2", "--seconds", "100000", "--bag"])
         .arg(&path)
         .spawn()
