@@ -348,6 +348,39 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
     let again = std::fs::read_to_string(dir.path().join("out/post_evaluation/trials.csv")).unwrap();
     assert_eq!(again, table);
 
+    // `--record failures`: a bag for exactly the trials with C_target = 0.
+    let out = evolution_node(&[
+        "post-evaluate",
+        experiment.to_str().unwrap(),
+        "--record",
+        "failures",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let mut header = Vec::new();
+    for (k, row) in table.lines().enumerate() {
+        let cells: Vec<&str> = row.split(',').collect();
+        if k == 0 {
+            header = cells.iter().map(|c| c.to_string()).collect();
+            continue;
+        }
+        let cell = |name: &str| cells[header.iter().position(|h| h == name).unwrap()];
+        let path = bags.join(format!(
+            "S{}/{}/E{}/run{}-trial{}.mcap",
+            cell("S"),
+            cell("strategy"),
+            cell("budget"),
+            cell("run"),
+            cell("trial")
+        ));
+        assert_eq!(
+            path.is_file(),
+            cell("c_target") == "0",
+            "{}: {row}",
+            path.display()
+        );
+    }
+    std::fs::remove_dir_all(&bags).ok();
+
     // A post-evaluation killed mid-run (trials made long to catch one being
     // written) leaves bags that are whole, or readable up to their last chunk.
     let mut writer = Command::new(binary("evolution_node"))
