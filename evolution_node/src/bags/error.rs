@@ -9,7 +9,7 @@ use sim_node::trial::{MetadataError, TrialError};
 #[derive(Debug, thiserror::Error)]
 pub enum BagToolError {
     /// The file could not be read.
-    #[error("cannot read {}: {source}", path.display())]
+    #[error("cannot read {}", path.display())]
     Read {
         /// The file.
         path: PathBuf,
@@ -17,7 +17,7 @@ pub enum BagToolError {
         source: std::io::Error,
     },
     /// The file is not an MCAP file (or not even its start is readable).
-    #[error("{} is not an MCAP bag: {source}", path.display())]
+    #[error("{} is not an MCAP bag", path.display())]
     NotABag {
         /// The file.
         path: PathBuf,
@@ -31,7 +31,7 @@ pub enum BagToolError {
         path: PathBuf,
     },
     /// The trial metadata is unusable.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: unusable trial metadata", path.display())]
     Metadata {
         /// The file.
         path: PathBuf,
@@ -57,7 +57,7 @@ pub enum BagToolError {
     #[error("re-simulating: {0}")]
     Trial(#[from] TrialError),
     /// A bag could not be written.
-    #[error("writing {}: {source}", path.display())]
+    #[error("cannot write {}", path.display())]
     Write {
         /// The file.
         path: PathBuf,
