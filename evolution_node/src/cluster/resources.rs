@@ -1,10 +1,13 @@
 //! Resource hints for cluster jobs, from the episode CPU times in BENCHMARKS.md
 //! ("Simulator core: episode time", thread CPU time per 60 s episode, one core).
 //!
-//! The measured ms per 60-s episode fit, within 5 %, a cost linear in the robots S
-//! and in the sub-steps per tick k: `2.15·S + (2.57 + 0.42·S)·k` (S = 2, k = 10:
-//! 38.6 ms against 38.3 measured; S = 8, k = 10: 76.5 against 76.3; S = 4, k = 1:
-//! 12.9 against 12.4), scaled by the episode's length. The hints are upper bounds
+//! The measured ms per 60-s episode on the dynamics2d physics (issue 9) fit, within
+//! 12 %, a cost proportional to the robots S and
+//! linear in the sub-steps per tick k: `S·(0.58 + 0.09·k)` (S = 2, k = 10: 2.96 ms
+//! against 2.88 measured; S = 8, k = 10: 11.84 against 11.96; S = 4, k = 1: 2.68
+//! against 2.69), scaled by the episode's length. Evolved genomes cost about the
+//! same as random ones (BENCHMARKS.md, "Physics as ARGoS computes it": 11.35 against
+//! 12.10 ms at S = 8). The hints are upper bounds
 //! of a sort: twice the estimate plus 10 minutes, so that a slower node or a loaded
 //! one still finishes; `--time` overrides them.
 
@@ -32,7 +35,7 @@ pub const DEFAULT_MEMORY: &str = "1G";
 /// sub-steps per tick and `ticks` ticks, on one core.
 pub fn episode_cpu_ms(robots: u32, substeps: u32, ticks: u32) -> f64 {
     let (s, k) = (f64::from(robots), f64::from(substeps));
-    (2.15 * s + (2.57 + 0.42 * s) * k) * f64::from(ticks) / BENCHMARK_TICKS
+    s * (0.58 + 0.09 * k) * f64::from(ticks) / BENCHMARK_TICKS
 }
 
 /// A duration in whole seconds, shown as Slurm's `HH:MM:SS` (hours may exceed 24).
@@ -112,22 +115,30 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_cost_model_matches_the_benchmark_figures_within_five_percent() {
+    fn the_cost_model_matches_the_benchmark_figures_within_twelve_percent() {
         // BENCHMARKS.md, "Episode time" (S, sub-steps, ms per 60 s episode).
         let measured = [
-            (2, 1, 7.57),
-            (2, 10, 38.31),
-            (4, 5, 29.98),
-            (4, 10, 53.12),
-            (6, 2, 22.20),
-            (6, 10, 61.61),
-            (8, 5, 47.93),
-            (8, 10, 76.30),
+            (2, 1, 1.25),
+            (2, 2, 1.36),
+            (2, 5, 1.91),
+            (2, 10, 2.88),
+            (4, 1, 2.69),
+            (4, 2, 3.03),
+            (4, 5, 4.25),
+            (4, 10, 6.63),
+            (6, 1, 4.17),
+            (6, 2, 4.75),
+            (6, 5, 6.10),
+            (6, 10, 8.68),
+            (8, 1, 6.08),
+            (8, 2, 6.71),
+            (8, 5, 8.65),
+            (8, 10, 11.96),
         ];
         for (robots, substeps, ms) in measured {
             let estimate = episode_cpu_ms(robots, substeps, 600);
             assert!(
-                (estimate - ms).abs() / ms < 0.08,
+                (estimate - ms).abs() / ms < 0.12,
                 "S = {robots}, k = {substeps}: {estimate:.1} ms against {ms}"
             );
         }
@@ -145,8 +156,10 @@ mod tests {
             .map(|run| run_cpu_seconds(&experiment, &run))
             .sum::<f64>()
             / 3600.0;
-        // BENCHMARKS.md: ≈ 212–265 core-hours for the paper's evolution.
-        assert!((200.0..280.0).contains(&hours), "{hours:.0} core-hours");
+        // BENCHMARKS.md: ≈ 30 core-hours for the paper's evolution on the dynamics2d
+        // physics (random-genome episode costs; evolved ones measured in the
+        // reproduction run).
+        assert!((25.0..35.0).contains(&hours), "{hours:.1} core-hours");
     }
 
     #[test]
