@@ -3,10 +3,15 @@
 //!
 //! [`network`] turns one tick's 60 sensor readings into wheel speeds; [`genome`]
 //! holds the genes, the [`Behaviour`] they were evolved for, and the versioned
-//! genome file format (documented there and in `docs/GENOME_FORMAT.md`).
+//! genome file format (documented there and in `docs/GENOME_FORMAT.md`);
+//! [`drive`] converts wheel speeds to and from `geometry_msgs/Twist`, and
+//! [`lidar`] folds a real `sensor_msgs/LaserScan` into the 8 LiDAR inputs, so
+//! the controller runs on real robots (`docs/HARDWARE.md`).
 #![deny(missing_docs)]
 
+pub mod drive;
 pub mod genome;
+pub mod lidar;
 pub mod network;
 pub mod node;
 

@@ -1,4 +1,4 @@
-//! `geometry_msgs`: points, orientations, poses and transforms.
+//! `geometry_msgs`: points, orientations, poses, transforms and velocities.
 
 use serde::{Deserialize, Serialize};
 
@@ -98,7 +98,19 @@ pub struct TransformStamped {
     pub transform: Transform,
 }
 
+/// `geometry_msgs/msg/Twist`: a velocity, linear (m/s) and angular (rad/s). On
+/// `cmd_vel` a differential-drive robot reads `linear.x` (forward speed) and
+/// `angular.z` (turn rate, counter-clockwise); the other components are 0.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Default)]
+pub struct Twist {
+    /// Linear velocity, m/s.
+    pub linear: Vector3,
+    /// Angular velocity, rad/s.
+    pub angular: Vector3,
+}
+
 impl_ros_message!(Point => geometry_msgs/Point, deps: []);
+impl_ros_message!(Twist => geometry_msgs/Twist, deps: [geometry_msgs/Vector3]);
 impl_ros_message!(Vector3 => geometry_msgs/Vector3, deps: []);
 impl_ros_message!(Quaternion => geometry_msgs/Quaternion, deps: []);
 impl_ros_message!(Pose => geometry_msgs/Pose, deps: [geometry_msgs/Point, geometry_msgs/Quaternion]);

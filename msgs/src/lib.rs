@@ -14,7 +14,8 @@
 //!
 //! [`RosMessage`] gives each type its ROS name and its `ros2msg` schema;
 //! [`encode_cdr`] / [`decode_cdr`] convert to and from the serialized form stored
-//! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile.
+//! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile;
+//! [`type_hash`] computes each type's RIHS01 hash (REP 2011).
 //!
 //! With the feature `ros2`, every type also implements `ros2_client::Message`,
 //! and [`ros`] holds the plumbing every node shares.
@@ -35,6 +36,7 @@ pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
+pub mod type_hash;
 pub mod visualization_msgs;
 
 pub use cdr::{

@@ -121,12 +121,17 @@ fn summary_lists_topics_qos_and_statistics() {
         let qos = t.offered_qos_profiles.as_deref().unwrap();
         let latched = t.topic == "/arena/markers";
         assert_eq!(
-            qos.contains("durability: transient_local"),
+            qos.contains("durability: 1\n"),
             latched,
             "{}",
             t.topic
         );
     }
+    // Each channel carries its type's RIHS01 hash, as rosbag2 Jazzy writes it.
+    assert_eq!(
+        topics[1].topic_type_hash.as_deref(),
+        Some(msgs::type_hash::type_hash::<Clock>().as_str())
+    );
     assert_eq!(topics[2].type_name, "foraging_msgs/msg/FootBotSensors");
     assert_eq!(topics[2].message_count, 3);
 

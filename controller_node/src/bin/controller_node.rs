@@ -2,15 +2,18 @@
 //!
 //! `controller_node (--genome FILE | --log RUN_DIR/log.mcap --generation G) [--robot I]
 //! [--ros-args -r __ns:=/footbot_<i> ...]` answers each reading on
-//! `<ns>/sensors` with wheel velocities on `<ns>/cmd_wheels`, until SIGINT or
-//! SIGTERM.
+//! `<ns>/sensors` with wheel velocities on `<ns>/cmd_wheels` (and/or a Twist on
+//! `<ns>/cmd_vel` with `--output`), until SIGINT or SIGTERM; `--lidar-from-scan`
+//! takes the LiDAR inputs from a real `<ns>/scan` (docs/HARDWARE.md).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Context as _;
-use clap::Parser;
-use controller_node::node::{self, GenomeSource};
+use clap::{Parser, ValueEnum};
+use controller_node::drive::{DifferentialDrive, FOOT_BOT_WHEEL_DISTANCE};
+use controller_node::lidar::{FOOT_BOT_RADIUS, LidarFolding};
+use controller_node::node::{self, ControlOptions, GenomeSource};
 use msgs::ros::{LogLevel, RosArgs, RosNode, shutdown_signal};
 
 /// Command line of the controller node (flags can also be `-p name:=value`).
@@ -32,6 +35,38 @@ struct Args {
     /// Robot index: the node's namespace is `/footbot_<robot>` unless `-r __ns:=` says otherwise.
     #[arg(long, default_value_t = 0)]
     robot: usize,
+    /// Commands to publish: `wheels` (foraging_msgs/WheelVelocities on
+    /// `cmd_wheels`, the simulator's lockstep), `twist` (geometry_msgs/Twist on
+    /// `cmd_vel`, for robot drivers and the simulator's free-run), or `both`.
+    #[arg(long, value_enum, default_value = "wheels")]
+    output: Output,
+    /// Distance between the robot's wheels, metres, for `cmd_vel`
+    /// (ω = (v_r − v_l) / distance); the foot-bot's is 0.14.
+    #[arg(long, default_value_t = FOOT_BOT_WHEEL_DISTANCE)]
+    wheel_distance: f64,
+    /// Take the 8 LiDAR inputs from sensor_msgs/LaserScan on `scan` (any angle
+    /// range and ray count) instead of the readings' `lidar` field.
+    #[arg(long)]
+    lidar_from_scan: bool,
+    /// With `--lidar-from-scan`: metres from the laser to the robot's surface,
+    /// subtracted from every range (the foot-bot's radius for the simulator's scan).
+    #[arg(long, default_value_t = FOOT_BOT_RADIUS, requires = "lidar_from_scan")]
+    lidar_surface_offset: f64,
+    /// With `--lidar-from-scan`: radians (counter-clockwise) from the laser's
+    /// frame to the robot's, whose 0 is straight ahead.
+    #[arg(long, default_value_t = 0.0, requires = "lidar_from_scan", allow_negative_numbers = true)]
+    lidar_angle_offset: f64,
+}
+
+/// Which commands the node publishes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Output {
+    /// WheelVelocities on `cmd_wheels`.
+    Wheels,
+    /// Twist on `cmd_vel`.
+    Twist,
+    /// Both.
+    Both,
 }
 
 fn main() -> ExitCode {
@@ -52,6 +87,18 @@ fn run() -> anyhow::Result<ExitCode> {
         (None, Some(path), Some(generation)) => GenomeSource::Log { path, generation },
         _ => anyhow::bail!("give --genome FILE, or --log FILE with --generation G"),
     };
+    let options = ControlOptions {
+        wheels: args.output != Output::Twist,
+        twist: args.output != Output::Wheels,
+        drive: DifferentialDrive::new(args.wheel_distance)?,
+        lidar_from_scan: match args.lidar_from_scan {
+            true => Some(LidarFolding::new(
+                args.lidar_surface_offset,
+                args.lidar_angle_offset,
+            )?),
+            false => None,
+        },
+    };
     let network = source.network()?;
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -63,7 +110,7 @@ fn run() -> anyhow::Result<ExitCode> {
     ros_node.log(LogLevel::Info, &format!("running {source:?}"));
     let result = runtime.block_on(async {
         tokio::select! {
-            result = node::run(&mut ros_node, &network) => Some(result),
+            result = node::run(&mut ros_node, &network, &options) => Some(result),
             signal = shutdown_signal() => { signal.ok(); None }
         }
     });

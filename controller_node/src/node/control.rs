@@ -1,10 +1,43 @@
-//! Readings in, wheel velocities out.
+//! Readings in, wheel velocities (and/or a Twist) out.
 
 use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
+use msgs::geometry_msgs::Twist;
+use msgs::ros::ros2_client::{Publisher, Subscription};
 use msgs::ros::{RosError, RosNode, qos};
+use msgs::sensor_msgs::LaserScan;
 use msgs::std_msgs::Header;
 
-use crate::network::{GROUND, INPUTS, LIDAR, LIGHT, Network, PROXIMITY};
+use crate::drive::DifferentialDrive;
+use crate::lidar::LidarFolding;
+use crate::network::{GROUND, INPUTS, LIDAR, LIGHT, Network, PROXIMITY, WheelSpeeds};
+
+/// What the controller publishes, and where its LiDAR inputs come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControlOptions {
+    /// Publish `foraging_msgs/WheelVelocities` on `cmd_wheels` (what the
+    /// simulator's lockstep waits for).
+    pub wheels: bool,
+    /// Publish `geometry_msgs/Twist` on `cmd_vel` (what robot drivers take),
+    /// converted with `drive`.
+    pub twist: bool,
+    /// The robot's drive, for `cmd_vel`.
+    pub drive: DifferentialDrive,
+    /// Take the 8 LiDAR inputs from `sensor_msgs/LaserScan` on `scan`, folded
+    /// thus, instead of from the readings' `lidar` field.
+    pub lidar_from_scan: Option<LidarFolding>,
+}
+
+impl Default for ControlOptions {
+    /// `cmd_wheels` only, LiDAR from the readings: the simulator's protocol.
+    fn default() -> Self {
+        Self {
+            wheels: true,
+            twist: false,
+            drive: DifferentialDrive::FOOT_BOT,
+            lidar_from_scan: None,
+        }
+    }
+}
 
 /// The network's input vector of one reading, in the order of SPEC §6 (and of
 /// the simulator's `SensorReadings::to_inputs`): light, proximity, ground, LiDAR.
@@ -31,20 +64,87 @@ pub fn answer(network: &Network, sensors: &FootBotSensors) -> WheelVelocities {
     }
 }
 
-/// Answers every reading on `sensors` with a command on `cmd_wheels` until the
-/// future is dropped (at shutdown) or DDS fails.
-pub async fn run(node: &mut RosNode, network: &Network) -> Result<(), RosError> {
+/// The reading with its LiDAR inputs replaced by `sectors` (those of the
+/// latest scan), if there are any.
+pub fn with_lidar(mut reading: FootBotSensors, sectors: Option<[f64; 8]>) -> FootBotSensors {
+    if let Some(sectors) = sectors {
+        reading.lidar = sectors;
+    }
+    reading
+}
+
+/// Answers every reading on `sensors` with a command on `cmd_wheels` and/or
+/// `cmd_vel` (see [`ControlOptions`]) until the future is dropped (at
+/// shutdown) or DDS fails.
+pub async fn run(
+    node: &mut RosNode,
+    network: &Network,
+    options: &ControlOptions,
+) -> Result<(), RosError> {
     let control = qos::control();
     let sensors = node.subscription::<FootBotSensors>("sensors", &control)?;
-    let commands = node.publisher::<WheelVelocities>("cmd_wheels", &control)?;
+    let wheels = match options.wheels {
+        true => Some(node.publisher::<WheelVelocities>("cmd_wheels", &control)?),
+        false => None,
+    };
+    let twist = match options.twist {
+        true => Some(node.publisher::<Twist>("cmd_vel", &control)?),
+        false => None,
+    };
+    let scans = match options.lidar_from_scan {
+        Some(folding) => Some((
+            node.subscription::<LaserScan>("scan", &qos::sensor_data())?,
+            folding,
+        )),
+        None => None,
+    };
+    let mut latest_sectors = None;
     loop {
-        let (reading, _) = sensors
-            .async_take()
-            .await
-            .map_err(|e| RosError::Dds(format!("reading sensors: {e:?}")))?;
-        commands
-            .publish(answer(network, &reading))
-            .map_err(|e| RosError::Dds(format!("publishing a command: {e:?}")))?;
+        let reading = tokio::select! {
+            reading = sensors.async_take() => reading
+                .map_err(|e| RosError::Dds(format!("reading sensors: {e:?}")))?
+                .0,
+            scan = next_scan(&scans) => {
+                latest_sectors = Some(scan?);
+                continue;
+            }
+        };
+        let command = answer(network, &with_lidar(reading, latest_sectors));
+        publish(&wheels, || command.clone())?;
+        publish(&twist, || {
+            options.drive.twist(WheelSpeeds {
+                right: command.right,
+                left: command.left,
+            })
+        })?;
+    }
+}
+
+/// The sectors of the next scan, or never without a scan subscription.
+async fn next_scan(
+    scans: &Option<(Subscription<LaserScan>, LidarFolding)>,
+) -> Result<[f64; 8], RosError> {
+    match scans {
+        Some((subscription, folding)) => {
+            let (scan, _) = subscription
+                .async_take()
+                .await
+                .map_err(|e| RosError::Dds(format!("reading a scan: {e:?}")))?;
+            Ok(folding.sectors(&scan))
+        }
+        None => std::future::pending().await,
+    }
+}
+
+fn publish<T: serde::Serialize + std::fmt::Debug>(
+    publisher: &Option<Publisher<T>>,
+    message: impl FnOnce() -> T,
+) -> Result<(), RosError> {
+    match publisher {
+        Some(publisher) => publisher
+            .publish(message())
+            .map_err(|e| RosError::Dds(format!("publishing a command: {e:?}"))),
+        None => Ok(()),
     }
 }
 

@@ -2,14 +2,16 @@
 //!
 //! Subscribes to `sensors` (foraging_msgs/FootBotSensors) in its namespace
 //! (`/footbot_<i>`), answers each reading with `cmd_wheels`
-//! (foraging_msgs/WheelVelocities) stamped with the reading's stamp. It knows
-//! nothing of a simulator: a hardware driver publishing the same sensors and
-//! obeying the same commands runs it unchanged.
+//! (foraging_msgs/WheelVelocities) stamped with the reading's stamp, and/or
+//! with `cmd_vel` (geometry_msgs/Twist); it can take its LiDAR inputs from a
+//! real `scan` (sensor_msgs/LaserScan). It knows nothing of a simulator: a
+//! hardware driver publishing the same sensors and obeying the same commands
+//! runs it unchanged (docs/HARDWARE.md).
 
 mod control;
 mod genome_source;
 
-pub use control::{answer, inputs, run};
+pub use control::{ControlOptions, answer, inputs, run, with_lidar};
 pub use genome_source::{ControllerNodeError, GenomeSource, best_genome_of_generation};
 
 /// Default name of the controller node.

@@ -1,5 +1,5 @@
 //! MCAP recordings of the `ros2` profile: schemas `ros2msg`, messages `cdr`,
-//! channel metadata `offered_qos_profiles`, chunked, with a summary and statistics.
+//! channel metadata `offered_qos_profiles` and `topic_type_hash`, chunked, with a summary and statistics.
 //!
 //! Such a file opens in Foxglove, in `ros2 bag play`/`ros2 bag info` (with
 //! `foraging_msgs` built for our custom types), and in Python's
@@ -25,3 +25,6 @@ pub const SCHEMA_ENCODING: &str = "ros2msg";
 pub const MESSAGE_ENCODING: &str = "cdr";
 /// Channel metadata key under which rosbag2 stores the publishers' QoS (YAML).
 pub const QOS_METADATA_KEY: &str = "offered_qos_profiles";
+/// Channel metadata key under which rosbag2 (Jazzy) stores the topic type's
+/// RIHS01 hash (see [`crate::type_hash`]).
+pub const TYPE_HASH_METADATA_KEY: &str = "topic_type_hash";

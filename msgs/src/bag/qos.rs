@@ -54,26 +54,53 @@ impl TopicQos {
         depth: 1,
     };
 
-    /// The `offered_qos_profiles` value: a YAML list with one profile, in the
-    /// form rosbag2 (Jazzy) writes.
+    /// The `offered_qos_profiles` value: a YAML list with one profile, its
+    /// policies as rmw's enum numbers, the form rosbag2 Humble writes.
+    ///
+    /// Both distributions read this form, and only this one is read by both:
+    /// Humble's `rosbag2_transport` decodes `history`, `reliability`,
+    /// `durability` and `liveliness` with `as<int>()` (text such as
+    /// `reliable` is a "bad conversion"), while Jazzy's `rosbag2_storage`
+    /// first tries `history` as an integer and, if it is one, reads the
+    /// other policies as integers too (metadata version 8), else as text
+    /// (version 9). Durations are `sec`/`nsec` pairs in both.
     pub fn offered_qos_profiles_yaml(&self) -> String {
-        let reliability = match self.reliability {
-            Reliability::Reliable => "reliable",
-            Reliability::BestEffort => "best_effort",
-        };
-        let durability = match self.durability {
-            Durability::Volatile => "volatile",
-            Durability::TransientLocal => "transient_local",
-        };
         format!(
-            "- history: keep_last\n  depth: {depth}\n  reliability: {reliability}\n  \
+            "- history: {history}\n  depth: {depth}\n  reliability: {reliability}\n  \
              durability: {durability}\n  deadline:{inf}\n  lifespan:{inf}\n  \
-             liveliness: automatic\n  liveliness_lease_duration:{inf}\n  \
+             liveliness: {liveliness}\n  liveliness_lease_duration:{inf}\n  \
              avoid_ros_namespace_conventions: false",
+            history = rmw::HISTORY_KEEP_LAST,
             depth = self.depth,
+            reliability = match self.reliability {
+                Reliability::Reliable => rmw::RELIABILITY_RELIABLE,
+                Reliability::BestEffort => rmw::RELIABILITY_BEST_EFFORT,
+            },
+            durability = match self.durability {
+                Durability::Volatile => rmw::DURABILITY_VOLATILE,
+                Durability::TransientLocal => rmw::DURABILITY_TRANSIENT_LOCAL,
+            },
+            liveliness = rmw::LIVELINESS_AUTOMATIC,
             inf = INFINITE_DURATION,
         )
     }
+}
+
+/// The numbers of rmw's QoS policy enums (`rmw/types.h`, the same in Humble and
+/// Jazzy).
+mod rmw {
+    /// `RMW_QOS_POLICY_HISTORY_KEEP_LAST`.
+    pub const HISTORY_KEEP_LAST: u8 = 1;
+    /// `RMW_QOS_POLICY_RELIABILITY_RELIABLE`.
+    pub const RELIABILITY_RELIABLE: u8 = 1;
+    /// `RMW_QOS_POLICY_RELIABILITY_BEST_EFFORT`.
+    pub const RELIABILITY_BEST_EFFORT: u8 = 2;
+    /// `RMW_QOS_POLICY_DURABILITY_TRANSIENT_LOCAL`.
+    pub const DURABILITY_TRANSIENT_LOCAL: u8 = 1;
+    /// `RMW_QOS_POLICY_DURABILITY_VOLATILE`.
+    pub const DURABILITY_VOLATILE: u8 = 2;
+    /// `RMW_QOS_POLICY_LIVELINESS_AUTOMATIC`.
+    pub const LIVELINESS_AUTOMATIC: u8 = 1;
 }
 
 #[cfg(test)]
@@ -81,20 +108,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn latched_yaml_is_rosbag2s() {
-        // Written out by hand from rosbag2's YAML encoding of rclcpp::QoS.
+    fn latched_yaml_is_rosbag2_humbles() {
+        // Written out by hand from rosbag2 Humble's YAML encoding of rclcpp::QoS
+        // (rosbag2_transport/src/rosbag2_transport/qos.cpp, `encode`).
         let expected = "\
-- history: keep_last
+- history: 1
   depth: 1
-  reliability: reliable
-  durability: transient_local
+  reliability: 1
+  durability: 1
   deadline:
     sec: 9223372036
     nsec: 854775807
   lifespan:
     sec: 9223372036
     nsec: 854775807
-  liveliness: automatic
+  liveliness: 1
   liveliness_lease_duration:
     sec: 9223372036
     nsec: 854775807
@@ -103,13 +131,13 @@ mod tests {
     }
 
     #[test]
-    fn best_effort_volatile_spelling() {
+    fn best_effort_volatile_numbers() {
         let yaml = TopicQos {
             reliability: Reliability::BestEffort,
             durability: Durability::Volatile,
             depth: 5,
         }
         .offered_qos_profiles_yaml();
-        assert!(yaml.contains("  depth: 5\n  reliability: best_effort\n  durability: volatile\n"));
+        assert!(yaml.contains("  depth: 5\n  reliability: 2\n  durability: 2\n"));
     }
 }

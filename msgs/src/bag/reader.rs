@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
-use super::{BagError, QOS_METADATA_KEY};
+use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 use crate::{RosMessage, decode_cdr};
 
 /// An MCAP file held in memory.
@@ -30,6 +30,8 @@ pub struct TopicInfo {
     pub message_encoding: String,
     /// The `offered_qos_profiles` YAML, if the channel has it.
     pub offered_qos_profiles: Option<String>,
+    /// The `topic_type_hash` (RIHS01), if the channel has it.
+    pub topic_type_hash: Option<String>,
     /// Messages on the topic, from the statistics (0 if the bag has none).
     pub message_count: u64,
 }
@@ -127,6 +129,7 @@ impl BagReader {
                     schema_encoding: schema.map(|s| s.encoding.clone()).unwrap_or_default(),
                     message_encoding: channel.message_encoding.clone(),
                     offered_qos_profiles: channel.metadata.get(QOS_METADATA_KEY).cloned(),
+                    topic_type_hash: channel.metadata.get(TYPE_HASH_METADATA_KEY).cloned(),
                     message_count: counts.get(&channel.id).copied().unwrap_or(0),
                 }
             })

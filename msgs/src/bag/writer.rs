@@ -7,7 +7,10 @@ use std::path::Path;
 
 use mcap::records::{MessageHeader, Metadata};
 
-use super::{BagError, MESSAGE_ENCODING, PROFILE, QOS_METADATA_KEY, SCHEMA_ENCODING, TopicQos};
+use super::{
+    BagError, MESSAGE_ENCODING, PROFILE, QOS_METADATA_KEY, SCHEMA_ENCODING, TYPE_HASH_METADATA_KEY,
+    TopicQos,
+};
 use crate::{RosMessage, encode_cdr_into};
 
 /// Chunk compression of a bag.
@@ -205,8 +208,13 @@ impl<W: Write + Seek> BagWriter<W> {
                 id
             }
         };
-        let metadata =
-            BTreeMap::from([(QOS_METADATA_KEY.to_owned(), qos.offered_qos_profiles_yaml())]);
+        let metadata = BTreeMap::from([
+            (QOS_METADATA_KEY.to_owned(), qos.offered_qos_profiles_yaml()),
+            (
+                TYPE_HASH_METADATA_KEY.to_owned(),
+                crate::type_hash::type_hash::<T>(),
+            ),
+        ]);
         let id = self
             .mcap
             .add_channel(schema_id, topic, MESSAGE_ENCODING, &metadata)?;

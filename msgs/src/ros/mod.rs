@@ -3,7 +3,8 @@
 //! * [`RosArgs`]: the `--ros-args` section of a command line (parameters,
 //!   name and namespace remapping, log level), split from the program's flags;
 //! * [`RosNode`]: the ros2-client node on the `ROS_DOMAIN_ID` domain, with
-//!   rosout logging and typed topic helpers;
+//!   rosout logging, typed topic helpers and its own spinner (ros2-client's
+//!   would put a second type on `/clock`);
 //! * [`shutdown_signal`]: SIGINT / SIGTERM, so a node drops its participant
 //!   and peers see it leave;
 //! * [`qos`]: the QoS profiles the topics of the stack use.
@@ -32,6 +33,7 @@
 
 mod args;
 mod error;
+mod graph;
 mod node;
 pub mod qos;
 mod shutdown;

@@ -10,6 +10,7 @@ use ros2_client::{
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use super::graph::Matches;
 use super::{LogLevel, RosArgs, RosError};
 use crate::RosMessage;
 
@@ -52,6 +53,7 @@ pub struct RosNode {
     context: Context,
     remap: RosArgs,
     log_level: LogLevel,
+    matches: Matches,
 }
 
 impl RosNode {
@@ -93,22 +95,35 @@ impl RosNode {
             context,
             remap: ros_args.clone(),
             log_level: ros_args.log_level.unwrap_or(LogLevel::Info),
+            matches: Matches::default(),
         })
     }
 
-    /// The background task that keeps the ROS graph up to date (discovery,
-    /// matched counts, parameter services): spawn it on the async runtime. It
-    /// ends when the node is dropped or the runtime shuts down.
+    /// The background task that keeps the node's view of the graph up to date
+    /// (which remote readers and writers match its own, see
+    /// [`RosNode::subscription_count`]): spawn it on the async runtime. It ends
+    /// when the runtime shuts down.
+    ///
+    /// This is not ros2-client's `Spinner`, which would also subscribe to
+    /// `/clock` with a wrong type (see the `graph` module); the node therefore
+    /// offers no parameter services (its parameters come from the command line).
     pub fn spinner(&mut self) -> Result<impl Future<Output = ()> + Send + 'static, RosError> {
-        let spinner = self
-            .node
-            .spinner()
-            .map_err(|e| RosError::Dds(format!("{e:?}")))?;
-        Ok(async move {
-            // The spinner only returns on a DDS failure, and then the node's
-            // own reads and writes report it.
-            let _ = spinner.spin().await;
-        })
+        Ok(self
+            .matches
+            .clone()
+            .follow(self.context.domain_participant()))
+    }
+
+    /// Remote subscriptions matched with `publisher` (needs the
+    /// [`RosNode::spinner`] running).
+    pub fn subscription_count<T: Serialize>(&self, publisher: &Publisher<T>) -> usize {
+        self.matches.readers_of(publisher.guid())
+    }
+
+    /// Remote publishers matched with `subscription` (needs the
+    /// [`RosNode::spinner`] running).
+    pub fn publisher_count<T: 'static>(&self, subscription: &Subscription<T>) -> usize {
+        self.matches.writers_of(subscription.guid())
     }
 
     /// The ros2-client node, for anything not wrapped here.

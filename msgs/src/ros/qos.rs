@@ -27,3 +27,13 @@ pub fn latched() -> QosProfile {
         .durability(Durability::TransientLocal)
         .history(History::KeepLast { depth: 1 })
 }
+
+/// Readings from real sensors (a robot driver's `scan`): best effort, keep the
+/// last sample. A best-effort reader matches both best-effort writers (what
+/// laser drivers use, rclcpp's `SensorDataQoS`) and reliable ones (the
+/// simulator's telemetry).
+pub fn sensor_data() -> QosProfile {
+    QosProfile::publisher_default()
+        .reliability_best_effort()
+        .history(History::KeepLast { depth: 1 })
+}

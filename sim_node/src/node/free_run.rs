@@ -1,13 +1,21 @@
 //! Free-run: ticks at a real-time factor with each robot's latest command, as a
-//! robot's hardware would (zero before its first command).
+//! robot's hardware would (zero before its first command). A command is a
+//! `WheelVelocities` on `cmd_wheels` or a `Twist` on `cmd_vel` (converted with
+//! the foot-bot's wheel distance); when both arrive during one tick, the
+//! `Twist` wins (a teleop operator overrides the controller).
 
 use std::time::Duration;
 
+use controller_node::drive::DifferentialDrive;
+use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
+use msgs::geometry_msgs::Twist;
 use msgs::ros::RosError;
+use msgs::std_msgs::Header;
 use tokio::time::{Instant, MissedTickBehavior};
 
 use super::error::SimNodeError;
+use super::messages::base_link;
 use super::simulation::Simulation;
 use crate::episode::TICK_SECONDS;
 
@@ -22,13 +30,15 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
     ticker.tick().await; // The first tick of an interval completes at once.
     while !sim.episode.is_finished() {
         ticker.tick().await;
-        for (robot, command) in sim.topics.robots.iter().zip(latest.iter_mut()) {
-            while let Some((received, _)) = robot
-                .commands
-                .take()
-                .map_err(|e| SimNodeError::Ros(RosError::Dds(format!("{e:?}"))))?
-            {
+        let stamp = sim.stamp();
+        for (i, (robot, command)) in sim.topics.robots.iter().zip(latest.iter_mut()).enumerate() {
+            while let Some((received, _)) = robot.commands.take().map_err(read_error)? {
                 *command = received;
+            }
+            if let Some(velocity) = &robot.velocity {
+                while let Some((twist, _)) = velocity.take().map_err(read_error)? {
+                    *command = wheel_command(&twist, stamp, i);
+                }
             }
         }
         sim.step(&latest)?;
@@ -37,4 +47,41 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
         }
     }
     Ok(())
+}
+
+/// The foot-bot's wheel command for `twist`, stamped with the tick it is
+/// acted on.
+pub fn wheel_command(twist: &Twist, stamp: Time, robot: usize) -> WheelVelocities {
+    let speeds = DifferentialDrive::FOOT_BOT.wheel_speeds(twist);
+    WheelVelocities {
+        header: Header {
+            stamp,
+            frame_id: base_link(robot),
+        },
+        left: speeds.left,
+        right: speeds.right,
+    }
+}
+
+fn read_error(e: msgs::ros::ros2_client::ReadError) -> SimNodeError {
+    SimNodeError::Ros(RosError::Dds(format!("reading commands: {e:?}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use msgs::geometry_msgs::Vector3;
+
+    #[test]
+    fn a_twist_becomes_the_foot_bots_wheel_speeds() {
+        // 0.2 m/s forward, turning left at 1 rad/s: wheels 0.2 ± 0.07 m/s.
+        let twist = Twist {
+            linear: Vector3 { x: 0.2, y: 0.0, z: 0.0 },
+            angular: Vector3 { x: 0.0, y: 0.0, z: 1.0 },
+        };
+        let command = wheel_command(&twist, Time { sec: 3, nanosec: 0 }, 1);
+        assert!((command.right - 0.27).abs() < 1e-15 && (command.left - 0.13).abs() < 1e-15);
+        assert_eq!(command.header.frame_id, "footbot_1/base_link");
+        assert_eq!(command.header.stamp.sec, 3);
+    }
 }

@@ -243,6 +243,43 @@ mod tests {
     }
 
     #[test]
+    fn the_controllers_folding_of_our_scan_is_the_simulators_lidar() {
+        use crate::episode::Scenario;
+        use controller_node::WheelSpeeds;
+        use controller_node::lidar::{FOOT_BOT_RADIUS, LIDAR_RANGE, LidarFolding};
+        assert_eq!(FOOT_BOT_RADIUS, ROBOT_RADIUS);
+        assert_eq!(LIDAR_RANGE, crate::sensors::LIDAR_RANGE);
+        let mut episode = Episode::new(&Scenario::full_task(4), 3).unwrap();
+        let speeds = [0.2, 0.9, 0.5, 0.0].map(|left| WheelSpeeds { left, right: 0.6 });
+        let mut sectors_seen = 0;
+        for tick in 0..40 {
+            for i in 0..4 {
+                let stamp = msgs::ros::stamp_of_tick(tick, crate::episode::TICKS_PER_SECOND);
+                let published = scan(i, stamp, &episode.lidar_scan(i));
+                // As recorded in a bag and read back.
+                let recorded: LaserScan =
+                    msgs::decode_cdr(&msgs::encode_cdr(&published)).unwrap();
+                let folded = LidarFolding::default().sectors(&recorded);
+                let sensed = episode.sensors(i).lidar;
+                for k in 0..8 {
+                    // The wire's f32 ranges (< 4.1 m, rounded within 2.4e-7 m) move a
+                    // sector value (d / 4) by less than 1e-7.
+                    assert!(
+                        (folded[k] - sensed[k]).abs() < 1e-7,
+                        "tick {tick}, robot {i}, sector {k}: {} vs {}",
+                        folded[k],
+                        sensed[k]
+                    );
+                    sectors_seen += usize::from(sensed[k] > 0.0);
+                }
+            }
+            episode.step(&speeds).unwrap();
+        }
+        // Not a comparison of empty sectors: walls and robots were in range.
+        assert!(sectors_seen > 40 * 4, "{sectors_seen}");
+    }
+
+    #[test]
     fn markers_show_four_areas_four_walls_three_lights() {
         let markers = arena_markers().markers;
         let count = |ns: &str| markers.iter().filter(|m| m.ns == ns).count();

@@ -49,7 +49,13 @@ impl Simulation {
     pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
         let episode = Episode::new(&config.scenario, config.seed)?;
         let mut recorder = Recorder::create(config.bag.as_deref())?;
-        let topics = SimTopics::create(node, config.scenario.robots, &mut recorder)?;
+        let velocity_commands = config.mode == super::config::Mode::FreeRun;
+        let topics = SimTopics::create(
+            node,
+            config.scenario.robots,
+            velocity_commands,
+            &mut recorder,
+        )?;
         topics
             .markers
             .send(&mut recorder, 0, messages::arena_markers())?;

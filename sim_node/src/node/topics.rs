@@ -2,7 +2,7 @@
 
 use msgs::RosMessage;
 use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
-use msgs::geometry_msgs::PoseArray;
+use msgs::geometry_msgs::{PoseArray, Twist};
 use msgs::ros::ros2_client::{Publisher, Subscription};
 use msgs::ros::{RosError, RosNode, qos};
 use msgs::rosgraph_msgs::Clock;
@@ -58,7 +58,7 @@ impl<T: RosMessage + Serialize + Clone + std::fmt::Debug> Outlet<T> {
 
     /// Whether some subscription has matched this publisher.
     pub fn is_matched(&self, node: &RosNode) -> bool {
-        self.publisher.get_subscription_count(node.node()) > 0
+        node.subscription_count(&self.publisher) > 0
     }
 }
 
@@ -72,13 +72,21 @@ pub struct RobotTopics {
     pub commands: Subscription<WheelVelocities>,
     /// Resolved name of `commands`.
     pub commands_name: String,
+    /// `footbot_<i>/cmd_vel` (free-run only): velocity commands of teleop
+    /// tools or of a controller publishing Twist.
+    pub velocity: Option<Subscription<Twist>>,
 }
 
 impl RobotTopics {
     /// Whether the robot's controller is there: subscribed to its sensors and
-    /// publishing its commands.
+    /// publishing its commands, or (free-run) publishing on `cmd_vel`.
     pub fn is_connected(&self, node: &RosNode) -> bool {
-        self.sensors.is_matched(node) && self.commands.get_publisher_count(node.node()) > 0
+        let wheels = self.sensors.is_matched(node) && node.publisher_count(&self.commands) > 0;
+        let velocity = self
+            .velocity
+            .as_ref()
+            .is_some_and(|v| node.publisher_count(v) > 0);
+        wheels || velocity
     }
 }
 
@@ -99,11 +107,13 @@ pub struct SimTopics {
 }
 
 impl SimTopics {
-    /// Creates the topics of `robots` foot-bots in the node's namespace, and
-    /// declares the latched ones in the recording.
+    /// Creates the topics of `robots` foot-bots in the node's namespace (with
+    /// `cmd_vel` subscriptions if `velocity_commands`), and declares the
+    /// latched ones in the recording.
     pub fn create(
         node: &mut RosNode,
         robots: usize,
+        velocity_commands: bool,
         recorder: &mut Recorder,
     ) -> Result<SimTopics, SimNodeError> {
         let control = qos::control();
@@ -119,6 +129,10 @@ impl SimTopics {
                 scan: Outlet::new(node, &format!("{robot}/scan"), &telemetry)?,
                 commands: node.subscription::<WheelVelocities>(&commands_topic, &control)?,
                 commands_name: resolve(node, &commands_topic),
+                velocity: match velocity_commands {
+                    true => Some(node.subscription::<Twist>(&format!("{robot}/cmd_vel"), &control)?),
+                    false => None,
+                },
             });
         }
         Ok(SimTopics {
