@@ -27,7 +27,10 @@ def foraging_types(msgs_dir):
             assert len(sections) == len(names), path
             for name, text in zip(names, sections, strict=True):
                 typename = f'foraging_msgs/{kind}/{path.stem}_{name}'
-                types.update(get_types_from_msg(text, typename))
+                # rosbags files a non-msg name under `.../srv/msg/...`: one type
+                # per section, registered under its real name.
+                (definition,) = get_types_from_msg(text, typename).values()
+                types[typename] = definition
     return types
 
 

@@ -61,6 +61,7 @@ fn every_type_hash_equals_rosbags() {
         .arg(root.join("msgs"))
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .expect("running type_hashes.py");
     child
@@ -71,6 +72,7 @@ fn every_type_hash_equals_rosbags() {
         .unwrap();
     let output = child.wait_with_output().unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(output.status.success(), "{stdout}");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stdout}{stderr}");
     assert!(stdout.contains(&format!("ok: {} hashes", lines.len())), "{stdout}");
 }
