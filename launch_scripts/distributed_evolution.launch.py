@@ -1,0 +1,78 @@
+"""Distributed evolution: sim_node workers and the evolution node on one experiment.
+
+The launch twin of distributed_evolution.sh; works with the `launch` of ROS 2
+Humble and Jazzy alike (OnProcessExit -> Shutdown rather than the Jazzy-only XML
+`on_exit="shutdown"`):
+
+    ros2 launch launch_scripts/distributed_evolution.launch.py experiment:=experiments/small.toml workers:=2
+
+Executables as in trial.launch.py: colcon's install when ament indexes the
+packages, else PATH. Workers on other machines join by running `sim_node
+--worker --name NAME` on the same ROS_DOMAIN_ID. When evolution ends, the launch
+shuts down, stopping the workers.
+"""
+
+import shutil
+
+from launch import LaunchDescription
+from launch.actions import (
+    DeclareLaunchArgument,
+    EmitEvent,
+    ExecuteProcess,
+    OpaqueFunction,
+    RegisterEventHandler,
+)
+from launch.event_handlers import OnProcessExit
+from launch.events import Shutdown
+from launch.substitutions import LaunchConfiguration
+
+
+def executable(package):
+    """The package's executable: colcon's install if ament indexes it, else PATH's."""
+    try:
+        from ament_index_python.packages import PackageNotFoundError, get_package_prefix
+
+        try:
+            return f'{get_package_prefix(package)}/lib/{package}/{package}'
+        except (PackageNotFoundError, OSError):  # OSError: AMENT_PREFIX_PATH unset
+            pass
+    except ImportError:
+        pass
+    return shutil.which(package) or package
+
+
+def processes(context):
+    """The workers and the evolution node, from the launch arguments."""
+    arg = lambda name: LaunchConfiguration(name).perform(context)  # noqa: E731
+    workers = int(arg('workers'))
+    if workers < 1:
+        raise ValueError(f'workers must be at least 1, got {workers}')
+    pool = [
+        ExecuteProcess(
+            name=f'sim_worker_{i}',
+            cmd=[executable('sim_node'), '--worker', '--name', f'sim_worker_{i}',
+                 '--threads', arg('threads')],
+            output='screen',
+        )
+        for i in range(workers)
+    ]
+    evolution = ExecuteProcess(
+        name='evolution_node',
+        cmd=[executable('evolution_node'), 'evolve', arg('experiment'), '--workers', 'dds'],
+        output='screen',
+    )
+    shutdown = RegisterEventHandler(OnProcessExit(
+        target_action=evolution,
+        on_exit=[EmitEvent(event=Shutdown(reason='evolution is over'))],
+    ))
+    return [*pool, evolution, shutdown]
+
+
+def generate_launch_description():
+    """Arguments, then the processes (see the module docstring)."""
+    return LaunchDescription([
+        DeclareLaunchArgument('experiment', description='experiment file (TOML)'),
+        DeclareLaunchArgument('workers', default_value='2', description='sim_node workers'),
+        DeclareLaunchArgument('threads', default_value='1', description='episode threads per worker'),
+        OpaqueFunction(function=processes),
+    ])
