@@ -95,7 +95,11 @@ mod tests {
         let drive = DifferentialDrive::new(0.5).unwrap();
         // Turning on the spot at 1 rad/s: wheels at ±0.25 m/s.
         let twist = Twist {
-            angular: Vector3 { x: 0.0, y: 0.0, z: 1.0 },
+            angular: Vector3 {
+                x: 0.0,
+                y: 0.0,
+                z: 1.0,
+            },
             ..Twist::default()
         };
         assert_eq!(

@@ -192,8 +192,14 @@ mod tests {
         let sectors = LidarFolding::new(0.0, 0.0).unwrap().sectors(&s);
         assert_eq!(sectors, [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
         // Beyond the 4 m range: nothing either; an empty scan too.
-        assert_eq!(LidarFolding::default().sectors(&scan(0.0, 0.1, 10, 9.0)), [0.0; 8]);
-        assert_eq!(LidarFolding::default().sectors(&LaserScan::default()), [0.0; 8]);
+        assert_eq!(
+            LidarFolding::default().sectors(&scan(0.0, 0.1, 10, 9.0)),
+            [0.0; 8]
+        );
+        assert_eq!(
+            LidarFolding::default().sectors(&LaserScan::default()),
+            [0.0; 8]
+        );
     }
 
     #[test]

@@ -200,7 +200,10 @@ fn parse_fields(type_name: &str, text: &str) -> Result<Vec<Field>, TypeHashError
         if rest.contains('=') {
             continue; // a constant
         }
-        let name = rest.split_whitespace().next().ok_or_else(|| malformed(raw))?;
+        let name = rest
+            .split_whitespace()
+            .next()
+            .ok_or_else(|| malformed(raw))?;
         fields.push(parse_type(type_text, package, name).ok_or_else(|| malformed(raw))?);
     }
     if fields.is_empty() {
@@ -325,7 +328,10 @@ mod tests {
             \"string_capacity\": 0, \"nested_type_name\": \"\"}}, {\"name\": \"nanosec\", \
             \"type\": {\"type_id\": 7, \"capacity\": 0, \"string_capacity\": 0, \
             \"nested_type_name\": \"\"}}]}, \"referenced_type_descriptions\": []}";
-        assert_eq!(hashed_json(Time::TYPE_NAME, Time::SCHEMA).unwrap(), expected);
+        assert_eq!(
+            hashed_json(Time::TYPE_NAME, Time::SCHEMA).unwrap(),
+            expected
+        );
     }
 
     #[test]
@@ -343,7 +349,10 @@ mod tests {
              \"nested_type_name\": \"\"}}]}]}"
         ));
         let hash = type_hash::<Header>();
-        assert!(hash.starts_with(RIHS01_PREFIX) && hash.len() == 7 + 64, "{hash}");
+        assert!(
+            hash.starts_with(RIHS01_PREFIX) && hash.len() == 7 + 64,
+            "{hash}"
+        );
     }
 
     #[test]
@@ -353,12 +362,16 @@ mod tests {
                       ================================================================================\n\
                       MSG: geometry_msgs/Point\nfloat64 x\n";
         let json = hashed_json("x_msgs/msg/T", schema).unwrap();
-        assert!(json.contains("{\"name\": \"light\", \"type\": {\"type_id\": 59, \"capacity\": 24,"));
+        assert!(
+            json.contains("{\"name\": \"light\", \"type\": {\"type_id\": 59, \"capacity\": 24,")
+        );
         // Bounded string (21) in a bounded sequence (+96), 3 of at most 8 characters.
         assert!(json.contains(
             "{\"name\": \"tags\", \"type\": {\"type_id\": 117, \"capacity\": 3, \"string_capacity\": 8,"
         ));
-        assert!(json.contains("{\"name\": \"flags\", \"type\": {\"type_id\": 159, \"capacity\": 0,"));
+        assert!(
+            json.contains("{\"name\": \"flags\", \"type\": {\"type_id\": 159, \"capacity\": 0,")
+        );
         assert!(json.contains("\"nested_type_name\": \"geometry_msgs/msg/Point\""));
         // Constants are left out.
         assert!(!json.contains("RED"));
@@ -377,14 +390,24 @@ mod tests {
     #[test]
     fn an_empty_type_gets_the_placeholder_member() {
         let json = hashed_json("x_msgs/msg/Empty", "# nothing\n").unwrap();
-        assert!(json.contains("\"name\": \"structure_needs_at_least_one_member\", \"type\": {\"type_id\": 3,"));
+        assert!(json.contains(
+            "\"name\": \"structure_needs_at_least_one_member\", \"type\": {\"type_id\": 3,"
+        ));
     }
 
     #[test]
     fn malformed_lines_are_errors() {
-        for schema in ["float64\n", "float64[x] a\n", "string<=[2] a\n", "float64[3 a\n"] {
+        for schema in [
+            "float64\n",
+            "float64[x] a\n",
+            "string<=[2] a\n",
+            "float64[3 a\n",
+        ] {
             assert!(
-                matches!(rihs01("x/msg/T", schema), Err(TypeHashError::Malformed { .. })),
+                matches!(
+                    rihs01("x/msg/T", schema),
+                    Err(TypeHashError::Malformed { .. })
+                ),
                 "{schema:?}"
             );
         }

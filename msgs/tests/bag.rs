@@ -120,12 +120,7 @@ fn summary_lists_topics_qos_and_statistics() {
         );
         let qos = t.offered_qos_profiles.as_deref().unwrap();
         let latched = t.topic == "/arena/markers";
-        assert_eq!(
-            qos.contains("durability: 1\n"),
-            latched,
-            "{}",
-            t.topic
-        );
+        assert_eq!(qos.contains("durability: 1\n"), latched, "{}", t.topic);
     }
     // Each channel carries its type's RIHS01 hash, as rosbag2 Jazzy writes it.
     assert_eq!(

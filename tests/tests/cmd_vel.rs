@@ -78,8 +78,7 @@ fn a_teleop_twist_drives_a_simulated_foot_bot() {
     let teleop = {
         let stop = Arc::clone(&stop);
         std::thread::spawn(move || {
-            let mut node =
-                RosNode::on_domain(DOMAIN, "teleop", "/", &RosArgs::default()).unwrap();
+            let mut node = RosNode::on_domain(DOMAIN, "teleop", "/", &RosArgs::default()).unwrap();
             let publisher = node
                 .publisher::<Twist>("/footbot_0/cmd_vel", &qos::control())
                 .unwrap();
@@ -137,6 +136,9 @@ fn a_controller_publishing_twist_with_lidar_from_scan_drives_a_foot_bot() {
     // The network's speeds are sigmoids, never 0: every tick after the first
     // command is driven through cmd_vel.
     let commands = commands(trace.to_str().unwrap());
-    let driven = commands.iter().filter(|&&(l, r)| l > 0.0 && r > 0.0).count();
+    let driven = commands
+        .iter()
+        .filter(|&&(l, r)| l > 0.0 && r > 0.0)
+        .count();
     assert!(driven > 10, "{commands:?}");
 }

@@ -11,8 +11,7 @@ use std::time::{Duration, Instant};
 use controller_node::Behaviour;
 use integration_tests::{Node, binary, dds_allowed, genome_file};
 use msgs::ros::ros2_client::dds::rustdds::{
-    DomainParticipant, DomainParticipantStatusEvent, EndpointDescription, RTPSEntity,
-    StatusEvented,
+    DomainParticipant, DomainParticipantStatusEvent, EndpointDescription, RTPSEntity, StatusEvented,
 };
 
 const DOMAIN: u16 = 53;
@@ -71,7 +70,14 @@ fn every_topic_has_one_type_and_clock_is_rosgraph_msgs_clock() {
     // distributed evolution: every node binary of the stack.
     let _sim = Node::start(
         &binary("sim_node"),
-        &["--robots", "1", "--mode", "free-run", "--discovery-timeout", "60"],
+        &[
+            "--robots",
+            "1",
+            "--mode",
+            "free-run",
+            "--discovery-timeout",
+            "60",
+        ],
         DOMAIN,
     );
     let _controller = Node::start(

@@ -74,5 +74,8 @@ fn every_type_hash_equals_rosbags() {
     let stdout = String::from_utf8_lossy(&output.stdout);
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{stdout}{stderr}");
-    assert!(stdout.contains(&format!("ok: {} hashes", lines.len())), "{stdout}");
+    assert!(
+        stdout.contains(&format!("ok: {} hashes", lines.len())),
+        "{stdout}"
+    );
 }

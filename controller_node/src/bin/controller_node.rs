@@ -54,7 +54,12 @@ struct Args {
     lidar_surface_offset: f64,
     /// With `--lidar-from-scan`: radians (counter-clockwise) from the laser's
     /// frame to the robot's, whose 0 is straight ahead.
-    #[arg(long, default_value_t = 0.0, requires = "lidar_from_scan", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        requires = "lidar_from_scan",
+        allow_negative_numbers = true
+    )]
     lidar_angle_offset: f64,
 }
 

@@ -35,12 +35,18 @@ pub struct Matches {
 impl Matches {
     /// Remote readers matched with the local writer `writer`.
     pub fn readers_of(&self, writer: GUID) -> usize {
-        self.lock().writers_to_readers.get(&writer).map_or(0, BTreeSet::len)
+        self.lock()
+            .writers_to_readers
+            .get(&writer)
+            .map_or(0, BTreeSet::len)
     }
 
     /// Remote writers matched with the local reader `reader`.
     pub fn writers_of(&self, reader: GUID) -> usize {
-        self.lock().readers_to_writers.get(&reader).map_or(0, BTreeSet::len)
+        self.lock()
+            .readers_to_writers
+            .get(&reader)
+            .map_or(0, BTreeSet::len)
     }
 
     /// Applies one status event of the participant.
@@ -135,7 +141,10 @@ mod tests {
             local_reader: reader,
             remote_writer: remote_b,
         });
-        assert_eq!((matches.readers_of(writer), matches.writers_of(reader)), (2, 1));
+        assert_eq!(
+            (matches.readers_of(writer), matches.writers_of(reader)),
+            (2, 1)
+        );
         assert_eq!(matches.readers_of(reader), 0);
         matches.apply(&DomainParticipantStatusEvent::ReaderLost {
             guid: remote_a,
@@ -146,6 +155,9 @@ mod tests {
             id: remote_b.prefix,
             reason: LostReason::Disposed,
         });
-        assert_eq!((matches.readers_of(writer), matches.writers_of(reader)), (0, 0));
+        assert_eq!(
+            (matches.readers_of(writer), matches.writers_of(reader)),
+            (0, 0)
+        );
     }
 }

@@ -15,8 +15,9 @@ pub enum Mode {
     /// Each tick waits for every robot's command stamped with that tick's time:
     /// the result equals the in-process episode's, bit for bit.
     Lockstep,
-    /// Ticks at `real_time_factor` × real time with each robot's latest command,
-    /// as a robot's hardware would.
+    /// Ticks at `real_time_factor` × real time with each robot's latest command
+    /// (WheelVelocities on cmd_wheels, or a Twist on cmd_vel from teleop or a
+    /// controller), as a robot's hardware would.
     FreeRun,
 }
 

@@ -76,8 +76,16 @@ mod tests {
     fn a_twist_becomes_the_foot_bots_wheel_speeds() {
         // 0.2 m/s forward, turning left at 1 rad/s: wheels 0.2 ± 0.07 m/s.
         let twist = Twist {
-            linear: Vector3 { x: 0.2, y: 0.0, z: 0.0 },
-            angular: Vector3 { x: 0.0, y: 0.0, z: 1.0 },
+            linear: Vector3 {
+                x: 0.2,
+                y: 0.0,
+                z: 0.0,
+            },
+            angular: Vector3 {
+                x: 0.0,
+                y: 0.0,
+                z: 1.0,
+            },
         };
         let command = wheel_command(&twist, Time { sec: 3, nanosec: 0 }, 1);
         assert!((command.right - 0.27).abs() < 1e-15 && (command.left - 0.13).abs() < 1e-15);

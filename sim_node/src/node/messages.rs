@@ -257,8 +257,7 @@ mod tests {
                 let stamp = msgs::ros::stamp_of_tick(tick, crate::episode::TICKS_PER_SECOND);
                 let published = scan(i, stamp, &episode.lidar_scan(i));
                 // As recorded in a bag and read back.
-                let recorded: LaserScan =
-                    msgs::decode_cdr(&msgs::encode_cdr(&published)).unwrap();
+                let recorded: LaserScan = msgs::decode_cdr(&msgs::encode_cdr(&published)).unwrap();
                 let folded = LidarFolding::default().sectors(&recorded);
                 let sensed = episode.sensors(i).lidar;
                 for k in 0..8 {

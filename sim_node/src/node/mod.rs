@@ -6,7 +6,8 @@
 //! (sensor_msgs/LaserScan), `tf` (arena → `footbot_<i>/base_link`), `objects`
 //! (geometry_msgs/PoseArray), `arena/markers` (visualization_msgs/MarkerArray,
 //! transient local) and `episode/status` (foraging_msgs/EpisodeStatus).
-//! Takes `footbot_<i>/cmd_wheels` (foraging_msgs/WheelVelocities).
+//! Takes `footbot_<i>/cmd_wheels` (foraging_msgs/WheelVelocities) and, in
+//! free-run, `footbot_<i>/cmd_vel` (geometry_msgs/Twist, e.g. from teleop).
 //!
 //! Before tick 0 it waits (bounded) for every robot's controller. Then, in
 //! [`Mode::Lockstep`], each tick waits for every robot's command stamped with

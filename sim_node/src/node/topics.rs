@@ -130,7 +130,9 @@ impl SimTopics {
                 commands: node.subscription::<WheelVelocities>(&commands_topic, &control)?,
                 commands_name: resolve(node, &commands_topic),
                 velocity: match velocity_commands {
-                    true => Some(node.subscription::<Twist>(&format!("{robot}/cmd_vel"), &control)?),
+                    true => {
+                        Some(node.subscription::<Twist>(&format!("{robot}/cmd_vel"), &control)?)
+                    }
                     false => None,
                 },
             });
