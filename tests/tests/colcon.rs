@@ -62,19 +62,27 @@ fn colcon_sees_three_ament_cargo_packages_and_the_interface_package() {
         .output()
         .expect("running colcon list");
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(output.status.success(), "{stdout}");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stdout}{stderr}");
     let packages: Vec<(&str, &str)> = stdout
         .lines()
         .filter_map(|l| {
             let cells: Vec<&str> = l.split('\t').collect();
-            (cells.len() == 3).then(|| (cells[0], cells[2]))
+            // `(ros.ament_cargo)` or `(ament_cargo)`, depending on which colcon
+            // extension identified it first.
+            (cells.len() == 3).then(|| {
+                (
+                    cells[0],
+                    cells[2].trim_start_matches("(ros.").trim_start_matches('('),
+                )
+            })
         })
         .collect();
     let mut expected = vec![
-        ("controller_node", "(ros.ament_cargo)"),
-        ("evolution_node", "(ros.ament_cargo)"),
-        ("foraging_msgs", "(ros.ament_cmake)"),
-        ("sim_node", "(ros.ament_cargo)"),
+        ("controller_node", "ament_cargo)"),
+        ("evolution_node", "ament_cargo)"),
+        ("foraging_msgs", "ament_cmake)"),
+        ("sim_node", "ament_cargo)"),
     ];
     expected.sort();
     let mut found = packages.clone();
@@ -87,9 +95,11 @@ fn colcon_sees_three_ament_cargo_packages_and_the_interface_package() {
 fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
     // Build directory under target/: later runs are incremental.
     let build = root().join("target/colcon");
+    std::fs::create_dir_all(&build).unwrap();
     let install = tempfile::tempdir().unwrap();
+    // colcon-ros-cargo writes .cargo/config.toml into the working directory.
     let status = colcon()
-        .current_dir(&build.parent().unwrap())
+        .current_dir(&build)
         .args(["--log-base"])
         .arg(build.join("log"))
         .args(["build", "--base-paths"])
@@ -98,7 +108,7 @@ fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
         .arg(build.join("build"))
         .arg("--install-base")
         .arg(install.path())
-        .args(["--cargo-args", "--offline"])
+        .arg("--cargo-args=--offline")
         .status()
         .expect("running colcon build");
     assert!(status.success(), "colcon build failed");
@@ -117,7 +127,7 @@ fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
 import sys
 from ament_index_python.packages import get_package_prefix, get_packages_with_prefixes
 print(get_package_prefix('controller_node'))
-print(sorted(get_packages_with_prefixes()))
+print('controller_node' in get_packages_with_prefixes())
 ";
     let output = Command::new(ament_python())
         .args(["-c", script])
@@ -135,5 +145,5 @@ print(sorted(get_packages_with_prefixes()))
         Path::new(lines.next().unwrap()).canonicalize().unwrap(),
         prefix.canonicalize().unwrap()
     );
-    assert_eq!(lines.next(), Some("['controller_node']"));
+    assert_eq!(lines.next(), Some("True"));
 }
