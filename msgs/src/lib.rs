@@ -17,6 +17,9 @@
 //! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile;
 //! [`type_hash`] computes each type's RIHS01 hash (REP 2011).
 //!
+//! [`version`] is the one place the software's version string comes from: every
+//! binary's `--version` and every artefact the stack writes record it.
+//!
 //! With the feature `ros2`, every type also implements `ros2_client::Message`,
 //! and [`ros`] holds the plumbing every node shares.
 #![deny(missing_docs)]
@@ -37,9 +40,11 @@ pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
 pub mod type_hash;
+pub mod version;
 pub mod visualization_msgs;
 
 pub use cdr::{
     CDR_BE_HEADER, CDR_LE_HEADER, CdrError, decode_cdr, encode_cdr, encode_cdr_into, try_encode_cdr,
 };
 pub use message::{RosMessage, SCHEMA_SEPARATOR};
+pub use version::{SOFTWARE_VERSION, software, software_version};
