@@ -57,7 +57,7 @@ macro_rules! publishers {
 
             fn matched(&self, node: &RosNode) -> bool {
                 match self {
-                    $(AnyPublisher::$variant(p) => p.get_subscription_count(node.node()) > 0,)*
+                    $(AnyPublisher::$variant(p) => node.subscription_count(p) > 0,)*
                 }
             }
         }

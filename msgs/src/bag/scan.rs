@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use mcap::read::Options;
 
 use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo};
-use super::{BagError, QOS_METADATA_KEY};
+use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 
 /// A bag read from its first byte to its last readable record.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -90,6 +90,7 @@ impl BagReader {
                         .unwrap_or_default(),
                     message_encoding: channel.message_encoding.clone(),
                     offered_qos_profiles: channel.metadata.get(QOS_METADATA_KEY).cloned(),
+                    topic_type_hash: channel.metadata.get(TYPE_HASH_METADATA_KEY).cloned(),
                     message_count: 0,
                 });
             entry.message_count += 1;

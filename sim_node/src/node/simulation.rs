@@ -48,7 +48,8 @@ impl Simulation {
     /// markers).
     pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
         let episode = Episode::new(&config.scenario, config.seed)?;
-        let topics = SimTopics::create(node, config.scenario.robots)?;
+        let velocity_commands = config.mode == super::config::Mode::FreeRun;
+        let topics = SimTopics::create(node, config.scenario.robots, velocity_commands)?;
         let metadata = TrialMetadata::new(&config.scenario, config.seed).label(
             "recorded_by",
             "sim_node (over DDS; the controllers' genomes are not known to it)",
