@@ -51,11 +51,16 @@ impl Team {
     }
 }
 
-fn genome(name: &str) -> Network {
+/// A committed genome: `pass` is `first-pass` (evolved on the first pass's rapier
+/// physics) or `.` (the second pass, on dynamics2d).
+fn genome(pass: &str, name: &str) -> Network {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../docs/reproduction/first-pass/genomes")
+        .join("../docs/reproduction")
+        .join(pass)
+        .join("genomes")
         .join(name);
-    Network::new(&GenomeFile::load(&path).unwrap().genome)
+    let file = GenomeFile::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    Network::new(&file.genome)
 }
 
 fn teams(physics: PhysicsParams) -> Vec<Team> {
@@ -75,16 +80,29 @@ fn teams(physics: PhysicsParams) -> Vec<Team> {
             networks: vec![genomes::pseudo_random_network(0, 1.0)],
         },
         Team {
-            label: "evolved generalist S = 8",
+            label: "first pass's generalist S = 8",
             scenario: with(Scenario::full_task(8)),
-            networks: vec![genome("generalist-s8-run0-g140.json")],
+            networks: vec![genome("first-pass", "generalist-s8-run0-g140.json")],
         },
         Team {
-            label: "evolved specialists S = 8",
+            label: "first pass's specialists S = 8",
             scenario: with(Scenario::full_task(8)),
             networks: vec![
-                genome("dropper-s4-run0-g70.json"),
-                genome("collector-s4-run0-g70.json"),
+                genome("first-pass", "dropper-s4-run0-g70.json"),
+                genome("first-pass", "collector-s4-run0-g70.json"),
+            ],
+        },
+        Team {
+            label: "second pass's generalist S = 8",
+            scenario: with(Scenario::full_task(8)),
+            networks: vec![genome(".", "generalist-s8-run0-g140.json")],
+        },
+        Team {
+            label: "second pass's specialists S = 8",
+            scenario: with(Scenario::full_task(8)),
+            networks: vec![
+                genome(".", "dropper-s4-run0-g70.json"),
+                genome(".", "collector-s4-run0-g70.json"),
             ],
         },
     ]
