@@ -31,19 +31,19 @@ episode_seconds = 10
 substeps_per_tick = 5
 
 [behaviours.generalist]
-team_sizes = [2]
+team_sizes = [8]
 generations = 4
 
 [behaviours.dropper]
-team_sizes = [1]
+team_sizes = [4]
 generations = 2
 
 [behaviours.collector]
-team_sizes = [1]
+team_sizes = [4]
 generations = 2
 
 [post_evaluation]
-team_sizes = [2]
+team_sizes = [8]
 trials = 2
 budgets = [2, 4]
 "#;
