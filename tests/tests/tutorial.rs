@@ -168,7 +168,7 @@ fn every_command_of_the_tutorial_runs() {
         assert!(file(made).is_file(), "the tutorial did not make {made}");
     }
     let config =
-        std::fs::read_to_string(file("bags/small/evolution/generalist-s2-run0/config.toml"))
+        std::fs::read_to_string(file("bags/small/evolution/generalist-s8-run0/config.toml"))
             .unwrap();
     assert!(config.starts_with(&format!(
         "# Resolved experiment, written by {}\n",
