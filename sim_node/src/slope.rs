@@ -4,6 +4,19 @@
 use crate::arena::Area;
 use crate::body::Pose;
 
+/// Where an object that slides off the slope into the cache comes to rest: a reading
+/// the paper leaves open (issue 10 measures it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SlideRest {
+    /// Where the floor friction stops it, within ~1 cm of the slope's foot, at the
+    /// cache's top edge **[SPEC §2 decision: the slide ends where the slope does]**.
+    #[default]
+    Edge,
+    /// At a uniformly random free spot of the cache, as the collectors' objects start
+    /// in their own task (it stays where it slid if no spot is free).
+    Cache,
+}
+
 /// Wheel-speed factor on the slope when heading uphill (+y), paper: 0.2.
 pub const UPHILL_SPEED_FACTOR: f64 = 0.2;
 /// Wheel-speed factor on the slope when heading downhill (−y), paper: 1.5.

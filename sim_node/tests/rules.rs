@@ -7,6 +7,7 @@ use controller_node::{Behaviour, WheelSpeeds};
 use sim_node::arena::Area;
 use sim_node::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use sim_node::episode::{Episode, Layout, Scenario};
+use sim_node::slope::SlideRest;
 
 const STILL: WheelSpeeds = WheelSpeeds {
     left: 0.0,
@@ -250,4 +251,30 @@ fn a_robot_pushes_an_object_readily_and_shoves_a_standing_robot_on() {
         (vb - 0.5).abs() < 0.02 && (vc - 0.5).abs() < 0.02,
         "B {vb}, C {vc} m/s"
     );
+}
+
+#[test]
+fn with_slide_rest_cache_an_object_that_slides_into_the_cache_rests_at_a_random_spot_of_it() {
+    // The object of the test above, with the other reading of where a slid object
+    // stops: on crossing from the slope into the cache it is moved to a random free
+    // spot of the cache, not left at the slope's foot (y just below 2).
+    let robot = Pose {
+        x: 1.8,
+        y: 5.8,
+        heading: 0.0,
+    };
+    let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
+    scenario.objects = 1;
+    scenario.slide_rest = SlideRest::Cache;
+    let layout = Layout {
+        robots: vec![robot],
+        objects: vec![Point { x: 1.0, y: 4.0 }],
+    };
+    let mut episode = Episode::with_layout(&scenario, 1, &layout).unwrap();
+    let delivered = run(&mut episode, 70, &[STILL]);
+    let rest = episode.object(0).unwrap();
+    assert_eq!(delivered, 0);
+    assert_eq!(Area::at(rest.y), Area::Cache);
+    assert!(rest.y < 1.95, "left at the slope's foot: y = {}", rest.y);
+    assert!((rest.x - 1.0).abs() > 1e-6, "not moved: x = {}", rest.x);
 }

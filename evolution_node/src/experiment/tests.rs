@@ -114,8 +114,8 @@ fn small_preset_validates_and_is_small() {
         .evolution_runs()
         .map(|r| r.generations * small.ea().population)
         .sum();
-    // 2 runs × 24 individuals × (30 + 16 + 16) generations.
-    assert_eq!(episodes, 2 * 24 * 62);
+    // 2 runs × 48 individuals × (30 + 15 + 15) generations.
+    assert_eq!(episodes, 2 * 48 * 60);
     assert!(small.post_evaluation().is_some());
 }
 

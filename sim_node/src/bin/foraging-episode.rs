@@ -19,6 +19,7 @@ use sim_node::episode::{
 };
 use sim_node::physics::{Engine, PhysicsParams};
 use sim_node::scene::Scene;
+use sim_node::slope::SlideRest;
 
 /// The scenario an episode runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -38,6 +39,15 @@ enum EngineArg {
     Dynamics2d,
     /// The first pass's rapier2d world, kept for comparison.
     Rapier,
+}
+
+/// Where an object that slid off the slope comes to rest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum SlideRestArg {
+    /// Where floor friction stops it, at the cache's top edge (the default reading).
+    Edge,
+    /// At a uniformly random free spot of the cache.
+    Cache,
 }
 
 /// Trace file layout.
@@ -87,6 +97,9 @@ struct Args {
     /// Physics engine.
     #[arg(long, value_enum, default_value_t = EngineArg::Dynamics2d)]
     engine: EngineArg,
+    /// Where an object that slid off the slope comes to rest.
+    #[arg(long, value_enum, default_value_t = SlideRestArg::Edge)]
+    slide_rest: SlideRestArg,
     /// Episode length in seconds.
     #[arg(long, default_value_t = 60)]
     seconds: u32,
@@ -215,6 +228,10 @@ fn run(args: Args) -> Result<()> {
     let mut scenario = Scenario::for_behaviour(behaviour, robots);
     scenario.physics = args.physics();
     scenario.ticks = args.seconds * TICKS_PER_SECOND;
+    scenario.slide_rest = match args.slide_rest {
+        SlideRestArg::Edge => SlideRest::Edge,
+        SlideRestArg::Cache => SlideRest::Cache,
+    };
     let controllers: Vec<&Network> = (0..robots)
         .map(|i| &networks[(i * networks.len()) / robots.max(1)])
         .collect();

@@ -7,6 +7,7 @@ use thiserror::Error;
 use crate::arena::{Area, Floor};
 use crate::body::OBJECT_COUNT;
 use crate::physics::PhysicsParams;
+use crate::slope::SlideRest;
 
 /// Control ticks per second (SPEC §5: 10).
 pub const TICKS_PER_SECOND: u32 = 10;
@@ -47,6 +48,8 @@ pub struct Scenario {
     pub ticks: u32,
     /// The paper's areas with the slope's rules and deliveries, or a flat floor.
     pub floor: Floor,
+    /// Where an object that slid off the slope comes to rest.
+    pub slide_rest: SlideRest,
     /// How the physics is stepped.
     pub physics: PhysicsParams,
 }
@@ -76,6 +79,7 @@ impl Scenario {
             objects: OBJECT_COUNT,
             ticks: EPISODE_SECONDS * TICKS_PER_SECOND,
             floor: Floor::Areas,
+            slide_rest: SlideRest::Edge,
             physics: PhysicsParams::default(),
         }
     }

@@ -13,6 +13,7 @@ use crate::locomotion::drive_target;
 use crate::physics::ArenaPhysics;
 use crate::placement::{Disc, Region, random_free_spot};
 use crate::sensors::{LIDAR_RAYS, Scene, SensorReadings, sense};
+use crate::slope::SlideRest;
 
 /// Why an episode could not start or go on.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -172,6 +173,8 @@ pub struct Episode {
     readings: Vec<SensorReadings>,
     /// Scratch space for placement, reused every tick.
     occupied: Vec<Disc>,
+    /// Which objects were on the slope after the last tick (for [`SlideRest::Cache`]).
+    on_slope: Vec<bool>,
 }
 
 impl Episode {
@@ -222,7 +225,9 @@ impl Episode {
             object_centres: Vec::with_capacity(scenario.objects),
             readings: vec![SensorReadings::default(); scenario.robots],
             occupied: Vec::with_capacity(scenario.robots + scenario.objects),
+            on_slope: vec![false; scenario.objects],
         };
+        episode.note_objects_on_slope();
         episode.read_robot_poses();
         episode.observe();
         Ok(episode)
@@ -313,7 +318,14 @@ impl Episode {
         self.tick += 1;
         self.read_robot_poses();
         let delivered = match self.scenario.floor {
-            Floor::Areas => self.deliver_and_respawn(),
+            Floor::Areas => {
+                if self.scenario.slide_rest == SlideRest::Cache {
+                    self.rest_slid_objects_in_the_cache();
+                }
+                let delivered = self.deliver_and_respawn();
+                self.note_objects_on_slope();
+                delivered
+            }
             Floor::Flat => 0,
         };
         self.deliveries += delivered;
@@ -351,6 +363,32 @@ impl Episode {
             }
         }
         delivered
+    }
+
+    /// Moves every object that has just slid from the slope into the cache to a
+    /// uniformly random free spot of the cache ([`SlideRest::Cache`]).
+    fn rest_slid_objects_in_the_cache(&mut self) {
+        let region = Region::area(Area::Cache, OBJECT_RADIUS);
+        for object in 0..self.physics.object_count() {
+            if !self.on_slope[object]
+                || !self.physics.object_is_active(object)
+                || Area::at(self.physics.object_position(object).y) != Area::Cache
+            {
+                continue;
+            }
+            self.collect_occupied();
+            if let Some(at) = random_free_spot(&mut self.rng, region, OBJECT_RADIUS, &self.occupied)
+            {
+                self.physics.place_object(object, at);
+            }
+        }
+    }
+
+    fn note_objects_on_slope(&mut self) {
+        for object in 0..self.physics.object_count() {
+            self.on_slope[object] = self.physics.object_is_active(object)
+                && Area::at(self.physics.object_position(object).y) == Area::Slope;
+        }
     }
 
     fn collect_occupied(&mut self) {
