@@ -21,6 +21,7 @@ pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> Evo
         substeps: simulation.substeps_per_tick,
         ticks: simulation.episode_ticks(),
         ticks_per_second: simulation.ticks_per_second,
+        slide_rest: simulation.slide_rest,
     }
 }
 
@@ -104,6 +105,11 @@ pub enum EvaluatorSetupError {
     /// The DDS workers could not be reached.
     #[error("cannot evaluate over DDS")]
     Distributed(#[from] crate::distributed::DistributedError),
+    /// The experiment asks for something the DDS batch message cannot carry.
+    #[error(
+        "simulation.slide_rest = \"{0}\" is not supported with --workers dds (the batch message carries no such field): use --workers in-process"
+    )]
+    NotOverDds(&'static str),
 }
 
 /// The evaluator of the run `identity` of `experiment` on `workers`: the one place
@@ -118,6 +124,9 @@ pub fn evaluator_for(
             experiment.simulation(),
             identity,
         ))?)),
+        Workers::Dds if !experiment.simulation().slide_rest.is_edge() => {
+            Err(EvaluatorSetupError::NotOverDds("cache"))
+        }
         Workers::Dds => Ok(Box::new(crate::distributed::dds_evaluator(
             experiment, identity,
         )?)),
@@ -145,6 +154,7 @@ mod tests {
             substeps_per_tick: 2,
             episode_seconds: 3,
             ticks_per_second: 10,
+            ..Simulation::default()
         }
     }
 
@@ -229,5 +239,20 @@ mod tests {
         assert_eq!("dds".parse::<Workers>(), Ok(Workers::Dds));
         assert_eq!("in-process".parse::<Workers>(), Ok(Workers::InProcess));
         assert!("grid".parse::<Workers>().is_err());
+    }
+
+    #[test]
+    fn dds_workers_are_refused_for_a_reading_the_batch_cannot_carry() {
+        let experiment = Experiment::from_toml_str(
+            "name = \"x\"\nseed = 1\noutput_dir = \"/tmp/x\"\nruns = 1\n[simulation]\nslide_rest = \"cache\"\n\
+             [behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n",
+            &[],
+        )
+        .unwrap();
+        let error = evaluator_for(Workers::Dds, &experiment, &identity(Behaviour::Dropper, 1))
+            .err()
+            .expect("refused before any DDS participant starts");
+        assert!(matches!(error, EvaluatorSetupError::NotOverDds("cache")));
+        assert!(error.to_string().contains("--workers in-process"));
     }
 }

@@ -6,7 +6,10 @@ use crate::body::Pose;
 
 /// Where an object that slides off the slope into the cache comes to rest: a reading
 /// the paper leaves open (issue 10 measures it).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum SlideRest {
     /// Where the floor friction stops it, within ~1 cm of the slope's foot, at the
     /// cache's top edge **[SPEC §2 decision: the slide ends where the slope does]**.
@@ -15,6 +18,13 @@ pub enum SlideRest {
     /// At a uniformly random free spot of the cache, as the collectors' objects start
     /// in their own task (it stays where it slid if no spot is free).
     Cache,
+}
+
+impl SlideRest {
+    /// Whether this is the default reading ([`SlideRest::Edge`]).
+    pub fn is_edge(&self) -> bool {
+        *self == SlideRest::Edge
+    }
 }
 
 /// Wheel-speed factor on the slope when heading uphill (+y), paper: 0.2.

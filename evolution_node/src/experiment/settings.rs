@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use controller_node::Behaviour;
 use serde::{Deserialize, Serialize};
+use sim_node::slope::SlideRest;
 use toml::Table;
 
 use super::error::ExperimentError;
@@ -38,6 +39,12 @@ pub struct Simulation {
     pub episode_seconds: u32,
     /// Control ticks per second.
     pub ticks_per_second: u32,
+    /// Where an object that slid off the slope comes to rest: "edge" (the default, where
+    /// floor friction stops it) or "cache" (a random free spot of the cache;
+    /// docs/MODEL.md §3). Written to a run's config only when not the default, so the
+    /// configs of earlier runs stay byte-identical.
+    #[serde(skip_serializing_if = "SlideRest::is_edge")]
+    pub slide_rest: SlideRest,
 }
 
 impl Default for Simulation {
@@ -46,6 +53,7 @@ impl Default for Simulation {
             substeps_per_tick: SUBSTEPS_PER_TICK,
             episode_seconds: EPISODE_SECONDS,
             ticks_per_second: TICKS_PER_SECOND,
+            slide_rest: SlideRest::Edge,
         }
     }
 }

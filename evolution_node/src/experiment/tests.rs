@@ -375,3 +375,19 @@ fn a_missing_file_names_its_path() {
     let error = Experiment::load(Path::new("/nonexistent/x.toml"), &[]).unwrap_err();
     assert!(error.to_string().contains("/nonexistent/x.toml"), "{error}");
 }
+
+#[test]
+fn slide_rest_is_read_set_validated_and_written_only_when_not_the_default() {
+    use sim_node::slope::SlideRest;
+    let default = load(&[]).unwrap();
+    assert_eq!(default.simulation().slide_rest, SlideRest::Edge);
+    assert!(!default.to_toml_string().unwrap().contains("slide_rest"));
+    let cache = load(&["simulation.slide_rest=\"cache\""]).unwrap();
+    assert_eq!(cache.simulation().slide_rest, SlideRest::Cache);
+    let written = cache.to_toml_string().unwrap();
+    assert!(written.contains("slide_rest = \"cache\""), "{written}");
+    let again = Experiment::from_toml_str(&written, &[]).unwrap();
+    assert_eq!(again.simulation().slide_rest, SlideRest::Cache);
+    let bad = load(&["simulation.slide_rest=\"somewhere\""]).unwrap_err();
+    assert!(bad.to_string().contains("slide_rest"), "{bad}");
+}

@@ -66,6 +66,7 @@ pub fn full_task_scenario(experiment: &Experiment, team_size: u32) -> Scenario {
         Scenario::full_task(team_size as usize).with_substeps(simulation.substeps_per_tick);
     scenario.ticks = simulation.episode_ticks();
     scenario.physics.tick_seconds = 1.0 / f64::from(simulation.ticks_per_second);
+    scenario.slide_rest = simulation.slide_rest;
     scenario
 }
 
