@@ -21,6 +21,7 @@ use sim_node::episode::{
 };
 use sim_node::physics::{Engine, PhysicsParams};
 use sim_node::scene::Scene;
+use sim_node::slope::SlideRest;
 use sim_node::trial::{TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// The scenario an episode runs.
@@ -41,6 +42,15 @@ enum EngineArg {
     Dynamics2d,
     /// The first pass's rapier2d world, kept for comparison.
     Rapier,
+}
+
+/// Where an object that slid off the slope comes to rest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum SlideRestArg {
+    /// Where floor friction stops it, at the cache's top edge (the default reading).
+    Edge,
+    /// At a uniformly random free spot of the cache.
+    Cache,
 }
 
 /// Trace file layout.
@@ -90,6 +100,9 @@ struct Args {
     /// Physics engine.
     #[arg(long, value_enum, default_value_t = EngineArg::Dynamics2d)]
     engine: EngineArg,
+    /// Where an object that slid off the slope comes to rest.
+    #[arg(long, value_enum, default_value_t = SlideRestArg::Edge)]
+    slide_rest: SlideRestArg,
     /// Episode length in seconds.
     #[arg(long, default_value_t = 60)]
     seconds: u32,
@@ -243,6 +256,10 @@ fn run(args: Args) -> Result<()> {
     let mut scenario = Scenario::for_behaviour(behaviour, robots);
     scenario.physics = args.physics();
     scenario.ticks = args.seconds * TICKS_PER_SECOND;
+    scenario.slide_rest = match args.slide_rest {
+        SlideRestArg::Edge => SlideRest::Edge,
+        SlideRestArg::Cache => SlideRest::Cache,
+    };
     let member = |i: usize| (i * networks.len()) / robots.max(1);
     let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();
     let recorded = if let Some(path) = &args.bag {

@@ -9,6 +9,7 @@ use controller_node::network::GENOME_LENGTH;
 use crate::arena::{Area, Floor};
 use crate::episode::Scenario;
 use crate::physics::Engine;
+use crate::slope::SlideRest;
 
 /// Name of the bag's metadata record describing its trial.
 pub const TRIAL_METADATA: &str = "trial";
@@ -20,7 +21,7 @@ pub fn software_version() -> String {
 }
 
 /// Keys this module writes itself; a label may not use them.
-const RESERVED: [&str; 15] = [
+const RESERVED: [&str; 16] = [
     "software_version",
     "seed",
     "robots",
@@ -33,6 +34,7 @@ const RESERVED: [&str; 15] = [
     "solver_iterations",
     "engine",
     "floor",
+    "slide_rest",
     "genomes",
     "robot_genomes",
     "roles",
@@ -150,6 +152,14 @@ impl TrialMetadata {
         put("solver_iterations", s.physics.solver_iterations.to_string());
         put("engine", engine_name(s.physics.engine).to_owned());
         put(
+            "slide_rest",
+            match s.slide_rest {
+                SlideRest::Edge => "edge",
+                SlideRest::Cache => "cache",
+            }
+            .to_owned(),
+        );
+        put(
             "floor",
             match s.floor {
                 Floor::Areas => "areas",
@@ -205,6 +215,12 @@ impl TrialMetadata {
             .into_iter()
             .find(|e| engine_name(*e) == engine)
             .ok_or_else(|| bad("engine", engine))?;
+        // Bags written before slide_rest existed simulated the default.
+        scenario.slide_rest = match entries.get("slide_rest").map(String::as_str) {
+            None | Some("edge") => SlideRest::Edge,
+            Some("cache") => SlideRest::Cache,
+            Some(other) => return Err(bad("slide_rest", other)),
+        };
         scenario.floor = match get("floor")?.as_str() {
             "areas" => Floor::Areas,
             "flat" => Floor::Flat,
@@ -286,6 +302,7 @@ mod tests {
         scenario.ticks = 42;
         scenario.physics.tick_seconds = 0.125;
         scenario.physics.engine = Engine::Rapier;
+        scenario.slide_rest = SlideRest::Cache;
         let metadata = TrialMetadata::new(&scenario, 0xDEAD_BEEF_0123)
             .with_team(&[
                 (&genes_a, Behaviour::Dropper),
