@@ -19,21 +19,9 @@ use sim_node::arena::Floor;
 use sim_node::episode::{FreezeTime, Scenario, freeze_time, run_episode, run_episode_traced};
 use sim_node::physics::{Engine, PhysicsParams};
 
-fn thread_cpu_seconds() -> f64 {
-    let mut now = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes one timespec to the pointer it is given.
-    let status = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut now) };
-    assert_eq!(status, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
-    now.tv_sec as f64 + now.tv_nsec as f64 * 1e-9
-}
-
-fn median(mut xs: Vec<f64>) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs[xs.len() / 2]
-}
+#[path = "../tests/support/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::{median, thread_cpu_seconds};
 
 /// A team: one network per robot.
 struct Team {
