@@ -17,7 +17,7 @@ mod genomes;
 use controller_node::{GenomeFile, Network};
 use sim_node::arena::Floor;
 use sim_node::episode::{FreezeTime, Scenario, freeze_time, run_episode, run_episode_traced};
-use sim_node::physics::{Engine, PhysicsParams};
+use sim_node::physics::PhysicsParams;
 
 #[path = "../tests/support/cpu_time.rs"]
 mod cpu_time;
@@ -231,5 +231,4 @@ fn main() {
             .collect();
         println!("| {label} | {} | {} |", p.substeps, cells.join(" | "));
     }
-    let _ = Engine::Dynamics2d;
 }
