@@ -8,7 +8,7 @@ use std::time::Duration;
 use msgs::bag::{Durability, Reliability, TopicQos};
 use msgs::ros::ros2_client::qos::{Durability as DdsDurability, History};
 use msgs::ros::ros2_client::{Publisher, QosProfile};
-use msgs::ros::{RosArgs, RosNode, shutdown_signal};
+use msgs::ros::{RosNode, shutdown_signal};
 use tokio::time::Instant;
 
 use super::decode::AnyMessage;
@@ -130,20 +130,7 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
             )));
         }
     }
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .map_err(|e| BagToolError::Dds(format!("starting the async runtime: {e}")))?;
-    let ros = RosArgs::default();
-    let mut node = match options.domain {
-        Some(d) => RosNode::on_domain(d, "bag_play", "/", &ros),
-        None => RosNode::new("bag_play", "/", &ros),
-    }
-    .map_err(|e| BagToolError::Dds(e.to_string()))?;
-    runtime.spawn(
-        node.spinner()
-            .map_err(|e| BagToolError::Dds(e.to_string()))?,
-    );
+    let (runtime, mut node) = super::start_node("bag_play", options.domain)?;
     let mut publishers = std::collections::BTreeMap::new();
     for (topic, _, message) in &messages {
         if !publishers.contains_key(topic) {

@@ -8,7 +8,7 @@ use msgs::bag::{BagOptions, BagWriter, TopicQos};
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::EpisodeStatus;
 use msgs::ros::ros2_client::Subscription;
-use msgs::ros::{RosArgs, RosNode, shutdown_signal};
+use msgs::ros::{RosNode, shutdown_signal};
 use sim_node::trial::TopicNames;
 use tokio::time::Instant;
 
@@ -153,20 +153,7 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     } else {
         options.topics.clone()
     };
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .map_err(|e| BagToolError::Dds(format!("starting the async runtime: {e}")))?;
-    let ros = RosArgs::default();
-    let mut node = match options.domain {
-        Some(d) => RosNode::on_domain(d, "bag_record", "/", &ros),
-        None => RosNode::new("bag_record", "/", &ros),
-    }
-    .map_err(|e| BagToolError::Dds(e.to_string()))?;
-    runtime.spawn(
-        node.spinner()
-            .map_err(|e| BagToolError::Dds(e.to_string()))?,
-    );
+    let (runtime, mut node) = super::start_node("bag_record", options.domain)?;
     let write_error = |source| BagToolError::Write {
         path: options.output.clone(),
         source,
