@@ -318,14 +318,13 @@ impl Episode {
         self.tick += 1;
         self.read_robot_poses();
         let delivered = match self.scenario.floor {
-            Floor::Areas => {
-                if self.scenario.slide_rest == SlideRest::Cache {
-                    self.rest_slid_objects_in_the_cache();
-                }
+            Floor::Areas if self.scenario.slide_rest == SlideRest::Cache => {
+                self.rest_slid_objects_in_the_cache();
                 let delivered = self.deliver_and_respawn();
                 self.note_objects_on_slope();
                 delivered
             }
+            Floor::Areas => self.deliver_and_respawn(),
             Floor::Flat => 0,
         };
         self.deliveries += delivered;
