@@ -58,13 +58,16 @@ const _: () = assert!(OUTPUT_BIASES.end == GENOME_LENGTH);
 /// Wheel speed, in m/s, that an output of 1 commands (SPEC §6: "each times 1 m/s").
 pub const MAX_WHEEL_SPEED: f64 = 1.0;
 
-/// The logistic sigmoid `1 / (1 + e^(−x))`, with std's deterministic `f64::exp`.
+/// The logistic sigmoid `1 / (1 + e^(−x))`, with the `libm` crate's `exp`: the same
+/// bits on every platform, where std's `f64::exp` calls the platform's libm (glibc
+/// 2.36's `exp` differs from `libm::exp` in the last bit for ≈ 10 % of arguments in
+/// [−60, 60]; BENCHMARKS.md, "Determinism across builds").
 ///
 /// Mathematically in (0, 1); in `f64` it rounds to exactly 0 below x ≈ −745 and to
 /// exactly 1 above x ≈ 36.7. It never returns NaN for a non-NaN `x`.
 #[inline]
 pub fn sigmoid(x: f64) -> f64 {
-    1.0 / (1.0 + (-x).exp())
+    1.0 / (1.0 + libm::exp(-x))
 }
 
 /// The wheel speeds a controller commands, in m/s, each in [0, [`MAX_WHEEL_SPEED`]].

@@ -49,7 +49,7 @@ impl Default for Quaternion {
 impl Quaternion {
     /// The rotation by `yaw` radians about +z (heading in the plane).
     pub fn from_yaw(yaw: f64) -> Self {
-        let (s, c) = (yaw / 2.0).sin_cos();
+        let (s, c) = (libm::sin(yaw / 2.0), libm::cos(yaw / 2.0));
         Self {
             x: 0.0,
             y: 0.0,

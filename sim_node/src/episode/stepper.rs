@@ -134,7 +134,9 @@ impl Layout {
                 )));
             }
             for b in &discs[i + 1..] {
-                if (a.centre.x - b.centre.x).hypot(a.centre.y - b.centre.y) < a.radius + b.radius {
+                if libm::hypot(a.centre.x - b.centre.x, a.centre.y - b.centre.y)
+                    < a.radius + b.radius
+                {
                     return Err(EpisodeError::BadLayout(format!(
                         "bodies at {:?} and {:?} overlap",
                         a.centre, b.centre

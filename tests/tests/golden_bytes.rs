@@ -1,0 +1,143 @@
+//! Byte identity across commits: a tiny experiment (tests/golden/tiny.toml, every
+//! behaviour, post-evaluation with bags), a genome file extracted from it and an
+//! episode trace driven by it are hashed and compared with tests/golden/bytes.sha256.
+//!
+//! A refactor must leave every digest alone; a change that means to alter outputs
+//! re-blesses them with `FORAGING_BLESS=1 cargo test -p integration_tests --test
+//! golden_bytes` and says in its commit which bytes changed and why. The software
+//! version string (crate version and commit) is written into logs, bags and reports;
+//! it is replaced by a fixed token before hashing, so the digests do not move with
+//! every commit. Raster figures are left out: their text is drawn with the machine's
+//! fonts.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use integration_tests::binary;
+use sha2::{Digest, Sha256};
+
+fn golden_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("golden")
+}
+
+fn run(name: &str, args: &[&str], dir: &Path) {
+    let output = Command::new(binary(name))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap_or_else(|e| panic!("running {name}: {e}"));
+    assert!(
+        output.status.success(),
+        "{name} {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// Every file under `dir` but raster figures, by path relative to `dir`.
+fn files(dir: &Path, root: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            files(&path, root, out);
+        } else if path.extension().is_none_or(|e| e != "png") {
+            out.push(path.strip_prefix(root).unwrap().to_path_buf());
+        }
+    }
+}
+
+/// `bytes` with every occurrence of `needle` replaced by `token`.
+fn replaced(bytes: &[u8], needle: &[u8], token: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i..].starts_with(needle) {
+            out.extend_from_slice(token);
+            i += needle.len();
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    out
+}
+
+fn digests(root: &Path) -> BTreeMap<String, String> {
+    let mut paths = Vec::new();
+    files(root, root, &mut paths);
+    paths
+        .into_iter()
+        .map(|path| {
+            let bytes = std::fs::read(root.join(&path)).unwrap();
+            let bytes = replaced(
+                &bytes,
+                msgs::SOFTWARE_VERSION.as_bytes(),
+                b"SOFTWARE_VERSION",
+            );
+            let digest: String = Sha256::digest(&bytes)
+                .iter()
+                .map(|b| format!("{b:02x}"))
+                .collect();
+            (path.to_string_lossy().replace('\\', "/"), digest)
+        })
+        .collect()
+}
+
+#[test]
+fn a_tiny_experiment_its_genome_and_a_trace_keep_their_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let work = dir.path();
+    std::fs::copy(golden_dir().join("tiny.toml"), work.join("tiny.toml")).unwrap();
+    run("evolution_node", &["run", "tiny.toml"], work);
+    let out = work.join("out");
+    run(
+        "evolution_node",
+        &[
+            "extract-genome",
+            "--best-of-run",
+            "-o",
+            "out/generalist.genome",
+            "out/evolution/generalist-s2-run0",
+        ],
+        work,
+    );
+    run(
+        "foraging-episode",
+        &[
+            "--genome",
+            "out/generalist.genome",
+            "--robots",
+            "4",
+            "--seed",
+            "3",
+            "--trace",
+            "out/trace.csv",
+        ],
+        work,
+    );
+
+    let found = digests(&out);
+    let listing: String = found
+        .iter()
+        .map(|(path, digest)| format!("{digest}  {path}\n"))
+        .collect();
+    let golden = golden_dir().join("bytes.sha256");
+    if std::env::var_os("FORAGING_BLESS").is_some() {
+        std::fs::write(&golden, &listing).unwrap();
+        return;
+    }
+    let expected = std::fs::read_to_string(&golden)
+        .unwrap_or_else(|e| panic!("{}: {e} (bless with FORAGING_BLESS=1)", golden.display()));
+    let differing: Vec<&str> = expected
+        .lines()
+        .chain(listing.lines())
+        .filter(|line| {
+            !(expected.lines().any(|l| l == *line) && listing.lines().any(|l| l == *line))
+        })
+        .collect();
+    assert!(
+        differing.is_empty(),
+        "outputs differ from tests/golden/bytes.sha256 (expected vs found lines):\n{}",
+        differing.join("\n")
+    );
+}
