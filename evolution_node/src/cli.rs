@@ -14,7 +14,8 @@ use evolution_node::cluster::{
 use evolution_node::evaluation::Workers;
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
 use evolution_node::postevaluation::{Part, RecordPolicy};
-use evolution_node::runlog::{best_genome, best_of_run};
+use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
+use evolution_node::runlog::{best_genome, best_of_run, run_dir, run_dir_name};
 use evolution_node::runner::{RunOutcome, evolve_until};
 
 use crate::progress::Bars;
@@ -46,6 +47,11 @@ enum Command {
     /// without re-running the trials; with `--merge-parts`, first merges the parts'
     /// tables into the trial table.
     Report(ReportArgs),
+    /// Re-evaluates each finished run's best genome of every --every-th generation on
+    /// --episodes fresh episodes and writes <run_dir>/reevaluation.csv; `report` then
+    /// draws it as a dashed second line in the fitness figure and tabulates how much
+    /// the logged best overstates.
+    Reevaluate(ReevaluateArgs),
     /// Says, from the output directory alone, which runs are finished, partial (to
     /// which generation) or not started, which post-evaluation parts are done, and
     /// what is missing.
@@ -102,6 +108,26 @@ struct PostEvaluateArgs {
     /// and writes no report (`report --merge-parts` does, once every part is done).
     #[arg(long, value_name = "PART")]
     part: Option<Part>,
+    /// Worker threads (default: RAYON_NUM_THREADS, else one per core). The results
+    /// do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    threads: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+struct ReevaluateArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// Re-evaluates generations 1, 1 + N, 1 + 2N, … and the last.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    every: u32,
+    /// Fresh episodes per genome.
+    #[arg(long, value_name = "K", default_value_t = evolution_node::reevaluation::DEFAULT_EPISODES, value_parser = clap::value_parser!(u32).range(1..))]
+    episodes: u32,
+    /// Re-evaluates only the runs of this behaviour, optionally of one S* and run (as
+    /// `evolve --only`); repeatable.
+    #[arg(long, value_name = "BEHAVIOUR[:S*[:RUN]]")]
+    only: Vec<Selection>,
     /// Worker threads (default: RAYON_NUM_THREADS, else one per core). The results
     /// do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
@@ -293,6 +319,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             }
             .context("report")
         }
+        Command::Reevaluate(args) => reevaluate(&args),
         Command::Status(args) => {
             let experiment = load_experiment(&args)?;
             let status = ExperimentStatus::read(&experiment)
@@ -324,6 +351,53 @@ fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
         }
     })
     .context("post-evaluation")
+}
+
+fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
+    let experiment = load_experiment(&args.experiment)?;
+    let runs = selected_runs(&experiment, &args.only)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.map_or(0, |n| n as usize))
+        .build()
+        .context("cannot start the worker threads")?;
+    let sampling = Sampling {
+        every: args.every,
+        episodes: args.episodes,
+    };
+    let episodes: u64 = runs
+        .iter()
+        .map(|run| sampling.generations(run.generations).len() as u64 * u64::from(args.episodes))
+        .sum();
+    let bar = indicatif::ProgressBar::new(episodes).with_style(
+        indicatif::ProgressStyle::with_template(
+            "re-evaluating {bar:40} {pos}/{len} episodes, {elapsed} (eta {eta}) {msg}",
+        )
+        .expect("a valid progress template"),
+    );
+    for run in &runs {
+        let identity = &run.identity;
+        let name = run_dir_name(identity.behaviour, identity.team_size, identity.run);
+        bar.set_message(name.clone());
+        let rows = pool
+            .install(|| reevaluate_run(&experiment, run, sampling))
+            .with_context(|| format!("re-evaluating {name}"))?;
+        let dir = run_dir(
+            &experiment,
+            identity.behaviour,
+            identity.team_size,
+            identity.run,
+        );
+        write_reevaluation(&dir, &rows)?;
+        bar.inc(rows.len() as u64 * u64::from(args.episodes));
+    }
+    bar.finish_and_clear();
+    println!(
+        "{}: {} runs re-evaluated ({episodes} episodes); `evolution_node report {}` draws them",
+        experiment.name(),
+        runs.len(),
+        args.experiment.experiment.display()
+    );
+    Ok(())
 }
 
 fn slurm(args: &SlurmArgs) -> Result<()> {

@@ -9,6 +9,7 @@ pub mod experiment;
 pub mod figures;
 pub mod pipeline;
 pub mod postevaluation;
+pub mod reevaluation;
 pub mod report;
 pub mod runlog;
 pub mod runner;

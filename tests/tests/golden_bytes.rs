@@ -9,6 +9,10 @@
 //! it is replaced by a fixed token before hashing, so the digests do not move with
 //! every commit. Raster figures are left out: their text is drawn with the machine's
 //! fonts.
+//!
+//! With `FORAGING_GOLDEN_BIN_DIR=DIR` the binaries are taken from DIR instead of this
+//! build: `scripts/check-cross-build` runs the test against a static musl build (another
+//! libc and libm, another target), which must give the same digests.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -21,8 +25,16 @@ fn golden_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("golden")
 }
 
+/// The binary `name`: from `FORAGING_GOLDEN_BIN_DIR` when set, else this build's.
+fn program(name: &str) -> PathBuf {
+    match std::env::var_os("FORAGING_GOLDEN_BIN_DIR") {
+        Some(dir) => Path::new(&dir).join(name),
+        None => binary(name),
+    }
+}
+
 fn run(name: &str, args: &[&str], dir: &Path) {
-    let output = Command::new(binary(name))
+    let output = Command::new(program(name))
         .args(args)
         .current_dir(dir)
         .output()

@@ -18,6 +18,8 @@ enum Domain {
     Episode = 1,
     Variation = 2,
     InitialPopulation = 3,
+    /// 4 is the post-evaluation trials' (`postevaluation::trial_seed`).
+    Reevaluation = 5,
 }
 
 /// SplitMix64's output function: the generator's value for state `state`.
@@ -100,6 +102,22 @@ impl RunIdentity {
             team_size,
             run,
             u64::from(generation),
+        ])
+    }
+
+    /// The seed of episode `episode` (0-based) of the re-evaluation of `generation`'s
+    /// best genome on fresh seeds ([`crate::reevaluation`]): never the seed of an
+    /// evolution episode or a post-evaluation trial.
+    pub fn reevaluation_seed(&self, generation: u32, episode: u32) -> u64 {
+        let [domain, seed, behaviour, team_size, run] = self.words(Domain::Reevaluation);
+        hash_words(&[
+            domain,
+            seed,
+            behaviour,
+            team_size,
+            run,
+            u64::from(generation),
+            u64::from(episode),
         ])
     }
 

@@ -21,10 +21,13 @@ pub struct FitnessSeries {
     pub mean: Vec<f64>,
     /// Standard deviation over runs of the generation's best fitness.
     pub std: Vec<f64>,
+    /// The best genomes re-evaluated on fresh episodes, (generation, mean over runs),
+    /// drawn dashed in the line's colour; empty when not re-evaluated.
+    pub reevaluated: Vec<(u32, f64)>,
 }
 
 /// Draws one panel per behaviour with one line per team size (mean, the band
-/// mean ± std, cut at fitness 0) and writes `<path_stem>.svg` and `.png`.
+/// mean ± std, cut at fitness 0; dashed, the re-evaluated best where given) and writes `<path_stem>.svg` and `.png`.
 pub fn fitness_curves(path_stem: &Path, series: &[FitnessSeries]) -> Result<(), FigureError> {
     for s in series {
         validate(s)?;
@@ -66,6 +69,14 @@ fn validate(s: &FitnessSeries) -> Result<(), FigureError> {
             "{what}: generations not increasing"
         )));
     }
+    if s.reevaluated
+        .iter()
+        .any(|(g, v)| !v.is_finite() || !s.generations.contains(g))
+    {
+        return Err(FigureError::Data(format!(
+            "{what}: a re-evaluated point outside the generations or not finite"
+        )));
+    }
     if s.mean.iter().chain(&s.std).any(|v| !v.is_finite()) {
         return Err(FigureError::Data(format!("{what}: non-finite fitness")));
     }
@@ -100,7 +111,14 @@ fn draw_panel<DB: DrawingBackend>(
         .unwrap_or(1);
     let top = members
         .iter()
-        .flat_map(|s| s.mean.iter().zip(&s.std).map(|(m, d)| m + d))
+        .flat_map(|s| {
+            let reevaluated = s.reevaluated.iter().map(|&(_, m)| m);
+            s.mean
+                .iter()
+                .zip(&s.std)
+                .map(|(m, d)| m + d)
+                .chain(reevaluated)
+        })
         .fold(1.0_f64, f64::max);
     let mut chart = ChartBuilder::on(area)
         .caption(behaviour, palette::title(20.0))
@@ -146,6 +164,19 @@ fn draw_panel<DB: DrawingBackend>(
             ))?
             .label(format!("S* = {}", s.team_size))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 22, y)], colour.stroke_width(2)));
+        if !s.reevaluated.is_empty() {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    s.reevaluated.iter().map(|&(g, m)| (f64::from(g), m)),
+                    6,
+                    4,
+                    colour.stroke_width(2),
+                ))?
+                .label(format!("S* = {}, re-evaluated", s.team_size))
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 8, y)], colour.stroke_width(2))
+                });
+        }
     }
     chart
         .configure_series_labels()

@@ -49,6 +49,7 @@ fn fitness_series() -> Vec<FitnessSeries> {
                     .map(|&g| last * (0.04 + 0.12 * (1.0 - progress(g))))
                     .collect(),
                 generations: gens,
+                reevaluated: Vec::new(),
             });
         }
     }

@@ -77,4 +77,13 @@ pub trait RunArchive {
     /// The best fitness of every generation of `run` logged so far: element i is
     /// generation i + 1's.
     fn best_fitness(&self, run: &RunKey) -> Result<Vec<f64>, ArchiveError>;
+
+    /// The run's re-evaluation of its best genomes on fresh seeds
+    /// ([`crate::reevaluation`]), if it was re-evaluated.
+    fn reevaluation(
+        &self,
+        _run: &RunKey,
+    ) -> Result<Option<Vec<crate::reevaluation::ReevaluatedGeneration>>, ArchiveError> {
+        Ok(None)
+    }
 }

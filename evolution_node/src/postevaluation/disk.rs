@@ -126,4 +126,14 @@ impl RunArchive for DiskArchive {
     fn best_fitness(&self, run: &RunKey) -> Result<Vec<f64>, ArchiveError> {
         self.with_run(run, |summary| Ok(summary.best_fitness.clone()))
     }
+
+    fn reevaluation(
+        &self,
+        run: &RunKey,
+    ) -> Result<Option<Vec<crate::reevaluation::ReevaluatedGeneration>>, ArchiveError> {
+        crate::reevaluation::read(&self.dir(run)).map_err(|source| ArchiveError::Unreadable {
+            run: *run,
+            source: Box::new(source),
+        })
+    }
 }

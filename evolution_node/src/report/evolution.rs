@@ -6,6 +6,7 @@ use super::ReportError;
 use crate::experiment::Experiment;
 use crate::figures::FitnessSeries;
 use crate::postevaluation::{ArchiveError, RunArchive, RunKey};
+use crate::reevaluation::ReevaluatedGeneration;
 
 /// The best fitness of one behaviour and S* over the experiment's runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +23,10 @@ pub struct EvolvedFitness {
     pub std: Vec<f64>,
     /// Each run's best fitness in the last generation, in run order.
     pub final_best: Vec<f64>,
+    /// Where every run was re-evaluated ([`crate::reevaluation`]) at the same
+    /// generations: per re-evaluated generation, the mean over runs of the mean
+    /// fitness of its best genome on the fresh episodes. Empty otherwise.
+    pub reevaluated: Vec<(u32, f64)>,
 }
 
 impl EvolvedFitness {
@@ -43,7 +48,16 @@ impl EvolvedFitness {
             generations: (1..=self.mean.len() as u32).collect(),
             mean: self.mean.clone(),
             std: self.std.clone(),
+            reevaluated: self.reevaluated.clone(),
         }
+    }
+
+    /// The re-evaluated mean of the last generation's best genomes, when re-evaluated.
+    pub fn final_reevaluated(&self) -> Option<f64> {
+        self.reevaluated
+            .last()
+            .filter(|(g, _)| *g as usize == self.mean.len())
+            .map(|&(_, mean)| mean)
     }
 }
 
@@ -54,6 +68,33 @@ fn mean(values: &[f64]) -> f64 {
 fn std(values: &[f64]) -> f64 {
     let m = mean(values);
     (values.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / values.len() as f64).sqrt()
+}
+
+/// Per generation, the mean over runs of each run's re-evaluated mean; empty unless
+/// every run was re-evaluated at the same generations.
+fn reevaluated_mean(runs: &[Option<Vec<ReevaluatedGeneration>>]) -> Vec<(u32, f64)> {
+    let Some(Some(first)) = runs.first() else {
+        return Vec::new();
+    };
+    let generations: Vec<u32> = first.iter().map(|r| r.generation).collect();
+    let same = |run: &Option<Vec<ReevaluatedGeneration>>| {
+        run.as_ref().is_some_and(|rows| {
+            rows.iter()
+                .map(|r| r.generation)
+                .eq(generations.iter().copied())
+        })
+    };
+    if !runs.iter().all(same) {
+        return Vec::new();
+    }
+    generations
+        .iter()
+        .enumerate()
+        .map(|(i, &generation)| {
+            let means: Vec<f64> = runs.iter().flatten().map(|rows| rows[i].mean()).collect();
+            (generation, mean(&means))
+        })
+        .collect()
 }
 
 /// Reads every evolutionary run of `experiment` from `archive` and summarises each
@@ -67,6 +108,7 @@ pub fn evolved_fitness(
     for plan in experiment.evolution() {
         for &team_size in plan.team_sizes() {
             let mut runs = Vec::with_capacity(experiment.runs() as usize);
+            let mut reevaluations = Vec::with_capacity(experiment.runs() as usize);
             for run in 0..experiment.runs() {
                 let key = RunKey {
                     behaviour: plan.behaviour(),
@@ -84,6 +126,7 @@ pub fn evolved_fitness(
                 }
                 best.truncate(plan.generations() as usize);
                 runs.push(best);
+                reevaluations.push(archive.reevaluation(&key)?);
             }
             let per_generation = |g: usize| -> Vec<f64> { runs.iter().map(|r| r[g]).collect() };
             let generations = plan.generations() as usize;
@@ -93,6 +136,7 @@ pub fn evolved_fitness(
                 mean: (0..generations).map(|g| mean(&per_generation(g))).collect(),
                 std: (0..generations).map(|g| std(&per_generation(g))).collect(),
                 final_best: per_generation(generations - 1),
+                reevaluated: reevaluated_mean(&reevaluations),
             });
         }
     }

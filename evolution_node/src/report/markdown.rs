@@ -103,7 +103,51 @@ impl Report<'_> {
         writeln!(
             out,
             "\n![Best fitness over generations]({FITNESS_FIGURE}.png)"
-        )
+        )?;
+        self.write_reevaluation(out)
+    }
+
+    /// The logged best beside the same genomes re-evaluated on fresh episodes, for
+    /// the behaviours whose runs were re-evaluated (`evolution_node reevaluate`).
+    fn write_reevaluation(&self, out: &mut String) -> std::fmt::Result {
+        let reevaluated: Vec<(&EvolvedFitness, f64)> = self
+            .evolved
+            .iter()
+            .filter_map(|f| f.final_reevaluated().map(|r| (f, r)))
+            .collect();
+        if reevaluated.is_empty() {
+            return Ok(());
+        }
+        writeln!(
+            out,
+            "\n### The logged best re-evaluated on fresh episodes\n"
+        )?;
+        writeln!(
+            out,
+            "A generation's logged best fitness is the maximum of one episode per individual, so the individual that scored it was partly lucky. Each run's best genome of the last generation re-evaluated on fresh episodes (mean over runs of its mean fitness; the dashed lines of the figure for the sampled generations):\n"
+        )?;
+        writeln!(
+            out,
+            "| behaviour | S* | logged best | re-evaluated | ratio |"
+        )?;
+        writeln!(out, "|---|---:|---:|---:|---:|")?;
+        for (f, r) in reevaluated {
+            let ratio = if r > 0.0 {
+                format!("{:.2}", f.final_mean() / r)
+            } else {
+                "–".to_owned()
+            };
+            writeln!(
+                out,
+                "| {} | {} | {:.1} | {:.2} | {} |",
+                f.behaviour,
+                f.team_size,
+                f.final_mean(),
+                r,
+                ratio
+            )?;
+        }
+        Ok(())
     }
 
     fn write_break_even(&self, out: &mut String) -> std::fmt::Result {
