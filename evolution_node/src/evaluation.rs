@@ -21,7 +21,7 @@ pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> Evo
         substeps: simulation.substeps_per_tick,
         ticks: simulation.episode_ticks(),
         ticks_per_second: simulation.ticks_per_second,
-        slide_rest: simulation.slide_rest,
+        choices: simulation.choices(),
     }
 }
 
@@ -105,11 +105,12 @@ pub enum EvaluatorSetupError {
     /// The DDS workers could not be reached.
     #[error("cannot evaluate over DDS")]
     Distributed(#[from] crate::distributed::DistributedError),
-    /// The experiment asks for something the DDS batch message cannot carry.
+    /// The experiment asks for a reading of the model the DDS batch message cannot
+    /// carry: the setting (under `[simulation]`) and its value.
     #[error(
-        "simulation.slide_rest = \"{0}\" is not supported with --workers dds (the batch message carries no such field): use --workers in-process"
+        "simulation.{0} = {1} is not supported with --workers dds (the batch message carries no such field): use --workers in-process"
     )]
-    NotOverDds(&'static str),
+    NotOverDds(&'static str, String),
 }
 
 /// The evaluator of the run `identity` of `experiment` on `workers`: the one place
@@ -124,12 +125,20 @@ pub fn evaluator_for(
             experiment.simulation(),
             identity,
         ))?)),
-        Workers::Dds if !experiment.simulation().slide_rest.is_edge() => {
-            Err(EvaluatorSetupError::NotOverDds("cache"))
+        Workers::Dds => {
+            if let Some((setting, value)) = experiment
+                .simulation()
+                .choices()
+                .non_default()
+                .into_iter()
+                .next()
+            {
+                return Err(EvaluatorSetupError::NotOverDds(setting, value));
+            }
+            Ok(Box::new(crate::distributed::dds_evaluator(
+                experiment, identity,
+            )?))
         }
-        Workers::Dds => Ok(Box::new(crate::distributed::dds_evaluator(
-            experiment, identity,
-        )?)),
     }
 }
 
@@ -252,7 +261,66 @@ mod tests {
         let error = evaluator_for(Workers::Dds, &experiment, &identity(Behaviour::Dropper, 1))
             .err()
             .expect("refused before any DDS participant starts");
-        assert!(matches!(error, EvaluatorSetupError::NotOverDds("cache")));
+        assert!(matches!(
+            error,
+            EvaluatorSetupError::NotOverDds("slide_rest", _)
+        ));
+        assert!(
+            error
+                .to_string()
+                .contains("simulation.slide_rest = \"cache\""),
+            "{error}"
+        );
         assert!(error.to_string().contains("--workers in-process"));
+    }
+
+    #[test]
+    fn dds_workers_are_refused_for_every_reading_the_batch_cannot_carry() {
+        let cases = [
+            ("slope_speed_rule = \"continuous\"", "slope_speed_rule"),
+            ("slide_speed = 0.25", "slide_speed"),
+            ("body_friction = 0.3", "body_friction"),
+            ("wall_friction = 0.0", "wall_friction"),
+        ];
+        for (line, setting) in cases {
+            let experiment = Experiment::from_toml_str(
+                &format!(
+                    "name = \"x\"\nseed = 1\noutput_dir = \"/tmp/x\"\nruns = 1\n[simulation]\n{line}\n\
+                     [behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n"
+                ),
+                &[],
+            )
+            .unwrap();
+            let error = evaluator_for(Workers::Dds, &experiment, &identity(Behaviour::Dropper, 1))
+                .err()
+                .expect("refused before any DDS participant starts");
+            assert!(
+                matches!(error, EvaluatorSetupError::NotOverDds(s, _) if s == setting),
+                "{error}"
+            );
+            assert!(
+                error
+                    .to_string()
+                    .contains(&format!("simulation.{setting} = ")),
+                "{error}"
+            );
+        }
+        // The in-process evaluator simulates them.
+        let experiment = Experiment::from_toml_str(
+            "name = \"x\"\nseed = 1\noutput_dir = \"/tmp/x\"\nruns = 1\n[simulation]\nslide_speed = 0.25\n\
+             [behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n",
+            &[],
+        )
+        .unwrap();
+        let setting = evolution_setting(experiment.simulation(), &identity(Behaviour::Dropper, 1));
+        assert_eq!(setting.scenario().physics.slide_speed, 0.25);
+        assert!(
+            evaluator_for(
+                Workers::InProcess,
+                &experiment,
+                &identity(Behaviour::Dropper, 1)
+            )
+            .is_ok()
+        );
     }
 }

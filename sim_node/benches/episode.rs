@@ -23,6 +23,7 @@ use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
 use sim_node::locomotion::drive_target;
 use sim_node::physics::{ArenaPhysics, PhysicsParams};
 use sim_node::sensors::{Scene, SensorReadings, sense};
+use sim_node::slope::SlopeSpeedRule;
 
 const REPETITIONS: usize = 5;
 
@@ -62,7 +63,7 @@ fn physics_floor_ms(trace: &Trace, substeps: u32, repetitions: usize) -> f64 {
         .map(|t| {
             t.robots
                 .iter()
-                .map(|r| drive_target(r.pose, r.command, Floor::Areas))
+                .map(|r| drive_target(r.pose, r.command, Floor::Areas, SlopeSpeedRule::Sign))
                 .collect()
         })
         .collect();

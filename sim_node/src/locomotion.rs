@@ -6,7 +6,7 @@ use controller_node::WheelSpeeds;
 use crate::arena::Floor;
 use crate::body::{MAX_WHEEL_SPEED, Pose, WHEEL_DISTANCE};
 use crate::physics::DriveTarget;
-use crate::slope::wheel_speed_factor;
+use crate::slope::{SlopeSpeedRule, wheel_speed_factor};
 
 /// The command clamped to the robot's range [0, 1] m/s (SPEC §3); NaN becomes 0, so a
 /// command from outside (a node over DDS) can never break the physics.
@@ -25,12 +25,18 @@ pub fn clamp_command(command: WheelSpeeds) -> WheelSpeeds {
 }
 
 /// The drive target for a robot at `pose` (as at the tick's start) commanded `command`
-/// on `floor`: wheel speeds clamped to [0, 1] and scaled by the slope factor (on the
-/// paper's areas), then v = (v_r + v_l)/2 along the heading and ω = (v_r − v_l)/0.14.
-pub fn drive_target(pose: Pose, command: WheelSpeeds, floor: Floor) -> DriveTarget {
+/// on `floor`: wheel speeds clamped to [0, 1] and scaled by the slope factor of `rule`
+/// (on the paper's areas), then v = (v_r + v_l)/2 along the heading and
+/// ω = (v_r − v_l)/0.14.
+pub fn drive_target(
+    pose: Pose,
+    command: WheelSpeeds,
+    floor: Floor,
+    rule: SlopeSpeedRule,
+) -> DriveTarget {
     let command = clamp_command(command);
     let factor = match floor {
-        Floor::Areas => wheel_speed_factor(pose),
+        Floor::Areas => wheel_speed_factor(pose, rule),
         Floor::Flat => 1.0,
     };
     let (left, right) = (command.left * factor, command.right * factor);
@@ -60,7 +66,7 @@ mod tests {
             heading: 0.0,
         };
         assert_eq!(
-            drive_target(flat, wheels(0.4, 0.4), Floor::Areas),
+            drive_target(flat, wheels(0.4, 0.4), Floor::Areas, SlopeSpeedRule::Sign),
             DriveTarget {
                 vx: 0.4,
                 vy: 0.0,
@@ -68,7 +74,7 @@ mod tests {
             }
         );
         // v_r = 0.3, v_l = 0.1: v = 0.2, ω = 0.2 / 0.14 rad/s, counter-clockwise.
-        let t = drive_target(flat, wheels(0.1, 0.3), Floor::Areas);
+        let t = drive_target(flat, wheels(0.1, 0.3), Floor::Areas, SlopeSpeedRule::Sign);
         assert!((t.vx - 0.2).abs() < 1e-15 && (t.omega - 0.2 / 0.14).abs() < 1e-12);
     }
 
@@ -88,6 +94,7 @@ mod tests {
             },
             wheels(1.0, 1.0),
             Floor::Areas,
+            SlopeSpeedRule::Sign,
         );
         assert!((up.vy - 0.2).abs() < 1e-12);
         let down = drive_target(
@@ -98,6 +105,7 @@ mod tests {
             },
             wheels(1.0, 1.0),
             Floor::Areas,
+            SlopeSpeedRule::Sign,
         );
         assert!((down.vy + 1.5).abs() < 1e-12);
     }

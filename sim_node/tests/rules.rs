@@ -7,7 +7,7 @@ use controller_node::{Behaviour, WheelSpeeds};
 use sim_node::arena::Area;
 use sim_node::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use sim_node::episode::{Episode, Layout, Scenario};
-use sim_node::slope::SlideRest;
+use sim_node::slope::{SlideRest, SlopeSpeedRule};
 
 const STILL: WheelSpeeds = WheelSpeeds {
     left: 0.0,
@@ -277,4 +277,151 @@ fn with_slide_rest_cache_an_object_that_slides_into_the_cache_rests_at_a_random_
     assert_eq!(Area::at(rest.y), Area::Cache);
     assert!(rest.y < 1.95, "left at the slope's foot: y = {}", rest.y);
     assert!((rest.x - 1.0).abs() > 1e-6, "not moved: x = {}", rest.x);
+}
+
+fn scene_in(scenario: &Scenario, robots: Vec<Pose>, objects: Vec<Point>) -> Episode {
+    let mut scenario = *scenario;
+    scenario.robots = robots.len();
+    scenario.objects = objects.len();
+    Episode::with_layout(&scenario, 1, &Layout { robots, objects }).expect("valid layout")
+}
+
+#[test]
+fn with_a_slide_speed_of_a_quarter_an_object_slides_down_at_a_quarter() {
+    // The object of `an_object_released_on_the_slope_slides_into_the_cache_and_stays`
+    // with slide_speed = 0.25: floor friction (0.149 m/s per sub-step) reaches 0.25 m/s
+    // in 2 sub-steps, positions moving before velocities: the first second covers
+    // 0 + 0.00149 + 98 × 0.0025 = 0.24649 m.
+    let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
+    scenario.physics.slide_speed = 0.25;
+    let robot = Pose {
+        x: 1.8,
+        y: 5.8,
+        heading: 0.0,
+    };
+    let mut episode = scene_in(&scenario, vec![robot], vec![Point { x: 1.0, y: 4.0 }]);
+    run(&mut episode, 10, &[STILL]);
+    let slid = 4.0 - episode.object(0).unwrap().y;
+    assert!(
+        (slid - 0.24649).abs() < 1e-9,
+        "slid {slid} m in the first second"
+    );
+    // It keeps 0.25 m/s down the slope: 1.5 m in the next 6 s (still above y = 2).
+    run(&mut episode, 60, &[STILL]);
+    let slid = 4.0 - episode.object(0).unwrap().y;
+    assert!((slid - 1.74649).abs() < 1e-9, "slid {slid} m in 7 s");
+}
+
+#[test]
+fn the_continuous_slope_rule_scales_the_speed_with_the_uphill_component() {
+    // Full speed on the slope, heading 30° above +x: u = sin 30° = 1/2. The sign rule
+    // gives 0.2 m/s, the continuous one 0.5·0.2 + 0.5·1 = 0.6 m/s. The drive reaches
+    // either within the first tick (0.6 m/s × 1.68 kg = 1.008 N·s at 0.15 N·s per
+    // sub-step), so over the next second the robot covers 0.2 or 0.6 m.
+    let start = Pose {
+        x: 0.5,
+        y: 2.5,
+        heading: std::f64::consts::FRAC_PI_6,
+    };
+    let distance = |rule: SlopeSpeedRule, start: Pose| {
+        let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
+        scenario.slope_speed_rule = rule;
+        let mut episode = scene_in(&scenario, vec![start], parked_objects(2));
+        run(&mut episode, 1, &[FULL]);
+        let p0 = episode.robot_poses()[0];
+        run(&mut episode, 10, &[FULL]);
+        let p1 = episode.robot_poses()[0];
+        ((p1.x - p0.x).hypot(p1.y - p0.y), p1)
+    };
+    let (sign, _) = distance(SlopeSpeedRule::Sign, start);
+    let (continuous, _) = distance(SlopeSpeedRule::Continuous, start);
+    assert!((sign - 0.2).abs() < 1e-3, "sign rule: {sign} m in 1 s");
+    assert!(
+        (continuous - 0.6).abs() < 1e-3,
+        "continuous rule: {continuous} m in 1 s"
+    );
+    // Straight up and straight down the two readings agree bit for bit.
+    for heading in [FRAC_PI_2, -FRAC_PI_2] {
+        let start = Pose {
+            x: 1.0,
+            y: 3.5,
+            heading,
+        };
+        assert_eq!(
+            distance(SlopeSpeedRule::Sign, start),
+            distance(SlopeSpeedRule::Continuous, start)
+        );
+    }
+}
+
+#[test]
+fn wall_friction_slows_a_robot_sliding_along_a_wall() {
+    // On a flat floor a robot drives at 1 m/s heading 135° into the west wall: the
+    // wall takes the normal part of its velocity, and it slides north along the wall.
+    // Without friction nothing slows the tangential part, so after a settling second
+    // it slides at the full 1/√2 m/s; with friction it slides slower, the more so the
+    // higher the coefficient.
+    let slide = |wall_friction: f64| {
+        let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
+        scenario.physics.wall_friction = wall_friction;
+        scenario.floor = sim_node::arena::Floor::Flat;
+        let start = Pose {
+            x: ROBOT_RADIUS + 0.05,
+            y: 1.0,
+            heading: 0.75 * std::f64::consts::PI,
+        };
+        let mut episode = scene_in(&scenario, vec![start], vec![]);
+        run(&mut episode, 10, &[FULL]);
+        let y0 = episode.robot_poses()[0].y;
+        run(&mut episode, 5, &[FULL]);
+        (episode.robot_poses()[0].y - y0) / 0.5
+    };
+    let frictionless = slide(0.0);
+    let argos = slide(sim_node::physics::BODY_WALL_FRICTION);
+    let rough = slide(0.5);
+    assert!(
+        (frictionless - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-3,
+        "frictionless: {frictionless} m/s"
+    );
+    assert!(
+        argos < frictionless - 0.01 && rough < argos - 0.05,
+        "0: {frictionless}, 0.07: {argos}, 0.5: {rough} m/s"
+    );
+}
+
+#[test]
+fn body_friction_drags_a_robot_struck_obliquely_along_the_strikers_motion() {
+    // On the flat source robot A drives at 1 m/s heading 45° into robot B, which stands
+    // just east of it braking. The contact's normal runs along the line of centres;
+    // friction adds an impulse along A's tangential motion (+y) on B. Without friction
+    // B only feels the normal, which tilts below +x as A climbs past it, so B is pushed
+    // south; with friction it is dragged north, the more so the higher the coefficient.
+    let drag = |body_friction: f64| {
+        let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 2);
+        scenario.physics.body_friction = body_friction;
+        let a = Pose {
+            x: 0.5,
+            y: 5.2,
+            heading: std::f64::consts::FRAC_PI_4,
+        };
+        let b = Pose {
+            x: 0.5 + 2.0 * ROBOT_RADIUS + 0.001,
+            y: 5.2,
+            heading: 0.0,
+        };
+        let mut episode = scene_in(&scenario, vec![a, b], vec![]);
+        run(&mut episode, 5, &[FULL, STILL]);
+        episode.robot_poses()[1].y - b.y
+    };
+    let frictionless = drag(0.0);
+    let argos = drag(sim_node::physics::BODY_FRICTION);
+    let rough = drag(0.98);
+    assert!(
+        frictionless < 0.0,
+        "frictionless: B moved {frictionless} m north"
+    );
+    assert!(
+        argos > frictionless && rough > argos,
+        "0: {frictionless}, 0.49: {argos}, 0.98: {rough} m north"
+    );
 }

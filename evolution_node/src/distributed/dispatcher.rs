@@ -388,7 +388,7 @@ mod tests {
         substeps: 10,
         ticks: 600,
         ticks_per_second: 10,
-        slide_rest: sim_node::slope::SlideRest::Edge,
+        choices: sim_node::episode::ModelChoices::DEFAULT,
     };
 
     fn ms(t: u64) -> Duration {

@@ -55,7 +55,10 @@ pub(crate) fn mutate_gaussian(
 
 /// DEAP's `varAnd` on the selected copies: first every pair (0, 1), (2, 3), …
 /// crosses over with the crossover probability (an odd last individual is left
-/// alone), then every individual is mutated.
+/// alone), then each individual in turn is mutated with the individual mutation
+/// probability p: when p < 1 one uniform u is drawn before its genes' draws and it is
+/// mutated if u < p; p = 1 (the default) mutates every individual without that draw,
+/// so runs of the default keep their random streams.
 pub(crate) fn vary(offspring: &mut [Vec<f64>], params: &EaParams, stream: &mut Stream) {
     for pair in offspring.chunks_exact_mut(2) {
         if stream.unit() < params.crossover_probability {
@@ -63,7 +66,11 @@ pub(crate) fn vary(offspring: &mut [Vec<f64>], params: &EaParams, stream: &mut S
             crossover_one_point(&mut first[0], &mut second[0], stream);
         }
     }
+    let every = params.individual_mutation_probability >= 1.0;
     for genome in offspring {
+        if !every && stream.unit() >= params.individual_mutation_probability {
+            continue;
+        }
         mutate_gaussian(
             genome,
             params.mutation_probability,
@@ -279,6 +286,86 @@ mod tests {
             by_hand.unit();
         }
         assert_eq!(stream.unit(), by_hand.unit());
+    }
+
+    #[test]
+    fn with_an_individual_probability_each_offspring_draws_once_then_maybe_its_genes() {
+        // p = 0.5, crossover 0: per pair one uniform (no cut), then per individual one
+        // uniform and, if below 0.5, the per-gene draws of mutate_gaussian. Replayed
+        // by hand from the same stream.
+        let params = EaParams {
+            crossover_probability: 0.0,
+            individual_mutation_probability: 0.5,
+            genome_length: 6,
+            ..EaParams::default()
+        };
+        let parents: Vec<Vec<f64>> = (0..8).map(|i| vec![f64::from(i); 6]).collect();
+        let mut by_hand = replay(41);
+        for _ in 0..4 {
+            by_hand.unit();
+        }
+        let mut expected = parents.clone();
+        let mut mutated = 0;
+        for genome in &mut expected {
+            if by_hand.unit() < 0.5 {
+                mutated += 1;
+                mutate_gaussian(genome, 0.2, 0.2, &mut by_hand);
+            }
+        }
+        assert!(
+            (1..8).contains(&mutated),
+            "{mutated} of 8: pick another seed"
+        );
+        let mut offspring = parents.clone();
+        vary(&mut offspring, &params, &mut replay(41));
+        assert_eq!(offspring, expected);
+    }
+
+    #[test]
+    fn an_individual_probability_of_one_is_the_default_stream_and_zero_mutates_none() {
+        // p = 1 (the default) draws nothing per individual: pair draws, then every
+        // genome's gene draws, replayed by hand.
+        let parents: Vec<Vec<f64>> = (0..6).map(|i| vec![f64::from(i); 5]).collect();
+        let default = EaParams {
+            crossover_probability: 0.0,
+            genome_length: 5,
+            ..EaParams::default()
+        };
+        assert_eq!(default.individual_mutation_probability, 1.0);
+        let mut by_hand = replay(5);
+        for _ in 0..3 {
+            by_hand.unit();
+        }
+        let mut expected = parents.clone();
+        for genome in &mut expected {
+            mutate_gaussian(genome, 0.2, 0.2, &mut by_hand);
+        }
+        let mut every = parents.clone();
+        vary(&mut every, &default, &mut replay(5));
+        assert_eq!(every, expected);
+        // p = 0 with crossover 0: nobody changes.
+        let none = EaParams {
+            individual_mutation_probability: 0.0,
+            ..default
+        };
+        let mut c = parents.clone();
+        vary(&mut c, &none, &mut replay(5));
+        assert_eq!(c, parents);
+        // p = 0.3 over many offspring: about 30 % change (Binomial(960, 0.3): mean
+        // 288, sd 14.2; ±5 sd). A mutated genome of 506 genes at 0.2 per gene changes
+        // unless none of its genes is drawn: (0.8)^506, negligible.
+        let params = EaParams {
+            individual_mutation_probability: 0.3,
+            crossover_probability: 0.0,
+            ..EaParams::default()
+        };
+        let mut offspring = vec![vec![0.0; 506]; 960];
+        vary(&mut offspring, &params, &mut replay(77));
+        let changed = offspring
+            .iter()
+            .filter(|g| g.iter().any(|&x| x != 0.0))
+            .count();
+        assert!((217..=359).contains(&changed), "{changed}");
     }
 
     proptest! {

@@ -11,6 +11,10 @@ pub const TOURNAMENT_SIZE: u32 = 5;
 pub const CROSSOVER_PROBABILITY: f64 = 0.4;
 /// Probability that one gene is mutated (SPEC §8; DEAP's `mutGaussian` `indpb`).
 pub const MUTATION_PROBABILITY: f64 = 0.2;
+/// Probability that an offspring is mutated at all (DEAP's `varAnd` `mutpb`): 1, every
+/// offspring, is this implementation's reading (SPEC §8); the paper gives only the
+/// per-gene 20 %.
+pub const INDIVIDUAL_MUTATION_PROBABILITY: f64 = 1.0;
 /// Standard deviation of the Gaussian added to a mutated gene (SPEC §8).
 pub const MUTATION_SIGMA: f64 = 0.2;
 /// Lower bound of the uniform initial gene distribution (SPEC §8).
@@ -35,6 +39,11 @@ pub struct EaParams {
     pub crossover_probability: f64,
     /// Probability, per gene, of a Gaussian mutation.
     pub mutation_probability: f64,
+    /// Probability that an offspring is mutated at all (DEAP's `mutpb`); each gene of
+    /// a mutated one then with `mutation_probability`. Written out only when not the
+    /// default 1, so the configs and checkpoints of earlier runs keep their bytes.
+    #[serde(skip_serializing_if = "is_every_individual")]
+    pub individual_mutation_probability: f64,
     /// Standard deviation of the Gaussian mutation.
     pub mutation_sigma: f64,
     /// Lower bound of the initial genes (inclusive).
@@ -45,6 +54,10 @@ pub struct EaParams {
     pub genome_length: u32,
 }
 
+fn is_every_individual(probability: &f64) -> bool {
+    *probability == INDIVIDUAL_MUTATION_PROBABILITY
+}
+
 impl Default for EaParams {
     fn default() -> Self {
         Self {
@@ -52,6 +65,7 @@ impl Default for EaParams {
             tournament_size: TOURNAMENT_SIZE,
             crossover_probability: CROSSOVER_PROBABILITY,
             mutation_probability: MUTATION_PROBABILITY,
+            individual_mutation_probability: INDIVIDUAL_MUTATION_PROBABILITY,
             mutation_sigma: MUTATION_SIGMA,
             init_low: INIT_LOW,
             init_high: INIT_HIGH,
@@ -87,6 +101,9 @@ impl EaParams {
         if !probability(self.mutation_probability) {
             return fail("mutation_probability", "must lie in [0, 1]");
         }
+        if !probability(self.individual_mutation_probability) {
+            return fail("individual_mutation_probability", "must lie in [0, 1]");
+        }
         if !(self.mutation_sigma.is_finite() && self.mutation_sigma >= 0.0) {
             return fail("mutation_sigma", "must be finite and non-negative");
         }
@@ -117,6 +134,7 @@ mod tests {
         assert_eq!(p.tournament_size, 5);
         assert_eq!(p.crossover_probability, 0.4);
         assert_eq!(p.mutation_probability, 0.2);
+        assert_eq!(p.individual_mutation_probability, 1.0);
         assert_eq!(p.mutation_sigma, 0.2);
         assert_eq!((p.init_low, p.init_high), (-1.0, 1.0));
         // 60 inputs × 8 hidden + 8 hidden biases + 8 × 2 outputs + 2 output biases.
@@ -127,11 +145,17 @@ mod tests {
     #[test]
     fn each_invalid_parameter_is_named() {
         type Spoil = fn(&mut EaParams);
-        let cases: [(&str, Spoil); 8] = [
+        let cases: [(&str, Spoil); 10] = [
             ("population", |p| p.population = 0),
             ("tournament_size", |p| p.tournament_size = 0),
             ("crossover_probability", |p| p.crossover_probability = 1.5),
             ("mutation_probability", |p| p.mutation_probability = -0.1),
+            ("individual_mutation_probability", |p| {
+                p.individual_mutation_probability = 1.01
+            }),
+            ("individual_mutation_probability", |p| {
+                p.individual_mutation_probability = f64::NAN
+            }),
             ("mutation_sigma", |p| p.mutation_sigma = f64::NAN),
             ("init_low", |p| p.init_low = f64::NEG_INFINITY),
             ("init_high", |p| p.init_high = p.init_low),

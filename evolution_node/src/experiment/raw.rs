@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::settings::{PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, Simulation};
 use crate::ea::EaParams;
+use crate::postevaluation::BestGenome;
 
 /// An experiment file before validation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -52,6 +53,9 @@ pub(super) struct RawPostEvaluation {
     pub budgets: Vec<u32>,
     pub trials: u32,
     pub team_sizes: Vec<u32>,
+    /// Written only when not the default, so earlier runs' configs keep their bytes.
+    #[serde(skip_serializing_if = "BestGenome::is_generation")]
+    pub best_genome: BestGenome,
 }
 
 impl Default for RawPostEvaluation {
@@ -60,6 +64,7 @@ impl Default for RawPostEvaluation {
             budgets: PAPER_BUDGETS.to_vec(),
             trials: PAPER_TRIALS,
             team_sizes: PAPER_POST_EVALUATION_TEAM_SIZES.to_vec(),
+            best_genome: BestGenome::Generation,
         }
     }
 }

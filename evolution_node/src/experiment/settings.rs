@@ -5,13 +5,15 @@ use std::path::{Path, PathBuf};
 
 use controller_node::Behaviour;
 use serde::{Deserialize, Serialize};
-use sim_node::slope::SlideRest;
+use sim_node::episode::ModelChoices;
+use sim_node::slope::{SlideRest, SlopeSpeedRule};
 use toml::Table;
 
 use super::error::ExperimentError;
 use super::overrides::Override;
 use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluation};
 use crate::ea::{EaParams, RunIdentity};
+use crate::postevaluation::BestGenome;
 
 /// Physics sub-steps per control tick (SPEC §5, ARGoS dynamics2d's default).
 pub const SUBSTEPS_PER_TICK: u32 = 10;
@@ -29,8 +31,10 @@ pub const PAPER_TRIALS: u32 = 20;
 /// Team sizes S of the post-evaluation (SPEC §9, §10).
 pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
 
-/// How each episode is simulated (SPEC §5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+/// How each episode is simulated (SPEC §5), and the model's open choices
+/// (docs/MODEL.md §3), each written to a run's config only when not the default, so the
+/// configs of earlier runs stay byte-identical.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Simulation {
     /// Physics sub-steps per control tick.
@@ -45,6 +49,35 @@ pub struct Simulation {
     /// configs of earlier runs stay byte-identical.
     #[serde(skip_serializing_if = "SlideRest::is_edge")]
     pub slide_rest: SlideRest,
+    /// How the slope's speed rule reads a robot's heading: "sign" (the default: the
+    /// sign of the heading's uphill component picks 0.2 or 1.5) or "continuous" (the
+    /// factor scales with the uphill component; docs/MODEL.md §3).
+    #[serde(skip_serializing_if = "SlopeSpeedRule::is_sign")]
+    pub slope_speed_rule: SlopeSpeedRule,
+    /// Speed objects slide down the slope at by themselves, m/s (default 0.5).
+    #[serde(skip_serializing_if = "is_default_slide_speed")]
+    pub slide_speed: f64,
+    /// Contact friction between two bodies: robot–robot, robot–object, object–object
+    /// (default ARGoS's 0.7 × 0.7, which f64 makes 0.48999999999999994; an explicit
+    /// 0.49 is one ulp above it).
+    #[serde(skip_serializing_if = "is_default_body_friction")]
+    pub body_friction: f64,
+    /// Contact friction between a body and a wall (default ARGoS's 0.7 × 0.1, which
+    /// f64 makes 0.06999999999999999).
+    #[serde(skip_serializing_if = "is_default_wall_friction")]
+    pub wall_friction: f64,
+}
+
+fn is_default_slide_speed(value: &f64) -> bool {
+    value.to_bits() == ModelChoices::default().slide_speed.to_bits()
+}
+
+fn is_default_body_friction(value: &f64) -> bool {
+    value.to_bits() == ModelChoices::default().body_friction.to_bits()
+}
+
+fn is_default_wall_friction(value: &f64) -> bool {
+    value.to_bits() == ModelChoices::default().wall_friction.to_bits()
 }
 
 impl Default for Simulation {
@@ -54,11 +87,26 @@ impl Default for Simulation {
             episode_seconds: EPISODE_SECONDS,
             ticks_per_second: TICKS_PER_SECOND,
             slide_rest: SlideRest::Edge,
+            slope_speed_rule: SlopeSpeedRule::Sign,
+            slide_speed: ModelChoices::default().slide_speed,
+            body_friction: ModelChoices::default().body_friction,
+            wall_friction: ModelChoices::default().wall_friction,
         }
     }
 }
 
 impl Simulation {
+    /// The model's open choices this simulation makes.
+    pub fn choices(&self) -> ModelChoices {
+        ModelChoices {
+            slide_rest: self.slide_rest,
+            slope_speed_rule: self.slope_speed_rule,
+            slide_speed: self.slide_speed,
+            body_friction: self.body_friction,
+            wall_friction: self.wall_friction,
+        }
+    }
+
     /// Control ticks in one episode (600 for the paper's 60 s at 10 ticks/s).
     pub fn episode_ticks(&self) -> u32 {
         self.episode_seconds * self.ticks_per_second
@@ -96,6 +144,7 @@ pub struct PostEvaluation {
     budgets: Vec<u32>,
     trials: u32,
     team_sizes: Vec<u32>,
+    best_genome: BestGenome,
 }
 
 impl PostEvaluation {
@@ -112,6 +161,12 @@ impl PostEvaluation {
     /// The team sizes S, each even: S generalists against S/2 droppers with S/2 collectors.
     pub fn team_sizes(&self) -> &[u32] {
         &self.team_sizes
+    }
+
+    /// Which genome of a run the budget's generation Ẽ/n stands for: its best
+    /// (`best_genome = "generation"`, the default) or the best so far (`"so_far"`).
+    pub fn best_genome(&self) -> BestGenome {
+        self.best_genome
     }
 }
 
@@ -241,6 +296,7 @@ impl Experiment {
                 budgets: p.budgets.clone(),
                 trials: p.trials,
                 team_sizes: p.team_sizes.clone(),
+                best_genome: p.best_genome,
             }),
         }
     }
@@ -329,6 +385,19 @@ fn validate_simulation(simulation: &Simulation) -> Result<(), ExperimentError> {
             "simulation.episode_seconds",
             "times ticks_per_second overflows the tick count",
         ));
+    }
+    let readings = [
+        ("simulation.slide_speed", simulation.slide_speed),
+        ("simulation.body_friction", simulation.body_friction),
+        ("simulation.wall_friction", simulation.wall_friction),
+    ];
+    for (field, value) in readings {
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(invalid(
+                field,
+                format!("must be a finite number ≥ 0, got {value}"),
+            ));
+        }
     }
     Ok(())
 }
@@ -476,5 +545,6 @@ fn validate_post_evaluation(
         budgets: raw.budgets,
         trials: raw.trials,
         team_sizes: raw.team_sizes,
+        best_genome: raw.best_genome,
     })
 }

@@ -391,3 +391,91 @@ fn slide_rest_is_read_set_validated_and_written_only_when_not_the_default() {
     let bad = load(&["simulation.slide_rest=\"somewhere\""]).unwrap_err();
     assert!(bad.to_string().contains("slide_rest"), "{bad}");
 }
+
+#[test]
+fn the_models_open_choices_are_read_set_validated_and_written_only_when_not_the_default() {
+    use crate::postevaluation::BestGenome;
+    use sim_node::episode::ModelChoices;
+    use sim_node::slope::SlopeSpeedRule;
+    let default = load(&[]).unwrap();
+    let written = default.to_toml_string().unwrap();
+    for key in [
+        "slope_speed_rule",
+        "slide_speed",
+        "body_friction",
+        "wall_friction",
+        "individual_mutation_probability",
+        "best_genome",
+    ] {
+        assert!(
+            !written.contains(key),
+            "{key} written by default:\n{written}"
+        );
+    }
+    assert_eq!(default.simulation().choices(), ModelChoices::default());
+    assert_eq!(default.ea().individual_mutation_probability, 1.0);
+    assert_eq!(
+        default.post_evaluation().unwrap().best_genome(),
+        BestGenome::Generation
+    );
+
+    let set = load(&[
+        "simulation.slope_speed_rule=\"continuous\"",
+        "simulation.slide_speed=0.25",
+        "simulation.body_friction=0.3",
+        "simulation.wall_friction=0",
+        "ea.individual_mutation_probability=0.5",
+        "post_evaluation.best_genome=\"so_far\"",
+    ])
+    .unwrap();
+    let choices = set.simulation().choices();
+    assert_eq!(choices.slope_speed_rule, SlopeSpeedRule::Continuous);
+    assert_eq!(
+        (
+            choices.slide_speed,
+            choices.body_friction,
+            choices.wall_friction
+        ),
+        (0.25, 0.3, 0.0)
+    );
+    assert_eq!(set.ea().individual_mutation_probability, 0.5);
+    assert_eq!(
+        set.post_evaluation().unwrap().best_genome(),
+        BestGenome::SoFar
+    );
+    let written = set.to_toml_string().unwrap();
+    for line in [
+        "slope_speed_rule = \"continuous\"",
+        "slide_speed = 0.25",
+        "body_friction = 0.3",
+        "wall_friction = 0.0",
+        "individual_mutation_probability = 0.5",
+        "best_genome = \"so_far\"",
+    ] {
+        assert!(written.contains(line), "{line} missing:\n{written}");
+    }
+    assert_eq!(Experiment::from_toml_str(&written, &[]).unwrap(), set);
+
+    let bad = [
+        (
+            "simulation.slope_speed_rule=\"diagonal\"",
+            "simulation.slope_speed_rule",
+        ),
+        ("simulation.slide_speed=-0.5", "simulation.slide_speed"),
+        ("simulation.body_friction=nan", "simulation.body_friction"),
+        ("simulation.wall_friction=inf", "simulation.wall_friction"),
+        (
+            "ea.individual_mutation_probability=1.5",
+            "ea.individual_mutation_probability",
+        ),
+        (
+            "post_evaluation.best_genome=\"ever\"",
+            "post_evaluation.best_genome",
+        ),
+    ];
+    for (set, field) in bad {
+        let error = load(&[set]).unwrap_err();
+        let message = error.to_string();
+        assert_eq!(field_of(error), field, "{set}: {message}");
+    }
+}

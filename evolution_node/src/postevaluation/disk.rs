@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use controller_node::{Behaviour, Genome};
 
 use super::archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
+use super::selection::BestGenome;
 use super::strategy::Strategy;
 use crate::experiment::Experiment;
 use crate::runlog::{self, RunLogError};
@@ -26,6 +27,7 @@ struct RunSummary {
 pub struct DiskArchive {
     experiment: Experiment,
     needed: BTreeMap<Behaviour, BTreeSet<u32>>,
+    best: BestGenome,
     runs: RefCell<BTreeMap<RunKey, RunSummary>>,
 }
 
@@ -48,6 +50,9 @@ impl DiskArchive {
         Self {
             experiment: experiment.clone(),
             needed,
+            best: experiment
+                .post_evaluation()
+                .map_or(BestGenome::default(), |post| post.best_genome()),
             runs: RefCell::new(BTreeMap::new()),
         }
     }
@@ -66,10 +71,18 @@ impl DiskArchive {
             source: Box::new(source),
         };
         let records = runlog::read_generations(&dir).map_err(unreadable)?;
-        let needed = self.needed.get(&run.behaviour);
+        let best_fitness: Vec<f64> = records.iter().map(|r| r.best).collect();
+        // The generations whose best genomes stand for the budgets' generations.
+        let needed: BTreeSet<u32> = self
+            .needed
+            .get(&run.behaviour)
+            .into_iter()
+            .flatten()
+            .map(|&g| self.best.generation(g, &best_fitness))
+            .collect();
         let mut genomes = BTreeMap::new();
         for record in &records {
-            if needed.is_some_and(|n| n.contains(&record.generation)) {
+            if needed.contains(&record.generation) {
                 let genome = Genome::from_genes(&record.best_genome).map_err(|source| {
                     unreadable(RunLogError::Genome {
                         path: dir.join(runlog::LOG_FILE),
@@ -81,7 +94,7 @@ impl DiskArchive {
             }
         }
         Ok(RunSummary {
-            best_fitness: records.iter().map(|r| r.best).collect(),
+            best_fitness,
             genomes,
         })
     }

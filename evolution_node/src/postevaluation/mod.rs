@@ -9,6 +9,7 @@
 //! - [`TrialBags`] and [`trial_bag_path`]: which trials are recorded to MCAP, and where;
 //! - [`Part`]: the post-evaluation split by (S, Ẽ) for separate processes (cluster
 //!   jobs), whose tables [`merge_parts`] joins into the same `trials.csv`;
+//! - [`BestGenome`]: which genome of a run a budget buys;
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
 //!   directories on disk.
 
@@ -19,6 +20,7 @@ mod parts;
 mod plan;
 mod recording;
 mod seed;
+mod selection;
 mod strategy;
 mod table;
 mod team;
@@ -31,6 +33,7 @@ pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
 pub use plan::{Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
 pub use seed::trial_seed;
+pub use selection::BestGenome;
 pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;

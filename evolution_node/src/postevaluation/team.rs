@@ -4,6 +4,7 @@ use controller_node::{Behaviour, Network};
 
 use super::archive::{GenomeRef, RunArchive};
 use super::error::PostEvaluationError;
+use super::selection::BestGenome;
 use super::strategy::Strategy;
 
 /// The robots of one strategy's team for one budget and run, in robot order.
@@ -17,29 +18,36 @@ pub struct Team {
 
 impl Team {
     /// Reads the genomes of `strategy`'s team of `team_size` robots for `budget` from
-    /// run `run` of `archive`, each distinct genome once.
+    /// run `run` of `archive`, each distinct genome once; `best` says which
+    /// generation's best genome the budget's generation Ẽ/n stands for.
     pub fn load(
         archive: &dyn RunArchive,
         strategy: Strategy,
         team_size: u32,
         budget: u32,
         run: u32,
+        best: BestGenome,
     ) -> Result<Self, PostEvaluationError> {
-        let members = strategy.members(team_size, budget, run);
+        let genome_error = |source| PostEvaluationError::Genome {
+            strategy,
+            team_size,
+            budget,
+            source,
+        };
+        let mut members = strategy.members(team_size, budget, run);
+        if !best.is_generation() {
+            for member in &mut members {
+                let fitness = archive.best_fitness(&member.run).map_err(genome_error)?;
+                member.generation = best.generation(member.generation, &fitness);
+            }
+        }
         let mut loaded: Vec<(GenomeRef, Network)> = Vec::new();
         let mut networks = Vec::with_capacity(members.len());
         for member in &members {
             let network = match loaded.iter().find(|(m, _)| m == member) {
                 Some((_, network)) => network.clone(),
                 None => {
-                    let genome = archive.best_genome(member).map_err(|source| {
-                        PostEvaluationError::Genome {
-                            strategy,
-                            team_size,
-                            budget,
-                            source,
-                        }
-                    })?;
+                    let genome = archive.best_genome(member).map_err(genome_error)?;
                     let network = Network::new(&genome);
                     loaded.push((*member, network.clone()));
                     network

@@ -104,7 +104,15 @@ fn specialist_team_is_droppers_then_collectors_of_the_same_run_at_half_the_budge
     let archive = full_archive(&experiment);
     // S = 4, Ẽ = 4, run 1: robots 0, 1 the best dropper of generation 2 of dropper
     // run 1 with S* = 2; robots 2, 3 the best collector of the same generation and run.
-    let team = Team::load(&archive, Strategy::Specialist, 4, 4, 1).unwrap();
+    let team = Team::load(
+        &archive,
+        Strategy::Specialist,
+        4,
+        4,
+        1,
+        BestGenome::Generation,
+    )
+    .unwrap();
     let run = |behaviour| RunKey {
         behaviour,
         team_size: 2,
@@ -129,7 +137,15 @@ fn specialist_team_is_droppers_then_collectors_of_the_same_run_at_half_the_budge
         ]
     );
     // The generalists of S = 4 at Ẽ = 4: generation 4 of generalist run 1, S* = 4.
-    let team = Team::load(&archive, Strategy::Generalist, 4, 4, 1).unwrap();
+    let team = Team::load(
+        &archive,
+        Strategy::Generalist,
+        4,
+        4,
+        1,
+        BestGenome::Generation,
+    )
+    .unwrap();
     let generalist = gene_code(
         &RunKey {
             behaviour: Behaviour::Generalist,
@@ -305,4 +321,90 @@ fn a_run_directory_that_is_gone_is_named_with_its_path() {
             gone.display()
         )
     );
+}
+
+#[test]
+fn best_so_far_teams_take_the_best_logged_generation_up_to_the_budgets() {
+    // Generalist run 1 with S* = 4, generations 1–4 with best fitness 3, 8, 8, 5:
+    // at Ẽ = 4 the generation's reading takes generation 4, the best-so-far reading
+    // generation 2 (3 ties with it, and the earliest wins). Specialists at Ẽ = 4 use
+    // generation 2 of runs whose fitness falls: generation 1 so far.
+    let experiment = tiny_experiment(std::path::Path::new("unused"));
+    let mut archive = full_archive(&experiment);
+    let generalist = RunKey {
+        behaviour: Behaviour::Generalist,
+        team_size: 4,
+        run: 1,
+    };
+    let fitness = [3.0, 8.0, 8.0, 5.0];
+    archive.add_run(generalist, 4, |_, g| fitness[g as usize - 1]);
+    for behaviour in [Behaviour::Dropper, Behaviour::Collector] {
+        let run = RunKey {
+            behaviour,
+            team_size: 2,
+            run: 1,
+        };
+        archive.add_run(run, 2, |_, g| f64::from(10 - g));
+    }
+    let code = |team: &Team| -> Vec<f64> { team.networks.iter().map(|n| n.genes()[0]).collect() };
+    let at = |strategy, best| Team::load(&archive, strategy, 4, 4, 1, best).unwrap();
+    let of_generation = at(Strategy::Generalist, BestGenome::Generation);
+    assert_eq!(code(&of_generation), [gene_code(&generalist, 4); 4]);
+    let so_far = at(Strategy::Generalist, BestGenome::SoFar);
+    assert_eq!(code(&so_far), [gene_code(&generalist, 2); 4]);
+    assert!(so_far.members.iter().all(|m| m.generation == 2));
+    let specialists = at(Strategy::Specialist, BestGenome::SoFar);
+    let run = |behaviour| RunKey {
+        behaviour,
+        team_size: 2,
+        run: 1,
+    };
+    let dropper = gene_code(&run(Behaviour::Dropper), 1);
+    let collector = gene_code(&run(Behaviour::Collector), 1);
+    assert_eq!(code(&specialists), [dropper, dropper, collector, collector]);
+}
+
+#[test]
+fn disk_archive_serves_the_best_so_far_genomes_from_its_cache_and_the_log() {
+    // The runs on disk, read with the best-so-far reading: each team member's genome
+    // is the log's best genome of the generation the reading picks from the log's
+    // best fitness.
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = evolved_on_disk(dir.path());
+    let text = experiment.to_toml_string().unwrap().replace(
+        "[post_evaluation]\n",
+        "[post_evaluation]\nbest_genome = \"so_far\"\n",
+    );
+    let so_far = crate::experiment::Experiment::from_toml_str(&text, &[]).unwrap();
+    assert_eq!(
+        so_far.post_evaluation().unwrap().best_genome(),
+        BestGenome::SoFar
+    );
+    let archive = DiskArchive::new(&so_far);
+    let post = so_far.post_evaluation().unwrap();
+    for &budget in post.budgets() {
+        for strategy in Strategy::ALL {
+            let team = Team::load(&archive, strategy, 2, budget, 0, BestGenome::SoFar).unwrap();
+            for (member, network) in team.members.iter().zip(&team.networks) {
+                let run_dir = crate::runlog::run_dir(
+                    &so_far,
+                    member.run.behaviour,
+                    member.run.team_size,
+                    member.run.run,
+                );
+                let logged = crate::runlog::read_generations(&run_dir).unwrap();
+                let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
+                let nominal = budget / strategy.subtasks();
+                let picked = BestGenome::SoFar.generation(nominal, &best);
+                assert_eq!(member.generation, picked);
+                assert!(
+                    best[..nominal as usize]
+                        .iter()
+                        .all(|&f| f <= best[picked as usize - 1])
+                );
+                let record = &logged[picked as usize - 1];
+                assert_eq!(network.genes().as_slice(), record.best_genome.as_slice());
+            }
+        }
+    }
 }

@@ -12,6 +12,7 @@ use super::archive::RunArchive;
 use super::error::PostEvaluationError;
 use super::plan::{Trial, trial_plan};
 use super::recording::{TrialBags, run_trial};
+use super::selection::BestGenome;
 use super::strategy::Strategy;
 use super::team::Team;
 use crate::experiment::Experiment;
@@ -67,7 +68,7 @@ pub fn full_task_scenario(experiment: &Experiment, team_size: u32) -> Scenario {
         Scenario::full_task(team_size as usize).with_substeps(simulation.substeps_per_tick);
     scenario.ticks = simulation.episode_ticks();
     scenario.physics.tick_seconds = 1.0 / f64::from(simulation.ticks_per_second);
-    scenario.slide_rest = simulation.slide_rest;
+    simulation.choices().apply_to(&mut scenario);
     scenario
 }
 
@@ -110,11 +111,14 @@ pub fn evaluate_trials(
     progress: &ProgressBar,
     bags: &TrialBags,
 ) -> Result<Vec<TrialRecord>, PostEvaluationError> {
+    let best = experiment
+        .post_evaluation()
+        .map_or(BestGenome::default(), |post| post.best_genome());
     let mut teams: BTreeMap<TeamKey, Team> = BTreeMap::new();
     for trial in plan {
         if let Entry::Vacant(slot) = teams.entry(team_key(trial)) {
             let &(team_size, strategy, budget, run) = slot.key();
-            slot.insert(Team::load(archive, strategy, team_size, budget, run)?);
+            slot.insert(Team::load(archive, strategy, team_size, budget, run, best)?);
         }
     }
     progress.set_length(plan.len() as u64);

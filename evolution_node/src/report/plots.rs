@@ -95,7 +95,14 @@ pub fn draw_trajectories(
             trial: trial_number,
             seed: trial_seed(experiment.seed(), team_size, run, trial_number),
         };
-        let team = Team::load(archive, strategy, team_size, budget, run)?;
+        let team = Team::load(
+            archive,
+            strategy,
+            team_size,
+            budget,
+            run,
+            post.best_genome(),
+        )?;
         let (c_target, trace) = trace_trial(experiment, &team, &trial)?;
         let tick_seconds = full_task_scenario(experiment, team_size)
             .physics

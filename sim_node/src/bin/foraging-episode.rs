@@ -21,7 +21,7 @@ use sim_node::episode::{
 };
 use sim_node::physics::{Engine, PhysicsParams};
 use sim_node::scene::Scene;
-use sim_node::slope::SlideRest;
+use sim_node::slope::{SlideRest, SlopeSpeedRule};
 use sim_node::trial::{TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// The scenario an episode runs.
@@ -51,6 +51,16 @@ enum SlideRestArg {
     Edge,
     /// At a uniformly random free spot of the cache.
     Cache,
+}
+
+/// How the slope's speed rule reads a robot's heading.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum SlopeSpeedRuleArg {
+    /// The sign of the heading's uphill component picks 0.2 or 1.5 (the default).
+    Sign,
+    /// The factor scales with the uphill component sin θ, from 1 across the slope to
+    /// 0.2 straight up and 1.5 straight down (docs/MODEL.md §3).
+    Continuous,
 }
 
 /// Trace file layout.
@@ -103,6 +113,20 @@ struct Args {
     /// Where an object that slid off the slope comes to rest.
     #[arg(long, value_enum, default_value_t = SlideRestArg::Edge)]
     slide_rest: SlideRestArg,
+    /// How the slope's speed rule reads a robot's heading.
+    #[arg(long, value_enum, default_value_t = SlopeSpeedRuleArg::Sign)]
+    slope_speed_rule: SlopeSpeedRuleArg,
+    /// Speed objects slide down the slope at by themselves, m/s.
+    #[arg(long, value_name = "M_PER_S", default_value_t = PhysicsParams::default().slide_speed)]
+    slide_speed: f64,
+    /// Contact friction between two bodies (robot–robot, robot–object,
+    /// object–object); the default is ARGoS's 0.7 × 0.7 (dynamics2d only).
+    #[arg(long, value_name = "MU", default_value_t = PhysicsParams::default().body_friction)]
+    body_friction: f64,
+    /// Contact friction between a body and a wall; the default is ARGoS's 0.7 × 0.1
+    /// (dynamics2d only).
+    #[arg(long, value_name = "MU", default_value_t = PhysicsParams::default().wall_friction)]
+    wall_friction: f64,
     /// Episode length in seconds.
     #[arg(long, default_value_t = 60)]
     seconds: u32,
@@ -143,6 +167,9 @@ impl Args {
                 EngineArg::Dynamics2d => Engine::Dynamics2d,
                 EngineArg::Rapier => Engine::Rapier,
             },
+            slide_speed: self.slide_speed,
+            body_friction: self.body_friction,
+            wall_friction: self.wall_friction,
             ..PhysicsParams::default()
         }
     }
@@ -259,6 +286,10 @@ fn run(args: Args) -> Result<()> {
     scenario.slide_rest = match args.slide_rest {
         SlideRestArg::Edge => SlideRest::Edge,
         SlideRestArg::Cache => SlideRest::Cache,
+    };
+    scenario.slope_speed_rule = match args.slope_speed_rule {
+        SlopeSpeedRuleArg::Sign => SlopeSpeedRule::Sign,
+        SlopeSpeedRuleArg::Continuous => SlopeSpeedRule::Continuous,
     };
     let member = |i: usize| (i * networks.len()) / robots.max(1);
     let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();

@@ -6,6 +6,7 @@ use crate::arena::{ARENA_LENGTH, ARENA_WIDTH, Floor};
 use crate::body::{OBJECT_RADIUS, Pose, ROBOT_RADIUS};
 use crate::locomotion::drive_target;
 use crate::physics::{FOOTBOT_FRICTION, WALL_FRICTION};
+use crate::slope::SlopeSpeedRule;
 
 /// A robot counts as told to move when its drive aims at least this fast, m/s (after the
 /// slope's factors, so that a slow climb is not taken for a freeze).
@@ -82,7 +83,7 @@ pub fn freeze_time(trace: &Trace, floor: Floor) -> FreezeTime {
         };
         for step in trace.ticks.windows(2) {
             let (now, next) = (&step[0].robots[robot], &step[1].robots[robot]);
-            let target = drive_target(now.pose, now.command, floor);
+            let target = drive_target(now.pose, now.command, floor, SlopeSpeedRule::Sign);
             let told = target.vx.hypot(target.vy) >= FREEZE_MIN_TARGET_SPEED;
             let moved = (next.pose.x - now.pose.x).hypot(next.pose.y - now.pose.y);
             if told && moved < FREEZE_MAX_TICK_MOTION {

@@ -5,12 +5,14 @@
 //! receives commands over DDS drives the very same stepper, so both paths give the
 //! same result bit for bit.
 
+mod choices;
 mod freeze;
 mod runner;
 mod scenario;
 mod stepper;
 mod trace;
 
+pub use choices::ModelChoices;
 pub use freeze::{
     FREEZE_MAX_TICK_MOTION, FREEZE_MIN_TARGET_SPEED, FREEZE_MIN_TICKS, FreezeTime, freeze_time,
 };

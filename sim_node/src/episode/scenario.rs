@@ -6,8 +6,8 @@ use thiserror::Error;
 
 use crate::arena::{Area, Floor};
 use crate::body::OBJECT_COUNT;
-use crate::physics::PhysicsParams;
-use crate::slope::SlideRest;
+use crate::physics::{PhysicsError, PhysicsParams};
+use crate::slope::{SlideRest, SlopeSpeedRule};
 
 /// Control ticks per second (SPEC §5: 10).
 pub const TICKS_PER_SECOND: u32 = 10;
@@ -50,6 +50,8 @@ pub struct Scenario {
     pub floor: Floor,
     /// Where an object that slid off the slope comes to rest.
     pub slide_rest: SlideRest,
+    /// How the slope's speed rule reads a robot's heading.
+    pub slope_speed_rule: SlopeSpeedRule,
     /// How the physics is stepped.
     pub physics: PhysicsParams,
 }
@@ -66,6 +68,9 @@ pub enum ScenarioError {
     /// Zero physics sub-steps per tick.
     #[error("physics sub-steps per tick must be at least 1")]
     NoSubsteps,
+    /// The physics parameters cannot be simulated.
+    #[error(transparent)]
+    Physics(#[from] PhysicsError),
 }
 
 impl Scenario {
@@ -80,6 +85,7 @@ impl Scenario {
             ticks: EPISODE_SECONDS * TICKS_PER_SECOND,
             floor: Floor::Areas,
             slide_rest: SlideRest::Edge,
+            slope_speed_rule: SlopeSpeedRule::Sign,
             physics: PhysicsParams::default(),
         }
     }
@@ -107,6 +113,7 @@ impl Scenario {
         if self.physics.substeps == 0 {
             return Err(ScenarioError::NoSubsteps);
         }
+        self.physics.validate()?;
         Ok(())
     }
 }
@@ -157,5 +164,51 @@ mod tests {
             s.validate(),
             Err(ScenarioError::GoalIsInitialArea("source"))
         ));
+    }
+
+    #[test]
+    fn bad_slide_speeds_and_frictions_are_refused_by_name() {
+        type Spoil = fn(&mut PhysicsParams);
+        let cases: [(&str, Spoil); 4] = [
+            ("slide_speed", |p| p.slide_speed = -0.1),
+            ("slide_speed", |p| p.slide_speed = f64::NAN),
+            ("body_friction", |p| p.body_friction = f64::INFINITY),
+            ("wall_friction", |p| p.wall_friction = -1.0),
+        ];
+        for (name, spoil) in cases {
+            let mut s = Scenario::full_task(2);
+            spoil(&mut s.physics);
+            let error = s.validate().unwrap_err();
+            assert!(
+                matches!(error, ScenarioError::Physics(PhysicsError::NotFiniteNonNegative { name: n, .. }) if n == name),
+                "{error:?}"
+            );
+            assert!(error.to_string().contains(name), "{error}");
+        }
+        // Zero is a reading like any other: no slide, frictionless contacts.
+        let mut s = Scenario::full_task(2);
+        s.physics.slide_speed = 0.0;
+        s.physics.body_friction = 0.0;
+        s.physics.wall_friction = 0.0;
+        assert_eq!(s.validate(), Ok(()));
+        // The rapier engine has its own friction: another value would be ignored.
+        let mut s = Scenario::full_task(2);
+        s.physics = PhysicsParams {
+            body_friction: 0.3,
+            ..PhysicsParams::first_pass()
+        };
+        assert_eq!(
+            s.validate(),
+            Err(ScenarioError::Physics(PhysicsError::FrictionWithRapier {
+                name: "body_friction"
+            }))
+        );
+        s.physics.slide_speed = 0.25;
+        s.physics.body_friction = PhysicsParams::default().body_friction;
+        assert_eq!(
+            s.validate(),
+            Ok(()),
+            "the slide speed applies to rapier too"
+        );
     }
 }

@@ -313,8 +313,13 @@ impl Episode {
             return Err(EpisodeError::Finished(self.scenario.ticks));
         }
         for (robot, (pose, command)) in self.poses.iter().zip(commands).enumerate() {
-            self.physics
-                .set_drive(robot, drive_target(*pose, *command, self.scenario.floor));
+            let target = drive_target(
+                *pose,
+                *command,
+                self.scenario.floor,
+                self.scenario.slope_speed_rule,
+            );
+            self.physics.set_drive(robot, target);
         }
         self.physics.step_tick();
         self.tick += 1;

@@ -43,7 +43,7 @@ pub(super) struct Contact {
     r2: DVec2,
     /// Signed separation, metres (negative: overlap).
     dist: f64,
-    /// Combined friction coefficient (the product of the two materials').
+    /// The pair's friction coefficient (by default the product of the two materials').
     friction: f64,
     n_mass: f64,
     t_mass: f64,
@@ -67,9 +67,9 @@ pub(super) fn key(a: usize, b: Other, wall: usize) -> u32 {
 
 impl Contact {
     /// Chipmunk's `circle2circleQuery`: the contact of two overlapping discs, if any
-    /// (touching exactly is not a contact).
+    /// (touching exactly is not a contact), with the pair's friction `friction`.
     #[inline]
-    pub fn between_discs(discs: &[Disc], a: usize, b: usize) -> Option<Contact> {
+    pub fn between_discs(discs: &[Disc], a: usize, b: usize, friction: f64) -> Option<Contact> {
         let (da, db) = (&discs[a], &discs[b]);
         let min_dist = da.radius + db.radius;
         let delta = db.p - da.p;
@@ -94,14 +94,14 @@ impl Contact {
             point - da.p,
             point - db.p,
             dist - min_dist,
-            da.friction * db.friction,
+            friction,
         ))
     }
 
     /// Chipmunk's `circle2poly` on the inner face of wall `wall`: the contact if the
-    /// disc reaches into it.
+    /// disc reaches into it, with the pair's friction `friction`.
     #[inline]
-    pub fn with_wall(disc: &Disc, a: usize, wall: usize, wall_friction: f64) -> Option<Contact> {
+    pub fn with_wall(disc: &Disc, a: usize, wall: usize, friction: f64) -> Option<Contact> {
         let (inward, offset) = WALLS[wall];
         let dist = inward.dot(disc.p) - offset - disc.radius;
         if dist > 0.0 {
@@ -117,7 +117,7 @@ impl Contact {
             n * (disc.radius + dist / 2.0),
             DVec2::ZERO,
             dist,
-            disc.friction * wall_friction,
+            friction,
         ))
     }
 
@@ -271,13 +271,13 @@ mod tests {
     use super::*;
 
     fn disc(x: f64, y: f64, r: f64, m: f64) -> Disc {
-        Disc::new(DVec2::new(x, y), 0.0, r, m, m * r * r, 0.7)
+        Disc::new(DVec2::new(x, y), 0.0, r, m, m * r * r)
     }
 
     #[test]
     fn two_overlapping_discs_touch_halfway_into_the_overlap() {
         let discs = [disc(0.0, 0.0, 0.1, 1.0), disc(0.15, 0.0, 0.1, 1.0)];
-        let c = Contact::between_discs(&discs, 0, 1).unwrap();
+        let c = Contact::between_discs(&discs, 0, 1, 0.49).unwrap();
         assert!((c.dist + 0.05).abs() < 1e-15);
         assert_eq!(c.n, DVec2::new(1.0, 0.0));
         // Point at x = 0.075: 0.1 − 0.025 from a's centre.
@@ -285,7 +285,7 @@ mod tests {
         assert!((c.friction - 0.49).abs() < 1e-15);
         let apart = [disc(0.0, 0.0, 0.1, 1.0), disc(0.2, 0.0, 0.1, 1.0)];
         assert!(
-            Contact::between_discs(&apart, 0, 1).is_none(),
+            Contact::between_discs(&apart, 0, 1, 0.49).is_none(),
             "touching is not a contact"
         );
     }
@@ -295,7 +295,7 @@ mod tests {
         // 1 kg at 1 m/s onto 1 kg at rest: both at 0.5 m/s after one pass.
         let mut discs = [disc(0.0, 0.0, 0.1, 1.0), disc(0.19, 0.0, 0.1, 1.0)];
         discs[0].v = DVec2::new(1.0, 0.0);
-        let mut c = Contact::between_discs(&discs, 0, 1).unwrap();
+        let mut c = Contact::between_discs(&discs, 0, 1, 0.49).unwrap();
         c.pre_step(&discs, 0.01, 0.1, 0.06);
         c.solve(&mut discs, true);
         assert!((discs[0].v.x - 0.5).abs() < 1e-15 && (discs[1].v.x - 0.5).abs() < 1e-15);
@@ -305,11 +305,11 @@ mod tests {
     #[test]
     fn a_wall_stops_the_normal_velocity_and_its_friction_is_capped() {
         // A disc 1 cm into the west wall moving (−1, 1) m/s: the normal part stops, and
-        // friction 0.7 × 0.1 takes at most 0.07 × 1 N·s·(1/m) off the tangent part...
+        // friction 0.07 (0.7 × 0.1) takes at most 0.07 × 1 N·s·(1/m) off the tangent part...
         // but the tangent mass includes rotation: j_t = −v_t·t_mass, clamped to 0.07.
         let mut d = [disc(0.09, 1.0, 0.1, 1.0)];
         d[0].v = DVec2::new(-1.0, 1.0);
-        let mut c = Contact::with_wall(&d[0], 0, 0, 0.1).unwrap();
+        let mut c = Contact::with_wall(&d[0], 0, 0, 0.07).unwrap();
         assert!((c.dist + 0.01).abs() < 1e-15);
         c.pre_step(&d, 0.01, 0.1, 0.06);
         c.solve(&mut d, true);
@@ -324,13 +324,13 @@ mod tests {
     #[test]
     fn overlaps_within_the_slop_are_not_pushed_apart() {
         let mut discs = [disc(0.0, 0.0, 0.1, 1.0), disc(0.15, 0.0, 0.1, 1.0)];
-        let mut c = Contact::between_discs(&discs, 0, 1).unwrap();
+        let mut c = Contact::between_discs(&discs, 0, 1, 0.49).unwrap();
         c.pre_step(&discs, 0.01, 0.1, 0.06);
         c.solve(&mut discs, true);
         assert_eq!(discs[0].v_bias, DVec2::ZERO);
         // 0.25 m of overlap is beyond the 0.1 m slop: a bias pushes them apart.
         let mut deep = [disc(0.0, 0.0, 0.2, 1.0), disc(0.15, 0.0, 0.2, 1.0)];
-        let mut c = Contact::between_discs(&deep, 0, 1).unwrap();
+        let mut c = Contact::between_discs(&deep, 0, 1, 0.49).unwrap();
         c.pre_step(&deep, 0.01, 0.1, 0.06);
         c.solve(&mut deep, true);
         assert!(deep[0].v_bias.x < 0.0 && deep[1].v_bias.x > 0.0);

@@ -3,7 +3,7 @@
 use glam::DVec2;
 
 /// A dynamic disc: pose, velocity, the bias velocity of Chipmunk's position correction,
-/// mass properties and contact friction.
+/// and mass properties.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Disc {
     /// Centre, metres.
@@ -28,15 +28,13 @@ pub(super) struct Disc {
     pub inertia: f64,
     /// 1 / moment of inertia.
     pub i_inv: f64,
-    /// Contact friction coefficient of the body's material.
-    pub friction: f64,
     /// False while the body is out of the world (a delivered object waiting to respawn).
     pub enabled: bool,
 }
 
 impl Disc {
     /// A disc at rest.
-    pub fn new(p: DVec2, a: f64, radius: f64, mass: f64, inertia: f64, friction: f64) -> Disc {
+    pub fn new(p: DVec2, a: f64, radius: f64, mass: f64, inertia: f64) -> Disc {
         Disc {
             p,
             a,
@@ -49,7 +47,6 @@ impl Disc {
             m_inv: 1.0 / mass,
             inertia,
             i_inv: 1.0 / inertia,
-            friction,
             enabled: true,
         }
     }
@@ -116,7 +113,7 @@ mod tests {
 
     #[test]
     fn positions_move_by_velocity_plus_bias_and_the_bias_is_spent() {
-        let mut d = Disc::new(DVec2::new(1.0, 2.0), 3.0, 0.1, 1.0, 1.0, 0.7);
+        let mut d = Disc::new(DVec2::new(1.0, 2.0), 3.0, 0.1, 1.0, 1.0);
         d.v = DVec2::new(1.0, 0.0);
         d.v_bias = DVec2::new(0.0, 2.0);
         d.w = 20.0;
@@ -129,7 +126,7 @@ mod tests {
 
     #[test]
     fn an_off_centre_impulse_also_turns_the_body() {
-        let mut d = Disc::new(DVec2::ZERO, 0.0, 0.1, 2.0, 0.5, 0.7);
+        let mut d = Disc::new(DVec2::ZERO, 0.0, 0.1, 2.0, 0.5);
         // j = (0, 1) at r = (0.1, 0): Δv = (0, 0.5), Δω = 0.1 × 1 / 0.5 = 0.2.
         d.apply_impulse(DVec2::new(0.0, 1.0), DVec2::new(0.1, 0.0));
         assert_eq!(d.v, DVec2::new(0.0, 0.5));

@@ -6,7 +6,7 @@ use glam::DVec2;
 use super::contact::{Contact, Other, WALLS};
 use super::disc::Disc;
 use super::servo::Servo;
-use super::{COLLISION_BIAS, COLLISION_PERSISTENCE, COLLISION_SLOP, WALL_FRICTION};
+use super::{COLLISION_BIAS, COLLISION_PERSISTENCE, COLLISION_SLOP};
 
 /// The accumulated impulses of a pair's last contact, kept for warm-starting the pair
 /// when it touches again within [`COLLISION_PERSISTENCE`] sub-steps.
@@ -27,7 +27,13 @@ pub(super) struct DiscWorld {
     /// rather than a commanded one (a drive).
     on_ground: Vec<bool>,
     /// The velocity of the ground under a point: zero, or the slope's slide.
-    ground_velocity: fn(DVec2) -> DVec2,
+    ground_velocity: fn(DVec2, f64) -> DVec2,
+    /// The slope's slide speed, m/s down the slope (passed to `ground_velocity`).
+    slide_speed: f64,
+    /// Friction of a contact between two discs.
+    body_friction: f64,
+    /// Friction of a contact between a disc and a wall.
+    wall_friction: f64,
     dt: f64,
     iterations: usize,
     bias_coef: f64,
@@ -42,13 +48,24 @@ pub(super) struct DiscWorld {
 
 impl DiscWorld {
     /// An empty world stepped in sub-steps of `dt` seconds with `iterations` solver
-    /// passes each.
-    pub fn new(dt: f64, iterations: usize, ground_velocity: fn(DVec2) -> DVec2) -> DiscWorld {
+    /// passes each, on a ground whose velocity under a point is
+    /// `ground_velocity(point, slide_speed)`, with the contact friction of
+    /// `friction`: (between discs, between a disc and a wall).
+    pub fn new(
+        dt: f64,
+        iterations: usize,
+        ground_velocity: fn(DVec2, f64) -> DVec2,
+        slide_speed: f64,
+        (body_friction, wall_friction): (f64, f64),
+    ) -> DiscWorld {
         DiscWorld {
             discs: Vec::new(),
             servos: Vec::new(),
             on_ground: Vec::new(),
             ground_velocity,
+            slide_speed,
+            body_friction,
+            wall_friction,
             dt,
             iterations,
             // Chipmunk's `cpSpaceStep`: biasCoef = 1 − collisionBias^dt.
@@ -87,7 +104,7 @@ impl DiscWorld {
             self.discs.iter().zip(&mut self.servos).zip(&self.on_ground)
         {
             if *on_ground && disc.enabled {
-                servo.target_v = (self.ground_velocity)(disc.p);
+                servo.target_v = (self.ground_velocity)(disc.p, self.slide_speed);
             }
         }
         self.find_contacts();
@@ -157,12 +174,12 @@ impl DiscWorld {
                     continue;
                 }
                 let (a, b) = if i < j { (i, j) } else { (j, i) };
-                if let Some(c) = Contact::between_discs(discs, a, b) {
+                if let Some(c) = Contact::between_discs(discs, a, b, self.body_friction) {
                     self.contacts.push(c);
                 }
             }
             for wall in 0..WALLS.len() {
-                if let Some(c) = Contact::with_wall(di, i, wall, WALL_FRICTION) {
+                if let Some(c) = Contact::with_wall(di, i, wall, self.wall_friction) {
                     self.contacts.push(c);
                 }
             }

@@ -21,7 +21,7 @@ mod servo;
 mod world;
 
 pub use drive::{DriveTarget, capped_impulse};
-pub use world::{ArenaPhysics, Engine, PhysicsParams};
+pub use world::{ArenaPhysics, Engine, PhysicsError, PhysicsParams};
 
 /// Most force a foot-bot's drive exerts to reach the commanded velocity, newtons (ARGoS
 /// foot-bot dynamics2d model: `FOOTBOT_MAX_FORCE = 15`; F5 in `argos-reference`).
@@ -48,7 +48,8 @@ pub const OBJECT_MAX_FRICTION_FORCE: f64 = 1.49;
 pub const OBJECT_MAX_FRICTION_TORQUE: f64 = 1.49;
 /// Velocity an object on the slope slides at by itself, m/s along y
 /// **[SPEC §2 decision: a steady 0.5 m/s along −y]**: the floor-friction servo holds it
-/// to this velocity instead of to rest.
+/// to this velocity instead of to rest. The default of [`PhysicsParams::slide_speed`]
+/// (its magnitude), which an experiment may change.
 pub const OBJECT_SLIDE_VELOCITY: f64 = -0.5;
 /// Contact friction of a foot-bot's material (ARGoS foot-bot model `u = 0.7`; F8).
 pub const FOOTBOT_FRICTION: f64 = 0.7;
@@ -57,6 +58,14 @@ pub const OBJECT_FRICTION: f64 = 0.7;
 /// Contact friction of a wall's material (ARGoS static box `u = 0.1`; F13). Chipmunk
 /// multiplies the two materials' values (F14): robot–wall 0.07, robot–robot 0.49.
 pub const WALL_FRICTION: f64 = 0.1;
+/// Contact friction of two touching bodies (robot–robot, robot–object, object–object),
+/// the product of their materials' (F14): 0.7 × 0.7 as f64 computes it (0.48999…94).
+/// The default of [`PhysicsParams::body_friction`].
+pub const BODY_FRICTION: f64 = FOOTBOT_FRICTION * OBJECT_FRICTION;
+/// Contact friction of a body (robot or object) touching a wall, the product of the
+/// materials' (F14): 0.7 × 0.1 as f64 computes it (0.06999…99). The default of
+/// [`PhysicsParams::wall_friction`].
+pub const BODY_WALL_FRICTION: f64 = FOOTBOT_FRICTION * WALL_FRICTION;
 /// Overlap Chipmunk tolerates before pushing bodies apart, metres (ARGoS sets
 /// `collisionSlop = 0.1`; F15): the few millimetres of overlap made at impact persist.
 pub const COLLISION_SLOP: f64 = 0.1;

@@ -8,8 +8,8 @@ use rapier2d::prelude::*;
 
 use super::drive::{capped_angular_impulse, capped_impulse};
 use super::{
-    DriveTarget, OBJECT_MAX_FRICTION_FORCE, OBJECT_SLIDE_VELOCITY, PhysicsParams,
-    ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE,
+    DriveTarget, OBJECT_MAX_FRICTION_FORCE, PhysicsParams, ROBOT_MAX_DRIVE_FORCE,
+    ROBOT_MAX_DRIVE_TORQUE,
 };
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH, Area, Floor};
 use crate::body::{OBJECT_MASS, OBJECT_RADIUS, Point, Pose, ROBOT_MASS, ROBOT_RADIUS};
@@ -227,7 +227,7 @@ impl RapierWorld {
             }
             let y = f64::from(body.translation().y);
             let target_vy = if self.floor == Floor::Areas && Area::at(y) == Area::Slope {
-                OBJECT_SLIDE_VELOCITY
+                -self.params.slide_speed
             } else {
                 0.0
             };

@@ -108,7 +108,7 @@ mod tests {
     use super::*;
 
     fn body(mass: f64, inertia: f64) -> Disc {
-        Disc::new(DVec2::new(1.0, 1.0), 0.0, 0.1, mass, inertia, 0.7)
+        Disc::new(DVec2::new(1.0, 1.0), 0.0, 0.1, mass, inertia)
     }
 
     #[test]

@@ -8,7 +8,7 @@ use super::disc_world::DiscWorld;
 use super::rapier_world::RapierWorld;
 use super::servo::Servo;
 use super::{
-    DriveTarget, FOOTBOT_FRICTION, OBJECT_FRICTION, OBJECT_MAX_FRICTION_FORCE,
+    BODY_FRICTION, BODY_WALL_FRICTION, DriveTarget, OBJECT_MAX_FRICTION_FORCE,
     OBJECT_MAX_FRICTION_TORQUE, OBJECT_MOMENT_OF_INERTIA, OBJECT_SLIDE_VELOCITY,
     ROBOT_DYNAMIC_MASS, ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE, ROBOT_MOMENT_OF_INERTIA,
     SOLVER_ITERATIONS,
@@ -40,6 +40,38 @@ pub struct PhysicsParams {
     pub solver_iterations: usize,
     /// Which physics.
     pub engine: Engine,
+    /// Speed an object on the slope slides down at by itself, m/s along −y
+    /// (default 0.5, [`OBJECT_SLIDE_VELOCITY`]; a reading the paper leaves open).
+    pub slide_speed: f64,
+    /// Friction coefficient of a contact between two bodies: robot–robot,
+    /// robot–object, object–object (default [`BODY_FRICTION`], ARGoS's 0.7 × 0.7;
+    /// [`Engine::Dynamics2d`] only).
+    pub body_friction: f64,
+    /// Friction coefficient of a contact between a body and a wall (default
+    /// [`BODY_WALL_FRICTION`], ARGoS's 0.7 × 0.1; [`Engine::Dynamics2d`] only).
+    pub wall_friction: f64,
+}
+
+/// Physics parameters that cannot be simulated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PhysicsError {
+    /// A speed or coefficient is negative, NaN or infinite.
+    #[error("{name} must be a finite number ≥ 0, got {value}")]
+    NotFiniteNonNegative {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A contact friction other than ARGoS's asked of the rapier engine, whose
+    /// contacts all have friction 0.5.
+    #[error(
+        "{name} applies to the dynamics2d engine only (rapier's contacts all have friction 0.5)"
+    )]
+    FrictionWithRapier {
+        /// The parameter.
+        name: &'static str,
+    },
 }
 
 impl Default for PhysicsParams {
@@ -49,11 +81,42 @@ impl Default for PhysicsParams {
             substeps: 10,
             solver_iterations: SOLVER_ITERATIONS,
             engine: Engine::Dynamics2d,
+            slide_speed: -OBJECT_SLIDE_VELOCITY,
+            body_friction: BODY_FRICTION,
+            wall_friction: BODY_WALL_FRICTION,
         }
     }
 }
 
 impl PhysicsParams {
+    /// Checks the slide speed and the contact frictions: finite and non-negative, and
+    /// the frictions ARGoS's unless the engine is [`Engine::Dynamics2d`].
+    pub fn validate(&self) -> Result<(), PhysicsError> {
+        let values = [
+            ("slide_speed", self.slide_speed),
+            ("body_friction", self.body_friction),
+            ("wall_friction", self.wall_friction),
+        ];
+        for (name, value) in values {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(PhysicsError::NotFiniteNonNegative { name, value });
+            }
+        }
+        if self.engine == Engine::Rapier {
+            if self.body_friction != BODY_FRICTION {
+                return Err(PhysicsError::FrictionWithRapier {
+                    name: "body_friction",
+                });
+            }
+            if self.wall_friction != BODY_WALL_FRICTION {
+                return Err(PhysicsError::FrictionWithRapier {
+                    name: "wall_friction",
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// The first pass's physics exactly: rapier2d, 10 sub-steps, 1 solver iteration.
     pub fn first_pass() -> PhysicsParams {
         PhysicsParams {
@@ -83,16 +146,17 @@ struct DiscBodies {
     objects: Vec<usize>,
 }
 
-/// The floor's velocity under `p` on the paper's arena: the slope carries objects down.
-fn areas_ground_velocity(p: DVec2) -> DVec2 {
+/// The floor's velocity under `p` on the paper's arena: the slope carries objects down
+/// at `slide_speed`.
+fn areas_ground_velocity(p: DVec2, slide_speed: f64) -> DVec2 {
     if Area::at(p.y) == Area::Slope {
-        DVec2::new(0.0, OBJECT_SLIDE_VELOCITY)
+        DVec2::new(0.0, -slide_speed)
     } else {
         DVec2::ZERO
     }
 }
 
-fn flat_ground_velocity(_: DVec2) -> DVec2 {
+fn flat_ground_velocity(_: DVec2, _: f64) -> DVec2 {
     DVec2::ZERO
 }
 
@@ -125,7 +189,13 @@ impl ArenaPhysics {
                     Floor::Flat => flat_ground_velocity,
                 };
                 World::Discs(Box::new(DiscBodies {
-                    world: DiscWorld::new(dt, params.solver_iterations.max(1), ground),
+                    world: DiscWorld::new(
+                        dt,
+                        params.solver_iterations.max(1),
+                        ground,
+                        params.slide_speed,
+                        (params.body_friction, params.wall_friction),
+                    ),
                     robots: Vec::new(),
                     objects: Vec::new(),
                 }))
@@ -149,7 +219,6 @@ impl ArenaPhysics {
                 ROBOT_RADIUS,
                 ROBOT_DYNAMIC_MASS,
                 ROBOT_MOMENT_OF_INERTIA,
-                FOOTBOT_FRICTION,
             );
             let servo = Servo::new(ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE);
             let index = d.world.add(disc, servo, false);
@@ -167,7 +236,6 @@ impl ArenaPhysics {
                 OBJECT_RADIUS,
                 OBJECT_MASS,
                 OBJECT_MOMENT_OF_INERTIA,
-                OBJECT_FRICTION,
             );
             let servo = Servo::new(OBJECT_MAX_FRICTION_FORCE, OBJECT_MAX_FRICTION_TORQUE);
             let index = d.world.add(disc, servo, true);

@@ -8,8 +8,8 @@ use controller_node::network::GENOME_LENGTH;
 
 use crate::arena::{Area, Floor};
 use crate::episode::Scenario;
-use crate::physics::Engine;
-use crate::slope::SlideRest;
+use crate::physics::{Engine, PhysicsParams};
+use crate::slope::{SlideRest, SlopeSpeedRule};
 
 /// Name of the bag's metadata record describing its trial.
 pub const TRIAL_METADATA: &str = "trial";
@@ -21,7 +21,7 @@ pub fn software_version() -> String {
 }
 
 /// Keys this module writes itself; a label may not use them.
-const RESERVED: [&str; 16] = [
+const RESERVED: [&str; 20] = [
     "software_version",
     "seed",
     "robots",
@@ -35,6 +35,10 @@ const RESERVED: [&str; 16] = [
     "engine",
     "floor",
     "slide_rest",
+    "slope_speed_rule",
+    "slide_speed",
+    "body_friction",
+    "wall_friction",
     "genomes",
     "robot_genomes",
     "roles",
@@ -133,7 +137,9 @@ impl TrialMetadata {
     }
 
     /// The metadata record's entries. Floats are written in their shortest
-    /// round-tripping form, so they read back bit for bit.
+    /// round-tripping form, so they read back bit for bit. The model's readings added
+    /// after the first bags (slope speed rule, slide speed, contact frictions) are
+    /// written only when not the default, so a default trial's bag keeps its bytes.
     pub fn to_entries(&self) -> BTreeMap<String, String> {
         let s = &self.scenario;
         let mut entries = self.labels.clone();
@@ -159,6 +165,28 @@ impl TrialMetadata {
             }
             .to_owned(),
         );
+        if !s.slope_speed_rule.is_sign() {
+            put("slope_speed_rule", s.slope_speed_rule.name().to_owned());
+        }
+        let default = PhysicsParams::default();
+        let readings = [
+            ("slide_speed", s.physics.slide_speed, default.slide_speed),
+            (
+                "body_friction",
+                s.physics.body_friction,
+                default.body_friction,
+            ),
+            (
+                "wall_friction",
+                s.physics.wall_friction,
+                default.wall_friction,
+            ),
+        ];
+        for (key, value, default) in readings {
+            if value.to_bits() != default.to_bits() {
+                put(key, format!("{value:?}"));
+            }
+        }
         put(
             "floor",
             match s.floor {
@@ -221,6 +249,21 @@ impl TrialMetadata {
             Some("cache") => SlideRest::Cache,
             Some(other) => return Err(bad("slide_rest", other)),
         };
+        // Nor had they the later readings: absent means the default.
+        scenario.slope_speed_rule = match entries.get("slope_speed_rule").map(String::as_str) {
+            None | Some("sign") => SlopeSpeedRule::Sign,
+            Some("continuous") => SlopeSpeedRule::Continuous,
+            Some(other) => return Err(bad("slope_speed_rule", other)),
+        };
+        for (key, field) in [
+            ("slide_speed", &mut scenario.physics.slide_speed),
+            ("body_friction", &mut scenario.physics.body_friction),
+            ("wall_friction", &mut scenario.physics.wall_friction),
+        ] {
+            if let Some(value) = entries.get(key) {
+                *field = parse(key, value, bad)?;
+            }
+        }
         scenario.floor = match get("floor")?.as_str() {
             "areas" => Floor::Areas,
             "flat" => Floor::Flat,
@@ -303,6 +346,10 @@ mod tests {
         scenario.physics.tick_seconds = 0.125;
         scenario.physics.engine = Engine::Rapier;
         scenario.slide_rest = SlideRest::Cache;
+        scenario.slope_speed_rule = SlopeSpeedRule::Continuous;
+        scenario.physics.slide_speed = 0.3;
+        scenario.physics.body_friction = 0.1 + 0.2;
+        scenario.physics.wall_friction = 0.0;
         let metadata = TrialMetadata::new(&scenario, 0xDEAD_BEEF_0123)
             .with_team(&[
                 (&genes_a, Behaviour::Dropper),
@@ -317,6 +364,39 @@ mod tests {
         assert_eq!(back, metadata);
         assert_eq!(back.robot_genome(3).unwrap()[7], f64::MIN_POSITIVE);
         assert_eq!(back.labels["label.seed"], "shadowed");
+    }
+
+    #[test]
+    fn a_default_trial_writes_none_of_the_later_readings() {
+        // Bags of the default model keep their bytes: no entry for what was added
+        // after them, and reading such a bag gives the default back.
+        let scenario = Scenario::full_task(2);
+        let entries = TrialMetadata::new(&scenario, 1).to_entries();
+        for key in [
+            "slope_speed_rule",
+            "slide_speed",
+            "body_friction",
+            "wall_friction",
+        ] {
+            assert!(!entries.contains_key(key), "{key}");
+        }
+        assert_eq!(
+            TrialMetadata::from_entries(&entries).unwrap().scenario,
+            scenario
+        );
+        let mut slow = scenario;
+        slow.physics.slide_speed = 0.25;
+        let entries = TrialMetadata::new(&slow, 1).to_entries();
+        assert_eq!(entries["slide_speed"], "0.25");
+        let mut entries = entries;
+        entries.insert("wall_friction".into(), "slippery".into());
+        assert_eq!(
+            TrialMetadata::from_entries(&entries),
+            Err(MetadataError::Bad {
+                key: "wall_friction",
+                value: "slippery".into()
+            })
+        );
     }
 
     #[test]

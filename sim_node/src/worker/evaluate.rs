@@ -58,7 +58,7 @@ mod tests {
             substeps: 2,
             ticks: 30,
             ticks_per_second: 10,
-            slide_rest: crate::slope::SlideRest::Edge,
+            choices: crate::episode::ModelChoices::default(),
         };
         let mut batch = EvaluationBatch {
             worker: "w".into(),

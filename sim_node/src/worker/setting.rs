@@ -6,12 +6,11 @@ use controller_node::{Behaviour, GenomeError, Network, ParseBehaviourError};
 use msgs::foraging_msgs::EvaluationBatch;
 use thiserror::Error;
 
-use crate::episode::{EpisodeError, Scenario, run_episode};
-use crate::slope::SlideRest;
+use crate::episode::{EpisodeError, ModelChoices, Scenario, run_episode};
 
 /// The setting of every episode of one evolutionary run (SPEC §5, §7): the behaviour
 /// evolved, the team size S*, the physics sub-steps per tick and the episode length.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EvolutionSetting {
     /// The behaviour evolved: it fixes the initial and goal areas.
     pub behaviour: Behaviour,
@@ -23,10 +22,11 @@ pub struct EvolutionSetting {
     pub ticks: u32,
     /// Control ticks per simulated second (10); a tick lasts its inverse.
     pub ticks_per_second: u32,
-    /// Where an object that slid off the slope comes to rest. Not carried by the
-    /// batch message: a worker always simulates [`SlideRest::Edge`], and the evolution
-    /// node refuses DDS workers for any other reading.
-    pub slide_rest: SlideRest,
+    /// The model's open choices (where a slid object rests, the slope's speed rule,
+    /// the slide speed, the contact frictions). Not carried by the batch message: a
+    /// worker always simulates the default, and the evolution node refuses DDS workers
+    /// for any other reading.
+    pub choices: ModelChoices,
 }
 
 /// Why an episode's fitness could not be measured.
@@ -73,7 +73,7 @@ impl EvolutionSetting {
             .with_substeps(self.substeps);
         scenario.ticks = self.ticks;
         scenario.physics.tick_seconds = 1.0 / f64::from(self.ticks_per_second);
-        scenario.slide_rest = self.slide_rest;
+        self.choices.apply_to(&mut scenario);
         scenario
     }
 
@@ -110,7 +110,7 @@ impl EvolutionSetting {
             substeps: batch.substeps,
             ticks: batch.ticks,
             ticks_per_second: batch.ticks_per_second,
-            slide_rest: SlideRest::Edge,
+            choices: ModelChoices::default(),
         })
     }
 }
@@ -153,7 +153,7 @@ mod tests {
             substeps: 3,
             ticks: 20,
             ticks_per_second: 8,
-            slide_rest: SlideRest::Edge,
+            choices: ModelChoices::default(),
         }
     }
 
