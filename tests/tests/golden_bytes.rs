@@ -5,9 +5,10 @@
 //! A refactor must leave every digest alone; a change that means to alter outputs
 //! re-blesses them with `FORAGING_BLESS=1 cargo test -p integration_tests --test
 //! golden_bytes` and says in its commit which bytes changed and why. The software
-//! version string (crate version and commit) is written into logs, bags and reports;
-//! it is replaced by a fixed token before hashing, so the digests do not move with
-//! every commit. Raster figures are left out: their text is drawn with the machine's
+//! version string (crate version and commit) is written into logs, bags, genome
+//! files and reports; its commit is replaced by a fixed token before hashing, so the
+//! digests do not move with every commit (the crate version still counts). Bags are
+//! compared by what a reader sees in them (`bag_content`), not by their file bytes. Raster figures are left out: their text is drawn with the machine's
 //! fonts.
 //!
 //! With `FORAGING_GOLDEN_BIN_DIR=DIR` the binaries are taken from DIR instead of this
@@ -58,14 +59,21 @@ fn files(dir: &Path, root: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// `bytes` with every occurrence of `needle` replaced by `token`.
-fn replaced(bytes: &[u8], needle: &[u8], token: &[u8]) -> Vec<u8> {
+/// `bytes` with the commit of every software version string (`(commit <12 hex
+/// digits>)`, as `msgs::SOFTWARE_VERSION` writes it) replaced by `(commit COMMIT)`:
+/// the binaries under test may come from another build of another commit.
+fn without_commits(bytes: &[u8]) -> Vec<u8> {
+    const OPEN: &[u8] = b"(commit ";
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
-        if bytes[i..].starts_with(needle) {
-            out.extend_from_slice(token);
-            i += needle.len();
+        let rest = &bytes[i..];
+        let id = rest.get(OPEN.len()..OPEN.len() + 13);
+        if rest.starts_with(OPEN)
+            && id.is_some_and(|id| id[..12].iter().all(u8::is_ascii_hexdigit) && id[12] == b')')
+        {
+            out.extend_from_slice(b"(commit COMMIT)");
+            i += OPEN.len() + 13;
         } else {
             out.push(bytes[i]);
             i += 1;
@@ -74,18 +82,57 @@ fn replaced(bytes: &[u8], needle: &[u8], token: &[u8]) -> Vec<u8> {
     out
 }
 
+/// What a reader of the bag at `path` sees, as bytes: every topic (name, type, QoS,
+/// type hash, count), every message (topic, schema, times, sequence, CDR) and every
+/// metadata record, each with commits masked. An MCAP file's own bytes cannot be
+/// compared across commits: its data-section CRC covers the header, which names the
+/// writing software's commit.
+fn bag_content(path: &Path) -> Vec<u8> {
+    let bag = msgs::bag::BagReader::open(path).unwrap();
+    let mut out = format!(
+        "{:?}\n{:?}\n",
+        bag.topics().unwrap(),
+        bag.statistics().unwrap()
+    )
+    .into_bytes();
+    for message in bag.messages().unwrap() {
+        let m = message.unwrap();
+        out.extend_from_slice(
+            format!(
+                "{} {} {} {} {}\n",
+                m.topic(),
+                m.schema_name(),
+                m.log_time(),
+                m.publish_time(),
+                m.sequence()
+            )
+            .as_bytes(),
+        );
+        out.extend_from_slice(m.cdr());
+    }
+    let mut metadata = bag.metadata().unwrap();
+    for record in &mut metadata {
+        // The `software` record's full commit id.
+        if let Some(commit) = record.entries.get_mut("commit") {
+            *commit = "COMMIT".to_owned();
+        }
+    }
+    out.extend_from_slice(format!("{metadata:?}").as_bytes());
+    without_commits(&out)
+}
+
 fn digests(root: &Path) -> BTreeMap<String, String> {
     let mut paths = Vec::new();
     files(root, root, &mut paths);
     paths
         .into_iter()
         .map(|path| {
-            let bytes = std::fs::read(root.join(&path)).unwrap();
-            let bytes = replaced(
-                &bytes,
-                msgs::SOFTWARE_VERSION.as_bytes(),
-                b"SOFTWARE_VERSION",
-            );
+            let file = root.join(&path);
+            let bytes = if path.extension().is_some_and(|e| e == "mcap") {
+                bag_content(&file)
+            } else {
+                without_commits(&std::fs::read(&file).unwrap())
+            };
             let digest: String = Sha256::digest(&bytes)
                 .iter()
                 .map(|b| format!("{b:02x}"))
@@ -93,6 +140,17 @@ fn digests(root: &Path) -> BTreeMap<String, String> {
             (path.to_string_lossy().replace('\\', "/"), digest)
         })
         .collect()
+}
+
+#[test]
+fn only_the_commit_of_a_version_string_is_masked() {
+    let version = format!("x {} y", msgs::SOFTWARE_VERSION);
+    let masked = String::from_utf8(without_commits(version.as_bytes())).unwrap();
+    assert!(masked.contains("(commit COMMIT) y"), "{masked}");
+    assert_eq!(
+        without_commits(b"(commit 0123456789ab) (commit 0123) (commit 0123456789abc)"),
+        b"(commit COMMIT) (commit 0123) (commit 0123456789abc)"
+    );
 }
 
 #[test]
