@@ -95,7 +95,7 @@ pub enum ReevaluationError {
         dir: PathBuf,
         /// What went wrong.
         #[source]
-        source: RunLogError,
+        source: Box<RunLogError>,
     },
     /// The run has not logged all its generations yet.
     #[error("{} has {logged} of its {generations} generations logged: finish it first (`evolve --resume`)", dir.display())]
@@ -123,7 +123,7 @@ pub enum ReevaluationError {
         dir: PathBuf,
         /// What went wrong.
         #[source]
-        source: EvaluationError,
+        source: Box<EvaluationError>,
     },
     /// The file could not be written or read.
     #[error("{}", path.display())]
@@ -163,7 +163,7 @@ pub fn reevaluate_run(
     );
     let records = runlog::read_generations(&dir).map_err(|source| ReevaluationError::Log {
         dir: dir.clone(),
-        source,
+        source: Box::new(source),
     })?;
     let logged = records.len() as u32;
     if logged < run.generations {
@@ -194,7 +194,7 @@ pub fn reevaluate_run(
         .evaluate(&requests)
         .map_err(|source| ReevaluationError::Episode {
             dir: dir.clone(),
-            source,
+            source: Box::new(source),
         })?;
     Ok(generations
         .iter()
