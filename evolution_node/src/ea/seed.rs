@@ -79,7 +79,12 @@ impl RunIdentity {
     /// The seed of the episode that evaluates individual `index` of `generation`
     /// (1-based, as SPEC §8 counts) in this run; see [`episode_seed`].
     pub fn episode_seed(&self, generation: u32, index: u32) -> u64 {
-        let [domain, seed, behaviour, team_size, run] = self.words(Domain::Episode);
+        self.seed_of(Domain::Episode, generation, index)
+    }
+
+    /// The hash of this run's words in `domain`, then `generation` and `k`.
+    fn seed_of(&self, domain: Domain, generation: u32, k: u32) -> u64 {
+        let [domain, seed, behaviour, team_size, run] = self.words(domain);
         hash_words(&[
             domain,
             seed,
@@ -87,7 +92,7 @@ impl RunIdentity {
             team_size,
             run,
             u64::from(generation),
-            u64::from(index),
+            u64::from(k),
         ])
     }
 
@@ -109,16 +114,7 @@ impl RunIdentity {
     /// best genome on fresh seeds ([`crate::reevaluation`]): never the seed of an
     /// evolution episode or a post-evaluation trial.
     pub fn reevaluation_seed(&self, generation: u32, episode: u32) -> u64 {
-        let [domain, seed, behaviour, team_size, run] = self.words(Domain::Reevaluation);
-        hash_words(&[
-            domain,
-            seed,
-            behaviour,
-            team_size,
-            run,
-            u64::from(generation),
-            u64::from(episode),
-        ])
+        self.seed_of(Domain::Reevaluation, generation, episode)
     }
 
     /// The seed of the random stream that draws the initial population (generation 1).
