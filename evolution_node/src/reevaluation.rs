@@ -4,7 +4,7 @@
 //! The log's best fitness of a generation (the paper's Fig. 2) is the maximum of one
 //! noisy episode per individual, so it is biased upwards: the individual that scored it
 //! was partly lucky. Re-evaluating that individual's genome on `episodes` fresh
-//! episodes ([`RunIdentity::reevaluation_seed`], a seed domain of its own) in the run's
+//! episodes ([`RunIdentity::reevaluation_seed`](crate::ea::RunIdentity::reevaluation_seed), a seed domain of its own) in the run's
 //! own setting gives an unbiased estimate of how good it is. The result of one run
 //! is `<run_dir>/reevaluation.csv`, which the report draws as a second line in the
 //! fitness figure and tabulates; nothing else reads it, so it changes no other output.

@@ -19,5 +19,5 @@ pub use params::{
     CROSSOVER_PROBABILITY, EaParams, GENOME_LENGTH, INIT_HIGH, INIT_LOW, InvalidParameter,
     MUTATION_PROBABILITY, MUTATION_SIGMA, POPULATION, TOURNAMENT_SIZE,
 };
-pub use seed::{RunIdentity, episode_seed, splitmix64};
+pub use seed::{RunIdentity, episode_seed, splitmix64, trial_seed};
 pub use stats::GenerationStats;

@@ -1,5 +1,7 @@
-//! Seeds derived from identities: every episode's seed and every random stream of
-//! the EA is a pure function of who it belongs to, never of thread or machine.
+//! Seeds derived from identities: every evolution episode's, re-evaluation episode's
+//! and post-evaluation trial's seed and every random stream of the EA is a pure
+//! function of who it belongs to, never of thread or machine. Every seed domain is
+//! here ([`Domain`]), so that no two purposes can share one.
 //!
 //! Hashing is SplitMix64 mixing (Steele, Lea & Flood, 2014), written here so that
 //! the values can never change with a Rust release (std's `DefaultHasher` may).
@@ -18,7 +20,8 @@ enum Domain {
     Episode = 1,
     Variation = 2,
     InitialPopulation = 3,
-    /// 4 is the post-evaluation trials' (`postevaluation::trial_seed`).
+    /// The post-evaluation trials' ([`trial_seed`]).
+    Trial = 4,
     Reevaluation = 5,
 }
 
@@ -36,9 +39,12 @@ pub const fn splitmix64(state: u64) -> u64 {
 /// A stable hash of a sequence of words: each word is mixed, then folded into the
 /// running state and mixed again, so that order matters.
 fn hash_words(words: &[u64]) -> u64 {
-    words
-        .iter()
-        .fold(0, |state, &word| splitmix64(state ^ splitmix64(word)))
+    words.iter().fold(0, |state, &word| fold_word(state, word))
+}
+
+/// One step of [`hash_words`]: `word` mixed into the running `state`.
+const fn fold_word(state: u64, word: u64) -> u64 {
+    splitmix64(state ^ splitmix64(word))
 }
 
 /// A behaviour's code in seed derivation. Part of the model: never renumber.
@@ -79,47 +85,32 @@ impl RunIdentity {
     /// The seed of the episode that evaluates individual `index` of `generation`
     /// (1-based, as SPEC §8 counts) in this run; see [`episode_seed`].
     pub fn episode_seed(&self, generation: u32, index: u32) -> u64 {
-        self.seed_of(Domain::Episode, generation, index)
+        self.seed_of(Domain::Episode, &[generation, index])
     }
 
-    /// The hash of this run's words in `domain`, then `generation` and `k`.
-    fn seed_of(&self, domain: Domain, generation: u32, k: u32) -> u64 {
-        let [domain, seed, behaviour, team_size, run] = self.words(domain);
-        hash_words(&[
-            domain,
-            seed,
-            behaviour,
-            team_size,
-            run,
-            u64::from(generation),
-            u64::from(k),
-        ])
+    /// The hash of this run's words in `domain`, then the words of `tail`.
+    fn seed_of(&self, domain: Domain, tail: &[u32]) -> u64 {
+        let head = hash_words(&self.words(domain));
+        tail.iter()
+            .fold(head, |state, &word| fold_word(state, u64::from(word)))
     }
 
     /// The seed of the random stream that breeds generation `generation + 1` from
     /// generation `generation` (selection, crossover and mutation).
     pub fn variation_seed(&self, generation: u32) -> u64 {
-        let [domain, seed, behaviour, team_size, run] = self.words(Domain::Variation);
-        hash_words(&[
-            domain,
-            seed,
-            behaviour,
-            team_size,
-            run,
-            u64::from(generation),
-        ])
+        self.seed_of(Domain::Variation, &[generation])
     }
 
     /// The seed of episode `episode` (0-based) of the re-evaluation of `generation`'s
     /// best genome on fresh seeds ([`crate::reevaluation`]): never the seed of an
     /// evolution episode or a post-evaluation trial.
     pub fn reevaluation_seed(&self, generation: u32, episode: u32) -> u64 {
-        self.seed_of(Domain::Reevaluation, generation, episode)
+        self.seed_of(Domain::Reevaluation, &[generation, episode])
     }
 
     /// The seed of the random stream that draws the initial population (generation 1).
     pub fn initial_population_seed(&self) -> u64 {
-        hash_words(&self.words(Domain::InitialPopulation))
+        self.seed_of(Domain::InitialPopulation, &[])
     }
 }
 
@@ -144,6 +135,26 @@ pub fn episode_seed(
         run,
     }
     .episode_seed(generation, index)
+}
+
+/// The seed of post-evaluation trial `trial` (0-based) of run `run` for team size S = `team_size`:
+/// a pure function of (experiment seed, S, run, trial), mixed as the EA's seeds are
+/// (each word through SplitMix64, folded in order).
+///
+/// Neither the strategy nor the budget enters: trial k of run r starts from the
+/// same initial conditions (robot poses, object positions, respawn draws) for the
+/// generalists and the specialists (SPEC §9's paired initial conditions) and at
+/// every budget, so that along a budget curve only the controllers change (common
+/// random numbers), and a difference between budgets or strategies is never an
+/// accident of the arenas drawn.
+pub fn trial_seed(experiment_seed: u64, team_size: u32, run: u32, trial: u32) -> u64 {
+    hash_words(&[
+        Domain::Trial as u64,
+        experiment_seed,
+        u64::from(team_size),
+        u64::from(run),
+        u64::from(trial),
+    ])
 }
 
 #[cfg(test)]
@@ -229,6 +240,49 @@ mod tests {
                 _ => episode_seed(seed, b, s, r, g, i + delta),
             };
             prop_assert_ne!(base, other);
+        }
+    }
+}
+
+#[cfg(test)]
+mod trial_seed_tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn trial_seed_is_pinned() {
+        // Words (domain 4, seed 2026, S 2, run 0, trial 0) folded by an independent
+        // Python transcription of SplitMix64 and the fold:
+        //   state = 0; for w in words: state = sm(state ^ sm(w))
+        // A change here changes every post-evaluation trial.
+        assert_eq!(trial_seed(2026, 2, 0, 0), 0x58A6_ADCC_E04B_38D3);
+    }
+
+    proptest! {
+        #[test]
+        fn every_part_of_the_identity_changes_the_seed(
+            seed in any::<u64>(), s in 1u32..9, r in 0u32..5, k in 0u32..20,
+            which in 0usize..4, delta in 1u32..100,
+        ) {
+            let base = trial_seed(seed, s, r, k);
+            let other = match which {
+                0 => trial_seed(seed.wrapping_add(u64::from(delta)), s, r, k),
+                1 => trial_seed(seed, s + delta, r, k),
+                2 => trial_seed(seed, s, r + delta, k),
+                _ => trial_seed(seed, s, r, k + delta),
+            };
+            prop_assert_ne!(base, other);
+        }
+
+        #[test]
+        fn trial_seeds_are_not_evolution_episode_seeds(
+            seed in any::<u64>(), s in 1u32..9, r in 0u32..5, k in 0u32..96,
+        ) {
+            // Generation 1, individual k of the generalist run: same numbers, other domain.
+            prop_assert_ne!(
+                trial_seed(seed, s, r, k),
+                episode_seed(seed, Behaviour::Generalist, s, r, 1, k)
+            );
         }
     }
 }

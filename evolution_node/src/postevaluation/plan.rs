@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::seed::trial_seed;
 use super::strategy::Strategy;
+use crate::ea::trial_seed;
 use crate::experiment::Experiment;
 
 /// One trial to run: which team, which budget, which run, which trial, which seed.
