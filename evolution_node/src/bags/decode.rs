@@ -1,12 +1,6 @@
 //! Messages of any type the stack records, by schema name: decoded, compared
 //! field by field, published.
 
-use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, GenerationStats, WheelVelocities};
-use msgs::geometry_msgs::PoseArray;
-use msgs::rosgraph_msgs::Clock;
-use msgs::sensor_msgs::LaserScan;
-use msgs::tf2_msgs::TFMessage;
-use msgs::visualization_msgs::MarkerArray;
 use msgs::{RosMessage, decode_cdr};
 
 use super::error::BagToolError;
@@ -63,17 +57,7 @@ macro_rules! any_message {
     };
 }
 
-any_message! {
-    Clock(Clock),
-    FootBotSensors(FootBotSensors),
-    WheelVelocities(WheelVelocities),
-    LaserScan(LaserScan),
-    TFMessage(TFMessage),
-    PoseArray(PoseArray),
-    MarkerArray(MarkerArray),
-    EpisodeStatus(EpisodeStatus),
-    GenerationStats(GenerationStats),
-}
+for_each_recorded_type!(any_message);
 
 /// The first field where `a` and `b` differ, as a path (`transforms[0].transform.x`)
 /// and both values; `None` if they are equal.

@@ -6,6 +6,25 @@
 //! record; post-evaluation bags are laid out as [`trial_bag_path`] says (see
 //! `docs/BAGS.md`).
 
+/// Calls the macro `$each` with every message type the stack records, as
+/// `Variant(path::Type), …`: the one list that the decoder ([`AnyMessage`]), `bag play`'s
+/// publishers and `bag record`'s subscriptions are generated from.
+macro_rules! for_each_recorded_type {
+    ($each:ident) => {
+        $each! {
+            Clock(msgs::rosgraph_msgs::Clock),
+            FootBotSensors(msgs::foraging_msgs::FootBotSensors),
+            WheelVelocities(msgs::foraging_msgs::WheelVelocities),
+            LaserScan(msgs::sensor_msgs::LaserScan),
+            TFMessage(msgs::tf2_msgs::TFMessage),
+            PoseArray(msgs::geometry_msgs::PoseArray),
+            MarkerArray(msgs::visualization_msgs::MarkerArray),
+            EpisodeStatus(msgs::foraging_msgs::EpisodeStatus),
+            GenerationStats(msgs::foraging_msgs::GenerationStats),
+        }
+    };
+}
+
 mod decode;
 mod error;
 mod info;

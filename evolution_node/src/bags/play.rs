@@ -64,17 +64,7 @@ macro_rules! publishers {
     };
 }
 
-publishers! {
-    Clock(msgs::rosgraph_msgs::Clock),
-    FootBotSensors(msgs::foraging_msgs::FootBotSensors),
-    WheelVelocities(msgs::foraging_msgs::WheelVelocities),
-    LaserScan(msgs::sensor_msgs::LaserScan),
-    TFMessage(msgs::tf2_msgs::TFMessage),
-    PoseArray(msgs::geometry_msgs::PoseArray),
-    MarkerArray(msgs::visualization_msgs::MarkerArray),
-    EpisodeStatus(msgs::foraging_msgs::EpisodeStatus),
-    GenerationStats(msgs::foraging_msgs::GenerationStats),
-}
+for_each_recorded_type!(publishers);
 
 /// The DDS profile of a recorded QoS.
 pub(super) fn dds_qos(qos: TopicQos) -> QosProfile {

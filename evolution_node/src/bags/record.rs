@@ -103,17 +103,7 @@ macro_rules! subscriptions {
     };
 }
 
-subscriptions! {
-    Clock(msgs::rosgraph_msgs::Clock),
-    FootBotSensors(msgs::foraging_msgs::FootBotSensors),
-    WheelVelocities(msgs::foraging_msgs::WheelVelocities),
-    LaserScan(msgs::sensor_msgs::LaserScan),
-    TFMessage(msgs::tf2_msgs::TFMessage),
-    PoseArray(msgs::geometry_msgs::PoseArray),
-    MarkerArray(msgs::visualization_msgs::MarkerArray),
-    EpisodeStatus(msgs::foraging_msgs::EpisodeStatus),
-    GenerationStats(msgs::foraging_msgs::GenerationStats),
-}
+for_each_recorded_type!(subscriptions);
 
 /// The message's own time: its header stamp, `/clock`'s time, the first
 /// transform's stamp; `None` for a message without one (the markers).
