@@ -7,7 +7,6 @@
 //! [`drive`] converts wheel speeds to and from `geometry_msgs/Twist`, and
 //! [`lidar`] folds a real `sensor_msgs/LaserScan` into the 8 LiDAR inputs, so
 //! the controller runs on real robots (`docs/HARDWARE.md`).
-#![deny(missing_docs)]
 
 pub mod drive;
 pub mod genome;

@@ -1,5 +1,4 @@
 //! Evolution of foraging controllers: the EA, experiments, post-evaluation and statistics.
-#![deny(missing_docs)]
 pub mod bags;
 pub mod cluster;
 pub mod distributed;

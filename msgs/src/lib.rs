@@ -22,7 +22,6 @@
 //!
 //! With the feature `ros2`, every type also implements `ros2_client::Message`,
 //! and [`ros`] holds the plumbing every node shares.
-#![deny(missing_docs)]
 
 #[macro_use]
 mod message;

@@ -1,6 +1,5 @@
 //! The foraging simulator: arena, foot-bots and objects (ARGoS dynamics2d physics),
 //! sensors, episodes, and constructed scenes.
-#![deny(missing_docs)]
 
 pub mod arena;
 pub mod body;

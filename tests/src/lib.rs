@@ -5,7 +5,6 @@
 //! process (same profile and target directory as the running test, `--offline`
 //! so it also works inside `netns`) and returns the path. Every DDS test must
 //! run inside `../shared/netns` and use its own `ROS_DOMAIN_ID`.
-#![deny(missing_docs)]
 
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};

@@ -46,7 +46,7 @@ pub struct SlurmOptions {
     pub partition: Option<String>,
     /// `--account`.
     pub account: Option<String>,
-    /// `--time` of each evolution task (default: from [`super::resources`]).
+    /// `--time` of each evolution task (default: from the cluster module's resource estimates).
     pub time: Option<String>,
     /// `--time` of each post-evaluation task and of the report (default: estimated).
     pub post_evaluation_time: Option<String>,
@@ -123,7 +123,7 @@ pub struct BatchScripts {
     pub report: BatchScript,
     /// `submit.sh`.
     pub submit: PathBuf,
-    /// Estimated core-hours of the scripted work (see [`super::resources`]).
+    /// Estimated core-hours of the scripted work (see the cluster module's resource estimates).
     pub core_hours: f64,
     /// The jobs' names (`<experiment>-evolve`, `-post-evaluate`, `-report`).
     pub job_names: [String; 3],

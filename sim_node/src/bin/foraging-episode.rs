@@ -68,7 +68,7 @@ enum SlopeSpeedRuleArg {
 enum TraceFormat {
     /// tick,time,entity,x,y,heading,left,right,deliveries (full precision).
     Ours,
-    /// tick,entity,x,y,heading with fb<i>/cyl<j>, as ARGoS's reference recordings.
+    /// tick,entity,x,y,heading with entities fb0, fb1, … and cyl0, cyl1, …, as ARGoS's reference recordings.
     Argos,
 }
 

@@ -49,7 +49,7 @@ pub struct SimArgs {
     /// Task (scenario) to simulate.
     #[arg(long, value_enum, default_value = "full")]
     pub behaviour: Task,
-    /// Number of robots S (one controller_node each, in /footbot_<i>).
+    /// Number of robots S (one controller_node each, in /footbot_0, /footbot_1, …).
     #[arg(long, default_value_t = 2)]
     pub robots: usize,
     /// Seed of the episode (initial layout and respawns).

@@ -12,8 +12,8 @@
 //! Before tick 0 it waits (bounded) for every robot's controller. Then, in
 //! [`Mode::Lockstep`], each tick waits for every robot's command stamped with
 //! the tick's time; in [`Mode::FreeRun`] it ticks at a real-time factor with
-//! the latest commands. The episode is stepped by the same [`Episode`]
-//! (crate::episode::Episode) as the in-process runner, so lockstep gives the
+//! the latest commands. The episode is stepped by the same
+//! [`Episode`](crate::episode::Episode) as the in-process runner, so lockstep gives the
 //! same trajectory bit for bit.
 
 mod config;

@@ -57,8 +57,8 @@ pub struct SensorReadings {
 }
 
 impl SensorReadings {
-    /// The controller's inputs in SPEC §6 order: light[24], proximity[24], ground[4],
-    /// lidar[8].
+    /// The controller's inputs in SPEC §6 order: `light[24]`, `proximity[24]`,
+    /// `ground[4]`, `lidar[8]`.
     pub fn to_inputs(&self) -> [f64; INPUT_COUNT] {
         let mut inputs = [0.0; INPUT_COUNT];
         let (light, rest) = inputs.split_at_mut(RING_SIZE);

@@ -22,7 +22,7 @@ pub struct WorkerArgs {
     /// `worker` (other modes are the episode node's).
     #[arg(long)]
     pub mode: Option<String>,
-    /// The worker's unique name [default: sim_worker_<host>_<pid>].
+    /// The worker's unique name (default: sim_worker_HOST_PID, this host's name and process id).
     #[arg(long)]
     pub name: Option<String>,
     /// Episodes evaluated in parallel [default: the machine's cores].
