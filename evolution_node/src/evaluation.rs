@@ -12,16 +12,14 @@ use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator
 use crate::experiment::{Experiment, Simulation};
 
 /// The setting of every episode of the run `identity`: its behaviour (which fixes the
-/// areas, SPEC §7) and S*, the experiment's sub-steps, episode length and tick rate.
-/// `sim_node` workers simulate the batches they receive in the same setting.
+/// areas, SPEC §7) and S*, in the experiment's simulation setting
+/// ([`Simulation::setting`]). `sim_node` workers simulate the batches they receive in
+/// the same setting.
 pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> EvolutionSetting {
     EvolutionSetting {
         behaviour: identity.behaviour,
         team_size: identity.team_size,
-        substeps: simulation.substeps_per_tick,
-        ticks: simulation.episode_ticks(),
-        ticks_per_second: simulation.ticks_per_second,
-        choices: simulation.choices(),
+        simulation: simulation.setting(),
     }
 }
 
@@ -172,9 +170,9 @@ mod tests {
         // 3 s at 10 ticks/s = 30 ticks of 0.1 s; the collector's objects go cache → target.
         let scenario = evolution_setting(&short(), &identity(Behaviour::Collector, 3)).scenario();
         assert_eq!(scenario.robots, 3);
-        assert_eq!(scenario.ticks, 30);
-        assert_eq!(scenario.physics.substeps, 2);
-        assert_eq!(scenario.physics.tick_seconds, 0.1);
+        assert_eq!(scenario.setting.ticks, 30);
+        assert_eq!(scenario.setting.physics.substeps, 2);
+        assert_eq!(scenario.tick_seconds(), 0.1);
         assert_eq!(
             (scenario.initial_area, scenario.goal_area),
             (Area::Cache, Area::Target)
@@ -313,7 +311,7 @@ mod tests {
         )
         .unwrap();
         let setting = evolution_setting(experiment.simulation(), &identity(Behaviour::Dropper, 1));
-        assert_eq!(setting.scenario().physics.slide_speed, 0.25);
+        assert_eq!(setting.scenario().setting.physics.slide_speed, 0.25);
         assert!(
             evaluator_for(
                 Workers::InProcess,

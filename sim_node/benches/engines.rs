@@ -53,7 +53,7 @@ fn genome(pass: &str, name: &str) -> Network {
 
 fn teams(physics: PhysicsParams) -> Vec<Team> {
     let with = |mut s: Scenario| {
-        s.physics = physics;
+        s.setting.physics = physics;
         s
     };
     vec![

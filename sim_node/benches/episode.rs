@@ -19,7 +19,7 @@ fn random_network(salt: u64) -> Network {
 use controller_node::Network;
 use sim_node::arena::Floor;
 use sim_node::body::Point;
-use sim_node::episode::{Scenario, Trace, run_episode, run_episode_traced};
+use sim_node::episode::{Scenario, SimulationSetting, Trace, run_episode, run_episode_traced};
 use sim_node::locomotion::drive_target;
 use sim_node::physics::{ArenaPhysics, PhysicsParams};
 use sim_node::sensors::{Scene, SensorReadings, sense};
@@ -47,7 +47,8 @@ fn time_ms(n: usize, mut f: impl FnMut(usize)) -> f64 {
 }
 
 fn episode_ms(robots: usize, substeps: u32, episodes: usize, nets: &[Network]) -> f64 {
-    let scenario = Scenario::full_task(robots).with_substeps(substeps);
+    let setting = SimulationSetting::PAPER.with_substeps(substeps);
+    let scenario = Scenario::new(controller_node::Behaviour::Generalist, robots, &setting);
     time_ms(episodes, |i| {
         let net = &nets[i % nets.len()];
         black_box(run_episode(&scenario, i as u64, &vec![net; robots]).unwrap());
@@ -73,6 +74,7 @@ fn physics_floor_ms(trace: &Trace, substeps: u32, repetitions: usize) -> f64 {
                 substeps,
                 ..PhysicsParams::default()
             },
+            SimulationSetting::PAPER.tick_seconds(),
             Floor::Areas,
         );
         for object in start.objects.iter().flatten() {

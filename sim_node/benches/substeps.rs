@@ -14,7 +14,9 @@ use genomes::pseudo_random_network as network;
 
 use controller_node::{Behaviour, WheelSpeeds};
 use sim_node::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
-use sim_node::episode::{Episode, Layout, Scenario, run_episode, run_episode_traced};
+use sim_node::episode::{
+    Episode, Layout, Scenario, SimulationSetting, run_episode, run_episode_traced,
+};
 use sim_node::physics::PhysicsParams;
 
 const STILL: WheelSpeeds = WheelSpeeds {
@@ -27,8 +29,8 @@ const FULL: WheelSpeeds = WheelSpeeds {
 };
 
 fn scene(substeps: u32, robots: Vec<Pose>, objects: Vec<Point>) -> Episode {
-    let mut scenario =
-        Scenario::for_behaviour(Behaviour::Generalist, robots.len()).with_substeps(substeps);
+    let setting = SimulationSetting::PAPER.with_substeps(substeps);
+    let mut scenario = Scenario::new(Behaviour::Generalist, robots.len(), &setting);
     scenario.objects = objects.len();
     Episode::with_layout(&scenario, 1, &Layout { robots, objects }).unwrap()
 }
@@ -44,8 +46,8 @@ fn worst_overlap_mm(substeps: u32) -> (f64, u32) {
     let mut deliveries = 0;
     for seed in 0..12u64 {
         let net = network(seed, 4.0);
-        let scenario =
-            Scenario::for_behaviour(Behaviour::ALL[seed as usize % 3], 8).with_substeps(substeps);
+        let setting = SimulationSetting::PAPER.with_substeps(substeps);
+        let scenario = Scenario::new(Behaviour::ALL[seed as usize % 3], 8, &setting);
         let (result, trace) = run_episode_traced(&scenario, seed, &[&net; 8]).unwrap();
         deliveries += result.deliveries;
         for t in &trace.ticks {
@@ -208,7 +210,8 @@ fn main() {
         rows[8].2.push(deliveries.to_string());
 
         let net = network(99, 1.0);
-        let scenario = Scenario::full_task(8).with_substeps(substeps);
+        let setting = SimulationSetting::PAPER.with_substeps(substeps);
+        let scenario = Scenario::new(Behaviour::Generalist, 8, &setting);
         let total: u32 = (0..20)
             .map(|seed| run_episode(&scenario, seed, &[&net; 8]).unwrap().deliveries)
             .sum();

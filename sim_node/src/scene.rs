@@ -20,13 +20,15 @@
 
 use std::path::Path;
 
-use controller_node::WheelSpeeds;
+use controller_node::{Behaviour, WheelSpeeds};
 use serde::Deserialize;
 use thiserror::Error;
 
 use crate::arena::Floor;
 use crate::body::{Point, Pose};
-use crate::episode::{Episode, EpisodeError, Layout, Scenario, TickRecord, Trace};
+use crate::episode::{
+    Episode, EpisodeError, Layout, Scenario, SimulationSetting, TickRecord, Trace,
+};
 use crate::physics::PhysicsParams;
 
 /// A scene that cannot be read or run.
@@ -130,21 +132,22 @@ impl Scene {
     }
 
     /// The scenario the scene runs in with `physics` (its sub-steps overridden by the
-    /// scene's own when given).
+    /// scene's own when given): the full task's areas, the paper's tick rate, the
+    /// scene's robots, objects, floor and ticks.
     pub fn scenario(&self, physics: PhysicsParams) -> Scenario {
-        let mut scenario = Scenario::full_task(self.robot.len());
-        scenario.objects = self.object.len();
-        scenario.ticks = self.ticks;
-        scenario.floor = if self.areas {
+        let mut setting = SimulationSetting::PAPER;
+        setting.ticks = self.ticks;
+        setting.physics = physics;
+        if let Some(substeps) = self.substeps {
+            setting.physics.substeps = substeps;
+        }
+        let floor = if self.areas {
             Floor::Areas
         } else {
             Floor::Flat
         };
-        scenario.physics = physics;
-        if let Some(substeps) = self.substeps {
-            scenario.physics.substeps = substeps;
-        }
-        scenario
+        Scenario::new(Behaviour::Generalist, self.robot.len(), &setting)
+            .with_arena(self.object.len(), floor)
     }
 
     /// The bodies' initial poses.

@@ -68,20 +68,20 @@ proptest! {
     #[test]
     fn bodies_stay_in_the_arena_and_apart(genes in genome(), other in genome(), behaviour in behaviour(), robots in 1usize..=8, seed in any::<u64>()) {
         let mut scenario = Scenario::for_behaviour(behaviour, robots);
-        scenario.ticks = 200;
+        scenario.setting.ticks = 200;
         let (a, b) = (Network::from_genes(&genes).unwrap(), Network::from_genes(&other).unwrap());
         let controllers: Vec<&Network> = (0..robots).map(|i| if i % 2 == 0 { &a } else { &b }).collect();
         let (result, trace) = run_episode_traced(&scenario, seed, &controllers).unwrap();
         check_trace(&trace)?;
         // An object needs at least one tick in the goal area per delivery, and each of
         // the M objects is delivered at most once per tick.
-        prop_assert!(result.deliveries <= scenario.objects as u32 * scenario.ticks);
+        prop_assert!(result.deliveries <= scenario.objects as u32 * scenario.setting.ticks);
     }
 
     #[test]
     fn every_sensor_value_is_in_the_unit_interval(genes in genome(), robots in 1usize..=8, seed in any::<u64>()) {
         let mut scenario = Scenario::full_task(robots);
-        scenario.ticks = 60;
+        scenario.setting.ticks = 60;
         let network = Network::from_genes(&genes).unwrap();
         let mut episode = sim_node::episode::Episode::new(&scenario, seed).unwrap();
         while !episode.is_finished() {

@@ -265,7 +265,7 @@ fn with_slide_rest_cache_an_object_that_slides_into_the_cache_rests_at_a_random_
     };
     let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
     scenario.objects = 1;
-    scenario.slide_rest = SlideRest::Cache;
+    scenario.setting.slide_rest = SlideRest::Cache;
     let layout = Layout {
         robots: vec![robot],
         objects: vec![Point { x: 1.0, y: 4.0 }],
@@ -293,7 +293,7 @@ fn with_a_slide_speed_of_a_quarter_an_object_slides_down_at_a_quarter() {
     // in 2 sub-steps, positions moving before velocities: the first second covers
     // 0 + 0.00149 + 98 × 0.0025 = 0.24649 m.
     let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
-    scenario.physics.slide_speed = 0.25;
+    scenario.setting.physics.slide_speed = 0.25;
     let robot = Pose {
         x: 1.8,
         y: 5.8,
@@ -325,7 +325,7 @@ fn the_continuous_slope_rule_scales_the_speed_with_the_uphill_component() {
     };
     let distance = |rule: SlopeSpeedRule, start: Pose| {
         let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
-        scenario.slope_speed_rule = rule;
+        scenario.setting.slope_speed_rule = rule;
         let mut episode = scene_in(&scenario, vec![start], parked_objects(2));
         run(&mut episode, 1, &[FULL]);
         let p0 = episode.robot_poses()[0];
@@ -363,7 +363,7 @@ fn wall_friction_slows_a_robot_sliding_along_a_wall() {
     // higher the coefficient.
     let slide = |wall_friction: f64| {
         let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 1);
-        scenario.physics.wall_friction = wall_friction;
+        scenario.setting.physics.wall_friction = wall_friction;
         scenario.floor = sim_node::arena::Floor::Flat;
         let start = Pose {
             x: ROBOT_RADIUS + 0.05,
@@ -398,7 +398,7 @@ fn body_friction_drags_a_robot_struck_obliquely_along_the_strikers_motion() {
     // south; with friction it is dragged north, the more so the higher the coefficient.
     let drag = |body_friction: f64| {
         let mut scenario = Scenario::for_behaviour(Behaviour::Generalist, 2);
-        scenario.physics.body_friction = body_friction;
+        scenario.setting.physics.body_friction = body_friction;
         let a = Pose {
             x: 0.5,
             y: 5.2,

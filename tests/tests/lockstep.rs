@@ -11,7 +11,7 @@ use controller_node::{Behaviour, GenomeFile, Network};
 use integration_tests::{Node, assert_python_reads_bag, binary, dds_allowed, genome_file};
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
-use sim_node::episode::{Scenario, TICK_SECONDS, run_episode_traced};
+use sim_node::episode::{Scenario, SimulationSetting, run_episode_traced};
 use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// Long enough for any trial here on a loaded 2-core machine; a hang fails.
@@ -88,14 +88,17 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     let dropper = genome_file(dir.path(), Behaviour::Dropper, 1);
     let collector = genome_file(dir.path(), Behaviour::Collector, 2);
 
-    let scenario = Scenario {
+    let setting = SimulationSetting {
         ticks: TICKS,
-        ..Scenario::full_task(2)
+        ..SimulationSetting::PAPER
     };
+    let scenario = Scenario::new(Behaviour::Generalist, 2, &setting);
     let (net_d, net_c) = (network(&dropper), network(&collector));
     let (result, trace) = run_episode_traced(&scenario, SEED, &[&net_d, &net_c]).unwrap();
     let mut expected = Vec::new();
-    trace.write_csv(TICK_SECONDS, &mut expected).unwrap();
+    trace
+        .write_csv(scenario.tick_seconds(), &mut expected)
+        .unwrap();
     // The comparison means something only if the robots moved.
     assert_ne!(
         trace.ticks[0].robots[0].pose,

@@ -116,11 +116,11 @@ impl fmt::Display for BagInfo {
                     s.objects,
                     s.initial_area.name(),
                     s.goal_area.name(),
-                    s.ticks,
-                    s.physics.tick_seconds,
-                    s.physics.substeps,
-                    s.physics.engine,
-                    s.physics.solver_iterations
+                    s.setting.ticks,
+                    s.tick_seconds(),
+                    s.setting.physics.substeps,
+                    s.setting.physics.engine,
+                    s.setting.physics.solver_iterations
                 )?;
                 writeln!(f, "  seed:     {}", trial.seed)?;
                 if trial.genomes.is_empty() {

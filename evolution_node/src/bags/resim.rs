@@ -101,7 +101,7 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
             source,
         })?;
     if let Some(substeps) = options.substeps {
-        metadata.scenario.physics.substeps = substeps;
+        metadata.scenario.setting.physics.substeps = substeps;
     }
     let networks = team(path, &metadata, &options.genomes)?;
     let controllers: Vec<&Network> = networks.iter().collect();
@@ -121,7 +121,7 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
         ),
         recorded: &recorded,
         next: 0,
-        tick_ns: metadata.scenario.physics.tick_seconds * 1e9,
+        tick_ns: metadata.scenario.tick_seconds() * 1e9,
         complete: scan.complete,
         found: None,
         scratch: Vec::new(),

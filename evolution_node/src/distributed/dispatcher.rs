@@ -385,10 +385,7 @@ mod tests {
     const SETTING: EvolutionSetting = EvolutionSetting {
         behaviour: Behaviour::Generalist,
         team_size: 2,
-        substeps: 10,
-        ticks: 600,
-        ticks_per_second: 10,
-        choices: sim_node::episode::ModelChoices::DEFAULT,
+        simulation: sim_node::episode::SimulationSetting::PAPER,
     };
 
     fn ms(t: u64) -> Duration {

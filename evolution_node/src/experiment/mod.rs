@@ -46,9 +46,8 @@ mod settings;
 pub use error::ExperimentError;
 pub use overrides::{Override, OverrideError};
 pub use settings::{
-    EPISODE_SECONDS, EvolutionPlan, EvolutionRun, Experiment, PAPER_BUDGETS,
-    PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, PostEvaluation, SUBSTEPS_PER_TICK, Simulation,
-    TICKS_PER_SECOND,
+    EvolutionPlan, EvolutionRun, Experiment, PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES,
+    PAPER_TRIALS, PostEvaluation, Simulation,
 };
 
 #[cfg(test)]

@@ -5,7 +5,9 @@ use std::path::{Path, PathBuf};
 
 use controller_node::Behaviour;
 use serde::{Deserialize, Serialize};
-use sim_node::episode::ModelChoices;
+use sim_node::episode::{
+    EPISODE_SECONDS, ModelChoices, SUBSTEPS_PER_TICK, SimulationSetting, TICKS_PER_SECOND,
+};
 use sim_node::slope::{SlideRest, SlopeSpeedRule};
 use toml::Table;
 
@@ -15,12 +17,6 @@ use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluati
 use crate::ea::{EaParams, RunIdentity};
 use crate::postevaluation::BestGenome;
 
-/// Physics sub-steps per control tick (SPEC §5, ARGoS dynamics2d's default).
-pub const SUBSTEPS_PER_TICK: u32 = 10;
-/// Length of an episode in seconds, T (SPEC §5).
-pub const EPISODE_SECONDS: u32 = 60;
-/// Control ticks per second (SPEC §5).
-pub const TICKS_PER_SECOND: u32 = 10;
 /// The post-evaluation budgets Ẽ of SPEC §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
 pub const PAPER_BUDGETS: [u32; 27] = [
     10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1500,
@@ -33,7 +29,8 @@ pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
 
 /// How each episode is simulated (SPEC §5), and the model's open choices
 /// (docs/MODEL.md §3), each written to a run's config only when not the default, so the
-/// configs of earlier runs stay byte-identical.
+/// configs of earlier runs stay byte-identical: the experiment file's form of a
+/// [`SimulationSetting`] ([`Simulation::setting`]), the paper's by default.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Simulation {
@@ -110,6 +107,17 @@ impl Simulation {
     /// Control ticks in one episode (600 for the paper's 60 s at 10 ticks/s).
     pub fn episode_ticks(&self) -> u32 {
         self.episode_seconds * self.ticks_per_second
+    }
+
+    /// The setting every episode of the experiment is simulated in: evolution's,
+    /// post-evaluation's and re-evaluation's alike.
+    pub fn setting(&self) -> SimulationSetting {
+        SimulationSetting::new(
+            self.ticks_per_second,
+            self.episode_ticks(),
+            self.substeps_per_tick,
+        )
+        .with_choices(self.choices())
     }
 }
 

@@ -3,6 +3,7 @@
 use std::collections::BTreeMap;
 use std::collections::btree_map::Entry;
 
+use controller_node::Behaviour;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -59,17 +60,15 @@ fn team_key(trial: &Trial) -> TeamKey {
     (trial.team_size, trial.strategy, trial.budget, trial.run)
 }
 
-/// The full task (source → target) with `team_size` robots, simulated as the
-/// experiment says (episode length, tick, sub-steps), as evolution's
-/// [`evolution_setting`](crate::evaluation::evolution_setting) is.
+/// The full task (source → target) with `team_size` robots, simulated in the
+/// experiment's setting ([`Simulation::setting`](crate::experiment::Simulation::setting)),
+/// as evolution's episodes are.
 pub fn full_task_scenario(experiment: &Experiment, team_size: u32) -> Scenario {
-    let simulation = experiment.simulation();
-    let mut scenario =
-        Scenario::full_task(team_size as usize).with_substeps(simulation.substeps_per_tick);
-    scenario.ticks = simulation.episode_ticks();
-    scenario.physics.tick_seconds = 1.0 / f64::from(simulation.ticks_per_second);
-    simulation.choices().apply_to(&mut scenario);
-    scenario
+    Scenario::new(
+        Behaviour::Generalist,
+        team_size as usize,
+        &experiment.simulation().setting(),
+    )
 }
 
 /// Runs every trial of [`trial_plan`]`(experiment)` with the teams read from

@@ -104,9 +104,7 @@ pub fn draw_trajectories(
             post.best_genome(),
         )?;
         let (c_target, trace) = trace_trial(experiment, &team, &trial)?;
-        let tick_seconds = full_task_scenario(experiment, team_size)
-            .physics
-            .tick_seconds;
+        let tick_seconds = full_task_scenario(experiment, team_size).tick_seconds();
         let times: Vec<f64> = trace
             .ticks
             .iter()

@@ -17,7 +17,8 @@ use clap::{Parser, ValueEnum};
 use controller_node::{Behaviour, GenomeFile, Network};
 use msgs::bag::{BagCompression, BagOptions};
 use sim_node::episode::{
-    Scenario, TICK_SECONDS, TICKS_PER_SECOND, Trace, run_episode, run_episode_traced,
+    EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, SimulationSetting, TICKS_PER_SECOND, Trace,
+    run_episode, run_episode_traced,
 };
 use sim_node::physics::{Engine, PhysicsParams};
 use sim_node::scene::Scene;
@@ -101,8 +102,8 @@ struct Args {
     /// Episode seed: fixes initial poses, object positions and respawns.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Physics sub-steps per 0.1 s control tick (a scene file's own value wins).
-    #[arg(long, default_value_t = PhysicsParams::default().substeps)]
+    /// Physics sub-steps per control tick (a scene file's own value wins).
+    #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
     substeps: u32,
     /// Solver passes per sub-step.
     #[arg(long, default_value_t = PhysicsParams::default().solver_iterations)]
@@ -127,8 +128,8 @@ struct Args {
     /// (dynamics2d only).
     #[arg(long, value_name = "MU", default_value_t = PhysicsParams::default().wall_friction)]
     wall_friction: f64,
-    /// Episode length in seconds.
-    #[arg(long, default_value_t = 60)]
+    /// Episode length in seconds (of 10 control ticks each).
+    #[arg(long, default_value_t = EPISODE_SECONDS)]
     seconds: u32,
     /// Write the per-tick trace as CSV to this file
     /// (tick,time,entity,x,y,heading,left,right,deliveries).
@@ -174,7 +175,25 @@ impl Args {
         }
     }
 
-    fn write_trace(&self, trace: &Trace) -> Result<()> {
+    /// The setting of the episode: `seconds` of the paper's 10 Hz ticks, simulated
+    /// with the physics and readings of the flags.
+    fn setting(&self) -> SimulationSetting {
+        SimulationSetting {
+            ticks_per_second: TICKS_PER_SECOND,
+            ticks: self.seconds * TICKS_PER_SECOND,
+            physics: self.physics(),
+            slide_rest: match self.slide_rest {
+                SlideRestArg::Edge => SlideRest::Edge,
+                SlideRestArg::Cache => SlideRest::Cache,
+            },
+            slope_speed_rule: match self.slope_speed_rule {
+                SlopeSpeedRuleArg::Sign => SlopeSpeedRule::Sign,
+                SlopeSpeedRuleArg::Continuous => SlopeSpeedRule::Continuous,
+            },
+        }
+    }
+
+    fn write_trace(&self, trace: &Trace, tick_seconds: f64) -> Result<()> {
         let Some(path) = &self.trace else {
             return Ok(());
         };
@@ -182,7 +201,7 @@ impl Args {
             .with_context(|| format!("cannot create trace file {}", path.display()))?;
         let out = BufWriter::new(file);
         match self.trace_format {
-            TraceFormat::Ours => trace.write_csv(TICK_SECONDS, out),
+            TraceFormat::Ours => trace.write_csv(tick_seconds, out),
             TraceFormat::Argos => trace.write_argos_csv(out),
         }
         .with_context(|| format!("cannot write {}", path.display()))
@@ -194,7 +213,7 @@ fn run_scene(args: &Args, path: &std::path::Path) -> Result<()> {
     let trace = scene
         .run(args.physics(), args.seed)
         .with_context(|| format!("scene {} cannot be simulated", path.display()))?;
-    args.write_trace(&trace)?;
+    args.write_trace(&trace, scene.scenario(args.physics()).tick_seconds())?;
     let last = trace.ticks.last().expect("a trace holds tick 0");
     println!(
         "scene {}: {} robots, {} objects, {} ticks",
@@ -280,17 +299,7 @@ fn run(args: Args) -> Result<()> {
         Task::Dropper => Behaviour::Dropper,
         Task::Collector => Behaviour::Collector,
     };
-    let mut scenario = Scenario::for_behaviour(behaviour, robots);
-    scenario.physics = args.physics();
-    scenario.ticks = args.seconds * TICKS_PER_SECOND;
-    scenario.slide_rest = match args.slide_rest {
-        SlideRestArg::Edge => SlideRest::Edge,
-        SlideRestArg::Cache => SlideRest::Cache,
-    };
-    scenario.slope_speed_rule = match args.slope_speed_rule {
-        SlopeSpeedRuleArg::Sign => SlopeSpeedRule::Sign,
-        SlopeSpeedRuleArg::Continuous => SlopeSpeedRule::Continuous,
-    };
+    let scenario = Scenario::new(behaviour, robots, &args.setting());
     let member = |i: usize| (i * networks.len()) / robots.max(1);
     let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();
     let recorded = if let Some(path) = &args.bag {
@@ -324,7 +333,7 @@ fn run(args: Args) -> Result<()> {
         (None, None) => run_episode(&scenario, args.seed, &controllers)?,
         (Some(_), _) => {
             let (result, trace) = run_episode_traced(&scenario, args.seed, &controllers)?;
-            args.write_trace(&trace)?;
+            args.write_trace(&trace, scenario.tick_seconds())?;
             result
         }
     };

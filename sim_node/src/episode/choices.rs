@@ -1,7 +1,8 @@
 //! [`ModelChoices`]: the readings of the paper that it leaves open, each with today's
 //! reading as its default (docs/MODEL.md §3 gives the source of each).
 
-use super::scenario::Scenario;
+#[cfg(doc)]
+use super::setting::SimulationSetting;
 #[cfg(doc)]
 use crate::physics::PhysicsParams;
 use crate::physics::{BODY_FRICTION, BODY_WALL_FRICTION, OBJECT_SLIDE_VELOCITY};
@@ -9,7 +10,9 @@ use crate::slope::{SlideRest, SlopeSpeedRule};
 
 /// The model's open choices, together: where a slid object rests, how the slope's speed
 /// rule reads the heading, the slide speed and the two contact frictions. The default
-/// is the reading every earlier result was simulated with.
+/// is the reading every earlier result was simulated with. A
+/// [`SimulationSetting`] holds them ([`SimulationSetting::choices`],
+/// [`SimulationSetting::with_choices`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelChoices {
     /// Where an object that slid off the slope comes to rest.
@@ -32,7 +35,7 @@ impl Default for ModelChoices {
 
 impl ModelChoices {
     /// Today's readings: what [`PhysicsParams::default`] and
-    /// [`Scenario::for_behaviour`] simulate.
+    /// [`SimulationSetting::PAPER`] simulate.
     pub const DEFAULT: ModelChoices = ModelChoices {
         slide_rest: SlideRest::Edge,
         slope_speed_rule: SlopeSpeedRule::Sign,
@@ -40,26 +43,6 @@ impl ModelChoices {
         body_friction: BODY_FRICTION,
         wall_friction: BODY_WALL_FRICTION,
     };
-
-    /// The choices `scenario` is simulated with.
-    pub fn of(scenario: &Scenario) -> ModelChoices {
-        ModelChoices {
-            slide_rest: scenario.slide_rest,
-            slope_speed_rule: scenario.slope_speed_rule,
-            slide_speed: scenario.physics.slide_speed,
-            body_friction: scenario.physics.body_friction,
-            wall_friction: scenario.physics.wall_friction,
-        }
-    }
-
-    /// `scenario` with these choices.
-    pub fn apply_to(&self, scenario: &mut Scenario) {
-        scenario.slide_rest = self.slide_rest;
-        scenario.slope_speed_rule = self.slope_speed_rule;
-        scenario.physics.slide_speed = self.slide_speed;
-        scenario.physics.body_friction = self.body_friction;
-        scenario.physics.wall_friction = self.wall_friction;
-    }
 
     /// The choices that differ from the default, each as (experiment-file setting,
     /// value), in the order of the fields; floats bit for bit.
@@ -94,9 +77,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_default_is_the_default_scenarios_and_applying_reads_back() {
-        let scenario = Scenario::full_task(2);
-        assert_eq!(ModelChoices::of(&scenario), ModelChoices::default());
+    fn the_default_is_physics_default_and_differences_are_named() {
         let physics = crate::physics::PhysicsParams::default();
         assert_eq!(
             (
@@ -114,9 +95,6 @@ mod tests {
             body_friction: 0.2,
             wall_friction: 0.0,
         };
-        let mut changed = scenario;
-        choices.apply_to(&mut changed);
-        assert_eq!(ModelChoices::of(&changed), choices);
         assert_eq!(
             choices.non_default(),
             [

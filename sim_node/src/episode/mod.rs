@@ -1,5 +1,9 @@
 //! Episodes: a scenario and a seed in, deliveries (and optionally a trace) out.
 //!
+//! [`SimulationSetting`] is how every episode is simulated (the paper's tick rate,
+//! episode length and sub-steps are defined here); [`Scenario::new`] adds a task and a
+//! team to it.
+//!
 //! [`Episode`] is the stepper (reset with a seed, sense, apply one command per robot,
 //! advance one tick); [`run_episode`] drives it with in-process networks. A node that
 //! receives commands over DDS drives the very same stepper, so both paths give the
@@ -9,6 +13,7 @@ mod choices;
 mod freeze;
 mod runner;
 mod scenario;
+mod setting;
 mod stepper;
 mod trace;
 
@@ -17,9 +22,9 @@ pub use freeze::{
     FREEZE_MAX_TICK_MOTION, FREEZE_MIN_TARGET_SPEED, FREEZE_MIN_TICKS, FreezeTime, freeze_time,
 };
 pub use runner::{EpisodeResult, run_episode, run_episode_traced};
-pub use scenario::{
-    EPISODE_SECONDS, Scenario, ScenarioError, TICK_SECONDS, TICKS_PER_SECOND, goal_area,
-    initial_area,
+pub use scenario::{Scenario, ScenarioError, behaviour_of_areas, goal_area, initial_area};
+pub use setting::{
+    EPISODE_SECONDS, SUBSTEPS_PER_TICK, SettingError, SimulationSetting, TICKS_PER_SECOND,
 };
 pub use stepper::{Episode, EpisodeError, Layout, TickReport};
 pub use trace::{ObjectRecord, RobotRecord, TickRecord, Trace};

@@ -34,7 +34,7 @@ pub fn run_episode_traced(
     controllers: &[&Network],
 ) -> Result<(EpisodeResult, Trace), EpisodeError> {
     let mut trace = Trace {
-        ticks: Vec::with_capacity(scenario.ticks as usize + 1),
+        ticks: Vec::with_capacity(scenario.setting.ticks as usize + 1),
     };
     let result = drive(scenario, seed, controllers, |episode, commands| {
         trace.ticks.push(TickRecord::of(episode, commands));

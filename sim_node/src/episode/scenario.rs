@@ -1,20 +1,13 @@
-//! What an episode simulates: which areas objects start in and go to, how many robots,
-//! how long, and how finely the physics is stepped.
+//! What an episode simulates: which areas objects start in and go to, how many robots
+//! and objects, and the [`SimulationSetting`] (how long, at which tick rate, how finely
+//! the physics is stepped).
 
 use controller_node::Behaviour;
 use thiserror::Error;
 
+use super::setting::{SettingError, SimulationSetting};
 use crate::arena::{Area, Floor};
 use crate::body::OBJECT_COUNT;
-use crate::physics::{PhysicsError, PhysicsParams};
-use crate::slope::{SlideRest, SlopeSpeedRule};
-
-/// Control ticks per second (SPEC §5: 10).
-pub const TICKS_PER_SECOND: u32 = 10;
-/// Length of one control tick, seconds.
-pub const TICK_SECONDS: f64 = 1.0 / TICKS_PER_SECOND as f64;
-/// Length of an episode, seconds (paper: T_eval = T_p-eval = 60 s).
-pub const EPISODE_SECONDS: u32 = 60;
 
 /// The area a behaviour's objects start (and respawn) in (SPEC §7).
 pub fn initial_area(behaviour: Behaviour) -> Area {
@@ -32,9 +25,23 @@ pub fn goal_area(behaviour: Behaviour) -> Area {
     }
 }
 
-/// One episode's setting. The full task (post-evaluation, specialist teams) is the
-/// generalist's: objects from the source to the target.
+/// The behaviour whose task moves objects from `initial` to `goal`, if any (the
+/// inverse of [`initial_area`] and [`goal_area`]).
+pub fn behaviour_of_areas(initial: Area, goal: Area) -> Option<Behaviour> {
+    Behaviour::ALL
+        .into_iter()
+        .find(|&b| initial_area(b) == initial && goal_area(b) == goal)
+}
+
+/// One episode's task and setting: the behaviour's areas, the team, the arena's
+/// objects and floor, and how it is simulated. The full task (post-evaluation,
+/// specialist teams) is the generalist's: objects from the source to the target.
+///
+/// Built by [`Scenario::new`] alone (other crates cannot write it as a literal), so
+/// every path — evolution, workers, nodes, post-evaluation, tools — derives its
+/// scenario from a [`SimulationSetting`] the same way.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Scenario {
     /// Where objects start and respawn.
     pub initial_area: Area,
@@ -44,16 +51,10 @@ pub struct Scenario {
     pub robots: usize,
     /// Number of objects (paper: M = 10).
     pub objects: usize,
-    /// Control ticks to simulate (600 for 60 s).
-    pub ticks: u32,
     /// The paper's areas with the slope's rules and deliveries, or a flat floor.
     pub floor: Floor,
-    /// Where an object that slid off the slope comes to rest.
-    pub slide_rest: SlideRest,
-    /// How the slope's speed rule reads a robot's heading.
-    pub slope_speed_rule: SlopeSpeedRule,
-    /// How the physics is stepped.
-    pub physics: PhysicsParams,
+    /// How the episode is simulated: tick rate, length, physics, open choices.
+    pub setting: SimulationSetting,
 }
 
 /// A scenario that cannot be simulated.
@@ -65,41 +66,49 @@ pub enum ScenarioError {
     /// Objects would start where they count as delivered.
     #[error("initial area and goal area are both the {0}")]
     GoalIsInitialArea(&'static str),
-    /// Zero physics sub-steps per tick.
-    #[error("physics sub-steps per tick must be at least 1")]
-    NoSubsteps,
-    /// The physics parameters cannot be simulated.
+    /// The simulation setting cannot be simulated.
     #[error(transparent)]
-    Physics(#[from] PhysicsError),
+    Setting(#[from] SettingError),
 }
 
 impl Scenario {
-    /// The scenario a behaviour is evolved in with `robots` foot-bots (SPEC §7), 60 s,
-    /// 10 objects, 10 physics sub-steps per tick.
-    pub fn for_behaviour(behaviour: Behaviour, robots: usize) -> Scenario {
+    /// The scenario `behaviour` is evolved in (SPEC §7: its initial and goal areas)
+    /// with `robots` foot-bots and the paper's M = 10 objects on the paper's floor,
+    /// simulated as `setting` says. The full task is [`Behaviour::Generalist`]'s.
+    pub fn new(behaviour: Behaviour, robots: usize, setting: &SimulationSetting) -> Scenario {
         Scenario {
             initial_area: initial_area(behaviour),
             goal_area: goal_area(behaviour),
             robots,
             objects: OBJECT_COUNT,
-            ticks: EPISODE_SECONDS * TICKS_PER_SECOND,
             floor: Floor::Areas,
-            slide_rest: SlideRest::Edge,
-            slope_speed_rule: SlopeSpeedRule::Sign,
-            physics: PhysicsParams::default(),
+            setting: *setting,
         }
     }
 
-    /// The full foraging task (source → target) with `robots` foot-bots: what
-    /// post-evaluation measures, for generalists and specialist teams alike.
+    /// [`Scenario::new`] in the paper's setting ([`SimulationSetting::PAPER`]).
+    pub fn for_behaviour(behaviour: Behaviour, robots: usize) -> Scenario {
+        Scenario::new(behaviour, robots, &SimulationSetting::PAPER)
+    }
+
+    /// The full foraging task (source → target) with `robots` foot-bots in the
+    /// paper's setting: what post-evaluation measures, for generalists and specialist
+    /// teams alike.
     pub fn full_task(robots: usize) -> Scenario {
         Scenario::for_behaviour(Behaviour::Generalist, robots)
     }
 
-    /// The same scenario with `substeps` physics sub-steps per tick.
-    pub fn with_substeps(mut self, substeps: u32) -> Scenario {
-        self.physics.substeps = substeps;
+    /// The same task in another arena: `objects` objects on `floor` (constructed
+    /// scenes, docs/SCENES.md).
+    pub fn with_arena(mut self, objects: usize, floor: Floor) -> Scenario {
+        self.objects = objects;
+        self.floor = floor;
         self
+    }
+
+    /// Length of one control tick, seconds ([`SimulationSetting::tick_seconds`]).
+    pub fn tick_seconds(&self) -> f64 {
+        self.setting.tick_seconds()
     }
 
     /// Checks that the scenario can be simulated.
@@ -110,10 +119,7 @@ impl Scenario {
         if self.initial_area == self.goal_area {
             return Err(ScenarioError::GoalIsInitialArea(self.goal_area.name()));
         }
-        if self.physics.substeps == 0 {
-            return Err(ScenarioError::NoSubsteps);
-        }
-        self.physics.validate()?;
+        self.setting.validate()?;
         Ok(())
     }
 }
@@ -121,6 +127,7 @@ impl Scenario {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::{PhysicsError, PhysicsParams};
 
     #[test]
     fn behaviours_have_the_papers_areas() {
@@ -145,7 +152,17 @@ mod tests {
             ),
             (Area::Cache, Area::Target)
         );
-        assert_eq!(Scenario::for_behaviour(Behaviour::Dropper, 2).ticks, 600);
+        assert_eq!(
+            Scenario::for_behaviour(Behaviour::Dropper, 2).setting.ticks,
+            600
+        );
+        for behaviour in Behaviour::ALL {
+            assert_eq!(
+                behaviour_of_areas(initial_area(behaviour), goal_area(behaviour)),
+                Some(behaviour)
+            );
+        }
+        assert_eq!(behaviour_of_areas(Area::Target, Area::Source), None);
     }
 
     #[test]
@@ -155,8 +172,13 @@ mod tests {
             Err(ScenarioError::NoRobots)
         );
         assert_eq!(
-            Scenario::full_task(2).with_substeps(0).validate(),
-            Err(ScenarioError::NoSubsteps)
+            Scenario::new(
+                Behaviour::Generalist,
+                2,
+                &SimulationSetting::new(10, 600, 0)
+            )
+            .validate(),
+            Err(ScenarioError::Setting(SettingError::NoSubsteps))
         );
         let mut s = Scenario::full_task(2);
         s.goal_area = Area::Source;
@@ -177,34 +199,36 @@ mod tests {
         ];
         for (name, spoil) in cases {
             let mut s = Scenario::full_task(2);
-            spoil(&mut s.physics);
+            spoil(&mut s.setting.physics);
             let error = s.validate().unwrap_err();
             assert!(
-                matches!(error, ScenarioError::Physics(PhysicsError::NotFiniteNonNegative { name: n, .. }) if n == name),
+                matches!(error, ScenarioError::Setting(SettingError::Physics(PhysicsError::NotFiniteNonNegative { name: n, .. })) if n == name),
                 "{error:?}"
             );
             assert!(error.to_string().contains(name), "{error}");
         }
         // Zero is a reading like any other: no slide, frictionless contacts.
         let mut s = Scenario::full_task(2);
-        s.physics.slide_speed = 0.0;
-        s.physics.body_friction = 0.0;
-        s.physics.wall_friction = 0.0;
+        s.setting.physics.slide_speed = 0.0;
+        s.setting.physics.body_friction = 0.0;
+        s.setting.physics.wall_friction = 0.0;
         assert_eq!(s.validate(), Ok(()));
         // The rapier engine has its own friction: another value would be ignored.
         let mut s = Scenario::full_task(2);
-        s.physics = PhysicsParams {
+        s.setting.physics = PhysicsParams {
             body_friction: 0.3,
             ..PhysicsParams::first_pass()
         };
         assert_eq!(
             s.validate(),
-            Err(ScenarioError::Physics(PhysicsError::FrictionWithRapier {
-                name: "body_friction"
-            }))
+            Err(ScenarioError::Setting(SettingError::Physics(
+                PhysicsError::FrictionWithRapier {
+                    name: "body_friction"
+                }
+            )))
         );
-        s.physics.slide_speed = 0.25;
-        s.physics.body_friction = PhysicsParams::default().body_friction;
+        s.setting.physics.slide_speed = 0.25;
+        s.setting.physics.body_friction = PhysicsParams::default().body_friction;
         assert_eq!(
             s.validate(),
             Ok(()),

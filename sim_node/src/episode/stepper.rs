@@ -209,7 +209,11 @@ impl Episode {
         rng: ChaCha8Rng,
         layout: &Layout,
     ) -> Result<Episode, EpisodeError> {
-        let mut physics = ArenaPhysics::new(scenario.physics, scenario.floor);
+        let mut physics = ArenaPhysics::new(
+            scenario.setting.physics,
+            scenario.tick_seconds(),
+            scenario.floor,
+        );
         for at in &layout.objects {
             physics.add_object(*at);
         }
@@ -252,7 +256,7 @@ impl Episode {
 
     /// Whether all the scenario's ticks have been simulated.
     pub fn is_finished(&self) -> bool {
-        self.tick >= self.scenario.ticks
+        self.tick >= self.scenario.setting.ticks
     }
 
     /// Objects delivered to the goal area so far (the fitness, C_target or F_D).
@@ -310,14 +314,14 @@ impl Episode {
             });
         }
         if self.is_finished() {
-            return Err(EpisodeError::Finished(self.scenario.ticks));
+            return Err(EpisodeError::Finished(self.scenario.setting.ticks));
         }
         for (robot, (pose, command)) in self.poses.iter().zip(commands).enumerate() {
             let target = drive_target(
                 *pose,
                 *command,
                 self.scenario.floor,
-                self.scenario.slope_speed_rule,
+                self.scenario.setting.slope_speed_rule,
             );
             self.physics.set_drive(robot, target);
         }
@@ -325,7 +329,7 @@ impl Episode {
         self.tick += 1;
         self.read_robot_poses();
         let delivered = match self.scenario.floor {
-            Floor::Areas if self.scenario.slide_rest == SlideRest::Cache => {
+            Floor::Areas if self.scenario.setting.slide_rest == SlideRest::Cache => {
                 self.rest_slid_objects_in_the_cache();
                 let delivered = self.deliver_and_respawn();
                 self.note_objects_on_slope();

@@ -7,7 +7,10 @@ use std::time::Duration;
 use clap::{Parser, ValueEnum};
 use controller_node::Behaviour;
 
-use crate::episode::{EPISODE_SECONDS, Scenario, ScenarioError, TICKS_PER_SECOND};
+use crate::episode::{
+    EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, ScenarioError, SimulationSetting,
+    TICKS_PER_SECOND,
+};
 
 /// How the simulator paces the episode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -56,11 +59,16 @@ pub struct SimArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Physics sub-steps per control tick.
-    #[arg(long, default_value_t = crate::physics::PhysicsParams::default().substeps)]
+    #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
     pub substeps: u32,
-    /// Control ticks of the episode (10 per simulated second).
+    /// Control ticks of the episode.
     #[arg(long, default_value_t = EPISODE_SECONDS * TICKS_PER_SECOND)]
     pub ticks: u32,
+    /// Control ticks per simulated second: the stamps of the sensor readings, the
+    /// clock and the commands a tick waits for, the trace's times and the physics'
+    /// time step all follow it.
+    #[arg(long, default_value_t = TICKS_PER_SECOND)]
+    pub ticks_per_second: u32,
     /// Lockstep: seconds to wait for a tick's commands before aborting.
     #[arg(long, default_value_t = 2.0)]
     pub command_timeout: f64,
@@ -123,17 +131,13 @@ pub struct SimConfig {
 impl SimArgs {
     /// Checks the flags and builds the settings.
     pub fn validate(&self) -> Result<SimConfig, ConfigError> {
-        let scenario = match self.behaviour {
-            Task::Full => Scenario::full_task(self.robots),
-            Task::Generalist => Scenario::for_behaviour(Behaviour::Generalist, self.robots),
-            Task::Dropper => Scenario::for_behaviour(Behaviour::Dropper, self.robots),
-            Task::Collector => Scenario::for_behaviour(Behaviour::Collector, self.robots),
-        }
-        .with_substeps(self.substeps);
-        let scenario = Scenario {
-            ticks: self.ticks,
-            ..scenario
+        let behaviour = match self.behaviour {
+            Task::Full | Task::Generalist => Behaviour::Generalist,
+            Task::Dropper => Behaviour::Dropper,
+            Task::Collector => Behaviour::Collector,
         };
+        let setting = SimulationSetting::new(self.ticks_per_second, self.ticks, self.substeps);
+        let scenario = Scenario::new(behaviour, self.robots, &setting);
         scenario.validate()?;
         Ok(SimConfig {
             mode: self.mode,
@@ -170,20 +174,21 @@ mod tests {
         let config = args("sim_node").validate().unwrap();
         assert_eq!(config.mode, Mode::Lockstep);
         assert_eq!(config.scenario, Scenario::full_task(2));
-        assert_eq!(config.scenario.ticks, 600);
+        assert_eq!(config.scenario.setting.ticks, 600);
+        assert_eq!(config.scenario.tick_seconds(), 0.1);
         assert_eq!(config.command_timeout, Duration::from_secs(2));
     }
 
     #[test]
     fn flags_set_the_scenario() {
-        let config = args("sim_node --behaviour dropper --robots 4 --ticks 100 --substeps 5")
-            .validate()
-            .unwrap();
-        let expected = Scenario {
-            ticks: 100,
-            ..Scenario::for_behaviour(Behaviour::Dropper, 4).with_substeps(5)
-        };
+        let config = args(
+            "sim_node --behaviour dropper --robots 4 --ticks 100 --substeps 5 --ticks-per-second 8",
+        )
+        .validate()
+        .unwrap();
+        let expected = Scenario::new(Behaviour::Dropper, 4, &SimulationSetting::new(8, 100, 5));
         assert_eq!(config.scenario, expected);
+        assert_eq!(config.scenario.tick_seconds(), 0.125);
     }
 
     #[test]
@@ -191,6 +196,12 @@ mod tests {
         assert!(matches!(
             args("sim_node --robots 0").validate(),
             Err(ConfigError::Scenario(ScenarioError::NoRobots))
+        ));
+        assert!(matches!(
+            args("sim_node --ticks-per-second 0").validate(),
+            Err(ConfigError::Scenario(ScenarioError::Setting(
+                crate::episode::SettingError::NoTickRate
+            )))
         ));
         assert!(matches!(
             args("sim_node --command-timeout 0").validate(),

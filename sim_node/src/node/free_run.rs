@@ -17,13 +17,14 @@ use tokio::time::{Instant, MissedTickBehavior};
 use super::base_link;
 use super::error::SimNodeError;
 use super::simulation::Simulation;
-use crate::episode::TICK_SECONDS;
 
-/// Runs the episode to its end, one tick every `TICK_SECONDS / real_time_factor`.
+/// Runs the episode to its end, one tick every tick length / `real_time_factor`
+/// (the scenario's tick length).
 pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimNodeError> {
     let robots = sim.episode.scenario().robots;
     let mut latest = vec![WheelVelocities::default(); robots];
-    let period = Duration::from_secs_f64(TICK_SECONDS / real_time_factor);
+    let tick_seconds = sim.episode.scenario().tick_seconds();
+    let period = Duration::from_secs_f64(tick_seconds / real_time_factor);
     let mut ticker = tokio::time::interval_at(Instant::now(), period);
     ticker.set_missed_tick_behavior(MissedTickBehavior::Delay);
     sim.publish_state(true)?;

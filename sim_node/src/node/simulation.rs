@@ -60,7 +60,7 @@ impl Simulation {
             recorder: &mut recorder,
         })?;
         let trace = config.trace.as_ref().map(|_| Trace {
-            ticks: Vec::with_capacity(config.scenario.ticks as usize + 1),
+            ticks: Vec::with_capacity(config.scenario.setting.ticks as usize + 1),
         });
         Ok(Simulation {
             episode,
@@ -161,7 +161,7 @@ impl Simulation {
         self.recorder.finish()?;
         if let (Some(trace), Some(path)) = (&self.trace, &config.trace) {
             let file = std::io::BufWriter::new(std::fs::File::create(path)?);
-            trace.write_csv(crate::episode::TICK_SECONDS, file)?;
+            trace.write_csv(self.episode.scenario().tick_seconds(), file)?;
         }
         Ok(())
     }

@@ -41,11 +41,12 @@ fn vector(x: f64, y: f64) -> Vector {
 }
 
 impl RapierWorld {
-    /// An empty arena: four walls, no robots, no objects.
-    pub fn new(params: PhysicsParams, floor: Floor) -> RapierWorld {
+    /// An empty arena stepped in control ticks of `tick_seconds`: four walls, no
+    /// robots, no objects.
+    pub fn new(params: PhysicsParams, tick_seconds: f64, floor: Floor) -> RapierWorld {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
-        let substep_dt = params.tick_seconds / f64::from(params.substeps.max(1));
+        let substep_dt = tick_seconds / f64::from(params.substeps.max(1));
         world.integration_parameters.dt = substep_dt as Real;
         world.integration_parameters.num_solver_iterations = params.solver_iterations.max(1);
 
@@ -270,7 +271,7 @@ mod tests {
 
     #[test]
     fn a_driven_robot_on_open_floor_moves_at_the_commanded_speed() {
-        let mut physics = RapierWorld::new(PhysicsParams::first_pass(), Floor::Areas);
+        let mut physics = RapierWorld::new(PhysicsParams::first_pass(), 0.1, Floor::Areas);
         physics.add_robot(Pose {
             x: 1.0,
             y: 1.0,
@@ -300,7 +301,7 @@ mod tests {
 
     #[test]
     fn an_object_released_on_flat_ground_stops_almost_at_once() {
-        let mut physics = RapierWorld::new(PhysicsParams::first_pass(), Floor::Areas);
+        let mut physics = RapierWorld::new(PhysicsParams::first_pass(), 0.1, Floor::Areas);
         physics.add_object(Point { x: 1.0, y: 5.5 });
         // Give it 0.5 m/s. Friction removes at most 1.49 N × 0.01 s / 0.1 kg = 0.149 m/s
         // per sub-step before rapier integrates, so the sub-steps run at 0.351, 0.202 and

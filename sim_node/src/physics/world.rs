@@ -15,6 +15,9 @@ use super::{
 };
 use crate::arena::{Area, Floor};
 use crate::body::{OBJECT_MASS, OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
+use crate::episode::SUBSTEPS_PER_TICK;
+#[cfg(doc)]
+use crate::episode::SimulationSetting;
 
 /// Which physics computes the contacts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -29,12 +32,11 @@ pub enum Engine {
     Rapier,
 }
 
-/// How the physics is stepped.
+/// How the physics is stepped within a control tick (whose length is the
+/// simulation setting's, [`SimulationSetting::tick_seconds`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PhysicsParams {
-    /// Length of one control tick, seconds (SPEC §5: 0.1 s).
-    pub tick_seconds: f64,
-    /// Physics sub-steps per tick (ARGoS dynamics2d: 10).
+    /// Physics sub-steps per tick (default [`SUBSTEPS_PER_TICK`], ARGoS dynamics2d's 10).
     pub substeps: u32,
     /// Solver passes in each sub-step (ARGoS dynamics2d: 10).
     pub solver_iterations: usize,
@@ -76,19 +78,22 @@ pub enum PhysicsError {
 
 impl Default for PhysicsParams {
     fn default() -> Self {
-        PhysicsParams {
-            tick_seconds: 0.1,
-            substeps: 10,
-            solver_iterations: SOLVER_ITERATIONS,
-            engine: Engine::Dynamics2d,
-            slide_speed: -OBJECT_SLIDE_VELOCITY,
-            body_friction: BODY_FRICTION,
-            wall_friction: BODY_WALL_FRICTION,
-        }
+        PhysicsParams::DEFAULT
     }
 }
 
 impl PhysicsParams {
+    /// ARGoS's dynamics2d as the paper ran it: 10 sub-steps of 10 solver passes, the
+    /// default slide speed and ARGoS's contact frictions.
+    pub const DEFAULT: PhysicsParams = PhysicsParams {
+        substeps: SUBSTEPS_PER_TICK,
+        solver_iterations: SOLVER_ITERATIONS,
+        engine: Engine::Dynamics2d,
+        slide_speed: -OBJECT_SLIDE_VELOCITY,
+        body_friction: BODY_FRICTION,
+        wall_friction: BODY_WALL_FRICTION,
+    };
+
     /// Checks the slide speed and the contact frictions: finite and non-negative, and
     /// the frictions ARGoS's unless the engine is [`Engine::Dynamics2d`].
     pub fn validate(&self) -> Result<(), PhysicsError> {
@@ -179,11 +184,12 @@ macro_rules! dispatch_mut {
 }
 
 impl ArenaPhysics {
-    /// An empty arena on `floor`: four walls, no robots, no objects.
-    pub fn new(params: PhysicsParams, floor: Floor) -> ArenaPhysics {
+    /// An empty arena on `floor`, stepped in control ticks of `tick_seconds`: four
+    /// walls, no robots, no objects.
+    pub fn new(params: PhysicsParams, tick_seconds: f64, floor: Floor) -> ArenaPhysics {
         let world = match params.engine {
             Engine::Dynamics2d => {
-                let dt = params.tick_seconds / f64::from(params.substeps.max(1));
+                let dt = tick_seconds / f64::from(params.substeps.max(1));
                 let ground = match floor {
                     Floor::Areas => areas_ground_velocity,
                     Floor::Flat => flat_ground_velocity,
@@ -200,7 +206,9 @@ impl ArenaPhysics {
                     objects: Vec::new(),
                 }))
             }
-            Engine::Rapier => World::Rapier(Box::new(RapierWorld::new(params, floor))),
+            Engine::Rapier => {
+                World::Rapier(Box::new(RapierWorld::new(params, tick_seconds, floor)))
+            }
         };
         ArenaPhysics { params, world }
     }

@@ -13,7 +13,7 @@ use msgs::visualization_msgs::{Marker, MarkerArray};
 
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH, Area, LIGHTS, WALL_HEIGHT};
 use crate::body::{OBJECT_HEIGHT, Point, Pose, ROBOT_RADIUS};
-use crate::episode::{Episode, TICK_SECONDS};
+use crate::episode::Episode;
 use crate::sensors::{LIDAR_RANGE, LIDAR_RAY_SPACING};
 use crate::sensors::{LIDAR_RAYS, SensorReadings};
 
@@ -47,15 +47,16 @@ pub fn sensors(robot: usize, stamp: Time, readings: &SensorReadings) -> FootBotS
 }
 
 /// `/footbot_<i>/scan`: the 72 LiDAR rays, ranges from the body's centre
-/// (the frame's origin), `+inf` where nothing is within range (REP 117).
-pub fn scan(robot: usize, stamp: Time, rays: &[f64; LIDAR_RAYS]) -> LaserScan {
+/// (the frame's origin), `+inf` where nothing is within range (REP 117), one scan
+/// every `scan_seconds` (the control tick).
+pub fn scan(robot: usize, stamp: Time, scan_seconds: f64, rays: &[f64; LIDAR_RAYS]) -> LaserScan {
     LaserScan {
         header: header(stamp, base_link(robot)),
         angle_min: 0.0,
         angle_max: (LIDAR_RAY_SPACING * (LIDAR_RAYS - 1) as f64) as f32,
         angle_increment: LIDAR_RAY_SPACING as f32,
         time_increment: 0.0,
-        scan_time: TICK_SECONDS as f32,
+        scan_time: scan_seconds as f32,
         range_min: ROBOT_RADIUS as f32,
         range_max: (ROBOT_RADIUS + LIDAR_RANGE) as f32,
         ranges: rays.iter().map(|d| (d + ROBOT_RADIUS) as f32).collect(),
@@ -101,7 +102,7 @@ pub fn status(stamp: Time, episode: &Episode, state: u8, message: String) -> Epi
     EpisodeStatus {
         header: header(stamp, ARENA_FRAME.to_owned()),
         tick: episode.tick(),
-        ticks_total: episode.scenario().ticks,
+        ticks_total: episode.scenario().setting.ticks,
         deliveries: episode.deliveries(),
         seed: episode.seed(),
         state,
@@ -208,9 +209,10 @@ mod tests {
     fn scan_ranges_are_from_the_centre_and_infinite_when_empty() {
         let mut rays = [f64::INFINITY; LIDAR_RAYS];
         rays[0] = 1.0;
-        let scan = scan(3, Time::default(), &rays);
+        let scan = scan(3, Time::default(), 0.1, &rays);
         assert_eq!(scan.header.frame_id, "footbot_3/base_link");
         assert_eq!(scan.ranges.len(), 72);
+        assert_eq!(scan.scan_time, 0.1);
         // 1 m from the surface is 1 + 0.085036758 m from the centre.
         assert_eq!(scan.ranges[0], (1.0 + ROBOT_RADIUS) as f32);
         assert!(scan.ranges[1].is_infinite());
@@ -255,7 +257,7 @@ mod tests {
         for tick in 0..40 {
             for i in 0..4 {
                 let stamp = msgs::ros::stamp_of_tick(tick, crate::episode::TICKS_PER_SECOND);
-                let published = scan(i, stamp, &episode.lidar_scan(i));
+                let published = scan(i, stamp, 0.1, &episode.lidar_scan(i));
                 // As recorded in a bag and read back.
                 let recorded: LaserScan = msgs::decode_cdr(&msgs::encode_cdr(&published)).unwrap();
                 let folded = LidarFolding::default().sectors(&recorded);

@@ -7,7 +7,7 @@ use controller_node::Behaviour;
 use controller_node::network::GENOME_LENGTH;
 
 use crate::arena::{Area, Floor};
-use crate::episode::Scenario;
+use crate::episode::{Scenario, SimulationSetting, behaviour_of_areas};
 use crate::physics::{Engine, PhysicsParams};
 use crate::slope::{SlideRest, SlopeSpeedRule};
 
@@ -150,35 +150,45 @@ impl TrialMetadata {
         put("seed", self.seed.to_string());
         put("robots", s.robots.to_string());
         put("objects", s.objects.to_string());
-        put("ticks", s.ticks.to_string());
+        put("ticks", s.setting.ticks.to_string());
         put("initial_area", s.initial_area.name().to_owned());
         put("goal_area", s.goal_area.name().to_owned());
-        put("substeps", s.physics.substeps.to_string());
-        put("tick_seconds", format!("{:?}", s.physics.tick_seconds));
-        put("solver_iterations", s.physics.solver_iterations.to_string());
-        put("engine", engine_name(s.physics.engine).to_owned());
+        put("substeps", s.setting.physics.substeps.to_string());
+        put("tick_seconds", format!("{:?}", s.tick_seconds()));
+        put(
+            "solver_iterations",
+            s.setting.physics.solver_iterations.to_string(),
+        );
+        put("engine", engine_name(s.setting.physics.engine).to_owned());
         put(
             "slide_rest",
-            match s.slide_rest {
+            match s.setting.slide_rest {
                 SlideRest::Edge => "edge",
                 SlideRest::Cache => "cache",
             }
             .to_owned(),
         );
-        if !s.slope_speed_rule.is_sign() {
-            put("slope_speed_rule", s.slope_speed_rule.name().to_owned());
+        if !s.setting.slope_speed_rule.is_sign() {
+            put(
+                "slope_speed_rule",
+                s.setting.slope_speed_rule.name().to_owned(),
+            );
         }
         let default = PhysicsParams::default();
         let readings = [
-            ("slide_speed", s.physics.slide_speed, default.slide_speed),
+            (
+                "slide_speed",
+                s.setting.physics.slide_speed,
+                default.slide_speed,
+            ),
             (
                 "body_friction",
-                s.physics.body_friction,
+                s.setting.physics.body_friction,
                 default.body_friction,
             ),
             (
                 "wall_friction",
-                s.physics.wall_friction,
+                s.setting.physics.wall_friction,
                 default.wall_friction,
             ),
         ];
@@ -229,46 +239,54 @@ impl TrialMetadata {
                 .find(|a| a.name() == value)
                 .ok_or_else(|| bad(key, value))
         };
-        let mut scenario = Scenario::full_task(parse("robots", get("robots")?, bad)?);
-        scenario.objects = parse("objects", get("objects")?, bad)?;
-        scenario.ticks = parse("ticks", get("ticks")?, bad)?;
-        scenario.initial_area = area("initial_area")?;
-        scenario.goal_area = area("goal_area")?;
-        scenario.physics.substeps = parse("substeps", get("substeps")?, bad)?;
-        scenario.physics.tick_seconds = parse("tick_seconds", get("tick_seconds")?, bad)?;
-        scenario.physics.solver_iterations =
+        let mut setting = SimulationSetting::new(
+            ticks_per_second(get("tick_seconds")?).ok_or_else(|| {
+                bad(
+                    "tick_seconds",
+                    get("tick_seconds").map_or("", String::as_str),
+                )
+            })?,
+            parse("ticks", get("ticks")?, bad)?,
+            parse("substeps", get("substeps")?, bad)?,
+        );
+        setting.physics.solver_iterations =
             parse("solver_iterations", get("solver_iterations")?, bad)?;
         let engine = get("engine")?;
-        scenario.physics.engine = [Engine::Dynamics2d, Engine::Rapier]
+        setting.physics.engine = [Engine::Dynamics2d, Engine::Rapier]
             .into_iter()
             .find(|e| engine_name(*e) == engine)
             .ok_or_else(|| bad("engine", engine))?;
         // Bags written before slide_rest existed simulated the default.
-        scenario.slide_rest = match entries.get("slide_rest").map(String::as_str) {
+        setting.slide_rest = match entries.get("slide_rest").map(String::as_str) {
             None | Some("edge") => SlideRest::Edge,
             Some("cache") => SlideRest::Cache,
             Some(other) => return Err(bad("slide_rest", other)),
         };
         // Nor had they the later readings: absent means the default.
-        scenario.slope_speed_rule = match entries.get("slope_speed_rule").map(String::as_str) {
+        setting.slope_speed_rule = match entries.get("slope_speed_rule").map(String::as_str) {
             None | Some("sign") => SlopeSpeedRule::Sign,
             Some("continuous") => SlopeSpeedRule::Continuous,
             Some(other) => return Err(bad("slope_speed_rule", other)),
         };
         for (key, field) in [
-            ("slide_speed", &mut scenario.physics.slide_speed),
-            ("body_friction", &mut scenario.physics.body_friction),
-            ("wall_friction", &mut scenario.physics.wall_friction),
+            ("slide_speed", &mut setting.physics.slide_speed),
+            ("body_friction", &mut setting.physics.body_friction),
+            ("wall_friction", &mut setting.physics.wall_friction),
         ] {
             if let Some(value) = entries.get(key) {
                 *field = parse(key, value, bad)?;
             }
         }
-        scenario.floor = match get("floor")?.as_str() {
+        let floor = match get("floor")?.as_str() {
             "areas" => Floor::Areas,
             "flat" => Floor::Flat,
             other => return Err(bad("floor", other)),
         };
+        let (initial, goal) = (area("initial_area")?, area("goal_area")?);
+        let behaviour = behaviour_of_areas(initial, goal)
+            .ok_or_else(|| bad("goal_area", get("goal_area").map_or("", String::as_str)))?;
+        let scenario = Scenario::new(behaviour, parse("robots", get("robots")?, bad)?, &setting)
+            .with_arena(parse("objects", get("objects")?, bad)?, floor);
         let count: usize = parse("genomes", get("genomes")?, bad)?;
         let mut genomes = Vec::with_capacity(count);
         for k in 0..count {
@@ -319,6 +337,19 @@ impl TrialMetadata {
     }
 }
 
+/// The tick rate whose tick lasts `tick_seconds` (as written: the shortest
+/// round-trip form of 1 / rate), or `None` if no whole rate gives that length.
+fn ticks_per_second(tick_seconds: &str) -> Option<u32> {
+    let seconds: f64 = tick_seconds.parse().ok()?;
+    let rate = (1.0 / seconds).round();
+    if !(1.0..=f64::from(u32::MAX)).contains(&rate) {
+        return None;
+    }
+    let rate = rate as u32;
+    (SimulationSetting::new(rate, 0, 1).tick_seconds().to_bits() == seconds.to_bits())
+        .then_some(rate)
+}
+
 /// The name of a physics engine in the metadata.
 fn engine_name(engine: Engine) -> &'static str {
     match engine {
@@ -341,15 +372,15 @@ mod tests {
         let genes_a = [0.1f64; GENOME_LENGTH];
         let mut genes_b = [-1.0 / 3.0; GENOME_LENGTH];
         genes_b[7] = f64::MIN_POSITIVE;
-        let mut scenario = Scenario::full_task(4).with_substeps(3);
-        scenario.ticks = 42;
-        scenario.physics.tick_seconds = 0.125;
-        scenario.physics.engine = Engine::Rapier;
-        scenario.slide_rest = SlideRest::Cache;
-        scenario.slope_speed_rule = SlopeSpeedRule::Continuous;
-        scenario.physics.slide_speed = 0.3;
-        scenario.physics.body_friction = 0.1 + 0.2;
-        scenario.physics.wall_friction = 0.0;
+        let mut setting = SimulationSetting::new(8, 42, 3);
+        setting.physics.engine = Engine::Rapier;
+        setting.slide_rest = SlideRest::Cache;
+        setting.slope_speed_rule = SlopeSpeedRule::Continuous;
+        setting.physics.slide_speed = 0.3;
+        setting.physics.body_friction = 0.1 + 0.2;
+        setting.physics.wall_friction = 0.0;
+        let scenario = Scenario::new(Behaviour::Collector, 4, &setting);
+        assert_eq!(scenario.tick_seconds(), 0.125);
         let metadata = TrialMetadata::new(&scenario, 0xDEAD_BEEF_0123)
             .with_team(&[
                 (&genes_a, Behaviour::Dropper),
@@ -385,7 +416,7 @@ mod tests {
             scenario
         );
         let mut slow = scenario;
-        slow.physics.slide_speed = 0.25;
+        slow.setting.physics.slide_speed = 0.25;
         let entries = TrialMetadata::new(&slow, 1).to_entries();
         assert_eq!(entries["slide_speed"], "0.25");
         let mut entries = entries;
@@ -410,8 +441,28 @@ mod tests {
                 value: "moon".into()
             })
         );
-        entries.remove("seed");
+        // Areas no behaviour's task joins.
+        entries.insert("goal_area".into(), "source".into());
+        assert_eq!(
+            TrialMetadata::from_entries(&entries),
+            Err(MetadataError::Bad {
+                key: "goal_area",
+                value: "source".into()
+            })
+        );
+        // A tick length no whole tick rate gives.
         entries.insert("goal_area".into(), "target".into());
+        entries.insert("tick_seconds".into(), "0.3".into());
+        assert_eq!(
+            TrialMetadata::from_entries(&entries),
+            Err(MetadataError::Bad {
+                key: "tick_seconds",
+                value: "0.3".into()
+            })
+        );
+        entries.insert("tick_seconds".into(), "0.1".into());
+        assert!(TrialMetadata::from_entries(&entries).is_ok());
+        entries.remove("seed");
         assert_eq!(
             TrialMetadata::from_entries(&entries),
             Err(MetadataError::Missing("seed"))

@@ -134,10 +134,11 @@ mod tests {
 
     #[test]
     fn a_recorded_trial_is_the_episode_and_its_stream_has_the_lockstep_shape() {
-        let scenario = Scenario {
+        let setting = crate::episode::SimulationSetting {
             ticks: 30,
-            ..Scenario::full_task(2)
+            ..crate::episode::SimulationSetting::PAPER
         };
+        let scenario = Scenario::new(controller_node::Behaviour::Generalist, 2, &setting);
         let (a, b) = (network(1), network(2));
         let mut messages = Vec::new();
         let recorded = record_trial(&scenario, 5, &[&a, &b], &mut messages).unwrap();

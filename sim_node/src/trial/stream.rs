@@ -12,16 +12,12 @@ use msgs::ros::stamp_of_tick;
 
 use super::message::{TrialMessage, TrialSink};
 use super::messages;
-use crate::episode::{Episode, TICKS_PER_SECOND};
+use crate::episode::Episode;
 
-/// Stamp of the episode's current tick: tick × the scenario's tick length.
+/// Stamp of the episode's current tick: tick × the scenario's tick length, exact
+/// in nanoseconds ([`stamp_of_tick`] at the scenario's tick rate).
 pub fn stamp(episode: &Episode) -> Time {
-    let tick_seconds = episode.scenario().physics.tick_seconds;
-    let ticks_per_second = if tick_seconds > 0.0 {
-        (1.0 / tick_seconds).round() as u32
-    } else {
-        TICKS_PER_SECOND
-    };
+    let ticks_per_second = episode.scenario().setting.ticks_per_second;
     stamp_of_tick(episode.tick(), ticks_per_second.max(1))
 }
 
@@ -61,9 +57,11 @@ pub fn state<S: TrialSink>(
         time,
         TrialMessage::Objects(messages::objects(stamp, episode)),
     )?;
+    let scan_seconds = episode.scenario().tick_seconds();
     for i in 0..robots {
         let rays = episode.lidar_scan(i);
-        sink.send(time, TrialMessage::Scan(i, messages::scan(i, stamp, &rays)))?;
+        let scan = messages::scan(i, stamp, scan_seconds, &rays);
+        sink.send(time, TrialMessage::Scan(i, scan))?;
     }
     let status = messages::status(stamp, episode, EpisodeStatus::STATE_RUNNING, String::new());
     sink.send(time, TrialMessage::Status(status))

@@ -55,10 +55,7 @@ mod tests {
         let setting = EvolutionSetting {
             behaviour: Behaviour::Dropper,
             team_size: 1,
-            substeps: 2,
-            ticks: 30,
-            ticks_per_second: 10,
-            choices: crate::episode::ModelChoices::default(),
+            simulation: crate::episode::SimulationSetting::new(10, 30, 2),
         };
         let mut batch = EvaluationBatch {
             worker: "w".into(),

@@ -6,27 +6,21 @@ use controller_node::{Behaviour, GenomeError, Network, ParseBehaviourError};
 use msgs::foraging_msgs::EvaluationBatch;
 use thiserror::Error;
 
-use crate::episode::{EpisodeError, ModelChoices, Scenario, run_episode};
+use crate::episode::{EpisodeError, Scenario, SimulationSetting, run_episode};
 
 /// The setting of every episode of one evolutionary run (SPEC §5, §7): the behaviour
-/// evolved, the team size S*, the physics sub-steps per tick and the episode length.
+/// evolved, the team size S* and how each episode is simulated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EvolutionSetting {
     /// The behaviour evolved: it fixes the initial and goal areas.
     pub behaviour: Behaviour,
     /// Robots per team, S*; all share the individual's genome.
     pub team_size: u32,
-    /// Physics sub-steps per control tick.
-    pub substeps: u32,
-    /// Control ticks per episode (600 for 60 s).
-    pub ticks: u32,
-    /// Control ticks per simulated second (10); a tick lasts its inverse.
-    pub ticks_per_second: u32,
-    /// The model's open choices (where a slid object rests, the slope's speed rule,
-    /// the slide speed, the contact frictions). Not carried by the batch message: a
-    /// worker always simulates the default, and the evolution node refuses DDS workers
-    /// for any other reading.
-    pub choices: ModelChoices,
+    /// How each episode is simulated. A batch message carries its tick rate, episode
+    /// length and sub-steps, not the model's open choices: a worker always simulates
+    /// the default choices, and the evolution node refuses DDS workers for any other
+    /// reading.
+    pub simulation: SimulationSetting,
 }
 
 /// Why an episode's fitness could not be measured.
@@ -66,15 +60,9 @@ pub enum BatchError {
 
 impl EvolutionSetting {
     /// The scenario of every episode: the behaviour's areas (SPEC §7), `team_size`
-    /// robots, `ticks` ticks of 1/`ticks_per_second` s, each of `substeps` physics
-    /// sub-steps.
+    /// robots, simulated as `simulation` says.
     pub fn scenario(&self) -> Scenario {
-        let mut scenario = Scenario::for_behaviour(self.behaviour, self.team_size as usize)
-            .with_substeps(self.substeps);
-        scenario.ticks = self.ticks;
-        scenario.physics.tick_seconds = 1.0 / f64::from(self.ticks_per_second);
-        self.choices.apply_to(&mut scenario);
-        scenario
+        Scenario::new(self.behaviour, self.team_size as usize, &self.simulation)
     }
 
     /// The fitness of `genome` in the episode of `seed`: the deliveries of a team of
@@ -90,9 +78,9 @@ impl EvolutionSetting {
     pub fn write_into(&self, batch: &mut EvaluationBatch) {
         batch.behaviour = self.behaviour.name().to_owned();
         batch.team_size = self.team_size;
-        batch.substeps = self.substeps;
-        batch.ticks = self.ticks;
-        batch.ticks_per_second = self.ticks_per_second;
+        batch.substeps = self.simulation.physics.substeps;
+        batch.ticks = self.simulation.ticks;
+        batch.ticks_per_second = self.simulation.ticks_per_second;
     }
 
     /// The setting a batch's header fields describe.
@@ -107,10 +95,7 @@ impl EvolutionSetting {
         Ok(EvolutionSetting {
             behaviour,
             team_size: batch.team_size,
-            substeps: batch.substeps,
-            ticks: batch.ticks,
-            ticks_per_second: batch.ticks_per_second,
-            choices: ModelChoices::default(),
+            simulation: SimulationSetting::new(batch.ticks_per_second, batch.ticks, batch.substeps),
         })
     }
 }
@@ -150,10 +135,7 @@ mod tests {
         EvolutionSetting {
             behaviour: Behaviour::Collector,
             team_size: 2,
-            substeps: 3,
-            ticks: 20,
-            ticks_per_second: 8,
-            choices: ModelChoices::default(),
+            simulation: SimulationSetting::new(8, 20, 3),
         }
     }
 
@@ -163,9 +145,9 @@ mod tests {
         assert_eq!(scenario.initial_area, Area::Cache);
         assert_eq!(scenario.goal_area, Area::Target);
         assert_eq!(scenario.robots, 2);
-        assert_eq!(scenario.ticks, 20);
-        assert_eq!(scenario.physics.substeps, 3);
-        assert_eq!(scenario.physics.tick_seconds, 0.125);
+        assert_eq!(scenario.setting.ticks, 20);
+        assert_eq!(scenario.setting.physics.substeps, 3);
+        assert_eq!(scenario.tick_seconds(), 0.125);
     }
 
     #[test]
