@@ -4,10 +4,10 @@
 use std::fmt;
 use std::str::FromStr;
 
-use sim_node::episode::ScenarioError;
-use sim_node::worker::{EvolutionSetting, FitnessError};
+use sim_node::episode::{EvolutionSetting, FitnessError, ScenarioError};
 use thiserror::Error;
 
+use crate::distributed::{DdsEvaluator, DistributedError, WorkerPool, WorkerPoolOptions};
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
 use crate::experiment::{Experiment, Simulation};
 
@@ -102,7 +102,7 @@ pub enum EvaluatorSetupError {
     Scenario(#[from] ScenarioError),
     /// The DDS workers could not be reached.
     #[error("cannot evaluate over DDS")]
-    Distributed(#[from] crate::distributed::DistributedError),
+    Distributed(#[from] DistributedError),
     /// The experiment asks for a reading of the model the DDS batch message cannot
     /// carry: the setting (under `[simulation]`) and its value.
     #[error(
@@ -133,11 +133,19 @@ pub fn evaluator_for(
             {
                 return Err(EvaluatorSetupError::NotOverDds(setting, value));
             }
-            Ok(Box::new(crate::distributed::dds_evaluator(
-                experiment, identity,
-            )?))
+            Ok(Box::new(dds_evaluator(experiment, identity)?))
         }
     }
+}
+
+/// An evaluator of the run `identity` of `experiment` on the `sim_node` workers of
+/// the `ROS_DOMAIN_ID` domain, through a participant of its own.
+fn dds_evaluator(
+    experiment: &Experiment,
+    identity: &RunIdentity,
+) -> Result<DdsEvaluator, DistributedError> {
+    let pool = WorkerPool::connect(WorkerPoolOptions::default())?;
+    Ok(pool.evaluator(evolution_setting(experiment.simulation(), identity)))
 }
 
 #[cfg(test)]

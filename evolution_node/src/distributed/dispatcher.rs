@@ -19,7 +19,7 @@ use std::ops::Range;
 use std::time::Duration;
 
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
-use sim_node::worker::EvolutionSetting;
+use sim_node::episode::EvolutionSetting;
 
 use super::error::DistributedError;
 

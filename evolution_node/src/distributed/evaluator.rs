@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
 use msgs::ros::{RosArgs, RosNode};
-use sim_node::worker::EvolutionSetting;
+use sim_node::episode::EvolutionSetting;
 use sim_node::worker::protocol::{
     BATCHES_TOPIC, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
 };

@@ -10,9 +10,7 @@
 mod dispatcher;
 mod error;
 mod evaluator;
-mod setting;
 
 pub use dispatcher::{DispatchConfig, Dispatcher, JobId};
 pub use error::DistributedError;
 pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};
-pub use setting::dds_evaluator;

@@ -171,7 +171,6 @@ impl Args {
             slide_speed: self.slide_speed,
             body_friction: self.body_friction,
             wall_friction: self.wall_friction,
-            ..PhysicsParams::default()
         }
     }
 

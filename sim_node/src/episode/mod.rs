@@ -2,7 +2,7 @@
 //!
 //! [`SimulationSetting`] is how every episode is simulated (the paper's tick rate,
 //! episode length and sub-steps are defined here); [`Scenario::new`] adds a task and a
-//! team to it.
+//! team to it; [`EvolutionSetting::fitness`] is what an episode of evolution scores.
 //!
 //! [`Episode`] is the stepper (reset with a seed, sense, apply one command per robot,
 //! advance one tick); [`run_episode`] drives it with in-process networks. A node that
@@ -10,6 +10,7 @@
 //! same result bit for bit.
 
 mod choices;
+mod fitness;
 mod freeze;
 mod runner;
 mod scenario;
@@ -18,6 +19,7 @@ mod stepper;
 mod trace;
 
 pub use choices::ModelChoices;
+pub use fitness::{EvolutionSetting, FitnessError};
 pub use freeze::{
     FREEZE_MAX_TICK_MOTION, FREEZE_MIN_TARGET_SPEED, FREEZE_MIN_TICKS, FreezeTime, freeze_time,
 };

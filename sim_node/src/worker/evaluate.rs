@@ -4,7 +4,8 @@ use msgs::foraging_msgs::EvaluationBatch;
 use msgs::foraging_msgs::EvaluationResults;
 use rayon::prelude::*;
 
-use super::setting::{EvolutionSetting, batch_genomes};
+use super::batch::batch_genomes;
+use crate::episode::EvolutionSetting;
 
 /// Evaluates every episode of `batch` in parallel on the current rayon pool and
 /// signs the results with `worker`. A batch that cannot be evaluated (bad

@@ -4,17 +4,20 @@
 //! the batches addressed to it by name, evaluates each batch's episodes on its
 //! threads (the same [`EvolutionSetting::fitness`] the in-process evaluator
 //! calls) and publishes their fitness. The evolution node's side is
-//! `evolution_node::distributed`.
+//! `evolution_node::distributed`. This module is transport only: what an episode
+//! scores is the episode module's ([`crate::episode::EvolutionSetting`]).
+//!
+//! [`EvolutionSetting::fitness`]: crate::episode::EvolutionSetting::fitness
 
 mod args;
+mod batch;
 mod evaluate;
 mod node;
 pub mod protocol;
 mod queue;
-mod setting;
 
 pub use args::WorkerArgs;
+pub use batch::{BatchError, batch_genomes};
 pub use evaluate::evaluate_batch;
 pub use node::{WorkerOptions, default_worker_name, run_worker};
 pub use queue::{Arrival, BatchQueue};
-pub use setting::{BatchError, EvolutionSetting, FitnessError, batch_genomes};

@@ -1,38 +1,11 @@
-//! How each episode of an evolutionary run is simulated: the one definition the
-//! evolution node's in-process evaluator and every `sim_node` worker share, so an
-//! episode gives the same fitness wherever it runs.
+//! A batch message's header as an [`EvolutionSetting`] and its genomes, both ways:
+//! what travels between the evolution node and a worker, and nothing else.
 
-use controller_node::{Behaviour, GenomeError, Network, ParseBehaviourError};
+use controller_node::ParseBehaviourError;
 use msgs::foraging_msgs::EvaluationBatch;
 use thiserror::Error;
 
-use crate::episode::{EpisodeError, Scenario, SimulationSetting, run_episode};
-
-/// The setting of every episode of one evolutionary run (SPEC §5, §7): the behaviour
-/// evolved, the team size S* and how each episode is simulated.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EvolutionSetting {
-    /// The behaviour evolved: it fixes the initial and goal areas.
-    pub behaviour: Behaviour,
-    /// Robots per team, S*; all share the individual's genome.
-    pub team_size: u32,
-    /// How each episode is simulated. A batch message carries its tick rate, episode
-    /// length and sub-steps, not the model's open choices: a worker always simulates
-    /// the default choices, and the evolution node refuses DDS workers for any other
-    /// reading.
-    pub simulation: SimulationSetting,
-}
-
-/// Why an episode's fitness could not be measured.
-#[derive(Debug, Error)]
-pub enum FitnessError {
-    /// The genome is not a network's.
-    #[error("bad genome")]
-    Genome(#[from] GenomeError),
-    /// The simulation failed.
-    #[error("episode failed")]
-    Episode(#[from] EpisodeError),
-}
+use crate::episode::{EvolutionSetting, SimulationSetting};
 
 /// Why a batch does not describe episodes this worker can run.
 #[derive(Debug, Error, PartialEq)]
@@ -59,22 +32,8 @@ pub enum BatchError {
 }
 
 impl EvolutionSetting {
-    /// The scenario of every episode: the behaviour's areas (SPEC §7), `team_size`
-    /// robots, simulated as `simulation` says.
-    pub fn scenario(&self) -> Scenario {
-        Scenario::new(self.behaviour, self.team_size as usize, &self.simulation)
-    }
-
-    /// The fitness of `genome` in the episode of `seed`: the deliveries of a team of
-    /// `team_size` robots all controlled by it.
-    pub fn fitness(&self, seed: u64, genome: &[f64]) -> Result<f64, FitnessError> {
-        let network = Network::from_genes(genome)?;
-        let controllers = vec![&network; self.team_size as usize];
-        let result = run_episode(&self.scenario(), seed, &controllers)?;
-        Ok(f64::from(result.deliveries))
-    }
-
-    /// Writes the setting into a batch's header fields.
+    /// Writes the setting into a batch's header fields (the model's open choices are
+    /// not carried: see [`EvolutionSetting::simulation`]).
     pub fn write_into(&self, batch: &mut EvaluationBatch) {
         batch.behaviour = self.behaviour.name().to_owned();
         batch.team_size = self.team_size;
@@ -83,7 +42,8 @@ impl EvolutionSetting {
         batch.ticks_per_second = self.simulation.ticks_per_second;
     }
 
-    /// The setting a batch's header fields describe.
+    /// The setting a batch's header fields describe, with the default reading of
+    /// every open choice.
     pub fn of_batch(batch: &EvaluationBatch) -> Result<EvolutionSetting, BatchError> {
         let behaviour = batch
             .behaviour
@@ -128,7 +88,7 @@ pub fn batch_genomes(batch: &EvaluationBatch) -> Result<Vec<&[f64]>, BatchError>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::arena::Area;
+    use controller_node::Behaviour;
     use msgs::foraging_msgs::EpisodeTask;
 
     fn setting() -> EvolutionSetting {
@@ -137,17 +97,6 @@ mod tests {
             team_size: 2,
             simulation: SimulationSetting::new(8, 20, 3),
         }
-    }
-
-    #[test]
-    fn scenario_has_the_behaviours_areas_and_the_settings_sizes() {
-        let scenario = setting().scenario();
-        assert_eq!(scenario.initial_area, Area::Cache);
-        assert_eq!(scenario.goal_area, Area::Target);
-        assert_eq!(scenario.robots, 2);
-        assert_eq!(scenario.setting.ticks, 20);
-        assert_eq!(scenario.setting.physics.substeps, 3);
-        assert_eq!(scenario.tick_seconds(), 0.125);
     }
 
     #[test]
@@ -187,19 +136,5 @@ mod tests {
                 tasks: 2
             })
         );
-    }
-
-    #[test]
-    fn fitness_is_the_deliveries_of_the_homogeneous_team() {
-        let genome = vec![0.1; controller_node::network::GENOME_LENGTH];
-        let network = Network::from_genes(&genome).unwrap();
-        let expected = run_episode(&setting().scenario(), 77, &[&network, &network])
-            .unwrap()
-            .deliveries;
-        assert_eq!(setting().fitness(77, &genome).unwrap(), f64::from(expected));
-        assert!(matches!(
-            setting().fitness(77, &genome[1..]),
-            Err(FitnessError::Genome(_))
-        ));
     }
 }
