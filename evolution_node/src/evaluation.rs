@@ -4,24 +4,22 @@
 use std::fmt;
 use std::str::FromStr;
 
-use sim_node::episode::ScenarioError;
-use sim_node::worker::{EvolutionSetting, FitnessError};
+use sim_node::episode::{EvolutionSetting, FitnessError, ScenarioError};
 use thiserror::Error;
 
+use crate::distributed::{DdsEvaluator, DistributedError, WorkerPool, WorkerPoolOptions};
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
 use crate::experiment::{Experiment, Simulation};
 
 /// The setting of every episode of the run `identity`: its behaviour (which fixes the
-/// areas, SPEC §7) and S*, the experiment's sub-steps, episode length and tick rate.
-/// `sim_node` workers simulate the batches they receive in the same setting.
+/// areas, SPEC §7) and S*, in the experiment's simulation setting
+/// ([`Simulation::setting`]). `sim_node` workers simulate the batches they receive in
+/// the same setting.
 pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> EvolutionSetting {
     EvolutionSetting {
         behaviour: identity.behaviour,
         team_size: identity.team_size,
-        substeps: simulation.substeps_per_tick,
-        ticks: simulation.episode_ticks(),
-        ticks_per_second: simulation.ticks_per_second,
-        choices: simulation.choices(),
+        simulation: simulation.setting(),
     }
 }
 
@@ -104,7 +102,7 @@ pub enum EvaluatorSetupError {
     Scenario(#[from] ScenarioError),
     /// The DDS workers could not be reached.
     #[error("cannot evaluate over DDS")]
-    Distributed(#[from] crate::distributed::DistributedError),
+    Distributed(#[from] DistributedError),
     /// The experiment asks for a reading of the model the DDS batch message cannot
     /// carry: the setting (under `[simulation]`) and its value.
     #[error(
@@ -135,11 +133,19 @@ pub fn evaluator_for(
             {
                 return Err(EvaluatorSetupError::NotOverDds(setting, value));
             }
-            Ok(Box::new(crate::distributed::dds_evaluator(
-                experiment, identity,
-            )?))
+            Ok(Box::new(dds_evaluator(experiment, identity)?))
         }
     }
+}
+
+/// An evaluator of the run `identity` of `experiment` on the `sim_node` workers of
+/// the `ROS_DOMAIN_ID` domain, through a participant of its own.
+fn dds_evaluator(
+    experiment: &Experiment,
+    identity: &RunIdentity,
+) -> Result<DdsEvaluator, DistributedError> {
+    let pool = WorkerPool::connect(WorkerPoolOptions::default())?;
+    Ok(pool.evaluator(evolution_setting(experiment.simulation(), identity)))
 }
 
 #[cfg(test)]
@@ -172,9 +178,9 @@ mod tests {
         // 3 s at 10 ticks/s = 30 ticks of 0.1 s; the collector's objects go cache → target.
         let scenario = evolution_setting(&short(), &identity(Behaviour::Collector, 3)).scenario();
         assert_eq!(scenario.robots, 3);
-        assert_eq!(scenario.ticks, 30);
-        assert_eq!(scenario.physics.substeps, 2);
-        assert_eq!(scenario.physics.tick_seconds, 0.1);
+        assert_eq!(scenario.setting.ticks, 30);
+        assert_eq!(scenario.setting.physics.substeps, 2);
+        assert_eq!(scenario.tick_seconds(), 0.1);
         assert_eq!(
             (scenario.initial_area, scenario.goal_area),
             (Area::Cache, Area::Target)
@@ -313,7 +319,7 @@ mod tests {
         )
         .unwrap();
         let setting = evolution_setting(experiment.simulation(), &identity(Behaviour::Dropper, 1));
-        assert_eq!(setting.scenario().physics.slide_speed, 0.25);
+        assert_eq!(setting.scenario().setting.physics.slide_speed, 0.25);
         assert!(
             evaluator_for(
                 Workers::InProcess,

@@ -4,7 +4,8 @@ use msgs::foraging_msgs::EvaluationBatch;
 use msgs::foraging_msgs::EvaluationResults;
 use rayon::prelude::*;
 
-use super::setting::{EvolutionSetting, batch_genomes};
+use super::batch::batch_genomes;
+use crate::episode::EvolutionSetting;
 
 /// Evaluates every episode of `batch` in parallel on the current rayon pool and
 /// signs the results with `worker`. A batch that cannot be evaluated (bad
@@ -55,10 +56,7 @@ mod tests {
         let setting = EvolutionSetting {
             behaviour: Behaviour::Dropper,
             team_size: 1,
-            substeps: 2,
-            ticks: 30,
-            ticks_per_second: 10,
-            choices: crate::episode::ModelChoices::default(),
+            simulation: crate::episode::SimulationSetting::new(10, 30, 2),
         };
         let mut batch = EvaluationBatch {
             worker: "w".into(),
