@@ -4,12 +4,14 @@
 //! [`network`] turns one tick's 60 sensor readings into wheel speeds; [`genome`]
 //! holds the genes, the [`Behaviour`] they were evolved for, and the versioned
 //! genome file format (documented there and in `docs/GENOME_FORMAT.md`);
-//! [`drive`] converts wheel speeds to and from `geometry_msgs/Twist`, and
+//! [`evolution_log`] reads the generations (and best genomes) of an evolution
+//! run's log; [`drive`] converts wheel speeds to and from `geometry_msgs/Twist`, and
 //! [`lidar`] folds a real `sensor_msgs/LaserScan` into the 8 LiDAR inputs, so
 //! the controller runs on real robots (`docs/HARDWARE.md`).
 #![deny(missing_docs)]
 
 pub mod drive;
+pub mod evolution_log;
 pub mod genome;
 pub mod lidar;
 pub mod network;

@@ -287,7 +287,7 @@ pub fn from_csv(path: &Path, text: &str) -> Result<Vec<ReevaluatedGeneration>, R
 /// Writes `rows` as `dir`'s [`REEVALUATION_FILE`], atomically.
 pub fn write(dir: &Path, rows: &[ReevaluatedGeneration]) -> Result<(), ReevaluationError> {
     let path = dir.join(REEVALUATION_FILE);
-    runlog::write_atomically(&path, to_csv(rows).as_bytes())
+    msgs::atomic_file::write_atomically(&path, to_csv(rows).as_bytes())
         .map_err(|source| ReevaluationError::Io { path, source })
 }
 

@@ -17,6 +17,9 @@
 //! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile;
 //! [`type_hash`] computes each type's RIHS01 hash (REP 2011).
 //!
+//! [`atomic_file`] is the stack's one atomic file replacement, and [`kill_point`]
+//! the test hook that kills the process in the middle of a write.
+//!
 //! [`version`] is the one place the software's version string comes from: every
 //! binary's `--version` and every artefact the stack writes record it.
 //!
@@ -27,12 +30,14 @@
 #[macro_use]
 mod message;
 
+pub mod atomic_file;
 pub mod bag;
 mod cdr;
 
 pub mod builtin_interfaces;
 pub mod foraging_msgs;
 pub mod geometry_msgs;
+pub mod kill_point;
 #[cfg(feature = "ros2")]
 pub mod ros;
 pub mod rosgraph_msgs;

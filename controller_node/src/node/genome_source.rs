@@ -3,10 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use msgs::RosMessage;
-use msgs::bag::{BagError, BagReader};
-use msgs::foraging_msgs::GenerationStats;
-
+use crate::evolution_log::{EvolutionLogError, read_generations};
 use crate::genome::{Genome, GenomeError, GenomeFile, GenomeFileError};
 use crate::network::Network;
 
@@ -17,13 +14,8 @@ pub enum ControllerNodeError {
     #[error(transparent)]
     GenomeFile(#[from] GenomeFileError),
     /// The log could not be read.
-    #[error("evolution log {}: {source}", path.display())]
-    Log {
-        /// The log.
-        path: PathBuf,
-        /// What went wrong.
-        source: BagError,
-    },
+    #[error(transparent)]
+    Log(#[from] EvolutionLogError),
     /// The log has no statistics of that generation.
     #[error("evolution log {} has no generation {generation}", path.display())]
     NoSuchGeneration {
@@ -68,39 +60,31 @@ impl GenomeSource {
     }
 }
 
-/// The best genome of `generation` in the log at `path`: the `best_genome` of
-/// its `foraging_msgs/msg/GenerationStats` message, on whatever topic.
+/// The best genome of `generation` in the evolution log at `path` (read by
+/// [`read_generations`]).
 pub fn best_genome_of_generation(
     path: &Path,
     generation: u32,
 ) -> Result<Genome, ControllerNodeError> {
-    let log_error = |source| ControllerNodeError::Log {
-        path: path.to_owned(),
-        source,
-    };
-    let reader = BagReader::open(path).map_err(log_error)?;
-    for message in reader.messages().map_err(log_error)? {
-        let message = message.map_err(log_error)?;
-        if message.schema_name() != GenerationStats::TYPE_NAME {
-            continue;
-        }
-        let stats: GenerationStats = message.decode().map_err(log_error)?;
-        if stats.generation == generation {
-            return Genome::from_genes(&stats.best_genome)
-                .map_err(|source| ControllerNodeError::BadGenome { generation, source });
-        }
-    }
-    Err(ControllerNodeError::NoSuchGeneration {
-        path: path.to_owned(),
-        generation,
-    })
+    let generations = read_generations(path)?;
+    let stats = generation
+        .checked_sub(1)
+        .and_then(|index| generations.get(index as usize))
+        .ok_or_else(|| ControllerNodeError::NoSuchGeneration {
+            path: path.to_owned(),
+            generation,
+        })?;
+    Genome::from_genes(&stats.best_genome)
+        .map_err(|source| ControllerNodeError::BadGenome { generation, source })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::evolution_log::GENERATION_TOPIC;
     use crate::network::GENOME_LENGTH;
     use msgs::bag::{BagOptions, BagWriter};
+    use msgs::foraging_msgs::GenerationStats;
 
     fn log_with_generations(dir: &Path) -> PathBuf {
         let path = dir.join("log.mcap");
@@ -111,7 +95,7 @@ mod tests {
                 best_genome: vec![f64::from(generation); GENOME_LENGTH],
                 ..GenerationStats::default()
             };
-            bag.write("/evolution/generation", u64::from(generation), &stats)
+            bag.write(GENERATION_TOPIC, u64::from(generation), &stats)
                 .unwrap();
         }
         bag.finish().unwrap();

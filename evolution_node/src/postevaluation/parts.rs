@@ -159,12 +159,7 @@ pub fn write_part(
         source,
     })?;
     let path = part.table(experiment);
-    let partial = path.with_extension("csv.partial");
-    write_trials(&partial, records)?;
-    std::fs::rename(&partial, &path).map_err(|source| PostEvaluationError::Directory {
-        path: path.clone(),
-        source,
-    })?;
+    write_trials(&path, records)?;
     Ok(path)
 }
 

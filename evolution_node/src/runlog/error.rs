@@ -17,7 +17,7 @@ pub enum RunLogError {
         #[source]
         source: std::io::Error,
     },
-    /// The MCAP log could not be written or read.
+    /// The MCAP log could not be written.
     #[error("MCAP log {}", path.display())]
     Bag {
         /// The log.
@@ -26,18 +26,9 @@ pub enum RunLogError {
         #[source]
         source: msgs::bag::BagError,
     },
-    /// The log's generations are not 1, 2, 3, … in order.
-    #[error("{}: message {position} is generation {found}, expected {expected}", path.display())]
-    Sequence {
-        /// The log.
-        path: PathBuf,
-        /// Position of the message on the topic, 0-based.
-        position: usize,
-        /// The generation it holds.
-        found: u32,
-        /// The generation it should hold.
-        expected: u32,
-    },
+    /// The MCAP log could not be read, or its generations are not 1, 2, 3, ….
+    #[error(transparent)]
+    Read(#[from] controller_node::evolution_log::EvolutionLogError),
     /// The log does not reach the generation asked for.
     #[error("{}: no generation {generation} (the log holds generations 1 to {last})", path.display())]
     NoSuchGeneration {

@@ -4,21 +4,21 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::Path;
 
+use controller_node::evolution_log;
 use controller_node::{Behaviour, Genome, GenomeFile};
-use msgs::bag::{BagOptions, BagReader, BagWriter, TopicQos};
+use msgs::atomic_file::write_atomically;
+use msgs::bag::{BagOptions, BagWriter, TopicQos};
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::GenerationStats as GenerationMessage;
 use msgs::std_msgs::Header;
 
-use super::atomic::write_atomically;
 use super::error::RunLogError;
 use super::layout::{LOG_FILE, STATS_FILE};
 use super::record::GenerationRecord;
 use super::stats_csv::stats_csv;
 use crate::ea::{GenerationStats, RunIdentity};
 
-/// The topic of the per-generation messages.
-pub const GENERATION_TOPIC: &str = "/evolution/generation";
+pub use controller_node::evolution_log::GENERATION_TOPIC;
 /// The MCAP metadata record holding the resolved experiment, under key `config`.
 pub const EXPERIMENT_METADATA: &str = "experiment";
 /// The MCAP metadata record naming the run: keys `behaviour`, `team_size`, `run`.
@@ -102,34 +102,10 @@ pub fn write_log(
         .map_err(|source| RunLogError::Write { path: csv, source })
 }
 
-/// Every message of the log in `run_dir`, checked to be generations 1, 2, 3, ….
+/// Every message of the log in `run_dir`, by the evolution log's one reading rule
+/// ([`controller_node::evolution_log::read_generations`]).
 fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunLogError> {
-    let path = run_dir.join(LOG_FILE);
-    let bag_error = |source| RunLogError::Bag {
-        path: path.clone(),
-        source,
-    };
-    let messages = BagReader::open(&path)
-        .map_err(bag_error)?
-        .read_topic::<GenerationMessage>(GENERATION_TOPIC)
-        .map_err(bag_error)?;
-    messages
-        .into_iter()
-        .enumerate()
-        .map(|(position, (_, message))| {
-            let expected = position as u32 + 1;
-            if message.generation == expected {
-                Ok(message)
-            } else {
-                Err(RunLogError::Sequence {
-                    path: path.clone(),
-                    position,
-                    found: message.generation,
-                    expected,
-                })
-            }
-        })
-        .collect()
+    Ok(evolution_log::read_generations(&run_dir.join(LOG_FILE))?)
 }
 
 /// The generations logged in `run_dir`'s `log.mcap`, 1, 2, 3, … in order. For a run
@@ -255,7 +231,7 @@ mod tests {
     #[test]
     fn the_bag_is_ros2_with_the_config_as_metadata_and_simulated_log_times() {
         let dir = written(2);
-        let bag = BagReader::open(dir.path().join(LOG_FILE)).unwrap();
+        let bag = msgs::bag::BagReader::open(dir.path().join(LOG_FILE)).unwrap();
         let topics = bag.topics().unwrap();
         assert_eq!(topics.len(), 1);
         assert_eq!(topics[0].topic, GENERATION_TOPIC);

@@ -9,12 +9,14 @@
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
 //! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
+//! | `run.lock` | empty; locked by the process evolving the run ([`crate::runner::LOCK_FILE`]) |
 //!
 //! `log.mcap` and `stats.csv` are written from the journal alone, atomically, every
 //! [`SNAPSHOT_EVERY`] generations and at the end of the run; so a run killed at any
-//! moment and resumed writes the same bytes as one never interrupted.
+//! moment and resumed writes the same bytes as one never interrupted. A journal's
+//! torn last line (a kill in the middle of an append) is ignored and cut off on
+//! resume; anything else wrong in it is an error naming the file and line.
 
-mod atomic;
 mod config_file;
 mod error;
 mod layout;
@@ -22,7 +24,6 @@ mod log;
 mod record;
 mod stats_csv;
 
-pub(crate) use atomic::write_atomically;
 pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_text};
 pub use error::RunLogError;
 pub use layout::{

@@ -3,11 +3,11 @@
 
 use std::path::Path;
 
+use msgs::atomic_file::write_atomically;
 use serde::{Deserialize, Serialize};
 
 use super::error::RunError;
 use crate::ea::Checkpoint;
-use crate::runlog::write_atomically;
 
 /// The `format` tag of a run checkpoint file.
 const FORMAT: &str = "foraging-evolution-checkpoint";
@@ -94,5 +94,36 @@ mod tests {
             RunCheckpoint::load(&path),
             Err(RunError::Checkpoint { .. })
         ));
+    }
+
+    #[test]
+    fn a_checkpoint_torn_at_any_byte_is_never_taken_for_a_good_one() {
+        let params = EaParams {
+            population: 3,
+            genome_length: 2,
+            ..EaParams::default()
+        };
+        let identity = RunIdentity {
+            experiment_seed: 1,
+            behaviour: Behaviour::Dropper,
+            team_size: 1,
+            run: 0,
+        };
+        let evolution = Evolution::new(params, identity).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("checkpoint.json");
+        RunCheckpoint::new(evolution.checkpoint(), false)
+            .save(&path)
+            .unwrap();
+        let whole = std::fs::read(&path).unwrap();
+        for cut in 0..whole.len() {
+            std::fs::write(&path, &whole[..cut]).unwrap();
+            let error = RunCheckpoint::load(&path).unwrap_err();
+            assert!(
+                matches!(error, RunError::Checkpoint { .. }),
+                "cut at {cut}: {error}"
+            );
+            assert!(error.to_string().contains("checkpoint.json"), "{error}");
+        }
     }
 }

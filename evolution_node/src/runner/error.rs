@@ -20,6 +20,18 @@ pub enum RunError {
         #[source]
         source: std::io::Error,
     },
+    /// Another process holds the run directory's lock (it is evolving that run).
+    #[error(
+        "{} is in use by another process (it holds {}): two evolution processes on the same runs would interleave their generations; wait for it to end, or choose another output_dir",
+        dir.display(),
+        lock.display()
+    )]
+    Locked {
+        /// The run directory.
+        dir: PathBuf,
+        /// Its lock file.
+        lock: PathBuf,
+    },
     /// The run directory holds a run started, not finished, and `--resume` was not given.
     #[error("{} holds an unfinished run; pass --resume to continue it", dir.display())]
     NotResumed {

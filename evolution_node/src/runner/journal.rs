@@ -6,6 +6,8 @@ use std::fs::{File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
+use msgs::kill_point;
+
 use super::error::RunError;
 use crate::ea::GenerationStats;
 
@@ -31,35 +33,24 @@ impl Journal {
     /// Opens the journal at `path` for a run whose checkpoint is at `generation`
     /// (not yet evaluated): keeps generations 1 to `generation − 1`, cuts off anything
     /// after them (a generation journalled before a kill that left no checkpoint, a
-    /// half-written line), and returns the journal with the generations kept.
+    /// torn last line), and returns the journal with the generations kept. A journal
+    /// corrupt before its last line is an error (see [`read_journal`]).
     pub(crate) fn resume(
         path: &Path,
         generation: u32,
     ) -> Result<(Self, Vec<GenerationStats>), RunError> {
         let bytes = std::fs::read(path).map_err(|source| RunError::io(path, source))?;
-        let wanted = generation - 1;
-        let mut kept = Vec::with_capacity(wanted as usize);
-        let mut length = 0;
-        for line in bytes.split_inclusive(|&b| b == b'\n') {
-            if kept.len() as u32 == wanted || !line.ends_with(b"\n") {
-                break;
-            }
-            let Ok(stats) = serde_json::from_slice::<GenerationStats>(line) else {
-                break;
-            };
-            if stats.generation != kept.len() as u32 + 1 {
-                break;
-            }
-            length += line.len();
-            kept.push(stats);
-        }
-        if (kept.len() as u32) < wanted {
+        let mut lines = parse(path, &bytes)?;
+        let wanted = generation as usize - 1;
+        if lines.len() < wanted {
             return Err(RunError::JournalBehind {
                 path: path.to_owned(),
-                journalled: kept.len() as u32,
+                journalled: lines.len() as u32,
                 checkpoint: generation,
             });
         }
+        lines.truncate(wanted);
+        let length = lines.last().map_or(0, |line| line.end);
         let file = OpenOptions::new()
             .write(true)
             .open(path)
@@ -75,43 +66,88 @@ impl Journal {
         };
         io::Seek::seek(&mut journal.file, io::SeekFrom::End(0))
             .map_err(|source| RunError::io(path, source))?;
-        Ok((journal, kept))
+        Ok((journal, lines.into_iter().map(|line| line.stats).collect()))
     }
 
     /// Appends one generation as a line and syncs it to disk.
+    ///
+    /// Write points of the test hook [`msgs::kill_point`]: `line-half@<file>` (half
+    /// the line written and synced) and `after-line@<file>` (the line synced).
     pub(crate) fn append(&mut self, stats: &GenerationStats) -> Result<(), RunError> {
         let mut line = serde_json::to_vec(stats).expect("statistics of finite numbers serialise");
         line.push(b'\n');
+        let name = self.path.file_name().unwrap_or_default();
+        if kill_point::arrived("line-half", name) {
+            let _ = self
+                .file
+                .write_all(&line[..line.len() / 2])
+                .and_then(|()| self.file.sync_data());
+            kill_point::kill();
+        }
         self.file
             .write_all(&line)
             .and_then(|()| self.file.sync_data())
-            .map_err(|source| RunError::io(&self.path, source))
+            .map_err(|source| RunError::io(&self.path, source))?;
+        kill_point::reached("after-line", name);
+        Ok(())
     }
 }
 
-/// Every generation in the journal at `path`, which must be 1, 2, 3, … complete lines.
+/// One whole line of the journal: its generation and where the line ends.
+struct Line {
+    stats: GenerationStats,
+    /// The offset just past the line's newline.
+    end: usize,
+}
+
+/// The journal's one reading rule, for resuming and for writing the log alike. Every
+/// line must be complete (end with a newline), parse as a generation and hold
+/// generation 1, 2, 3, … in order. The last line alone may be torn (a write cut off by
+/// a kill or a full disk: no final newline, or not parsing): it is ignored, as if never
+/// written, and cut off on resume. Anything wrong anywhere else is corruption: an
+/// error naming the file and the line.
+fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunError> {
+    let mut lines = Vec::new();
+    let mut end = 0;
+    let mut rest = bytes;
+    while !rest.is_empty() {
+        let number = lines.len() + 1;
+        let bad = |reason: String| RunError::JournalLine {
+            path: path.to_owned(),
+            line: number,
+            reason,
+        };
+        let (line, after) = match rest.iter().position(|&b| b == b'\n') {
+            Some(newline) => rest.split_at(newline + 1),
+            // No final newline: a torn write, only possible as the last line.
+            None => break,
+        };
+        let stats: GenerationStats = match serde_json::from_slice(line) {
+            Ok(stats) => stats,
+            Err(_) if after.is_empty() => break,
+            Err(error) => return Err(bad(format!("not a generation ({error})"))),
+        };
+        if stats.generation as usize != number {
+            return Err(bad(format!(
+                "holds generation {}, expected {number}",
+                stats.generation
+            )));
+        }
+        end += line.len();
+        lines.push(Line { stats, end });
+        rest = after;
+    }
+    Ok(lines)
+}
+
+/// Every generation in the journal at `path`, 1, 2, 3, … (by the rule of [`parse`]:
+/// a torn last line is left out, corruption before it is an error).
 pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationStats>, RunError> {
     let bytes = std::fs::read(path).map_err(|source| RunError::io(path, source))?;
-    bytes
-        .split_inclusive(|&b| b == b'\n')
-        .enumerate()
-        .map(|(i, line)| {
-            let bad = |reason: String| RunError::JournalLine {
-                path: path.to_owned(),
-                line: i + 1,
-                reason,
-            };
-            if !line.ends_with(b"\n") {
-                return Err(bad("the line is not complete".to_owned()));
-            }
-            let stats: GenerationStats =
-                serde_json::from_slice(line).map_err(|e| bad(e.to_string()))?;
-            if stats.generation as usize != i + 1 {
-                return Err(bad(format!("holds generation {}", stats.generation)));
-            }
-            Ok(stats)
-        })
-        .collect()
+    Ok(parse(path, &bytes)?
+        .into_iter()
+        .map(|line| line.stats)
+        .collect())
 }
 
 #[cfg(test)]
@@ -179,5 +215,90 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    /// The bytes of a journal of generations 1 to `n`.
+    fn journal_bytes(dir: &Path, n: u32) -> Vec<u8> {
+        let path = dir.join("whole.jsonl");
+        let mut journal = Journal::create(&path).unwrap();
+        for g in 1..=n {
+            journal.append(&generation(g)).unwrap();
+        }
+        std::fs::read(&path).unwrap()
+    }
+
+    #[test]
+    fn a_last_line_torn_at_any_byte_is_ignored_and_cut_off_on_resume() {
+        let dir = tempfile::tempdir().unwrap();
+        let whole = journal_bytes(dir.path(), 3);
+        let two = journal_bytes(dir.path(), 2).len();
+        let path = dir.path().join("j.jsonl");
+        // Every prefix of line 3, and line 3 whole but without its newline.
+        for cut in two..whole.len() {
+            std::fs::write(&path, &whole[..cut]).unwrap();
+            let read = read_journal(&path).unwrap();
+            assert_eq!(read, vec![generation(1), generation(2)], "cut at {cut}");
+            let (_, kept) = Journal::resume(&path, 3).unwrap();
+            assert_eq!(kept.len(), 2);
+            assert_eq!(std::fs::read(&path).unwrap(), &whole[..two], "cut at {cut}");
+        }
+    }
+
+    #[test]
+    fn a_last_line_with_its_newline_that_does_not_parse_is_torn() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut bytes = journal_bytes(dir.path(), 2);
+        let two = bytes.len();
+        bytes.extend_from_slice(&[0; 40]);
+        bytes.push(b'\n');
+        let path = dir.path().join("j.jsonl");
+        std::fs::write(&path, &bytes).unwrap();
+        assert_eq!(read_journal(&path).unwrap().len(), 2);
+        let (_, kept) = Journal::resume(&path, 3).unwrap();
+        assert_eq!(kept.len(), 2);
+        assert_eq!(std::fs::read(&path).unwrap().len(), two);
+    }
+
+    #[test]
+    fn a_bad_line_before_the_last_is_corruption_naming_file_and_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let whole = journal_bytes(dir.path(), 3);
+        let one = journal_bytes(dir.path(), 1).len();
+        let path = dir.path().join("j.jsonl");
+        let mut corrupt = whole.clone();
+        corrupt[one + 3] = b'#';
+        // Line 2 torn and line 3 whole: a newline in the middle of line 2.
+        let mut cut = whole.clone();
+        cut.insert(one + 10, b'\n');
+        for bytes in [corrupt, cut] {
+            std::fs::write(&path, &bytes).unwrap();
+            for error in [
+                read_journal(&path).unwrap_err(),
+                Journal::resume(&path, 3).unwrap_err(),
+            ] {
+                assert!(
+                    matches!(error, RunError::JournalLine { line: 2, .. }),
+                    "{error}"
+                );
+                let message = error.to_string();
+                assert!(message.contains("j.jsonl line 2"), "{message}");
+            }
+            // Nothing was cut off.
+            assert_eq!(std::fs::read(&path).unwrap(), bytes);
+        }
+    }
+
+    #[test]
+    fn a_line_out_of_sequence_is_corruption_even_last() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("j.jsonl");
+        let mut journal = Journal::create(&path).unwrap();
+        journal.append(&generation(1)).unwrap();
+        journal.append(&generation(3)).unwrap();
+        let error = read_journal(&path).unwrap_err();
+        assert!(
+            error.to_string().contains("holds generation 3, expected 2"),
+            "{error}"
+        );
     }
 }

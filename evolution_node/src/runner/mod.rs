@@ -2,6 +2,8 @@
 //! the current rayon pool, each recorded in its run directory (see [`runlog`](crate::runlog))
 //! and resumable from its last generation after a kill at any moment.
 //!
+//! Each run directory is locked by the one process carrying it out ([`LOCK_FILE`]).
+//!
 //! A run is a loop over generations: evaluate (the episodes in parallel), append
 //! the generation to the journal and sync it, then replace the checkpoint. The log
 //! and the CSV are written from the journal only. Every generation is a pure
@@ -11,9 +13,11 @@
 mod checkpoint;
 mod error;
 mod journal;
+mod lock;
 mod run;
 mod state;
 
 pub use error::RunError;
+pub use lock::LOCK_FILE;
 pub use run::{Progress, RunOutcome, SilentProgress, evolve, evolve_run, evolve_until};
 pub use state::{RunState, run_state};

@@ -4,17 +4,19 @@
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use msgs::atomic_file::{remove_temporaries, write_atomically};
 use rayon::prelude::*;
 
 use super::checkpoint::RunCheckpoint;
 use super::error::RunError;
 use super::journal::{Journal, read_journal};
+use super::lock::lock_all;
 use crate::ea::{Evaluator, Evolution, GenerationStats};
 use crate::evaluation::{Workers, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::runlog::{
-    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, SNAPSHOT_EVERY, config_file_text,
-    config_of_file_text, run_dir, run_dir_name, write_atomically, write_log,
+    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, SNAPSHOT_EVERY, STATS_FILE,
+    config_file_text, config_of_file_text, run_dir, run_dir_name, write_log,
 };
 
 /// How a run ended.
@@ -92,6 +94,11 @@ fn open(
     run: &EvolutionRun,
     resume: bool,
 ) -> Result<Opening, RunError> {
+    // What a kill in the middle of an atomic write left (the directory is locked).
+    for file in [CONFIG_FILE, CHECKPOINT_FILE, LOG_FILE, STATS_FILE] {
+        let path = files.dir.join(file);
+        remove_temporaries(&path).map_err(|e| RunError::io(&path, e))?;
+    }
     if !files.checkpoint.exists() {
         std::fs::create_dir_all(&files.dir).map_err(|e| RunError::io(&files.dir, e))?;
         write_atomically(&files.config, config_file_text(config).as_bytes())
@@ -196,6 +203,7 @@ pub fn evolve_run(
         run.identity.team_size,
         run.identity.run,
     );
+    let _lock = lock_all([dir.clone()])?;
     evolve_in(
         dir,
         experiment,
@@ -208,7 +216,8 @@ pub fn evolve_run(
 }
 
 /// Carries out `runs` (of `experiment`) side by side on the current rayon pool, their
-/// episodes on `workers`. A run directory that holds a finished run is skipped; one
+/// episodes on `workers`, holding the lock of every run's directory throughout (an
+/// error, before anything is written, if another process holds one). A run directory that holds a finished run is skipped; one
 /// that holds an unfinished run is continued if `resume`, else an error. When a run
 /// fails, the others stop after their current generation, resumable, and the first
 /// failure is returned.
@@ -242,6 +251,11 @@ pub fn evolve_until(
     progress: &dyn Progress,
     stop: &AtomicBool,
 ) -> Result<Vec<RunOutcome>, RunError> {
+    // Every run's directory is locked before any run starts, and until all are done.
+    let _locks = lock_all(runs.iter().map(|run| {
+        let id = &run.identity;
+        run_dir(experiment, id.behaviour, id.team_size, id.run)
+    }))?;
     let results: Vec<Result<RunOutcome, RunError>> = runs
         .par_iter()
         .with_max_len(1)
@@ -269,7 +283,7 @@ pub fn evolve_until(
 mod tests {
     use super::*;
     use crate::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator};
-    use crate::runlog::{LOG_FILE, STATS_FILE, read_generations};
+    use crate::runlog::read_generations;
     use std::convert::Infallible;
     use std::path::Path;
 

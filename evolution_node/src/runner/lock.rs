@@ -1,0 +1,87 @@
+//! `run.lock`: one evolution process per run directory.
+//!
+//! Before it touches any run, a process takes an advisory, exclusive lock (`flock`
+//! on Unix, through [`std::fs::File::try_lock`]) on `run.lock` in the directory of
+//! every run it is to carry out, and holds the locks until it is done with them all.
+//! A second process given one of those runs (e.g. the same experiment started twice
+//! on the same `output_dir`) refuses to start, before writing anything, instead of
+//! interleaving generations with the first. Processes given disjoint runs of one
+//! output directory (a Slurm job array's `--only` tasks) do not conflict. The lock
+//! file is empty and stays; the kernel releases the lock when its process ends,
+//! however it ends (`kill -9` included), so a stale lock cannot block a resume.
+
+use std::fs::{File, OpenOptions, TryLockError};
+use std::path::{Path, PathBuf};
+
+use super::error::RunError;
+
+/// The lock file's name in a run directory.
+pub const LOCK_FILE: &str = "run.lock";
+
+/// A held lock on a run directory; released when dropped.
+#[derive(Debug)]
+pub(crate) struct RunLock {
+    _file: File,
+}
+
+impl RunLock {
+    /// Takes the lock of run directory `dir`, creating the directory if need be;
+    /// [`RunError::Locked`] if another process holds it.
+    pub(crate) fn acquire(dir: &Path) -> Result<Self, RunError> {
+        std::fs::create_dir_all(dir).map_err(|source| RunError::io(dir, source))?;
+        let path = dir.join(LOCK_FILE);
+        let file = OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)
+            .map_err(|source| RunError::io(&path, source))?;
+        match file.try_lock() {
+            Ok(()) => Ok(Self { _file: file }),
+            Err(TryLockError::WouldBlock) => Err(RunError::Locked {
+                dir: dir.to_owned(),
+                lock: path,
+            }),
+            Err(TryLockError::Error(source)) => Err(RunError::io(&path, source)),
+        }
+    }
+}
+
+/// The locks of every directory in `dirs`, taken in order; the first held by another
+/// process is the error (and the locks already taken are released).
+pub(crate) fn lock_all(dirs: impl IntoIterator<Item = PathBuf>) -> Result<Vec<RunLock>, RunError> {
+    dirs.into_iter().map(|dir| RunLock::acquire(&dir)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_held_lock_refuses_a_second_holder_until_released() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("a/dropper-s1-run0");
+        let first = RunLock::acquire(&dir).unwrap();
+        // A second open file description (as another process would have) is refused.
+        let error = RunLock::acquire(&dir).unwrap_err();
+        assert!(matches!(error, RunError::Locked { .. }), "{error}");
+        let message = error.to_string();
+        assert!(message.contains("dropper-s1-run0"), "{message}");
+        assert!(message.contains("another process"), "{message}");
+        drop(first);
+        RunLock::acquire(&dir).unwrap();
+    }
+
+    #[test]
+    fn locking_several_fails_on_the_first_held_and_releases_the_rest() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dirs: Vec<_> = ["r0", "r1", "r2"].map(|r| tmp.path().join(r)).into();
+        let held = RunLock::acquire(&dirs[1]).unwrap();
+        let error = lock_all(dirs.clone()).unwrap_err();
+        assert!(error.to_string().contains("r1"), "{error}");
+        // r0 was released when the attempt failed.
+        drop(RunLock::acquire(&dirs[0]).unwrap());
+        drop(held);
+        assert_eq!(lock_all(dirs).unwrap().len(), 3);
+    }
+}
