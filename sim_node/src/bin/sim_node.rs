@@ -1,7 +1,8 @@
 //! The simulator node: one episode served over DDS to one controller per robot.
 //!
 //! `sim_node [--mode lockstep|free-run] [--robots S] [--seed N] ... [--ros-args -p name:=value ...]`
-//! prints the deliveries at the end (`--json`: one JSON line); exits non-zero
+//! prints the deliveries at the end (`--json`: one JSON line, with the counts of
+//! clamped and rejected commands); exits non-zero
 //! if the episode could not be completed (a controller missing or silent).
 
 use std::process::ExitCode;
@@ -58,14 +59,21 @@ fn run() -> anyhow::Result<ExitCode> {
 
 fn print_outcome(outcome: &SimOutcome, json: bool) {
     if json {
+        let c = &outcome.commands;
         println!(
-            "{{\"deliveries\":{},\"ticks\":{},\"seed\":{},\"robots\":{},\"discovery_s\":{},\"tick_loop_s\":{}}}",
+            "{{\"deliveries\":{},\"ticks\":{},\"seed\":{},\"robots\":{},\"discovery_s\":{},\"tick_loop_s\":{},\
+             \"commands\":{{\"clamped\":{},\"stale\":{},\"early\":{},\"foreign_frame\":{},\"undecodable\":{}}}}}",
             outcome.deliveries,
             outcome.ticks,
             outcome.seed,
             outcome.robots,
             outcome.discovery.as_secs_f64(),
-            outcome.tick_loop.as_secs_f64()
+            outcome.tick_loop.as_secs_f64(),
+            c.clamped,
+            c.stale,
+            c.early,
+            c.foreign_frame,
+            c.undecodable
         );
     } else {
         println!("deliveries: {}", outcome.deliveries);

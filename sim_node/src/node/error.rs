@@ -44,6 +44,14 @@ pub enum SimNodeError {
     /// DDS failed.
     #[error(transparent)]
     Ros(#[from] RosError),
+    /// A message for a robot the episode does not have.
+    #[error("no robot {robot}: the episode has {robots}")]
+    NoSuchRobot {
+        /// The robot named.
+        robot: usize,
+        /// Robots of the episode.
+        robots: usize,
+    },
     /// The bag could not be written.
     #[error("bag: {0}")]
     Bag(#[from] BagError),

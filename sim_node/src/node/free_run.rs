@@ -2,7 +2,9 @@
 //! robot's hardware would (zero before its first command). A command is a
 //! `WheelVelocities` on `cmd_wheels` or a `Twist` on `cmd_vel` (converted with
 //! the foot-bot's wheel distance); when both arrive during one tick, the
-//! `Twist` wins (a teleop operator overrides the controller).
+//! `Twist` wins (a teleop operator overrides the controller). Each is checked
+//! first (see [`super::commands`]): stamped after the tick or in another robot's
+//! frame, it is dropped; its speeds are clamped to the foot-bot's range.
 
 use std::time::Duration;
 
@@ -15,6 +17,7 @@ use msgs::std_msgs::Header;
 use tokio::time::{Instant, MissedTickBehavior};
 
 use super::base_link;
+use super::commands::TAKES_PER_WAKE;
 use super::error::SimNodeError;
 use super::simulation::Simulation;
 use crate::episode::TICK_SECONDS;
@@ -32,12 +35,31 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
         ticker.tick().await;
         let stamp = sim.stamp();
         for (i, (robot, command)) in sim.topics.robots.iter().zip(latest.iter_mut()).enumerate() {
-            while let Some((received, _)) = robot.commands.take().map_err(read_error)? {
-                *command = received;
+            let counts = &mut sim.command_counts;
+            for _ in 0..TAKES_PER_WAKE {
+                let Some(received) = robot.commands.take().transpose() else {
+                    break;
+                };
+                if let Some(admitted) = counts
+                    .receive(received, i, stamp, false)
+                    .map_err(read_error)?
+                {
+                    *command = admitted;
+                }
             }
             if let Some(velocity) = &robot.velocity {
-                while let Some((twist, _)) = velocity.take().map_err(read_error)? {
-                    *command = wheel_command(&twist, stamp, i);
+                for _ in 0..TAKES_PER_WAKE {
+                    let Some(received) = velocity.take().transpose() else {
+                        break;
+                    };
+                    let received =
+                        received.map(|(twist, info)| (wheel_command(&twist, stamp, i), info));
+                    if let Some(admitted) = counts
+                        .receive(received, i, stamp, false)
+                        .map_err(read_error)?
+                    {
+                        *command = admitted;
+                    }
                 }
             }
         }
@@ -64,7 +86,7 @@ pub fn wheel_command(twist: &Twist, stamp: Time, robot: usize) -> WheelVelocitie
 }
 
 fn read_error(e: msgs::ros::ros2_client::ReadError) -> SimNodeError {
-    SimNodeError::Ros(RosError::Dds(format!("reading commands: {e:?}")))
+    SimNodeError::Ros(RosError::read("commands", e))
 }
 
 #[cfg(test)]

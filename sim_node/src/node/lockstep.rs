@@ -1,14 +1,15 @@
 //! Lockstep: each tick waits for every robot's command stamped with that tick's
-//! time, so the episode is the in-process one, bit for bit.
+//! time, so the episode is the in-process one, bit for bit. Commands of other
+//! ticks or frames are counted and dropped (see [`super::commands`]).
 
 use std::time::Duration;
 
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
 use msgs::ros::RosError;
-use msgs::ros::ros2_client::Subscription;
 use tokio::time::Instant;
 
+use super::commands::TAKES_PER_WAKE;
 use super::error::SimNodeError;
 use super::simulation::Simulation;
 
@@ -31,8 +32,7 @@ pub async fn run(sim: &mut Simulation, timeout: Duration) -> Result<(), SimNodeE
         let mut next_resend = Instant::now() + RESEND_INTERVAL;
         for i in 0..robots {
             while commands[i].is_none() {
-                let subscription = &sim.topics.robots[i].commands;
-                if let Some(command) = take_for(subscription, stamp)? {
+                if let Some(command) = take_for(sim, i, stamp)? {
                     commands[i] = Some(command);
                     break;
                 }
@@ -41,12 +41,14 @@ pub async fn run(sim: &mut Simulation, timeout: Duration) -> Result<(), SimNodeE
                     break;
                 }
                 let wake = deadline.min(next_resend);
+                let subscription = &sim.topics.robots[i].commands;
                 match tokio::time::timeout_at(wake, subscription.async_take()).await {
-                    Ok(Ok((command, _))) if command.header.stamp == stamp => {
-                        commands[i] = Some(command);
+                    Ok(received) => {
+                        commands[i] = sim
+                            .command_counts
+                            .receive(received, i, stamp, true)
+                            .map_err(read_error)?;
                     }
-                    Ok(Ok(_stale)) => {}
-                    Ok(Err(e)) => return Err(read_error(e)),
                     Err(_elapsed) if Instant::now() >= next_resend => {
                         for (j, command) in commands.iter().enumerate() {
                             if command.is_none() {
@@ -74,13 +76,22 @@ pub async fn run(sim: &mut Simulation, timeout: Duration) -> Result<(), SimNodeE
     Ok(())
 }
 
-/// The first waiting command stamped `stamp`, dropping stale ones.
+/// The first waiting command of robot `robot` admitted for the tick stamped
+/// `stamp`, counting the others; at most [`TAKES_PER_WAKE`] are read.
 fn take_for(
-    subscription: &Subscription<WheelVelocities>,
+    sim: &mut Simulation,
+    robot: usize,
     stamp: Time,
 ) -> Result<Option<WheelVelocities>, SimNodeError> {
-    while let Some((command, _)) = subscription.take().map_err(read_error)? {
-        if command.header.stamp == stamp {
+    for _ in 0..TAKES_PER_WAKE {
+        let Some(received) = sim.topics.robots[robot].commands.take().transpose() else {
+            return Ok(None);
+        };
+        if let Some(command) = sim
+            .command_counts
+            .receive(received, robot, stamp, true)
+            .map_err(read_error)?
+        {
             return Ok(Some(command));
         }
     }
@@ -88,5 +99,5 @@ fn take_for(
 }
 
 fn read_error(e: msgs::ros::ros2_client::ReadError) -> SimNodeError {
-    SimNodeError::Ros(RosError::Dds(format!("reading commands: {e:?}")))
+    SimNodeError::Ros(RosError::read("commands", e))
 }

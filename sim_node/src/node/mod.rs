@@ -16,6 +16,7 @@
 //! (crate::episode::Episode) as the in-process runner, so lockstep gives the
 //! same trajectory bit for bit.
 
+mod commands;
 mod config;
 mod error;
 mod free_run;
@@ -29,6 +30,9 @@ use std::time::Instant;
 use msgs::ros::{LogLevel, RosNode};
 
 pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
+pub use commands::{
+    COMMAND_CHECKS_METADATA, CommandCounts, Rejection, TAKES_PER_WAKE, check as check_command,
+};
 pub use config::{ConfigError, Mode, SimArgs, SimConfig, Task};
 pub use error::SimNodeError;
 pub use lockstep::RESEND_INTERVAL;
@@ -70,7 +74,15 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
         robots,
         discovery,
         tick_loop,
+        commands: sim.command_counts,
     };
+    let counts = sim.command_counts;
+    let level = if counts.any_bad() {
+        LogLevel::Warn
+    } else {
+        LogLevel::Info
+    };
+    node.log(level, &counts.to_string());
     match result {
         Ok((discovery, tick_loop)) => {
             let outcome = outcome(discovery, tick_loop);
@@ -88,7 +100,7 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
             Ok(outcome)
         }
         Err(error) => {
-            node.log(LogLevel::Error, &error.to_string());
+            node.log(LogLevel::Error, &msgs::ros::error_chain(&error));
             sim.finish(config, Some(&error))?;
             Err(error)
         }

@@ -34,6 +34,18 @@ impl Recorder {
         }
     }
 
+    /// Writes a metadata record `name` (after the messages so far).
+    pub fn add_metadata(
+        &mut self,
+        name: &str,
+        entries: std::collections::BTreeMap<String, String>,
+    ) -> Result<(), BagError> {
+        match &mut self.bag {
+            Some(bag) => bag.add_metadata(name, entries),
+            None => Ok(()),
+        }
+    }
+
     /// Writes the bag's summary and closes it.
     pub fn finish(self) -> Result<(), BagError> {
         match self.bag {

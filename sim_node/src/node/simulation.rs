@@ -9,6 +9,7 @@ use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
 use msgs::ros::RosNode;
 
+use super::commands::{COMMAND_CHECKS_METADATA, CommandCounts};
 use super::config::SimConfig;
 use super::error::SimNodeError;
 use super::recording::Recorder;
@@ -31,6 +32,8 @@ pub struct SimOutcome {
     pub discovery: Duration,
     /// Wall time of the tick loop.
     pub tick_loop: Duration,
+    /// The commands clamped or rejected.
+    pub commands: CommandCounts,
 }
 
 /// One episode being served over DDS.
@@ -39,6 +42,8 @@ pub struct Simulation {
     pub episode: Episode,
     /// The topics.
     pub topics: SimTopics,
+    /// The commands clamped or rejected so far.
+    pub command_counts: CommandCounts,
     recorder: Recorder,
     trace: Option<Trace>,
 }
@@ -65,6 +70,7 @@ impl Simulation {
         Ok(Simulation {
             episode,
             topics,
+            command_counts: CommandCounts::default(),
             recorder,
             trace,
         })
@@ -135,7 +141,9 @@ impl Simulation {
         Ok(())
     }
 
-    /// Publishes the final state and status, writes the bag and trace.
+    /// Publishes the final state and status, writes the bag (with the
+    /// [`CommandCounts`] if a command was clamped or rejected for a reason no
+    /// well-behaved controller gives) and trace.
     pub fn finish(
         mut self,
         config: &SimConfig,
@@ -154,10 +162,14 @@ impl Simulation {
                 self.observe(&idle);
                 (EpisodeStatus::STATE_FINISHED, String::new())
             }
-            Some(error) => (EpisodeStatus::STATE_ABORTED, error.to_string()),
+            Some(error) => (EpisodeStatus::STATE_ABORTED, msgs::ros::error_chain(error)),
         };
         let (episode, mut out) = self.outgoing();
         stream::end(episode, state, message, &mut out)?;
+        if self.command_counts.any_bad() {
+            self.recorder
+                .add_metadata(COMMAND_CHECKS_METADATA, self.command_counts.entries())?;
+        }
         self.recorder.finish()?;
         if let (Some(trace), Some(path)) = (&self.trace, &config.trace) {
             let file = std::io::BufWriter::new(std::fs::File::create(path)?);

@@ -35,9 +35,9 @@ impl<T: RosMessage + Serialize + Clone + std::fmt::Debug> Outlet<T> {
 
     /// Publishes `msg` (unrecorded: the caller records).
     pub fn resend(&self, msg: T) -> Result<(), SimNodeError> {
-        self.publisher.publish(msg).map_err(|e| {
-            SimNodeError::Ros(RosError::Dds(format!("publish on {}: {e:?}", self.name)))
-        })
+        self.publisher
+            .publish(msg)
+            .map_err(|e| SimNodeError::Ros(RosError::write(self.name.as_str(), e)))
     }
 
     /// Whether some subscription has matched this publisher.
@@ -146,9 +146,10 @@ impl SimTopics {
     }
 
     fn robot(&self, i: usize) -> Result<&RobotTopics, SimNodeError> {
-        self.robots
-            .get(i)
-            .ok_or_else(|| SimNodeError::Ros(RosError::Dds(format!("no topics for robot {i}"))))
+        self.robots.get(i).ok_or(SimNodeError::NoSuchRobot {
+            robot: i,
+            robots: self.robots.len(),
+        })
     }
 
     /// The robots whose controller has not appeared yet.

@@ -136,6 +136,16 @@ impl<W: Write + Seek> TrialRecorder<W> {
         }
     }
 
+    /// Writes a metadata record `name` (e.g. the simulator's counts of rejected
+    /// commands, known only at the end).
+    pub fn add_metadata(
+        &mut self,
+        name: &str,
+        entries: std::collections::BTreeMap<String, String>,
+    ) -> Result<(), BagError> {
+        self.bag.add_metadata(name, entries)
+    }
+
     /// Writes the summary and closes the bag; returns the writer.
     pub fn finish(self) -> Result<W, BagError> {
         self.bag.finish()
