@@ -12,16 +12,21 @@
 //! * a batch a worker holds while it reports itself idle (its results lost, or
 //!   the batch never arrived) is sent to it again after `resend_after`;
 //! * results are taken once per (batch, index): repeats and strays are ignored;
+//! * results must be the whole batch, each of its individuals once, with a
+//!   finite fitness ≥ 0 ([`ResultsRejection`]); malformed results are ignored,
+//!   their batch goes to another worker and the worker that sent them is no
+//!   longer trusted with batches;
 //! * a job with work left and no live worker for `discovery_timeout` fails.
 
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
 use std::ops::Range;
 use std::time::Duration;
 
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
 use sim_node::worker::EvolutionSetting;
+use thiserror::Error;
 
-use super::error::DistributedError;
+use super::error::{DistributedError, FailureKind};
 
 /// The timing and sizes of dispatching.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -52,6 +57,74 @@ impl Default for DispatchConfig {
 
 /// Identifies a submitted job.
 pub type JobId = u64;
+
+/// Why results from a worker were not taken.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ResultsRejection {
+    /// No batch of that id is outstanding: another evolution node's, one already
+    /// complete (a repeat, after a resend), or never sent.
+    #[error("results of batch {batch_id} from {worker}: no such batch is outstanding")]
+    UnknownBatch {
+        /// The sender's name.
+        worker: String,
+        /// The batch named.
+        batch_id: u64,
+    },
+    /// The results do not match the batch they name.
+    #[error("results of batch {batch_id} from {worker}: {problem}")]
+    Malformed {
+        /// The sender's name.
+        worker: String,
+        /// The batch named.
+        batch_id: u64,
+        /// What is wrong.
+        problem: Malformation,
+    },
+}
+
+/// What is wrong with results that name an outstanding batch.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Malformation {
+    /// Not one fitness per index.
+    #[error("{indices} indices but {fitness} fitness values")]
+    CountMismatch {
+        /// Indices sent.
+        indices: usize,
+        /// Fitness values sent.
+        fitness: usize,
+    },
+    /// Not every individual of the batch, or others.
+    #[error("{got} individuals, the batch has {expected}")]
+    WrongIndividuals {
+        /// Individuals of the batch.
+        expected: usize,
+        /// Indices sent.
+        got: usize,
+    },
+    /// An index that is not one of the batch's individuals, or one sent twice.
+    #[error("individual {index} is not in the batch or comes twice")]
+    StrayIndividual {
+        /// The index.
+        index: u32,
+    },
+    /// A fitness that cannot be a count of deliveries.
+    #[error("fitness {value} of individual {index} is not a finite number ≥ 0")]
+    BadFitness {
+        /// The individual.
+        index: u32,
+        /// The value sent.
+        value: f64,
+    },
+}
+
+/// Results the dispatcher did not take, by reason.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RejectedResults {
+    /// Results of batches not outstanding.
+    pub unknown_batch: u64,
+    /// Results that did not match their batch.
+    pub malformed: u64,
+}
 
 #[derive(Debug)]
 struct Job {
@@ -93,6 +166,8 @@ pub struct Dispatcher {
     batches: BTreeMap<u64, Batch>,
     returned: VecDeque<u64>,
     workers: BTreeMap<String, Worker>,
+    distrusted: BTreeSet<String>,
+    rejected: RejectedResults,
     last_live: Duration,
 }
 
@@ -109,8 +184,20 @@ impl Dispatcher {
             batches: BTreeMap::new(),
             returned: VecDeque::new(),
             workers: BTreeMap::new(),
+            distrusted: BTreeSet::new(),
+            rejected: RejectedResults::default(),
             last_live: Duration::ZERO,
         }
+    }
+
+    /// The results not taken so far, by reason.
+    pub fn rejected(&self) -> RejectedResults {
+        self.rejected
+    }
+
+    /// Workers that sent malformed results and get no more batches.
+    pub fn distrusted_workers(&self) -> Vec<&str> {
+        self.distrusted.iter().map(String::as_str).collect()
     }
 
     /// Names of the workers currently live.
@@ -146,8 +233,11 @@ impl Dispatcher {
         id
     }
 
-    /// Takes in a heartbeat.
+    /// Takes in a heartbeat (ignored from a distrusted worker).
     pub fn on_status(&mut self, status: &WorkerStatus, now: Duration) {
+        if self.distrusted.contains(&status.worker) {
+            return;
+        }
         let worker = self
             .workers
             .entry(status.worker.clone())
@@ -164,25 +254,46 @@ impl Dispatcher {
         worker.idle_at = (status.state == WorkerStatus::STATE_IDLE).then_some(now);
     }
 
-    /// Takes in results; repeats, strays and other sessions' results are ignored.
-    pub fn on_results(&mut self, results: &EvaluationResults) {
+    /// Takes in results. Results of a batch not outstanding (repeats, strays,
+    /// other sessions') are ignored; malformed ones too, and then their batch
+    /// is given back and their sender, if it holds the batch, distrusted. Either
+    /// way the reason is returned, for the caller to log.
+    pub fn on_results(&mut self, results: &EvaluationResults) -> Result<(), ResultsRejection> {
         let Some(batch) = self.batches.get(&results.batch_id) else {
-            return;
+            self.rejected.unknown_batch += 1;
+            return Err(ResultsRejection::UnknownBatch {
+                worker: results.worker.clone(),
+                batch_id: results.batch_id,
+            });
         };
         let job_id = batch.job;
         let positions = batch.positions.clone();
+        let holder = batch.holder.clone();
         let Some(job) = self.jobs.get_mut(&job_id) else {
-            return;
+            return Ok(());
         };
         if !results.error.is_empty() {
             if job.failure.is_none() {
                 job.failure = Some(DistributedError::WorkerFailed {
                     worker: results.worker.clone(),
                     batch_id: results.batch_id,
+                    kind: FailureKind::of(results.error_kind),
                     message: results.error.clone(),
                 });
             }
-            return;
+            return Ok(());
+        }
+        let tasks = &job.tasks[positions.clone()];
+        if let Err(problem) = check_results(results, tasks) {
+            self.rejected.malformed += 1;
+            if holder.as_deref() == Some(results.worker.as_str()) {
+                self.distrust(&results.worker);
+            }
+            return Err(ResultsRejection::Malformed {
+                worker: results.worker.clone(),
+                batch_id: results.batch_id,
+                problem,
+            });
         }
         for (&index, &fitness) in results.indices.iter().zip(&results.fitness) {
             let Some(position) = positions.clone().find(|&p| job.tasks[p].index == index) else {
@@ -193,8 +304,25 @@ impl Dispatcher {
                 job.missing -= 1;
             }
         }
-        if positions.clone().all(|p| job.fitness[p].is_some()) {
-            self.release(results.batch_id);
+        self.release(results.batch_id);
+        Ok(())
+    }
+
+    /// Takes `name` out of the pool for good: its batches go back to the queue.
+    fn distrust(&mut self, name: &str) {
+        self.distrusted.insert(name.to_owned());
+        if let Some(worker) = self.workers.remove(name) {
+            self.give_back(worker);
+        }
+    }
+
+    /// Puts a removed worker's batches back in the queue.
+    fn give_back(&mut self, worker: Worker) {
+        for batch_id in worker.holding.into_keys() {
+            if let Some(batch) = self.batches.get_mut(&batch_id) {
+                batch.holder = None;
+                self.returned.push_back(batch_id);
+            }
         }
     }
 
@@ -266,12 +394,7 @@ impl Dispatcher {
             .collect();
         for name in gone {
             let worker = self.workers.remove(&name).expect("listed above");
-            for batch_id in worker.holding.into_keys() {
-                if let Some(batch) = self.batches.get_mut(&batch_id) {
-                    batch.holder = None;
-                    self.returned.push_back(batch_id);
-                }
-            }
+            self.give_back(worker);
         }
     }
 
@@ -376,6 +499,37 @@ impl Dispatcher {
     }
 }
 
+/// Whether `results` are whole and sound for a batch of `tasks`: one finite
+/// fitness ≥ 0 for each of its individuals, each once.
+pub fn check_results(
+    results: &EvaluationResults,
+    tasks: &[EpisodeTask],
+) -> Result<(), Malformation> {
+    let (indices, fitness) = (&results.indices, &results.fitness);
+    if indices.len() != fitness.len() {
+        return Err(Malformation::CountMismatch {
+            indices: indices.len(),
+            fitness: fitness.len(),
+        });
+    }
+    if indices.len() != tasks.len() {
+        return Err(Malformation::WrongIndividuals {
+            expected: tasks.len(),
+            got: indices.len(),
+        });
+    }
+    let mut unanswered: BTreeSet<u32> = tasks.iter().map(|t| t.index).collect();
+    for (&index, &value) in indices.iter().zip(fitness) {
+        if !unanswered.remove(&index) {
+            return Err(Malformation::StrayIndividual { index });
+        }
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(Malformation::BadFitness { index, value });
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -434,6 +588,7 @@ mod tests {
             indices: batch.tasks.iter().map(|t| t.index).collect(),
             fitness: batch.genomes.iter().map(|g| 10.0 * g).collect(),
             error: String::new(),
+            error_kind: EvaluationResults::ERROR_NONE,
         }
     }
 
@@ -462,9 +617,9 @@ mod tests {
             ("generalist", 600)
         );
         // Results in reverse order of sending still land by index.
-        d.on_results(&answer(&sent[1]));
+        d.on_results(&answer(&sent[1])).unwrap();
         assert!(d.take_finished().is_empty());
-        d.on_results(&answer(&sent[0]));
+        d.on_results(&answer(&sent[0])).unwrap();
         let finished = d.take_finished();
         assert_eq!(finished.len(), 1);
         assert_eq!(finished[0].0, job);
@@ -482,7 +637,7 @@ mod tests {
         let first = d.poll(ms(0));
         assert_eq!(first.len(), 1);
         assert!(d.poll(ms(10)).is_empty());
-        d.on_results(&answer(&first[0]));
+        d.on_results(&answer(&first[0])).unwrap();
         let second = d.poll(ms(20));
         assert_eq!(second.len(), 1);
         assert_eq!(second[0].tasks[0].index, 2);
@@ -496,7 +651,7 @@ mod tests {
         d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
         let sent = d.poll(ms(0));
         let (to_a, to_b) = (&sent[0], &sent[1]);
-        d.on_results(&answer(to_b));
+        d.on_results(&answer(to_b)).unwrap();
         // b stays alive; a falls silent and is dead after 1 s.
         d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(900));
         assert!(d.poll(ms(900)).is_empty());
@@ -508,10 +663,13 @@ mod tests {
         assert_eq!(again[0].tasks, to_a.tasks);
         assert_eq!(d.live_workers(), vec!["b"]);
         // a's late results and b's both arrive: each index counts once.
-        d.on_results(&answer(to_a));
+        d.on_results(&answer(to_a)).unwrap();
         let mut twice = answer(&again[0]);
         twice.fitness = vec![-1.0; 2];
-        d.on_results(&twice);
+        assert!(matches!(
+            d.on_results(&twice),
+            Err(ResultsRejection::UnknownBatch { .. })
+        ));
         let finished = d.take_finished();
         assert_eq!(
             finished[0].1.as_ref().unwrap(),
@@ -561,10 +719,10 @@ mod tests {
         assert!(d.take_finished().is_empty());
         d.poll(ms(6000));
         let finished = d.take_finished();
-        assert_eq!(
+        assert!(matches!(
             finished[0].1,
-            Err(DistributedError::NoWorkers { waited: ms(5000) })
-        );
+            Err(DistributedError::NoWorkers { waited }) if waited == ms(5000)
+        ));
     }
 
     #[test]
@@ -596,13 +754,19 @@ mod tests {
             worker: "a".into(),
             batch_id: sent[0].batch_id,
             error: "bad genome".into(),
+            error_kind: EvaluationResults::ERROR_BAD_GENOME,
             ..EvaluationResults::default()
-        });
+        })
+        .unwrap();
         match &d.take_finished()[0].1 {
             Err(DistributedError::WorkerFailed {
-                worker, message, ..
+                worker,
+                kind,
+                message,
+                ..
             }) => {
                 assert_eq!((worker.as_str(), message.as_str()), ("a", "bad genome"));
+                assert_eq!(*kind, FailureKind::BadGenome);
             }
             other => panic!("expected a worker failure, got {other:?}"),
         }
@@ -616,8 +780,93 @@ mod tests {
         let sent = d.poll(ms(0));
         let mut stray = answer(&sent[0]);
         stray.batch_id = 2 << 32; // another session's batch
-        d.on_results(&stray);
+        assert_eq!(
+            d.on_results(&stray),
+            Err(ResultsRejection::UnknownBatch {
+                worker: "a".into(),
+                batch_id: 2 << 32
+            })
+        );
         assert!(d.take_finished().is_empty());
+        assert_eq!(d.rejected().unknown_batch, 1);
+    }
+
+    #[test]
+    fn malformed_results_are_refused_and_their_batch_goes_to_another_worker() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("liar", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        let good = answer(&sent[0]);
+        let garbage = [
+            (
+                EvaluationResults {
+                    fitness: vec![0.0],
+                    ..good.clone()
+                },
+                Malformation::CountMismatch {
+                    indices: 2,
+                    fitness: 1,
+                },
+            ),
+            (
+                EvaluationResults {
+                    indices: vec![0],
+                    fitness: vec![0.0],
+                    ..good.clone()
+                },
+                Malformation::WrongIndividuals {
+                    expected: 2,
+                    got: 1,
+                },
+            ),
+            (
+                EvaluationResults {
+                    indices: vec![0, 0],
+                    ..good.clone()
+                },
+                Malformation::StrayIndividual { index: 0 },
+            ),
+            (
+                EvaluationResults {
+                    indices: vec![0, 9],
+                    ..good.clone()
+                },
+                Malformation::StrayIndividual { index: 9 },
+            ),
+        ];
+        for (results, problem) in &garbage {
+            assert_eq!(check_results(results, &sent[0].tasks), Err(problem.clone()));
+        }
+        for value in [f64::NAN, f64::INFINITY, -1.0] {
+            let mut bad = good.clone();
+            bad.fitness[1] = value;
+            assert!(matches!(
+                check_results(&bad, &sent[0].tasks),
+                Err(Malformation::BadFitness { index: 1, .. })
+            ));
+        }
+        // A NaN fitness from the batch's holder: refused, the liar distrusted.
+        let mut nan = good.clone();
+        nan.fitness[0] = f64::NAN;
+        assert!(matches!(
+            d.on_results(&nan),
+            Err(ResultsRejection::Malformed { .. })
+        ));
+        assert_eq!(d.rejected().malformed, 1);
+        assert_eq!(d.distrusted_workers(), vec!["liar"]);
+        d.on_status(&status("liar", WorkerStatus::STATE_IDLE, 1), ms(10));
+        assert!(d.live_workers().is_empty());
+        // An honest worker gets the batch, whole, and the job completes with its fitness.
+        d.on_status(&status("honest", WorkerStatus::STATE_IDLE, 1), ms(20));
+        let again = d.poll(ms(20));
+        assert_eq!(again.len(), 1);
+        assert_eq!(
+            (again[0].worker.as_str(), again[0].batch_id),
+            ("honest", sent[0].batch_id)
+        );
+        d.on_results(&answer(&again[0])).unwrap();
+        assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0]);
     }
 
     proptest! {
@@ -654,8 +903,9 @@ mod tests {
                     let batch = in_flight.remove(pick % in_flight.len());
                     let alive = !dead[batch.worker[1..].parse::<usize>().unwrap()];
                     if alive && (deliver || step % 5 == 0) {
-                        d.on_results(&answer(&batch));
-                        d.on_results(&answer(&batch));
+                        // The second copy is a repeat, refused as not outstanding.
+                        let _ = d.on_results(&answer(&batch));
+                        prop_assert!(d.on_results(&answer(&batch)).is_err());
                     } else if alive {
                         in_flight.push(batch);
                     }

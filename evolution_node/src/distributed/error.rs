@@ -1,11 +1,16 @@
 //! Why a distributed evaluation failed.
 
+use std::fmt;
+use std::sync::Arc;
 use std::time::Duration;
 
+use msgs::foraging_msgs::EvaluationResults;
+use msgs::ros::RosError;
 use thiserror::Error;
 
-/// What can go wrong evaluating over DDS.
-#[derive(Debug, Error, Clone, PartialEq)]
+/// What can go wrong evaluating over DDS. Cloned to every job waiting when DDS
+/// fails, so the sources are shared.
+#[derive(Debug, Error, Clone)]
 pub enum DistributedError {
     /// No worker was heard of (or none was left) for the discovery timeout.
     #[error(
@@ -17,12 +22,14 @@ pub enum DistributedError {
         waited: Duration,
     },
     /// A worker could not evaluate a batch.
-    #[error("worker {worker} could not evaluate batch {batch_id}: {message}")]
+    #[error("worker {worker} could not evaluate batch {batch_id} ({kind}): {message}")]
     WorkerFailed {
         /// The worker.
         worker: String,
         /// The batch.
         batch_id: u64,
+        /// What kind of failure the worker reported.
+        kind: FailureKind,
         /// The worker's reason.
         message: String,
     },
@@ -37,9 +44,81 @@ pub enum DistributedError {
         got: usize,
     },
     /// The DDS node could not be set up or failed.
-    #[error("DDS: {0}")]
-    Dds(String),
+    #[error(transparent)]
+    Dds(Arc<RosError>),
+    /// The evaluator's DDS thread or its async runtime could not be started.
+    #[error("cannot start {what}")]
+    Start {
+        /// What was being started.
+        what: &'static str,
+        /// The system's reason.
+        #[source]
+        source: Arc<std::io::Error>,
+    },
     /// The evaluator's DDS thread is gone.
     #[error("the DDS evaluation thread has stopped")]
     Stopped,
+}
+
+impl From<RosError> for DistributedError {
+    fn from(error: RosError) -> Self {
+        DistributedError::Dds(Arc::new(error))
+    }
+}
+
+/// The kind of failure a worker reports (its results' `error_kind`): a bad
+/// request or genome is the evolution node's, a failed episode the simulation's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FailureKind {
+    /// The worker refused the batch.
+    BadRequest,
+    /// An individual's genome is not a network's.
+    BadGenome,
+    /// An episode could not be simulated.
+    EpisodeFailed,
+    /// A kind this evolution node does not know (`ERROR_NONE` with an error
+    /// text, or a newer worker's).
+    Unknown(u8),
+}
+
+impl FailureKind {
+    /// The kind of an `EvaluationResults::error_kind`.
+    pub fn of(error_kind: u8) -> FailureKind {
+        match error_kind {
+            EvaluationResults::ERROR_BAD_REQUEST => FailureKind::BadRequest,
+            EvaluationResults::ERROR_BAD_GENOME => FailureKind::BadGenome,
+            EvaluationResults::ERROR_EPISODE_FAILED => FailureKind::EpisodeFailed,
+            other => FailureKind::Unknown(other),
+        }
+    }
+}
+
+impl fmt::Display for FailureKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FailureKind::BadRequest => f.write_str("bad request"),
+            FailureKind::BadGenome => f.write_str("bad genome"),
+            FailureKind::EpisodeFailed => f.write_str("episode failed"),
+            FailureKind::Unknown(kind) => write!(f, "error kind {kind}"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_wire_kind_has_its_name() {
+        let kinds = [
+            (EvaluationResults::ERROR_BAD_REQUEST, "bad request"),
+            (EvaluationResults::ERROR_BAD_GENOME, "bad genome"),
+            (EvaluationResults::ERROR_EPISODE_FAILED, "episode failed"),
+            (EvaluationResults::ERROR_NONE, "error kind 0"),
+            (200, "error kind 200"),
+        ];
+        for (wire, name) in kinds {
+            assert_eq!(FailureKind::of(wire).to_string(), name);
+        }
+    }
 }

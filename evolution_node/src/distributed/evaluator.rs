@@ -6,14 +6,15 @@ use std::thread::{self, JoinHandle};
 use std::time::{Duration, Instant};
 
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
-use msgs::ros::{RosArgs, RosNode};
+use msgs::ros::ros2_client::ReadError;
+use msgs::ros::{LogLevel, RosArgs, RosError, RosNode};
 use sim_node::worker::EvolutionSetting;
 use sim_node::worker::protocol::{
     BATCHES_TOPIC, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
 };
 use tokio::sync::mpsc as async_mpsc;
 
-use super::dispatcher::{DispatchConfig, Dispatcher, JobId};
+use super::dispatcher::{DispatchConfig, Dispatcher, JobId, ResultsRejection};
 use super::error::DistributedError;
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator};
 
@@ -84,7 +85,10 @@ impl WorkerPool {
         let thread = thread::Builder::new()
             .name("dds-evaluator".into())
             .spawn(move || dispatch_thread(options, incoming, ready))
-            .map_err(|e| DistributedError::Dds(format!("cannot start the DDS thread: {e}")))?;
+            .map_err(|source| DistributedError::Start {
+                what: "the DDS thread",
+                source: Arc::new(source),
+            })?;
         let connection = Connection {
             jobs: Some(jobs),
             thread: Some(thread),
@@ -156,6 +160,23 @@ impl Evaluator for DdsEvaluator {
     }
 }
 
+/// Samples of the workers' topics that could not be read, counted and logged:
+/// a peer's malformed CDR must not stop the evaluation.
+#[derive(Default)]
+struct Unreadable {
+    count: u64,
+}
+
+impl Unreadable {
+    fn note(&mut self, node: &RosNode, what: &str, error: &ReadError) {
+        self.count += 1;
+        node.log(
+            LogLevel::Warn,
+            &format!("unreadable {what} ignored ({} so far): {error}", self.count),
+        );
+    }
+}
+
 /// A batch-id prefix unlikely to be another evolution node's.
 fn session_id() -> u32 {
     let nanos = std::time::SystemTime::now()
@@ -170,14 +191,16 @@ fn dispatch_thread(
     incoming: async_mpsc::UnboundedReceiver<Job>,
     ready: mpsc::Sender<Result<(), DistributedError>>,
 ) {
-    let dds = |e: &dyn std::fmt::Display| DistributedError::Dds(e.to_string());
     let runtime = match tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
     {
         Ok(runtime) => runtime,
-        Err(e) => {
-            let _ = ready.send(Err(dds(&e)));
+        Err(source) => {
+            let _ = ready.send(Err(DistributedError::Start {
+                what: "the DDS thread's async runtime",
+                source: Arc::new(source),
+            }));
             return;
         }
     };
@@ -188,7 +211,7 @@ fn dispatch_thread(
     let mut node = match node {
         Ok(node) => node,
         Err(e) => {
-            let _ = ready.send(Err(dds(&e)));
+            let _ = ready.send(Err(e.into()));
             return;
         }
     };
@@ -203,7 +226,7 @@ fn dispatch_thread(
     let (batches, statuses, results) = match endpoints {
         Ok(endpoints) => endpoints,
         Err(e) => {
-            let _ = ready.send(Err(dds(&e)));
+            let _ = ready.send(Err(e.into()));
             return;
         }
     };
@@ -213,6 +236,7 @@ fn dispatch_thread(
         let mut incoming = incoming;
         let mut replies: std::collections::BTreeMap<JobId, Reply> = Default::default();
         let start = Instant::now();
+        let mut unreadable = Unreadable::default();
         let mut ticker = tokio::time::interval(POLL_PERIOD);
         ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
         loop {
@@ -224,15 +248,29 @@ fn dispatch_thread(
                     }
                     None => break,
                 },
-                Ok((status, _)) = statuses.async_take() => {
-                    dispatcher.on_status(&status, start.elapsed());
-                }
-                Ok((done, _)) = results.async_take() => dispatcher.on_results(&done),
+                received = statuses.async_take() => match received {
+                    Ok((status, _)) => dispatcher.on_status(&status, start.elapsed()),
+                    Err(e) => unreadable.note(&node, "heartbeat", &e),
+                },
+                received = results.async_take() => match received {
+                    Ok((done, _)) => match dispatcher.on_results(&done) {
+                        Ok(()) => {}
+                        // Repeats after a resend are part of the protocol.
+                        Err(rejection @ ResultsRejection::UnknownBatch { .. }) => {
+                            node.log(LogLevel::Debug, &format!("ignored: {rejection}"));
+                        }
+                        Err(rejection) => node.log(
+                            LogLevel::Warn,
+                            &format!("ignored: {rejection} ({} malformed so far)", dispatcher.rejected().malformed),
+                        ),
+                    },
+                    Err(e) => unreadable.note(&node, "results", &e),
+                },
                 _ = ticker.tick() => {}
             }
             for batch in dispatcher.poll(start.elapsed()) {
                 if let Err(e) = batches.publish(batch) {
-                    let error = DistributedError::Dds(format!("publishing a batch: {e:?}"));
+                    let error = DistributedError::from(RosError::write("a batch", e));
                     for (_, reply) in std::mem::take(&mut replies) {
                         let _ = reply.send(Err(error.clone()));
                     }

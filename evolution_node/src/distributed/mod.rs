@@ -12,7 +12,10 @@ mod error;
 mod evaluator;
 mod setting;
 
-pub use dispatcher::{DispatchConfig, Dispatcher, JobId};
-pub use error::DistributedError;
+pub use dispatcher::{
+    DispatchConfig, Dispatcher, JobId, Malformation, RejectedResults, ResultsRejection,
+    check_results,
+};
+pub use error::{DistributedError, FailureKind};
 pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};
 pub use setting::dds_evaluator;

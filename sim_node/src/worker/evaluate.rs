@@ -1,45 +1,101 @@
 //! A batch in, its results out: every episode on the current rayon pool.
 
+use controller_node::GenomeError;
 use msgs::foraging_msgs::EvaluationBatch;
 use msgs::foraging_msgs::EvaluationResults;
+use msgs::ros::error_chain;
 use rayon::prelude::*;
+use thiserror::Error;
 
-use super::setting::{EvolutionSetting, batch_genomes};
+use super::admission::{BatchRejection, admit};
+use super::setting::{FitnessError, batch_genomes};
+use crate::episode::EpisodeError;
 
-/// Evaluates every episode of `batch` in parallel on the current rayon pool and
-/// signs the results with `worker`. A batch that cannot be evaluated (bad
-/// behaviour, bad genome, failed episode) gives results with an `error` and no
-/// fitness, so the evolution node fails with that reason instead of waiting.
-pub fn evaluate_batch(batch: &EvaluationBatch, worker: &str) -> EvaluationResults {
-    let mut results = EvaluationResults {
-        worker: worker.to_owned(),
-        batch_id: batch.batch_id,
-        ..EvaluationResults::default()
-    };
-    match try_evaluate(batch) {
-        Ok(fitness) => {
-            results.indices = batch.tasks.iter().map(|t| t.index).collect();
-            results.fitness = fitness;
-        }
-        Err(error) => results.error = error,
-    }
-    results
+/// Why a batch gave no fitness: what its results carry back.
+#[derive(Debug, Error)]
+pub enum BatchFailure {
+    /// The batch was refused before any episode ran.
+    #[error("refused: {0}")]
+    Refused(#[from] BatchRejection),
+    /// An individual's genome is not a network's.
+    #[error("episode of individual {index}: bad genome")]
+    BadGenome {
+        /// The individual.
+        index: u32,
+        /// What is wrong with its genome.
+        #[source]
+        source: GenomeError,
+    },
+    /// An episode could not be simulated.
+    #[error("episode of individual {index}: episode failed")]
+    EpisodeFailed {
+        /// The individual.
+        index: u32,
+        /// Why the simulation failed.
+        #[source]
+        source: EpisodeError,
+    },
 }
 
-fn try_evaluate(batch: &EvaluationBatch) -> Result<Vec<f64>, String> {
-    let setting = EvolutionSetting::of_batch(batch).map_err(|e| e.to_string())?;
-    let genomes = batch_genomes(batch).map_err(|e| e.to_string())?;
+impl BatchFailure {
+    /// The results' `error_kind` of this failure (an `EvaluationResults::ERROR_*`).
+    pub fn kind(&self) -> u8 {
+        match self {
+            BatchFailure::Refused(_) => EvaluationResults::ERROR_BAD_REQUEST,
+            BatchFailure::BadGenome { .. } => EvaluationResults::ERROR_BAD_GENOME,
+            BatchFailure::EpisodeFailed { .. } => EvaluationResults::ERROR_EPISODE_FAILED,
+        }
+    }
+}
+
+/// Evaluates every episode of `batch` in parallel on the current rayon pool and
+/// signs the results with `worker`. A batch that cannot be evaluated (refused by
+/// [`admit`], a bad genome, a failed episode) gives results with an `error` and
+/// no fitness, so the evolution node learns why instead of waiting.
+pub fn evaluate_batch(batch: &EvaluationBatch, worker: &str) -> EvaluationResults {
+    match try_evaluate(batch) {
+        Ok(fitness) => EvaluationResults {
+            worker: worker.to_owned(),
+            batch_id: batch.batch_id,
+            indices: batch.tasks.iter().map(|t| t.index).collect(),
+            fitness,
+            ..EvaluationResults::default()
+        },
+        Err(failure) => failed(batch.batch_id, worker, &failure),
+    }
+}
+
+/// The results that say batch `batch_id` failed with `failure`.
+pub fn failed(batch_id: u64, worker: &str, failure: &BatchFailure) -> EvaluationResults {
+    EvaluationResults {
+        worker: worker.to_owned(),
+        batch_id,
+        error: error_chain(failure),
+        error_kind: failure.kind(),
+        ..EvaluationResults::default()
+    }
+}
+
+fn try_evaluate(batch: &EvaluationBatch) -> Result<Vec<f64>, BatchFailure> {
+    let setting = admit(batch)?;
+    let genomes = batch_genomes(batch).map_err(BatchRejection::from)?;
     batch
         .tasks
         .par_iter()
         .zip(genomes)
         .map(|(task, genome)| {
-            setting.fitness(task.seed, genome).map_err(|error| {
-                let cause = std::error::Error::source(&error)
-                    .map(|s| format!(": {s}"))
-                    .unwrap_or_default();
-                format!("episode of individual {}: {error}{cause}", task.index)
-            })
+            setting
+                .fitness(task.seed, genome)
+                .map_err(|error| match error {
+                    FitnessError::Genome(source) => BatchFailure::BadGenome {
+                        index: task.index,
+                        source,
+                    },
+                    FitnessError::Episode(source) => BatchFailure::EpisodeFailed {
+                        index: task.index,
+                        source,
+                    },
+                })
         })
         .collect()
 }
@@ -80,6 +136,7 @@ mod tests {
         let results = evaluate_batch(&batch, "w");
         let setting = EvolutionSetting::of_batch(&batch).unwrap();
         assert_eq!(results.error, "");
+        assert_eq!(results.error_kind, EvaluationResults::ERROR_NONE);
         assert_eq!(results.batch_id, 5);
         assert_eq!(results.indices, vec![4, 7]);
         assert_eq!(
@@ -97,6 +154,7 @@ mod tests {
         bad.genomes[GENOME_LENGTH + 3] = f64::NAN;
         let results = evaluate_batch(&bad, "w");
         assert!(results.fitness.is_empty());
+        assert_eq!(results.error_kind, EvaluationResults::ERROR_BAD_GENOME);
         assert!(
             results
                 .error
@@ -104,7 +162,17 @@ mod tests {
             "{}",
             results.error
         );
+        assert!(results.error.contains("gene 3 is NaN"), "{}", results.error);
         bad.behaviour = "juggler".into();
-        assert!(evaluate_batch(&bad, "w").error.contains("juggler"));
+        let refused = evaluate_batch(&bad, "w");
+        assert!(refused.error.starts_with("refused: "), "{}", refused.error);
+        assert_eq!(refused.error_kind, EvaluationResults::ERROR_BAD_REQUEST);
+        assert!(refused.error.contains("juggler"), "{}", refused.error);
+        // A genome one value short is refused before any episode runs.
+        let mut short = batch();
+        short.genomes.pop();
+        let refused = evaluate_batch(&short, "w");
+        assert!(refused.error.contains("genome values"), "{}", refused.error);
+        assert!(refused.fitness.is_empty() && refused.indices.is_empty());
     }
 }

@@ -6,15 +6,22 @@
 //! calls) and publishes their fitness. The evolution node's side is
 //! `evolution_node::distributed`.
 
+mod admission;
 mod args;
+mod error;
 mod evaluate;
 mod node;
 pub mod protocol;
 mod queue;
 mod setting;
 
+pub use admission::{
+    BatchRejection, MAX_EPISODES, MAX_SUBSTEPS, MAX_TEAM_SIZE, MAX_TICKS, MAX_TICKS_PER_SECOND,
+    admit,
+};
 pub use args::WorkerArgs;
-pub use evaluate::evaluate_batch;
+pub use error::WorkerError;
+pub use evaluate::{BatchFailure, evaluate_batch};
 pub use node::{WorkerOptions, default_worker_name, run_worker};
-pub use queue::{Arrival, BatchQueue};
+pub use queue::{Arrival, BatchQueue, MAX_WAITING};
 pub use setting::{BatchError, EvolutionSetting, FitnessError, batch_genomes};

@@ -4,11 +4,12 @@
 use std::sync::mpsc;
 use std::thread;
 
-use anyhow::Context as _;
 use msgs::foraging_msgs::{EvaluationBatch, EvaluationResults, WorkerStatus};
-use msgs::ros::{LogLevel, RosArgs, RosNode, shutdown_signal};
+use msgs::ros::ros2_client::ReadError;
+use msgs::ros::{LogLevel, RosArgs, RosError, RosNode, shutdown_signal};
 use tokio::sync::mpsc as async_mpsc;
 
+use super::error::WorkerError;
 use super::evaluate::evaluate_batch;
 use super::protocol::{
     BATCHES_TOPIC, HEARTBEAT_PERIOD, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
@@ -46,17 +47,20 @@ pub fn default_worker_name() -> String {
 }
 
 /// Runs a worker until SIGINT or SIGTERM, then announces that it leaves.
-pub fn run_worker(options: WorkerOptions) -> anyhow::Result<()> {
+pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
     let threads = options.threads.max(1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("episodes-{i}"))
         .build()
-        .context("cannot start the episode threads")?;
+        .map_err(WorkerError::Threads)?;
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
-        .context("cannot start the async runtime")?;
+        .map_err(|source| WorkerError::Start {
+            what: "the async runtime",
+            source,
+        })?;
     let mut node = RosNode::new(&options.name, "/", &options.ros_args)?;
     runtime.spawn(node.spinner()?);
 
@@ -74,7 +78,10 @@ pub fn run_worker(options: WorkerOptions) -> anyhow::Result<()> {
                 }
             }
         })
-        .context("cannot start the batch thread")?;
+        .map_err(|source| WorkerError::Start {
+            what: "the batch thread",
+            source,
+        })?;
 
     let outcome = runtime.block_on(serve(
         &mut node,
@@ -98,11 +105,12 @@ async fn serve(
     threads: u32,
     to_compute: &mpsc::Sender<EvaluationBatch>,
     results: &mut async_mpsc::UnboundedReceiver<EvaluationResults>,
-) -> anyhow::Result<()> {
+) -> Result<(), WorkerError> {
     let heartbeats = node.publisher::<WorkerStatus>(WORKERS_TOPIC, &heartbeat_qos())?;
     let results_out = node.publisher::<EvaluationResults>(RESULTS_TOPIC, &work_qos())?;
     let batches_in = node.subscription::<EvaluationBatch>(BATCHES_TOPIC, &work_qos())?;
     let mut queue = BatchQueue::new(name);
+    let mut undecodable = 0u64;
     let mut ticker = tokio::time::interval(HEARTBEAT_PERIOD);
     ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     let shutdown = shutdown_signal();
@@ -114,16 +122,31 @@ async fn serve(
     loop {
         tokio::select! {
             signal = &mut shutdown => {
-                signal.context("cannot wait for signals")?;
+                signal.map_err(WorkerError::Signals)?;
                 break;
             }
             _ = ticker.tick() => {
                 publish(&heartbeats, queue.status(threads), "heartbeat")?;
             }
             received = batches_in.async_take() => {
-                let (batch, _) = received.map_err(|e| anyhow::anyhow!("reading batches: {e:?}"))?;
+                let batch = match received {
+                    Ok((batch, _)) => batch,
+                    Err(ReadError::Deserialization { reason }) => {
+                        undecodable += 1;
+                        node.log(
+                            LogLevel::Warn,
+                            &format!("undecodable batch ignored ({undecodable} so far): {reason}"),
+                        );
+                        continue;
+                    }
+                    Err(e) => return Err(RosError::read("batches", e).into()),
+                };
                 match queue.receive(batch) {
                     Arrival::AlreadyFinished(done) => publish(&results_out, done, "results")?,
+                    Arrival::Refused(refusal) => {
+                        node.log(LogLevel::Warn, &refusal.error);
+                        publish(&results_out, refusal, "results")?;
+                    }
                     Arrival::Queued | Arrival::NotMine | Arrival::AlreadyHeld => {}
                 }
             }
@@ -143,7 +166,7 @@ async fn serve(
             publish(&heartbeats, queue.status(threads), "heartbeat")?;
             to_compute
                 .send(batch)
-                .context("the batch thread has stopped")?;
+                .map_err(|_| WorkerError::ComputeStopped)?;
         }
     }
     let mut leaving = queue.status(threads);
@@ -157,8 +180,8 @@ fn publish<T: msgs::ros::ros2_client::Message + std::fmt::Debug>(
     publisher: &msgs::ros::ros2_client::Publisher<T>,
     message: T,
     what: &str,
-) -> anyhow::Result<()> {
+) -> Result<(), WorkerError> {
     publisher
         .publish(message)
-        .map_err(|e| anyhow::anyhow!("publishing {what}: {e:?}"))
+        .map_err(|e| RosError::write(what, e).into())
 }

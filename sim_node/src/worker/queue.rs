@@ -5,9 +5,17 @@ use std::collections::VecDeque;
 
 use msgs::foraging_msgs::{EvaluationBatch, EvaluationResults, WorkerStatus};
 
+use super::admission::BatchRejection;
+use super::evaluate::{BatchFailure, failed};
+
 /// Results kept to answer a batch sent again (the evolution node resends a batch
 /// whose results it has not seen while the worker reports itself idle).
 const FINISHED_KEPT: usize = 32;
+
+/// Batches that may wait on one worker; more are refused, so a peer that floods a
+/// worker with batches cannot grow its memory. An evolution node sends a worker
+/// at most its `batches_in_flight` (2 by default) at a time.
+pub const MAX_WAITING: usize = 16;
 
 /// What became of a batch that arrived.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,6 +28,9 @@ pub enum Arrival {
     AlreadyHeld,
     /// Already evaluated: these results are to be published again.
     AlreadyFinished(EvaluationResults),
+    /// Refused, as [`MAX_WAITING`] batches wait already: these results, saying
+    /// so, are to be published.
+    Refused(EvaluationResults),
 }
 
 /// The batches of one worker.
@@ -58,6 +69,13 @@ impl BatchQueue {
         }
         if let Some(results) = self.finished.iter().find(|r| r.batch_id == id) {
             return Arrival::AlreadyFinished(results.clone());
+        }
+        if self.waiting.len() >= MAX_WAITING {
+            let full = BatchFailure::Refused(BatchRejection::QueueFull {
+                batch_id: id,
+                waiting: self.waiting.len(),
+            });
+            return Arrival::Refused(failed(id, &self.name, &full));
         }
         self.waiting.push_back(batch);
         Arrival::Queued
@@ -118,6 +136,7 @@ mod tests {
             indices: vec![3],
             fitness: vec![2.0],
             error: String::new(),
+            error_kind: EvaluationResults::ERROR_NONE,
         }
     }
 
@@ -159,6 +178,25 @@ mod tests {
             Arrival::AlreadyFinished(results(1))
         );
         assert_eq!(queue.start_next(), None);
+    }
+
+    #[test]
+    fn a_flood_of_batches_is_refused_beyond_the_waiting_limit() {
+        let mut queue = BatchQueue::new("w");
+        for id in 0..MAX_WAITING as u64 {
+            assert_eq!(queue.receive(batch("w", id)), Arrival::Queued);
+        }
+        match queue.receive(batch("w", 99)) {
+            Arrival::Refused(results) => {
+                assert_eq!((results.batch_id, results.worker.as_str()), (99, "w"));
+                assert!(results.error.contains("already wait"), "{}", results.error);
+                assert!(results.fitness.is_empty());
+            }
+            other => panic!("expected a refusal, got {other:?}"),
+        }
+        // Once one starts, there is room again.
+        queue.start_next();
+        assert_eq!(queue.receive(batch("w", 100)), Arrival::Queued);
     }
 
     #[test]

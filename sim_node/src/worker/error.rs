@@ -1,0 +1,31 @@
+//! Why a worker stopped (a batch that fails is not one: its results say why,
+//! see [`BatchFailure`](super::BatchFailure)).
+
+use msgs::ros::RosError;
+use thiserror::Error;
+
+/// What ends a worker before a shutdown signal does.
+#[derive(Debug, Error)]
+pub enum WorkerError {
+    /// The rayon pool of episode threads could not be built.
+    #[error("cannot start the episode threads")]
+    Threads(#[source] rayon::ThreadPoolBuildError),
+    /// A thread or the async runtime could not be started.
+    #[error("cannot start {what}")]
+    Start {
+        /// What was being started.
+        what: &'static str,
+        /// The system's reason.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The signal handlers could not be installed.
+    #[error("cannot wait for signals")]
+    Signals(#[source] std::io::Error),
+    /// DDS failed.
+    #[error(transparent)]
+    Ros(#[from] RosError),
+    /// The thread that evaluates batches is gone (it panicked).
+    #[error("the batch thread has stopped")]
+    ComputeStopped,
+}
