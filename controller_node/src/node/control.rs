@@ -3,7 +3,7 @@
 use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
 use msgs::geometry_msgs::Twist;
 use msgs::ros::ros2_client::{Publisher, Subscription};
-use msgs::ros::{RosError, RosNode, qos};
+use msgs::ros::{LogLevel, RosError, RosNode, error_chain, qos};
 use msgs::sensor_msgs::LaserScan;
 use msgs::std_msgs::Header;
 
@@ -99,15 +99,30 @@ pub async fn run(
         None => None,
     };
     let mut latest_sectors = None;
+    let mut undecodable = 0u64;
     loop {
-        let reading = tokio::select! {
+        let read = tokio::select! {
             reading = sensors.async_take() => reading
-                .map_err(|e| RosError::Dds(format!("reading sensors: {e:?}")))?
-                .0,
-            scan = next_scan(&scans) => {
-                latest_sectors = Some(scan?);
+                .map(|(reading, _)| Some(reading))
+                .map_err(|e| RosError::read("sensors", e)),
+            scan = next_scan(&scans) => scan.map(|sectors| {
+                latest_sectors = Some(sectors);
+                None
+            }),
+        };
+        let reading = match read {
+            Ok(Some(reading)) => reading,
+            Ok(None) => continue,
+            // A peer's malformed sample: skipped, the reader has moved past it.
+            Err(error) if error.is_undecodable() => {
+                undecodable += 1;
+                node.log(
+                    LogLevel::Warn,
+                    &format!("ignored ({undecodable} so far): {}", error_chain(&error)),
+                );
                 continue;
             }
+            Err(error) => return Err(error),
         };
         let command = answer(network, &with_lidar(reading, latest_sectors));
         publish(&wheels, || command.clone())?;
@@ -129,7 +144,7 @@ async fn next_scan(
             let (scan, _) = subscription
                 .async_take()
                 .await
-                .map_err(|e| RosError::Dds(format!("reading a scan: {e:?}")))?;
+                .map_err(|e| RosError::read("scans", e))?;
             Ok(folding.sectors(&scan))
         }
         None => std::future::pending().await,
@@ -143,7 +158,7 @@ fn publish<T: serde::Serialize + std::fmt::Debug>(
     match publisher {
         Some(publisher) => publisher
             .publish(message())
-            .map_err(|e| RosError::Dds(format!("publishing a command: {e:?}"))),
+            .map_err(|e| RosError::write("a command", e)),
         None => Ok(()),
     }
 }

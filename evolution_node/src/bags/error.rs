@@ -68,8 +68,17 @@ pub enum BagToolError {
     #[error("rendering: {0}")]
     Render(String),
     /// DDS failed.
-    #[error("DDS: {0}")]
-    Dds(String),
+    #[error(transparent)]
+    Dds(#[from] msgs::ros::RosError),
+    /// The async runtime could not be started.
+    #[error("cannot start the async runtime")]
+    Runtime(#[source] std::io::Error),
+    /// A message's type differs from the one its topic was created with.
+    #[error("{topic}: the topic changed type")]
+    TopicChangedType {
+        /// The topic.
+        topic: String,
+    },
     /// Bad options.
     #[error("{0}")]
     Usage(String),

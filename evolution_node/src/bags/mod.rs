@@ -33,16 +33,12 @@ fn start_node(
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
-        .map_err(|e| BagToolError::Dds(format!("starting the async runtime: {e}")))?;
+        .map_err(BagToolError::Runtime)?;
     let ros = RosArgs::default();
     let mut node = match domain {
         Some(d) => RosNode::on_domain(d, name, "/", &ros),
         None => RosNode::new(name, "/", &ros),
-    }
-    .map_err(|e| BagToolError::Dds(e.to_string()))?;
-    runtime.spawn(
-        node.spinner()
-            .map_err(|e| BagToolError::Dds(e.to_string()))?,
-    );
+    }?;
+    runtime.spawn(node.spinner()?);
     Ok((runtime, node))
 }

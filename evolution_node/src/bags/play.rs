@@ -42,16 +42,17 @@ macro_rules! publishers {
 
         impl AnyPublisher {
             fn new(node: &mut RosNode, topic: &str, message: &AnyMessage, qos: &QosProfile) -> Result<AnyPublisher, BagToolError> {
-                let dds = |e: msgs::ros::RosError| BagToolError::Dds(format!("{topic}: {e}"));
                 Ok(match message {
-                    $(AnyMessage::$variant(_) => AnyPublisher::$variant(node.publisher::<$ty>(topic, qos).map_err(dds)?),)*
+                    $(AnyMessage::$variant(_) => AnyPublisher::$variant(node.publisher::<$ty>(topic, qos)?),)*
                 })
             }
 
-            fn publish(&self, message: AnyMessage) -> Result<(), String> {
+            fn publish(&self, topic: &str, message: AnyMessage) -> Result<(), BagToolError> {
                 match (self, message) {
-                    $((AnyPublisher::$variant(p), AnyMessage::$variant(m)) => p.publish(m).map_err(|e| format!("{e:?}")),)*
-                    _ => Err("a topic changed type".into()),
+                    $((AnyPublisher::$variant(p), AnyMessage::$variant(m)) => p
+                        .publish(m)
+                        .map_err(|e| msgs::ros::RosError::write(topic, e).into()),)*
+                    _ => Err(BagToolError::TopicChangedType { topic: topic.to_owned() }),
                 }
             }
 
@@ -179,9 +180,7 @@ async fn run(
         for (topic, time, message) in messages {
             let offset = Duration::from_secs_f64((time - first) as f64 * 1e-9 / options.rate);
             tokio::time::sleep_until(start + offset).await;
-            publishers[topic]
-                .publish(message.clone())
-                .map_err(|e| BagToolError::Dds(format!("publishing on {topic}: {e}")))?;
+            publishers[topic].publish(topic, message.clone())?;
             published += 1;
         }
         if !options.repeat {

@@ -76,21 +76,20 @@ macro_rules! subscriptions {
                 use msgs::RosMessage;
                 let mut profile = dds_qos(qos);
                 profile = profile.history(msgs::ros::ros2_client::qos::History::KeepLast { depth: 1000 });
-                let dds = |e: msgs::ros::RosError| BagToolError::Dds(format!("{topic}: {e}"));
                 $(
                     if type_name == <$ty>::TYPE_NAME {
-                        return Ok(AnySubscription::$variant(node.subscription::<$ty>(topic, &profile).map_err(dds)?));
+                        return Ok(AnySubscription::$variant(node.subscription::<$ty>(topic, &profile)?));
                     }
                 )*
                 Err(BagToolError::Usage(format!("{topic}: type {type_name} unknown")))
             }
 
-            fn take(&self) -> Result<Option<AnyMessage>, String> {
+            fn take(&self, topic: &str) -> Result<Option<AnyMessage>, msgs::ros::RosError> {
                 match self {
                     $(AnySubscription::$variant(s) => s
                         .take()
                         .map(|m| m.map(|(m, _)| AnyMessage::$variant(m)))
-                        .map_err(|e| format!("{e:?}")),)*
+                        .map_err(|e| msgs::ros::RosError::read(topic, e)),)*
                 }
             }
         }
@@ -181,7 +180,20 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
             loop {
                 let mut idle = true;
                 for (topic, subscription) in &subscriptions {
-                    while let Some(message) = subscription.take().map_err(BagToolError::Dds)? {
+                    loop {
+                        let message = match subscription.take(topic) {
+                            Ok(Some(message)) => message,
+                            Ok(None) => break,
+                            // A peer's malformed sample: not recorded, the reader goes on.
+                            Err(error) if error.is_undecodable() => {
+                                eprintln!(
+                                    "bag record: ignored: {}",
+                                    msgs::ros::error_chain(&error)
+                                );
+                                continue;
+                            }
+                            Err(error) => return Err(error.into()),
+                        };
                         idle = false;
                         if let Some(stamp) = stamp_of(&message) {
                             last_time = u64::try_from(stamp.as_nanos()).unwrap_or(0);

@@ -35,20 +35,35 @@ pub struct EvaluationBatch {
     pub tasks: Vec<EpisodeTask>,
 }
 
-/// `foraging_msgs/msg/EvaluationResults`: fitness measured for (part of) a batch.
+/// `foraging_msgs/msg/EvaluationResults`: fitness measured for a batch.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
 pub struct EvaluationResults {
     /// Name of the worker.
     pub worker: String,
     /// The batch.
     pub batch_id: u64,
-    /// Individual indices, as in the batch's tasks.
+    /// Individual indices: every one of the batch's tasks, once.
     pub indices: Vec<u32>,
     /// `fitness[i]` belongs to `indices[i]`.
     pub fitness: Vec<f64>,
     /// Empty on success; otherwise why the batch could not be evaluated (fitness
     /// is then empty).
     pub error: String,
+    /// One of the `ERROR_*` constants; [`EvaluationResults::ERROR_NONE`] exactly
+    /// when `error` is empty.
+    pub error_kind: u8,
+}
+
+impl EvaluationResults {
+    /// Fitness measured: no error.
+    pub const ERROR_NONE: u8 = 0;
+    /// The batch was refused before any episode ran (malformed, or beyond the
+    /// worker's limits).
+    pub const ERROR_BAD_REQUEST: u8 = 1;
+    /// An individual's genome is not a network's.
+    pub const ERROR_BAD_GENOME: u8 = 2;
+    /// An episode could not be simulated.
+    pub const ERROR_EPISODE_FAILED: u8 = 3;
 }
 
 /// `foraging_msgs/msg/WorkerStatus`: a worker's announcement of itself.

@@ -40,7 +40,7 @@ mod shutdown;
 mod time;
 
 pub use args::{LogLevel, ParamValue, RosArgs};
-pub use error::RosError;
+pub use error::{RosError, error_chain};
 pub use node::{DOMAIN_ID_VARIABLE, MAX_DOMAIN_ID, RosNode, domain_id_from_env, parse_domain_id};
 pub use shutdown::{Shutdown, shutdown_signal};
 pub use time::{stamp_of_tick, tick_of_stamp};

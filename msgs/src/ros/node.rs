@@ -86,10 +86,14 @@ impl RosNode {
         let node_name = NodeName::new(namespace, name)
             .map_err(|e| RosError::Name(format!("{namespace} {name}: {e}")))?;
         let context = Context::with_options(ContextOptions::new().domain_id(domain_id))
-            .map_err(|e| RosError::Dds(format!("{e:?}")))?;
+            .map_err(|source| RosError::Participant { domain_id, source })?;
+        let full_name = node_name.fully_qualified_name();
         let node = context
             .new_node(node_name, NodeOptions::new().enable_rosout(true))
-            .map_err(|e| RosError::Dds(format!("{e:?}")))?;
+            .map_err(|source| RosError::Node {
+                name: full_name,
+                source,
+            })?;
         Ok(RosNode {
             node,
             context,
@@ -158,7 +162,11 @@ impl RosNode {
         let parsed = Name::parse(&full).map_err(|e| RosError::Name(format!("{full}: {e}")))?;
         self.node
             .create_topic(&parsed, MessageTypeName::new(T::PACKAGE, T::NAME), qos)
-            .map_err(|e| RosError::Dds(format!("{e:?}")))
+            .map_err(|source| RosError::Endpoint {
+                what: "topic",
+                topic: full,
+                source,
+            })
     }
 
     /// A publisher of `T` on topic `name` (see [`RosNode::topic`]).
@@ -170,7 +178,11 @@ impl RosNode {
         let topic = self.topic::<T>(name, qos)?;
         self.node
             .create_publisher(&topic, Some(qos.clone()))
-            .map_err(|e| RosError::Dds(format!("{e:?}")))
+            .map_err(|source| RosError::Endpoint {
+                what: "publisher",
+                topic: name.to_owned(),
+                source,
+            })
     }
 
     /// A subscription to `T` on topic `name` (see [`RosNode::topic`]).
@@ -182,7 +194,11 @@ impl RosNode {
         let topic = self.topic::<T>(name, qos)?;
         self.node
             .create_subscription(&topic, Some(qos.clone()))
-            .map_err(|e| RosError::Dds(format!("{e:?}")))
+            .map_err(|source| RosError::Endpoint {
+                what: "subscription",
+                topic: name.to_owned(),
+                source,
+            })
     }
 
     /// Logs `message` to stderr and to `/rosout`, if `level` reaches the

@@ -235,6 +235,7 @@ pub fn results_sample() -> EvaluationResults {
         indices: vec![0, 5],
         fitness: vec![3.0, 8.0],
         error: String::new(),
+        error_kind: EvaluationResults::ERROR_NONE,
     }
 }
 

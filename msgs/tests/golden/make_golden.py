@@ -197,7 +197,8 @@ def main():
         ),
         'foraging_msgs__EvaluationBatch': batch,
         'foraging_msgs__EvaluationResults': T['foraging_msgs/msg/EvaluationResults'](
-            worker='w1', batch_id=42, indices=u32([0, 5]), fitness=f64([3.0, 8.0]), error=''
+            worker='w1', batch_id=42, indices=u32([0, 5]), fitness=f64([3.0, 8.0]), error='',
+            error_kind=0,
         ),
         'foraging_msgs__WorkerStatus': worker_status,
         'foraging_msgs__GetWorkerStatus_Request': T[

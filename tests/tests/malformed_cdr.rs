@@ -1,0 +1,167 @@
+//! Malformed CDR from a foreign DDS peer (issue 14): a Cyclone DDS participant
+//! (see malformed_cdr.py) publishes truncated, huge-length and invalid-UTF-8
+//! samples under our type names on every topic the nodes subscribe to. Each node
+//! skips and counts them and goes on: the simulator finishes its lockstep trial,
+//! the controller keeps answering, a worker keeps serving. Run inside
+//! `../shared/netns`; needs Cyclone DDS's Python binding (`scripts/test`
+//! installs it into target/python-venv).
+
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::Receiver;
+use std::time::Duration;
+
+use controller_node::Behaviour;
+use integration_tests::{Node, binary, dds_allowed, genome_file, test_python};
+
+/// Long enough for any wait here on a loaded 2-core machine; a hang fails.
+const LIMIT: Duration = Duration::from_secs(120);
+const TICKS: u32 = 100;
+
+/// Starts the hostile peer on `domain` for `seconds` against `targets`
+/// (`rt/<topic>=<DDS type name>`); its stderr lines come on the receiver.
+fn hostile_peer(domain: u16, seconds: u32, targets: &[&str]) -> (Child, Receiver<String>) {
+    let python = test_python("cyclonedds");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/malformed_cdr.py");
+    let mut child = Command::new(python)
+        .arg(script)
+        .args([domain.to_string(), seconds.to_string()])
+        .args(targets)
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starting malformed_cdr.py");
+    let stderr = child.stderr.take().expect("piped stderr");
+    let (send, receive) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            eprintln!("  peer| {line}");
+            if send.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    (child, receive)
+}
+
+/// Waits for the peer to end; fails unless every one of its writers matched.
+fn peer_finished(mut peer: Child) -> u64 {
+    let status = peer.wait().expect("waiting for the peer");
+    let mut out = String::new();
+    std::io::Read::read_to_string(&mut peer.stdout.take().unwrap(), &mut out).unwrap();
+    assert!(status.success(), "the hostile peer failed: {status}");
+    out.trim().parse().expect("the peer prints its rounds")
+}
+
+/// Whether a line saying `what` comes within the limit.
+fn says(lines: &Receiver<String>, what: &str) -> bool {
+    std::iter::from_fn(|| lines.recv_timeout(LIMIT).ok()).any(|line| line.contains(what))
+}
+
+/// The count `key` of sim_node's JSON line.
+fn count(json: &str, key: &str) -> u64 {
+    let at = json
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("no {key} in {json}"));
+    json[at + key.len() + 3..]
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect::<String>()
+        .parse()
+        .unwrap()
+}
+
+#[test]
+fn malformed_commands_and_readings_are_skipped_and_counted() {
+    if !dds_allowed("malformed_commands_and_readings_are_skipped_and_counted") {
+        return;
+    }
+    const DOMAIN: u16 = 85;
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 7);
+    let sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "1",
+            "--ticks",
+            &TICKS.to_string(),
+            "--json",
+            "--discovery-timeout",
+            "90",
+        ],
+        DOMAIN,
+    );
+    // Malformed commands first, before the trial starts (the controller is not
+    // there yet): they wait in the simulator's reader and keep coming during it.
+    let (commands_peer, commands_lines) = hostile_peer(
+        DOMAIN,
+        6,
+        &["rt/footbot_0/cmd_wheels=foraging_msgs::msg::dds_::WheelVelocities_"],
+    );
+    assert!(
+        says(&commands_lines, "all writers matched"),
+        "the peer never matched the simulator's reader"
+    );
+    let mut controller = Node::start(
+        &binary("controller_node"),
+        &[
+            "--genome",
+            genome.to_str().unwrap(),
+            "--ros-args",
+            "-r",
+            "__ns:=/footbot_0",
+        ],
+        DOMAIN,
+    );
+    let controller_lines = controller.stderr_lines();
+    let (readings_peer, _) = hostile_peer(
+        DOMAIN,
+        3,
+        &["rt/footbot_0/sensors=foraging_msgs::msg::dds_::FootBotSensors_"],
+    );
+
+    let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
+    assert!(status.success(), "sim_node failed: {status}");
+    let json = stdout.trim();
+    assert_eq!(count(json, "ticks"), u64::from(TICKS), "{json}");
+    assert!(count(json, "undecodable") > 0, "{json}");
+    assert!(peer_finished(commands_peer) > 0);
+    assert!(peer_finished(readings_peer) > 0);
+    // The controller skipped the malformed readings and is still running: a
+    // clean shutdown exits 0.
+    assert!(
+        says(&controller_lines, "ignored (1 so far)"),
+        "the controller never reported a skipped reading"
+    );
+    assert!(controller.terminate().success());
+}
+
+#[test]
+fn malformed_batches_do_not_stop_a_worker() {
+    if !dds_allowed("malformed_batches_do_not_stop_a_worker") {
+        return;
+    }
+    const DOMAIN: u16 = 86;
+    let mut worker = Node::start(
+        &binary("sim_node"),
+        &["--worker", "--name", "sim_target", "--threads", "1"],
+        DOMAIN,
+    );
+    let lines = worker.stderr_lines();
+    assert!(says(&lines, "ready with"), "the worker never got ready");
+    let (peer, _) = hostile_peer(
+        DOMAIN,
+        2,
+        &["rt/evolution/batches=foraging_msgs::msg::dds_::EvaluationBatch_"],
+    );
+    assert!(peer_finished(peer) > 0);
+    assert!(
+        says(&lines, "undecodable batch ignored (1 so far)"),
+        "the worker never reported a skipped batch"
+    );
+    // Still serving: it leaves cleanly when asked.
+    assert!(worker.terminate().success());
+}
