@@ -36,11 +36,10 @@ fn hostile_peer(domain: u16, seconds: u32, targets: &[&str]) -> (Child, Receiver
     let stderr = child.stderr.take().expect("piped stderr");
     let (send, receive) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
+        // Read to the end even when nobody listens: a closed pipe would kill the peer.
         for line in BufReader::new(stderr).lines().map_while(Result::ok) {
             eprintln!("  peer| {line}");
-            if send.send(line).is_err() {
-                break;
-            }
+            let _ = send.send(line);
         }
     });
     (child, receive)

@@ -258,13 +258,14 @@ mod tests {
             check(command(11, own, 0.5, 0.5), 1, now, false),
             Err(Rejection::Early)
         );
-        // A stamp with out-of-range nanoseconds is compared by its value.
+        // A stamp with out-of-range nanoseconds is compared by its value:
+        // 0 s + 1.5·10⁹ ns is after tick 10 (1 s), though its `sec` is before.
         let mut odd = command(0, own, 0.5, 0.5);
         odd.header.stamp = Time {
             sec: 0,
             nanosec: 1_500_000_000,
         };
-        assert_eq!(check(odd, 1, now, true), Err(Rejection::Stale));
+        assert_eq!(check(odd, 1, now, true), Err(Rejection::Early));
     }
 
     #[test]

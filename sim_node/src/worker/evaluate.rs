@@ -103,6 +103,7 @@ fn try_evaluate(batch: &EvaluationBatch) -> Result<Vec<f64>, BatchFailure> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::worker::EvolutionSetting;
     use controller_node::Behaviour;
     use controller_node::network::GENOME_LENGTH;
     use msgs::foraging_msgs::EpisodeTask;
