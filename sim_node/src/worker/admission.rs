@@ -209,7 +209,8 @@ mod tests {
 
     #[test]
     fn sizes_out_of_range_are_refused() {
-        let cases: [(&str, fn(&mut EvaluationBatch, u32)); 4] = [
+        type Setter = fn(&mut EvaluationBatch, u32);
+        let cases: [(&str, Setter); 4] = [
             ("team_size", |b, v| b.team_size = v),
             ("ticks", |b, v| b.ticks = v),
             ("ticks_per_second", |b, v| b.ticks_per_second = v),
