@@ -11,6 +11,9 @@ mod dispatcher;
 mod error;
 mod evaluator;
 
-pub use dispatcher::{DispatchConfig, Dispatcher, JobId};
-pub use error::DistributedError;
+pub use dispatcher::{
+    DispatchConfig, Dispatcher, JobId, Malformation, RejectedResults, ResultsRejection,
+    check_results,
+};
+pub use error::{DistributedError, FailureKind};
 pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};

@@ -9,15 +9,22 @@
 //!
 //! [`EvolutionSetting::fitness`]: crate::episode::EvolutionSetting::fitness
 
+mod admission;
 mod args;
 mod batch;
+mod error;
 mod evaluate;
 mod node;
 pub mod protocol;
 mod queue;
 
+pub use admission::{
+    BatchRejection, MAX_EPISODES, MAX_SUBSTEPS, MAX_TEAM_SIZE, MAX_TICKS, MAX_TICKS_PER_SECOND,
+    admit,
+};
 pub use args::WorkerArgs;
 pub use batch::{BatchError, batch_genomes};
-pub use evaluate::evaluate_batch;
+pub use error::WorkerError;
+pub use evaluate::{BatchFailure, evaluate_batch};
 pub use node::{WorkerOptions, default_worker_name, run_worker};
-pub use queue::{Arrival, BatchQueue};
+pub use queue::{Arrival, BatchQueue, MAX_WAITING};
