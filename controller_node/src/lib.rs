@@ -1,4 +1,4 @@
-//! The foot-bot controller: the paper's 60-8-2 neural network (SPEC §6) and the
+//! The foot-bot controller: the paper's 60-8-2 neural network (MODEL.md §6) and the
 //! genome files that carry its weights.
 //!
 //! [`network`] turns one tick's 60 sensor readings into wheel speeds; [`genome`]

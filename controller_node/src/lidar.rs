@@ -1,5 +1,5 @@
 //! The network's 8 LiDAR inputs from a real `sensor_msgs/LaserScan`, of any
-//! angle range and ray count, normalised as the simulator's (SPEC §4).
+//! angle range and ray count, normalised as the simulator's (MODEL.md §4).
 //!
 //! The simulator's foot-bot has 72 rays, one every 5° counter-clockwise from the
 //! front, each measuring from the body's surface up to [`LIDAR_RANGE`] (4 m);

@@ -1,36 +1,36 @@
-//! The foot-bot's controller: a 60-8-2 feed-forward network (SPEC §6).
+//! The foot-bot's controller: a 60-8-2 feed-forward network (MODEL.md §6).
 //!
 //! Every unit computes `a = b + Σ_i w_i · x_i` (bias first, then the weighted
 //! inputs in index order) and outputs `σ(a) = 1 / (1 + e^(−a))`, on the hidden and
 //! the output layer alike. The weights are read in place from a genome laid out as
-//! SPEC §6 prescribes: see [`HIDDEN_WEIGHTS`], [`HIDDEN_BIASES`],
+//! MODEL.md §6 prescribes: see [`HIDDEN_WEIGHTS`], [`HIDDEN_BIASES`],
 //! [`OUTPUT_WEIGHTS`] and [`OUTPUT_BIASES`].
 
 use std::ops::Range;
 
 use crate::genome::{Genome, GenomeError};
 
-/// Number of network inputs: 24 light, 24 proximity, 4 ground, 8 LiDAR (SPEC §6).
+/// Number of network inputs: 24 light, 24 proximity, 4 ground, 8 LiDAR (MODEL.md §6).
 pub const INPUTS: usize = 60;
-/// Number of hidden units (SPEC §6).
+/// Number of hidden units (MODEL.md §6).
 pub const HIDDEN: usize = 8;
-/// Number of outputs: v_r then v_l (SPEC §6).
+/// Number of outputs: v_r then v_l (MODEL.md §6).
 pub const OUTPUTS: usize = 2;
-/// Number of genes in a genome: 8·60 + 8 + 2·8 + 2 = 506 (SPEC §6).
+/// Number of genes in a genome: 8·60 + 8 + 2·8 + 2 = 506 (MODEL.md §6).
 pub const GENOME_LENGTH: usize = HIDDEN * INPUTS + HIDDEN + OUTPUTS * HIDDEN + OUTPUTS;
 
 const _: () = assert!(
     GENOME_LENGTH == 506,
-    "SPEC §6 fixes the genome at 506 genes"
+    "MODEL.md §6 fixes the genome at 506 genes"
 );
 
-/// Inputs 0..24: the 24 light sensors, ring order (SPEC §4, §6).
+/// Inputs 0..24: the 24 light sensors, ring order (MODEL.md §4, §6).
 pub const LIGHT: Range<usize> = 0..24;
-/// Inputs 24..48: the 24 proximity sensors, ring order (SPEC §4, §6).
+/// Inputs 24..48: the 24 proximity sensors, ring order (MODEL.md §4, §6).
 pub const PROXIMITY: Range<usize> = 24..48;
-/// Inputs 48..52: the 4 motor-ground sensors (SPEC §4, §6).
+/// Inputs 48..52: the 4 motor-ground sensors (MODEL.md §4, §6).
 pub const GROUND: Range<usize> = 48..52;
-/// Inputs 52..60: the 8 LiDAR sectors, sector 0 ahead (SPEC §4, §6).
+/// Inputs 52..60: the 8 LiDAR sectors, sector 0 ahead (MODEL.md §4, §6).
 pub const LIDAR: Range<usize> = 52..60;
 
 const _: () = assert!(
@@ -43,19 +43,19 @@ const _: () = assert!(
 );
 
 /// Genes of the hidden weights: 8 rows of 60, row-major; gene
-/// `HIDDEN_WEIGHTS.start + j·60 + i` weighs input `i` into hidden unit `j` (SPEC §6).
+/// `HIDDEN_WEIGHTS.start + j·60 + i` weighs input `i` into hidden unit `j` (MODEL.md §6).
 pub const HIDDEN_WEIGHTS: Range<usize> = 0..HIDDEN * INPUTS;
-/// Genes of the hidden biases, one per hidden unit (SPEC §6).
+/// Genes of the hidden biases, one per hidden unit (MODEL.md §6).
 pub const HIDDEN_BIASES: Range<usize> = HIDDEN_WEIGHTS.end..HIDDEN_WEIGHTS.end + HIDDEN;
 /// Genes of the output weights: 2 rows of 8, row-major; gene
-/// `OUTPUT_WEIGHTS.start + k·8 + j` weighs hidden unit `j` into output `k` (SPEC §6).
+/// `OUTPUT_WEIGHTS.start + k·8 + j` weighs hidden unit `j` into output `k` (MODEL.md §6).
 pub const OUTPUT_WEIGHTS: Range<usize> = HIDDEN_BIASES.end..HIDDEN_BIASES.end + OUTPUTS * HIDDEN;
-/// Genes of the output biases, one per output (SPEC §6).
+/// Genes of the output biases, one per output (MODEL.md §6).
 pub const OUTPUT_BIASES: Range<usize> = OUTPUT_WEIGHTS.end..OUTPUT_WEIGHTS.end + OUTPUTS;
 
 const _: () = assert!(OUTPUT_BIASES.end == GENOME_LENGTH);
 
-/// Wheel speed, in m/s, that an output of 1 commands (SPEC §6: "each times 1 m/s").
+/// Wheel speed, in m/s, that an output of 1 commands (MODEL.md §6: "each times 1 m/s").
 pub const MAX_WHEEL_SPEED: f64 = 1.0;
 
 /// The logistic sigmoid `1 / (1 + e^(−x))`, with the `libm` crate's `exp`: the same
@@ -81,7 +81,7 @@ pub struct WheelSpeeds {
 
 impl WheelSpeeds {
     /// Converts the network's outputs `[o_0, o_1]` to speeds: v_r = o_0, v_l = o_1,
-    /// each times [`MAX_WHEEL_SPEED`] (SPEC §6).
+    /// each times [`MAX_WHEEL_SPEED`] (MODEL.md §6).
     #[inline]
     pub fn from_outputs(outputs: [f64; OUTPUTS]) -> Self {
         Self {
@@ -91,7 +91,7 @@ impl WheelSpeeds {
     }
 }
 
-/// A 60-8-2 network whose weights are one genome's genes (SPEC §6).
+/// A 60-8-2 network whose weights are one genome's genes (MODEL.md §6).
 ///
 /// Building it copies the genes once; [`Network::activate`] then allocates nothing.
 #[derive(Debug, Clone, PartialEq)]
@@ -122,7 +122,7 @@ impl Network {
 
     /// The raw outputs `[o_0, o_1]`, each in [0, 1], for one tick's sensor readings.
     ///
-    /// Inputs are expected in [0, 1] (SPEC §4). With finite genes and finite inputs
+    /// Inputs are expected in [0, 1] (MODEL.md §4). With finite genes and finite inputs
     /// no output is NaN; an output is exactly 0 or 1 only when its weighted sum
     /// saturates the sigmoid in `f64` (see [`sigmoid`]).
     pub fn outputs(&self, inputs: &[f64; INPUTS]) -> [f64; OUTPUTS] {
@@ -138,7 +138,7 @@ impl Network {
         )
     }
 
-    /// The wheel speeds commanded for one tick's sensor readings (SPEC §6).
+    /// The wheel speeds commanded for one tick's sensor readings (MODEL.md §6).
     #[inline]
     pub fn activate(&self, inputs: &[f64; INPUTS]) -> WheelSpeeds {
         WheelSpeeds::from_outputs(self.outputs(inputs))
@@ -286,7 +286,7 @@ mod tests {
         ));
     }
 
-    /// The network of SPEC §6 written plainly, one unit after another, for comparison.
+    /// The network of MODEL.md §6 written plainly, one unit after another, for comparison.
     fn reference_outputs(genes: &[f64], inputs: &[f64; INPUTS]) -> [f64; OUTPUTS] {
         let unit = |bias: f64, weights: &[f64], values: &[f64]| {
             sigmoid(

@@ -12,7 +12,7 @@ use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator
 use crate::experiment::{Experiment, Simulation};
 
 /// The setting of every episode of the run `identity`: its behaviour (which fixes the
-/// areas, SPEC §7) and S*, in the experiment's simulation setting
+/// areas, MODEL.md §7) and S*, in the experiment's simulation setting
 /// ([`Simulation::setting`]). `sim_node` workers simulate the batches they receive in
 /// the same setting.
 pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> EvolutionSetting {
@@ -26,7 +26,7 @@ pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> Evo
 /// Evaluates a generation in this process: every individual's episode with the real
 /// simulator, in parallel on the current rayon pool. The fitness is
 /// [`EvolutionSetting::fitness`], the one a `sim_node` worker computes too: the
-/// episode's deliveries to the scenario's goal area (SPEC §7).
+/// episode's deliveries to the scenario's goal area (MODEL.md §7).
 #[derive(Debug, Clone)]
 pub struct InProcessEvaluator {
     setting: EvolutionSetting,

@@ -1,5 +1,5 @@
 //! What follows evolution in `evolution_node run`: post-evaluate, analyse, draw,
-//! report (SPEC §9), from the runs on disk.
+//! report (MODEL.md §9), from the runs on disk.
 
 use std::io::{self, Write};
 

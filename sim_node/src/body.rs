@@ -1,4 +1,4 @@
-//! Dimensions and masses of the two kinds of bodies: foot-bots and objects (SPEC §2–3).
+//! Dimensions and masses of the two kinds of bodies: foot-bots and objects (MODEL.md §2–3).
 
 /// Foot-bot body radius, metres (ARGoS `plugins/robots/foot-bot`: 0.085036758).
 pub const ROBOT_RADIUS: f64 = 0.085036758;

@@ -1,4 +1,4 @@
-//! Differential drive (SPEC §3): wheel speeds → the body velocity the drive aims at
+//! Differential drive (MODEL.md §3): wheel speeds → the body velocity the drive aims at
 //! during one tick.
 
 use controller_node::WheelSpeeds;
@@ -8,7 +8,7 @@ use crate::body::{MAX_WHEEL_SPEED, Pose, WHEEL_DISTANCE};
 use crate::physics::DriveTarget;
 use crate::slope::{SlopeSpeedRule, wheel_speed_factor};
 
-/// The command clamped to the robot's range [0, 1] m/s (SPEC §3); NaN becomes 0, so a
+/// The command clamped to the robot's range [0, 1] m/s (MODEL.md §3); NaN becomes 0, so a
 /// command from outside (a node over DDS) can never break the physics.
 pub fn clamp_command(command: WheelSpeeds) -> WheelSpeeds {
     let clamp = |v: f64| {

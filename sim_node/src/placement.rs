@@ -1,4 +1,4 @@
-//! Random free spots: initial poses of robots and objects, and respawns (SPEC §2–3).
+//! Random free spots: initial poses of robots and objects, and respawns (MODEL.md §2–3).
 
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;

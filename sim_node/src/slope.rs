@@ -1,4 +1,4 @@
-//! The slope's rules (SPEC §2–3): robots are slowed uphill and sped up downhill;
+//! The slope's rules (MODEL.md §2–3): robots are slowed uphill and sped up downhill;
 //! objects slide down by themselves (see [`crate::physics::OBJECT_SLIDE_VELOCITY`]).
 
 use crate::arena::Area;
@@ -12,7 +12,7 @@ use crate::body::Pose;
 #[serde(rename_all = "lowercase")]
 pub enum SlideRest {
     /// Where the floor friction stops it, within ~1 cm of the slope's foot, at the
-    /// cache's top edge **[SPEC §2 decision: the slide ends where the slope does]**.
+    /// cache's top edge **[MODEL.md §2 decision: the slide ends where the slope does]**.
     #[default]
     Edge,
     /// At a uniformly random free spot of the cache, as the collectors' objects start
@@ -36,7 +36,7 @@ impl SlideRest {
 #[serde(rename_all = "lowercase")]
 pub enum SlopeSpeedRule {
     /// The sign of the heading's uphill component u = sin θ picks the factor: 0.2 if
-    /// u > 0, 1.5 if u < 0, 1 if u = 0 **[SPEC §3 decision]**.
+    /// u > 0, 1.5 if u < 0, 1 if u = 0 **[MODEL.md §3 decision]**.
     #[default]
     Sign,
     /// The factor scales with u = sin θ: u·0.2 + (1 − u)·1 if u ≥ 0, and

@@ -1,4 +1,4 @@
-//! Properties that hold whatever the genomes and the seed (SPEC §1–4).
+//! Properties that hold whatever the genomes and the seed (MODEL.md §1–4).
 
 use controller_node::{Behaviour, Network};
 use proptest::prelude::*;

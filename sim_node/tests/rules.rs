@@ -1,5 +1,5 @@
 //! The simulator's rules on constructed scenes, each with its expectation worked out by
-//! hand (SPEC §2–5). Scenes put bodies where they cannot interfere with one another.
+//! hand (MODEL.md §2–5). Scenes put bodies where they cannot interfere with one another.
 
 use std::f64::consts::FRAC_PI_2;
 

@@ -1,4 +1,4 @@
-//! The three behaviours the paper evolves (SPEC §7).
+//! The three behaviours the paper evolves (MODEL.md §7).
 
 use std::fmt;
 use std::str::FromStr;
@@ -6,7 +6,7 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-/// A behaviour a genome is evolved for (SPEC §7). Written in files and on command
+/// A behaviour a genome is evolved for (MODEL.md §7). Written in files and on command
 /// lines by its lowercase name: `generalist`, `dropper`, `collector`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

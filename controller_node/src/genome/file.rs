@@ -10,14 +10,14 @@
 //! | `format` | string | always `"foraging-genome"` |
 //! | `version` | integer | `2` (this build also reads `1`) |
 //! | `software` | string, optional | the software that wrote the file, e.g. `"foraging 0.1.0 (commit 5052858a1b2c)"` ([`msgs::software`]) |
-//! | `behaviour` | string | `"generalist"`, `"dropper"` or `"collector"` (SPEC §7) |
+//! | `behaviour` | string | `"generalist"`, `"dropper"` or `"collector"` (MODEL.md §7) |
 //! | `team_size` | integer | S*, the number of robots the genome was evolved with |
 //! | `run` | integer | the evolutionary run, as numbered by the experiment |
-//! | `generation` | integer | the generation the genome was evaluated in (SPEC §8) |
+//! | `generation` | integer | the generation the genome was evaluated in (MODEL.md §8) |
 //! | `fitness` | number | its fitness in that generation (deliveries in 60 s) |
 //! | `seed` | integer | the experiment seed, 0 ..= 2^64 − 1 |
 //! | `layout` | object | what the genes are; must equal the object below |
-//! | `genes` | array of 506 numbers | the weights, in the layout of SPEC §6 |
+//! | `genes` | array of 506 numbers | the weights, in the layout of MODEL.md §6 |
 //!
 //! The `layout` object (the same in versions 1 and 2) is
 //!
@@ -55,15 +55,15 @@ use crate::network::{GROUND, HIDDEN, INPUTS, LIDAR, LIGHT, OUTPUTS, PROXIMITY};
 pub struct GenomeFile {
     /// The behaviour the genome was evolved for.
     pub behaviour: Behaviour,
-    /// S*: the number of robots of this behaviour it was evolved with (SPEC §7).
+    /// S*: the number of robots of this behaviour it was evolved with (MODEL.md §7).
     pub team_size: u32,
     /// The evolutionary run it comes from.
     pub run: u32,
-    /// The generation it was evaluated in (SPEC §8: generation 1 is the initial one).
+    /// The generation it was evaluated in (MODEL.md §8: generation 1 is the initial one).
     pub generation: u32,
     /// Its fitness in that generation: deliveries to the goal area in 60 s.
     pub fitness: f64,
-    /// The experiment seed that every episode seed of the run derives from (SPEC §8).
+    /// The experiment seed that every episode seed of the run derives from (MODEL.md §8).
     pub seed: u64,
     /// The genes.
     pub genome: Genome,
@@ -133,7 +133,7 @@ pub enum GenomeFileError {
         /// The version it has.
         found: u64,
     },
-    /// The `layout` object describes another network than the 60-8-2 of SPEC §6.
+    /// The `layout` object describes another network than the 60-8-2 of MODEL.md §6.
     #[error(
         "genome file {}: layout {found} is not this controller's {}",
         path.display(),
@@ -355,7 +355,7 @@ struct Document {
     genes: Vec<Option<f64>>,
 }
 
-/// What the genes are (SPEC §6), spelt out in the file.
+/// What the genes are (MODEL.md §6), spelt out in the file.
 #[derive(Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Layout {

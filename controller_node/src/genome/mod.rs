@@ -1,4 +1,4 @@
-//! Genomes: the 506 genes of one behaviour's controller (SPEC §6), the behaviour
+//! Genomes: the 506 genes of one behaviour's controller (MODEL.md §6), the behaviour
 //! they were evolved for, and the genome file that stores them with what they are.
 
 mod behaviour;
@@ -33,7 +33,7 @@ pub enum GenomeError {
 }
 
 /// The genes of one 60-8-2 controller: [`GENOME_LENGTH`] finite numbers in the
-/// layout of SPEC §6 (see [`crate::network`]). All robots of one behaviour share one.
+/// layout of MODEL.md §6 (see [`crate::network`]). All robots of one behaviour share one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Genome {
     genes: Box<[f64; GENOME_LENGTH]>,
@@ -59,7 +59,7 @@ impl Genome {
         })
     }
 
-    /// The genes, in the layout of SPEC §6.
+    /// The genes, in the layout of MODEL.md §6.
     pub fn genes(&self) -> &[f64; GENOME_LENGTH] {
         &self.genes
     }

@@ -39,7 +39,7 @@ impl Default for ControlOptions {
     }
 }
 
-/// The network's input vector of one reading, in the order of SPEC §6 (and of
+/// The network's input vector of one reading, in the order of MODEL.md §6 (and of
 /// the simulator's `SensorReadings::to_inputs`): light, proximity, ground, LiDAR.
 pub fn inputs(sensors: &FootBotSensors) -> [f64; INPUTS] {
     let mut inputs = [0.0; INPUTS];
@@ -170,7 +170,7 @@ mod tests {
     use crate::network::GENOME_LENGTH;
     use msgs::builtin_interfaces::Time;
 
-    /// Reading whose k-th input (in SPEC §6 order) is k.
+    /// Reading whose k-th input (in MODEL.md §6 order) is k.
     fn numbered() -> FootBotSensors {
         let mut s = FootBotSensors::default();
         for (k, v) in s.light.iter_mut().enumerate() {

@@ -1,5 +1,5 @@
 //! One evolutionary run as a state machine: evaluate the current generation,
-//! log it, breed the next (DEAP's `eaSimple`, SPEC §8).
+//! log it, breed the next (DEAP's `eaSimple`, MODEL.md §8).
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

@@ -1,4 +1,4 @@
-//! The evolutionary algorithm of SPEC §8: DEAP's `eaSimple` with tournament
+//! The evolutionary algorithm of MODEL.md §8: DEAP's `eaSimple` with tournament
 //! selection, one-point crossover and Gaussian mutation, no elitism.
 //!
 //! Every random draw comes from a stream derived from the run's identity and the

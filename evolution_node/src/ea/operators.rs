@@ -1,4 +1,4 @@
-//! The variation operators of SPEC §8, as DEAP's `selTournament`, `cxOnePoint`,
+//! The variation operators of MODEL.md §8, as DEAP's `selTournament`, `cxOnePoint`,
 //! `mutGaussian` and `varAnd` draw them: the same draws, in the same order.
 
 use super::params::EaParams;

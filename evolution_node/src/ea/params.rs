@@ -1,30 +1,30 @@
-//! The EA's parameters (SPEC §8), with the paper's values as defaults.
+//! The EA's parameters (MODEL.md §8), with the paper's values as defaults.
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-/// Individuals per generation (SPEC §8).
+/// Individuals per generation (MODEL.md §8).
 pub const POPULATION: u32 = 96;
-/// Aspirants per tournament, drawn with replacement (SPEC §8; DEAP's `selTournament`).
+/// Aspirants per tournament, drawn with replacement (MODEL.md §8; DEAP's `selTournament`).
 pub const TOURNAMENT_SIZE: u32 = 5;
-/// Probability that a pair of offspring is crossed over (SPEC §8; DEAP's `cxpb`).
+/// Probability that a pair of offspring is crossed over (MODEL.md §8; DEAP's `cxpb`).
 pub const CROSSOVER_PROBABILITY: f64 = 0.4;
-/// Probability that one gene is mutated (SPEC §8; DEAP's `mutGaussian` `indpb`).
+/// Probability that one gene is mutated (MODEL.md §8; DEAP's `mutGaussian` `indpb`).
 pub const MUTATION_PROBABILITY: f64 = 0.2;
 /// Probability that an offspring is mutated at all (DEAP's `varAnd` `mutpb`): 1, every
-/// offspring, is this implementation's reading (SPEC §8); the paper gives only the
+/// offspring, is this implementation's reading (MODEL.md §8); the paper gives only the
 /// per-gene 20 %.
 pub const INDIVIDUAL_MUTATION_PROBABILITY: f64 = 1.0;
-/// Standard deviation of the Gaussian added to a mutated gene (SPEC §8).
+/// Standard deviation of the Gaussian added to a mutated gene (MODEL.md §8).
 pub const MUTATION_SIGMA: f64 = 0.2;
-/// Lower bound of the uniform initial gene distribution (SPEC §8).
+/// Lower bound of the uniform initial gene distribution (MODEL.md §8).
 pub const INIT_LOW: f64 = -1.0;
-/// Upper bound of the uniform initial gene distribution (SPEC §8).
+/// Upper bound of the uniform initial gene distribution (MODEL.md §8).
 pub const INIT_HIGH: f64 = 1.0;
-/// Genes per genome: the 60-8-2 network's weights and biases, 60·8 + 8 + 8·2 + 2 (SPEC §6).
+/// Genes per genome: the 60-8-2 network's weights and biases, 60·8 + 8 + 8·2 + 2 (MODEL.md §6).
 pub const GENOME_LENGTH: u32 = controller_node::network::GENOME_LENGTH as u32;
 
-/// Operators' parameters of the evolutionary algorithm (DEAP's `eaSimple`, SPEC §8).
+/// Operators' parameters of the evolutionary algorithm (DEAP's `eaSimple`, MODEL.md §8).
 ///
 /// Deserialises from a table in which every field is optional (missing fields take
 /// the paper's value) and no unknown field is accepted.

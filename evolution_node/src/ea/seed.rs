@@ -58,7 +58,7 @@ const fn behaviour_code(behaviour: Behaviour) -> u64 {
 
 /// Who an evolutionary run is: its experiment's seed, the behaviour evolved, the
 /// team size S* it is evolved in, and the run's number (0-based) among the
-/// independent runs of that behaviour and S* (SPEC §8).
+/// independent runs of that behaviour and S* (MODEL.md §8).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct RunIdentity {
     /// The experiment's seed.
@@ -83,7 +83,7 @@ impl RunIdentity {
     }
 
     /// The seed of the episode that evaluates individual `index` of `generation`
-    /// (1-based, as SPEC §8 counts) in this run; see [`episode_seed`].
+    /// (1-based, as MODEL.md §8 counts) in this run; see [`episode_seed`].
     pub fn episode_seed(&self, generation: u32, index: u32) -> u64 {
         self.seed_of(Domain::Episode, &[generation, index])
     }
@@ -143,7 +143,7 @@ pub fn episode_seed(
 ///
 /// Neither the strategy nor the budget enters: trial k of run r starts from the
 /// same initial conditions (robot poses, object positions, respawn draws) for the
-/// generalists and the specialists (SPEC §9's paired initial conditions) and at
+/// generalists and the specialists (MODEL.md §9's paired initial conditions) and at
 /// every budget, so that along a budget curve only the controllers change (common
 /// random numbers), and a difference between budgets or strategies is never an
 /// accident of the arenas drawn.

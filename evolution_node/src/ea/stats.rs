@@ -1,4 +1,4 @@
-//! What is logged of every generation (SPEC §8).
+//! What is logged of every generation (MODEL.md §8).
 
 use serde::{Deserialize, Serialize};
 

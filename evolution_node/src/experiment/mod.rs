@@ -11,10 +11,10 @@
 //! output_dir = "bags/small"
 //! runs = 2                      # independent runs per behaviour and S*
 //!
-//! [ea]                          # optional; defaults are SPEC §8's
+//! [ea]                          # optional; defaults are MODEL.md §8's
 //! population = 24
 //!
-//! [simulation]                  # optional; defaults are SPEC §5's
+//! [simulation]                  # optional; defaults are MODEL.md §5's
 //! substeps_per_tick = 10
 //!
 //! [behaviours.generalist]       # each behaviour optional, at least one
@@ -29,7 +29,7 @@
 //! team_sizes = [1]
 //! generations = 20
 //!
-//! [post_evaluation]             # optional; present = post-evaluate (SPEC §9)
+//! [post_evaluation]             # optional; present = post-evaluate (MODEL.md §9)
 //! team_sizes = [2]              # S, even; needs generalists S*=S, specialists S*=S/2
 //! budgets = [10, 20, 30, 40]    # Ẽ ≤ generalist E*, Ẽ/2 ≤ specialist E*
 //! trials = 5

@@ -46,7 +46,7 @@ pub(super) struct RawEvolutionPlan {
     pub generations: u32,
 }
 
-/// The post-evaluation of SPEC §9.
+/// The post-evaluation of MODEL.md §9.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub(super) struct RawPostEvaluation {

@@ -17,17 +17,17 @@ use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluati
 use crate::ea::{EaParams, RunIdentity};
 use crate::postevaluation::BestGenome;
 
-/// The post-evaluation budgets Ẽ of SPEC §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
+/// The post-evaluation budgets Ẽ of MODEL.md §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
 pub const PAPER_BUDGETS: [u32; 27] = [
     10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1500,
     2000, 2500, 3000, 3500, 4000, 4500, 5000,
 ];
-/// Trials of 60 s per controller or team in the post-evaluation (SPEC §9).
+/// Trials of 60 s per controller or team in the post-evaluation (MODEL.md §9).
 pub const PAPER_TRIALS: u32 = 20;
-/// Team sizes S of the post-evaluation (SPEC §9, §10).
+/// Team sizes S of the post-evaluation (MODEL.md §9, §10).
 pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
 
-/// How each episode is simulated (SPEC §5), and the model's open choices
+/// How each episode is simulated (MODEL.md §5), and the model's open choices
 /// (docs/MODEL.md §3), each written to a run's config only when not the default, so the
 /// configs of earlier runs stay byte-identical: the experiment file's form of a
 /// [`SimulationSetting`] ([`Simulation::setting`]), the paper's by default.
@@ -146,7 +146,7 @@ impl EvolutionPlan {
     }
 }
 
-/// The post-evaluation of SPEC §9: every budget's best genomes on the full task.
+/// The post-evaluation of MODEL.md §9: every budget's best genomes on the full task.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PostEvaluation {
     budgets: Vec<u32>,
@@ -201,7 +201,7 @@ pub struct Experiment {
     post_evaluation: Option<PostEvaluation>,
 }
 
-/// Subtasks a behaviour's strategy splits the task into (SPEC §9: generalist n = 1,
+/// Subtasks a behaviour's strategy splits the task into (MODEL.md §9: generalist n = 1,
 /// specialists n = 2).
 fn subtasks(behaviour: Behaviour) -> u32 {
     match behaviour {

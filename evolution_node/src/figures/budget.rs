@@ -12,7 +12,7 @@ use std::path::Path;
 pub struct BudgetPanel {
     /// The team size S.
     pub team_size: u32,
-    /// The evaluation budgets Ẽ, increasing (SPEC §9: 10 … 5000).
+    /// The evaluation budgets Ẽ, increasing (MODEL.md §9: 10 … 5000).
     pub budgets: Vec<u32>,
     /// The generalists' C_target summary per budget.
     pub generalist: Vec<Summary>,

@@ -6,7 +6,7 @@ use super::*;
 use crate::statistics::{Summary, break_even};
 use std::path::{Path, PathBuf};
 
-/// SPEC §9's 27 evaluation budgets.
+/// MODEL.md §9's 27 evaluation budgets.
 fn budgets() -> Vec<u32> {
     let mut budgets: Vec<u32> = (1..=9).map(|i| 10 * i).collect();
     budgets.extend((1..=9).map(|i| 100 * i));
@@ -14,7 +14,7 @@ fn budgets() -> Vec<u32> {
     budgets
 }
 
-/// Saturating curves ending at the paper's last-generation means (SPEC §10),
+/// Saturating curves ending at the paper's last-generation means (MODEL.md §10),
 /// with a spread that narrows as the runs converge.
 fn fitness_series() -> Vec<FitnessSeries> {
     let finals = [

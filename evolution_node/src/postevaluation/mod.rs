@@ -1,4 +1,4 @@
-//! Post-evaluation (SPEC §9): for every team size S and budget Ẽ, the best
+//! Post-evaluation (MODEL.md §9): for every team size S and budget Ẽ, the best
 //! genomes a budget buys each strategy, put on the full task for the experiment's
 //! trials, with the same trial seeds for both strategies.
 //!

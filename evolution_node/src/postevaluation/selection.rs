@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BestGenome {
-    /// The best genome of generation g itself (the default; SPEC §9's reading).
+    /// The best genome of generation g itself (the default; MODEL.md §9's reading).
     #[default]
     Generation,
     /// The best genome of the generations 1 … g: of the generation whose logged best

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::archive::{GenomeRef, RunKey};
 
-/// A way of solving the full task with S robots (SPEC §9).
+/// A way of solving the full task with S robots (MODEL.md §9).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Strategy {
@@ -30,7 +30,7 @@ impl Strategy {
     }
 
     /// n, the subtasks the strategy evolves separately: a budget of Ẽ evaluations
-    /// buys each of them Ẽ/n generations (SPEC §9).
+    /// buys each of them Ẽ/n generations (MODEL.md §9).
     pub const fn subtasks(self) -> u32 {
         match self {
             Self::Generalist => 1,

@@ -1,5 +1,5 @@
 //! The statistics of the post-evaluation: per team size and budget, both
-//! strategies' C_target summarised and compared (SPEC §9).
+//! strategies' C_target summarised and compared (MODEL.md §9).
 
 use std::collections::BTreeMap;
 
@@ -33,7 +33,7 @@ pub struct TeamSizeAnalysis {
     pub team_size: u32,
     /// One comparison per budget, budgets ascending.
     pub comparisons: Vec<Comparison>,
-    /// The break-even budget (SPEC §9), if the specialists lead at the largest budget.
+    /// The break-even budget (MODEL.md §9), if the specialists lead at the largest budget.
     pub break_even: Option<u32>,
 }
 

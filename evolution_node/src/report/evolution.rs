@@ -30,7 +30,7 @@ pub struct EvolvedFitness {
 }
 
 impl EvolvedFitness {
-    /// The mean over runs of the last generation's best fitness (SPEC §10's F).
+    /// The mean over runs of the last generation's best fitness (MODEL.md §10's F).
     pub fn final_mean(&self) -> f64 {
         mean(&self.final_best)
     }

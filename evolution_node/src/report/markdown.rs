@@ -80,7 +80,7 @@ impl Report<'_> {
         writeln!(out, "\n## Evolution: best fitness in the last generation\n")?;
         writeln!(
             out,
-            "Mean ± std over runs of the last generation's best fitness (deliveries in one episode), beside the paper's mean (SPEC §10; the paper evolves generalists 5000 and specialists 2500 generations with a population of 96).\n"
+            "Mean ± std over runs of the last generation's best fitness (deliveries in one episode), beside the paper's mean (MODEL.md §10; the paper evolves generalists 5000 and specialists 2500 generations with a population of 96).\n"
         )?;
         writeln!(
             out,
@@ -154,7 +154,7 @@ impl Report<'_> {
         writeln!(out, "\n## Post-evaluation: break-even budget\n")?;
         writeln!(
             out,
-            "The smallest budget from which on the specialists' median C_target is at least the generalists' at every larger budget (SPEC §9); \"none\": the generalists lead at the largest budget; \"(tie)\": the medians are equal at that and every larger budget, so no budget shows the specialists ahead.\n"
+            "The smallest budget from which on the specialists' median C_target is at least the generalists' at every larger budget (MODEL.md §9); \"none\": the generalists lead at the largest budget; \"(tie)\": the medians are equal at that and every larger budget, so no budget shows the specialists ahead.\n"
         )?;
         writeln!(out, "| S | break-even Ẽ | paper |")?;
         writeln!(out, "|---:|---:|---:|")?;

@@ -1,8 +1,8 @@
-//! The paper's results, the reproduction's reference (SPEC §10).
+//! The paper's results, the reproduction's reference (MODEL.md §10).
 
 use controller_node::Behaviour;
 
-/// Mean best fitness in the last generation (SPEC §10): per behaviour, (S*, F).
+/// Mean best fitness in the last generation (MODEL.md §10): per behaviour, (S*, F).
 pub const PAPER_FINAL_FITNESS: [(Behaviour, [(u32, f64); 4]); 3] = [
     (
         Behaviour::Generalist,
@@ -18,7 +18,7 @@ pub const PAPER_FINAL_FITNESS: [(Behaviour, [(u32, f64); 4]); 3] = [
     ),
 ];
 
-/// Break-even budget per team size S (SPEC §10): (S, Ẽ).
+/// Break-even budget per team size S (MODEL.md §10): (S, Ẽ).
 pub const PAPER_BREAK_EVEN: [(u32, u32); 4] = [(2, 1000), (4, 300), (6, 100), (8, 30)];
 
 /// The paper's final best fitness of `behaviour` evolved with `team_size` robots.

@@ -2,7 +2,7 @@
 
 use msgs::foraging_msgs::GenerationStats;
 
-/// One generation of a run as the log holds it (SPEC §8).
+/// One generation of a run as the log holds it (MODEL.md §8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GenerationRecord {
     /// The generation, 1-based.

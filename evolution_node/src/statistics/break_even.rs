@@ -1,4 +1,4 @@
-//! The break-even evaluation budget of a team size (SPEC §9).
+//! The break-even evaluation budget of a team size (MODEL.md §9).
 
 use super::StatisticsError;
 

@@ -1,4 +1,4 @@
-//! Statistics of the post-evaluation (SPEC §9): the Mann-Whitney U test with
+//! Statistics of the post-evaluation (MODEL.md §9): the Mann-Whitney U test with
 //! scipy's conventions, Holm–Bonferroni adjustment, medians and interquartile
 //! ranges with numpy's conventions, and the break-even budget.
 
@@ -17,5 +17,5 @@ pub use mann_whitney::{EXACT_MAX_SAMPLE, MannWhitney, MannWhitneyMethod, mann_wh
 pub use normal::normal_sf;
 pub use summary::{Summary, median, quantile};
 
-/// Significance level of the two-sided tests (SPEC §9).
+/// Significance level of the two-sided tests (MODEL.md §9).
 pub const SIGNIFICANCE_LEVEL: f64 = 0.05;

@@ -2,7 +2,7 @@
 
 use super::StatisticsError;
 
-/// Median and interquartile range of one sample (SPEC §9: "report median and
+/// Median and interquartile range of one sample (MODEL.md §9: "report median and
 /// interquartile range").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Summary {

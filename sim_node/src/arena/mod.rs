@@ -1,11 +1,11 @@
-//! The arena of the paper (SPEC §1): a 2 m × 6 m rectangle closed by walls, four areas
+//! The arena of the paper (MODEL.md §1): a 2 m × 6 m rectangle closed by walls, four areas
 //! along y, the floor's grey levels and the three lights above the target.
 
 /// Arena extent along x, metres (paper: 2 m wide).
 pub const ARENA_WIDTH: f64 = 2.0;
 /// Arena extent along y, metres (paper: 6 m long).
 pub const ARENA_LENGTH: f64 = 6.0;
-/// Wall height, metres (SPEC §1). Walls are seen by proximity sensors and the LiDAR.
+/// Wall height, metres (MODEL.md §1). Walls are seen by proximity sensors and the LiDAR.
 pub const WALL_HEIGHT: f64 = 0.5;
 
 /// What the floor of an episode is.
@@ -19,7 +19,7 @@ pub enum Floor {
     Flat,
 }
 
-/// One of the four areas along y (SPEC §1). Downhill is −y.
+/// One of the four areas along y (MODEL.md §1). Downhill is −y.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Area {
     /// y ∈ [0, 1): where objects must be delivered; the lights hang above it.
@@ -36,7 +36,7 @@ impl Area {
     /// All areas, from the target (y = 0) to the source (y = 6).
     pub const ALL: [Area; 4] = [Area::Target, Area::Cache, Area::Slope, Area::Source];
 
-    /// The area containing the point with this y coordinate (SPEC §1: an entity is in
+    /// The area containing the point with this y coordinate (MODEL.md §1: an entity is in
     /// an area when its centre is). Values outside [0, 6] clamp to the nearest end area.
     pub fn at(y: f64) -> Area {
         if y < 1.0 {
@@ -87,7 +87,7 @@ pub fn floor_grey_at(y: f64) -> f64 {
     Area::at(y).floor_grey()
 }
 
-/// A light source hanging above the target (SPEC §1).
+/// A light source hanging above the target (MODEL.md §1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Light {
     /// Position on the floor plane, metres.
@@ -100,7 +100,7 @@ pub struct Light {
     pub intensity: f64,
 }
 
-/// Height of the lights above the floor, metres (SPEC §1).
+/// Height of the lights above the floor, metres (MODEL.md §1).
 pub const LIGHT_HEIGHT: f64 = 0.5;
 /// Intensity of each light **[SPEC decision: so the gradient reaches the source]**.
 pub const LIGHT_INTENSITY: f64 = 3.0;

@@ -1,5 +1,5 @@
 //! [`EvolutionSetting`] and its [`fitness`](EvolutionSetting::fitness): what an
-//! episode of evolution scores (SPEC §7), the one definition the evolution node's
+//! episode of evolution scores (MODEL.md §7), the one definition the evolution node's
 //! in-process evaluator and every `sim_node` worker share, so an episode gives the same
 //! fitness wherever it runs.
 
@@ -11,7 +11,7 @@ use super::scenario::Scenario;
 use super::setting::SimulationSetting;
 use super::stepper::EpisodeError;
 
-/// The setting of every episode of one evolutionary run (SPEC §5, §7): the behaviour
+/// The setting of every episode of one evolutionary run (MODEL.md §5, §7): the behaviour
 /// evolved, the team size S* and how each episode is simulated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EvolutionSetting {
@@ -38,13 +38,13 @@ pub enum FitnessError {
 }
 
 impl EvolutionSetting {
-    /// The scenario of every episode: the behaviour's areas (SPEC §7), `team_size`
+    /// The scenario of every episode: the behaviour's areas (MODEL.md §7), `team_size`
     /// robots, simulated as `simulation` says.
     pub fn scenario(&self) -> Scenario {
         Scenario::new(self.behaviour, self.team_size as usize, &self.simulation)
     }
 
-    /// The fitness of `genome` in the episode of `seed` (SPEC §7): the deliveries to
+    /// The fitness of `genome` in the episode of `seed` (MODEL.md §7): the deliveries to
     /// the behaviour's goal area of a team of `team_size` robots all controlled by it.
     pub fn fitness(&self, seed: u64, genome: &[f64]) -> Result<f64, FitnessError> {
         let network = Network::from_genes(genome)?;

@@ -9,7 +9,7 @@ use super::setting::{SettingError, SimulationSetting};
 use crate::arena::{Area, Floor};
 use crate::body::OBJECT_COUNT;
 
-/// The area a behaviour's objects start (and respawn) in (SPEC §7).
+/// The area a behaviour's objects start (and respawn) in (MODEL.md §7).
 pub fn initial_area(behaviour: Behaviour) -> Area {
     match behaviour {
         Behaviour::Generalist | Behaviour::Dropper => Area::Source,
@@ -17,7 +17,7 @@ pub fn initial_area(behaviour: Behaviour) -> Area {
     }
 }
 
-/// The area whose objects count as a behaviour's deliveries (SPEC §7).
+/// The area whose objects count as a behaviour's deliveries (MODEL.md §7).
 pub fn goal_area(behaviour: Behaviour) -> Area {
     match behaviour {
         Behaviour::Generalist | Behaviour::Collector => Area::Target,
@@ -72,7 +72,7 @@ pub enum ScenarioError {
 }
 
 impl Scenario {
-    /// The scenario `behaviour` is evolved in (SPEC §7: its initial and goal areas)
+    /// The scenario `behaviour` is evolved in (MODEL.md §7: its initial and goal areas)
     /// with `robots` foot-bots and the paper's M = 10 objects on the paper's floor,
     /// simulated as `setting` says. The full task is [`Behaviour::Generalist`]'s.
     pub fn new(behaviour: Behaviour, robots: usize, setting: &SimulationSetting) -> Scenario {

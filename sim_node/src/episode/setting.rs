@@ -8,11 +8,11 @@ use super::choices::ModelChoices;
 use crate::physics::{PhysicsError, PhysicsParams};
 use crate::slope::{SlideRest, SlopeSpeedRule};
 
-/// Control ticks per simulated second (SPEC §5: the controllers run at 10 Hz).
+/// Control ticks per simulated second (MODEL.md §5: the controllers run at 10 Hz).
 pub const TICKS_PER_SECOND: u32 = 10;
 /// Length of an episode in simulated seconds (paper: T_eval = T_p-eval = 60 s).
 pub const EPISODE_SECONDS: u32 = 60;
-/// Physics sub-steps per control tick (SPEC §5; ARGoS dynamics2d's default, 10).
+/// Physics sub-steps per control tick (MODEL.md §5; ARGoS dynamics2d's default, 10).
 pub const SUBSTEPS_PER_TICK: u32 = 10;
 
 /// How an episode is simulated, whatever its task and team: the one setting the

@@ -59,7 +59,7 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// The random initial layout of SPEC §2–3: objects uniformly over free spots of the
+    /// The random initial layout of MODEL.md §2–3: objects uniformly over free spots of the
     /// initial area, then robots uniformly over free spots of the whole arena, headings
     /// uniform in [0, 2π).
     pub fn random(scenario: &Scenario, rng: &mut ChaCha8Rng) -> Result<Layout, EpisodeError> {
@@ -160,7 +160,7 @@ pub struct TickReport {
 /// One episode being simulated: reset by [`Episode::new`] with a seed, then advanced a
 /// tick at a time by [`Episode::step`] with one wheel command per robot.
 ///
-/// Tick order (SPEC §5): apply commands → physics sub-steps → deliveries and respawns →
+/// Tick order (MODEL.md §5): apply commands → physics sub-steps → deliveries and respawns →
 /// sense. Tick 0's readings (of the initial state) are available right after `new`.
 pub struct Episode {
     scenario: Scenario,
@@ -182,7 +182,7 @@ pub struct Episode {
 impl Episode {
     /// Resets a new episode of `scenario` with `seed`: objects uniformly in the initial
     /// area, then robots uniformly over the whole arena with uniform headings, no body
-    /// overlapping another (SPEC §2–3); then senses tick 0.
+    /// overlapping another (MODEL.md §2–3); then senses tick 0.
     pub fn new(scenario: &Scenario, seed: u64) -> Result<Episode, EpisodeError> {
         scenario.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);

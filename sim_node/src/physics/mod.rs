@@ -47,7 +47,7 @@ pub const OBJECT_MAX_FRICTION_FORCE: f64 = 1.49;
 /// `cylinder_angular_friction` = 1.49; F12).
 pub const OBJECT_MAX_FRICTION_TORQUE: f64 = 1.49;
 /// Velocity an object on the slope slides at by itself, m/s along y
-/// **[SPEC §2 decision: a steady 0.5 m/s along −y]**: the floor-friction servo holds it
+/// **[MODEL.md §2 decision: a steady 0.5 m/s along −y]**: the floor-friction servo holds it
 /// to this velocity instead of to rest. The default of [`PhysicsParams::slide_speed`]
 /// (its magnitude), which an experiment may change.
 pub const OBJECT_SLIDE_VELOCITY: f64 = -0.5;

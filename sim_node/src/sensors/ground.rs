@@ -1,4 +1,4 @@
-//! Motor ground sensors (SPEC §4): four points under the body reading the floor's grey
+//! Motor ground sensors (MODEL.md §4): four points under the body reading the floor's grey
 //! level.
 
 use super::GROUND_SENSORS;

@@ -1,4 +1,4 @@
-//! LiDAR (SPEC §4, **[decision]**): 72 rays in the plane above the objects, leaving the
+//! LiDAR (MODEL.md §4, **[decision]**): 72 rays in the plane above the objects, leaving the
 //! body surface every 5° and seeing robots and walls; folded into 8 sectors of 45°.
 
 use std::f64::consts::PI;

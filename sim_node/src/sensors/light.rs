@@ -1,4 +1,4 @@
-//! Light sensors (SPEC §4): 24 on a ring, fed by the three lights above the target
+//! Light sensors (MODEL.md §4): 24 on a ring, fed by the three lights above the target
 //! unless another robot or an object stands in the way.
 //!
 //! As ARGoS's `footbot_light_rotzonly` sensor: a light at scaled distance d (3-D

@@ -1,4 +1,4 @@
-//! The four sensor kinds of a foot-bot (SPEC §4), as pure geometry on a [`Scene`]:
+//! The four sensor kinds of a foot-bot (MODEL.md §4), as pure geometry on a [`Scene`]:
 //! light (24), proximity (24), motor ground (4) and LiDAR (8 sectors). Every value is
 //! normalised to [0, 1]; there is no noise.
 //!
@@ -29,7 +29,7 @@ pub const GROUND_SENSORS: usize = 4;
 pub const LIDAR_SECTORS: usize = 8;
 /// LiDAR rays, one every 5° **[SPEC decision]**.
 pub const LIDAR_RAYS: usize = 72;
-/// Length of the controller's input vector (SPEC §6): light, proximity, ground, LiDAR.
+/// Length of the controller's input vector (MODEL.md §6): light, proximity, ground, LiDAR.
 pub const INPUT_COUNT: usize = 2 * RING_SIZE + GROUND_SENSORS + LIDAR_SECTORS;
 
 /// Angle between neighbouring ring sensors, radians (ARGoS foot-bot: 15°).
@@ -57,7 +57,7 @@ pub struct SensorReadings {
 }
 
 impl SensorReadings {
-    /// The controller's inputs in SPEC §6 order: `light[24]`, `proximity[24]`,
+    /// The controller's inputs in MODEL.md §6 order: `light[24]`, `proximity[24]`,
     /// `ground[4]`, `lidar[8]`.
     pub fn to_inputs(&self) -> [f64; INPUT_COUNT] {
         let mut inputs = [0.0; INPUT_COUNT];

@@ -1,4 +1,4 @@
-//! Proximity sensors (SPEC §4): 24 short rays on a ring, leaving the body surface and
+//! Proximity sensors (MODEL.md §4): 24 short rays on a ring, leaving the body surface and
 //! hitting walls, robots and objects, with ARGoS's `footbot_proximity_default` reading.
 
 use std::sync::LazyLock;
