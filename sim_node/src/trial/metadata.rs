@@ -288,7 +288,9 @@ impl TrialMetadata {
         let scenario = Scenario::new(behaviour, parse("robots", get("robots")?, bad)?, &setting)
             .with_arena(parse("objects", get("objects")?, bad)?, floor);
         let count: usize = parse("genomes", get("genomes")?, bad)?;
-        let mut genomes = Vec::with_capacity(count);
+        // Each genome has an entry of its own: a larger count is an error below, not
+        // an allocation.
+        let mut genomes = Vec::with_capacity(count.min(entries.len()));
         for k in 0..count {
             let key = format!("genome_{k}");
             let text = entries
@@ -427,6 +429,18 @@ mod tests {
                 key: "wall_friction",
                 value: "slippery".into()
             })
+        );
+    }
+
+    #[test]
+    fn a_huge_genome_count_is_an_error_not_an_allocation() {
+        // Before, `Vec::with_capacity(count)` of a bag's claimed count panicked
+        // ("capacity overflow") on a corrupt or hostile bag.
+        let mut entries = TrialMetadata::new(&Scenario::full_task(2), 1).to_entries();
+        entries.insert("genomes".into(), usize::MAX.to_string());
+        assert_eq!(
+            TrialMetadata::from_entries(&entries),
+            Err(MetadataError::Missing("genome_<k>"))
         );
     }
 
