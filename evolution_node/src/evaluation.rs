@@ -2,7 +2,6 @@
 //! the current rayon pool) and the one place that picks an evaluator for a run.
 
 use std::fmt;
-use std::str::FromStr;
 
 use sim_node::episode::{EvolutionSetting, FitnessError, ScenarioError};
 use thiserror::Error;
@@ -51,8 +50,9 @@ impl Evaluator for InProcessEvaluator {
     }
 }
 
-/// Where the episodes of an evolutionary run are simulated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// Where the episodes of an evolutionary run are simulated (`--workers`: clap derives
+/// the names `in-process` and `dds` and their parsing).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Workers {
     /// Threads of this process (the default).
     #[default]
@@ -74,23 +74,6 @@ impl Workers {
 impl fmt::Display for Workers {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
-    }
-}
-
-/// A string that names no kind of workers.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown workers {0:?}: expected in-process or dds")]
-pub struct ParseWorkersError(String);
-
-impl FromStr for Workers {
-    type Err = ParseWorkersError;
-
-    fn from_str(text: &str) -> Result<Self, Self::Err> {
-        match text {
-            "in-process" => Ok(Self::InProcess),
-            "dds" => Ok(Self::Dds),
-            other => Err(ParseWorkersError(other.to_owned())),
-        }
     }
 }
 
@@ -251,9 +234,11 @@ mod tests {
         // `Workers::Dds` would open a DDS participant: the cross-process tests in tests/
         // cover it inside the private network namespace.
         assert!(evaluator_for(Workers::InProcess, &experiment, &id).is_ok());
-        assert_eq!("dds".parse::<Workers>(), Ok(Workers::Dds));
-        assert_eq!("in-process".parse::<Workers>(), Ok(Workers::InProcess));
-        assert!("grid".parse::<Workers>().is_err());
+        use clap::ValueEnum;
+        for workers in Workers::value_variants() {
+            assert_eq!(Workers::from_str(workers.name(), false), Ok(*workers));
+        }
+        assert!(Workers::from_str("grid", false).is_err());
     }
 
     #[test]

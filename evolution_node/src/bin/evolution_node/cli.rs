@@ -212,7 +212,7 @@ struct EvolveArgs {
     only: Vec<Selection>,
     /// Where the episodes are simulated: `in-process` (threads of this process) or
     /// `dds` (sim_node workers over DDS).
-    #[arg(long, value_name = "WORKERS", default_value = "in-process")]
+    #[arg(long, value_name = "WORKERS", value_enum, default_value_t)]
     workers: Workers,
 }
 
