@@ -205,3 +205,23 @@ fn file_bag_round_trip() {
         .unwrap();
     assert_eq!(read, [(5, wheels_sample())]);
 }
+
+/// Inputs the `bag_reader` fuzz target (fuzz/) crashed on, each read with every
+/// reader entry point: each must give a value or an error, never abort.
+#[test]
+fn fuzzed_bags_give_errors_not_aborts() {
+    let inputs: [(&str, &[u8]); 1] = [(
+        "an inner record claiming 33 TB",
+        include_bytes!("data/bag_reader-mcap-inner-record-length.mcap"),
+    )];
+    for (what, bytes) in inputs {
+        let bag = BagReader::from_bytes(bytes.to_vec());
+        let _ = bag.topics();
+        let _ = bag.statistics();
+        let _ = bag.metadata();
+        let read: Result<Vec<_>, _> = bag.messages().and_then(|m| m.collect());
+        assert!(read.is_err(), "{what}: read as a good bag");
+        let (_, problem) = bag.recover_messages().expect("starts like an MCAP file");
+        assert!(problem.is_some(), "{what}: recovered as a whole bag");
+    }
+}

@@ -7,6 +7,36 @@ use std::sync::Arc;
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 use crate::{RosMessage, decode_cdr};
 
+/// The messages of an MCAP file in file order, read to its end (or, with
+/// `skip_end_magic`, to its data end record).
+///
+/// mcap's `MessageStream` trusts each record's claimed length and allocates it (a
+/// 33 TB request from a 100 kB file, found by the `bag_reader` fuzz target), so this
+/// reads through the streaming reader with a bound on record lengths.
+pub(super) fn bounded_messages(
+    bytes: &[u8],
+    skip_end_magic: bool,
+) -> impl Iterator<Item = mcap::McapResult<mcap::Message<'static>>> + '_ {
+    let options = mcap::sans_io::LinearReaderOptions::default()
+        .with_skip_end_magic(skip_end_magic)
+        .with_record_length_limit(bytes.len().max(RECORD_LENGTH_FLOOR));
+    mcap::io::MessageReader::new_with_options(bytes, options)
+}
+
+/// An MCAP file starts with the magic bytes.
+pub(super) fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
+    if bytes.starts_with(mcap::MAGIC) {
+        Ok(())
+    } else {
+        Err(BagError::Mcap(mcap::McapError::BadMagic))
+    }
+}
+
+/// The longest record [`bounded_messages`] accepts when the file is shorter: a
+/// record in a compressed chunk may be longer than the file, and none of ours comes
+/// near this.
+const RECORD_LENGTH_FLOOR: usize = 64 << 20;
+
 /// An MCAP file held in memory.
 pub struct BagReader {
     bytes: Vec<u8>,
@@ -91,7 +121,8 @@ impl BagReader {
     pub fn messages(
         &self,
     ) -> Result<impl Iterator<Item = Result<BagMessage<'_>, BagError>>, BagError> {
-        let stream = mcap::MessageStream::new(&self.bytes)?;
+        check_magic(&self.bytes)?;
+        let stream = bounded_messages(&self.bytes, false);
         Ok(stream.map(|m| Ok(BagMessage { message: m? })))
     }
 

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use mcap::read::Options;
 
-use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo};
+use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo, bounded_messages, check_magic};
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 
 /// A bag read from its first byte to its last readable record.
@@ -123,8 +123,7 @@ impl BagReader {
     /// [`BagError::Mcap`] if the file is not an MCAP file at all.
     pub fn recover_messages(&self) -> Result<(Vec<BagMessage<'_>>, Option<BagError>), BagError> {
         check_magic(self.bytes())?;
-        let stream =
-            mcap::MessageStream::new_with_options(self.bytes(), Options::IgnoreEndMagic.into())?;
+        let stream = bounded_messages(self.bytes(), true);
         let mut messages = Vec::new();
         for message in stream {
             match message {
@@ -133,15 +132,6 @@ impl BagReader {
             }
         }
         Ok((messages, None))
-    }
-}
-
-/// An MCAP file starts with the magic bytes.
-fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
-    if bytes.starts_with(mcap::MAGIC) {
-        Ok(())
-    } else {
-        Err(BagError::Mcap(mcap::McapError::BadMagic))
     }
 }
 
