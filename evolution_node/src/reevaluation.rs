@@ -18,6 +18,7 @@ use crate::ea::{EvaluationError, EvaluationRequest, Evaluator};
 use crate::evaluation::{InProcessEvaluator, evolution_setting};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::runlog::{self, RunLogError};
+use crate::statistics;
 
 /// The file of a run's re-evaluation, in its run directory.
 pub const REEVALUATION_FILE: &str = "reevaluation.csv";
@@ -67,15 +68,9 @@ impl ReevaluatedGeneration {
         self.fitness.iter().sum::<f64>() / self.fitness.len() as f64
     }
 
+    /// The median of the fresh episodes' fitness (NaN if there are none).
     fn median(&self) -> f64 {
-        let mut sorted = self.fitness.clone();
-        sorted.sort_by(f64::total_cmp);
-        let n = sorted.len();
-        if n % 2 == 1 {
-            sorted[n / 2]
-        } else {
-            (sorted[n / 2 - 1] + sorted[n / 2]) / 2.0
-        }
+        statistics::median(&self.fitness).unwrap_or(f64::NAN)
     }
 
     fn std(&self) -> f64 {

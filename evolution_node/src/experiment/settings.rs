@@ -15,7 +15,7 @@ use super::error::ExperimentError;
 use super::overrides::Override;
 use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluation};
 use crate::ea::{EaParams, RunIdentity};
-use crate::postevaluation::BestGenome;
+use crate::postevaluation::{BestGenome, Strategy};
 
 /// The post-evaluation budgets Ẽ of MODEL.md §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
 pub const PAPER_BUDGETS: [u32; 27] = [
@@ -199,15 +199,6 @@ pub struct Experiment {
     simulation: Simulation,
     evolution: Vec<EvolutionPlan>,
     post_evaluation: Option<PostEvaluation>,
-}
-
-/// Subtasks a behaviour's strategy splits the task into (MODEL.md §9: generalist n = 1,
-/// specialists n = 2).
-fn subtasks(behaviour: Behaviour) -> u32 {
-    match behaviour {
-        Behaviour::Generalist => 1,
-        Behaviour::Dropper | Behaviour::Collector => 2,
-    }
 }
 
 fn invalid(field: impl Into<String>, reason: impl Into<String>) -> ExperimentError {
@@ -500,7 +491,7 @@ fn validate_post_evaluation(
             return Err(invalid(field, format!("S = {size} is listed twice")));
         }
         for plan in strategies {
-            let evolved = size / subtasks(plan.behaviour);
+            let evolved = Strategy::of(plan.behaviour).evolved_team_size(size);
             if !plan.team_sizes.contains(&evolved) {
                 return Err(invalid(
                     field,
@@ -525,7 +516,7 @@ fn validate_post_evaluation(
             return Err(invalid(field, "budgets must be strictly increasing"));
         }
         for plan in strategies {
-            let n = subtasks(plan.behaviour);
+            let n = Strategy::of(plan.behaviour).subtasks();
             if budget % n != 0 {
                 return Err(invalid(
                     field,

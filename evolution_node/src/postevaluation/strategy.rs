@@ -29,6 +29,20 @@ impl Strategy {
         }
     }
 
+    /// The strategy whose teams `behaviour` is evolved for.
+    pub const fn of(behaviour: Behaviour) -> Self {
+        match behaviour {
+            Behaviour::Generalist => Self::Generalist,
+            Behaviour::Dropper | Behaviour::Collector => Self::Specialist,
+        }
+    }
+
+    /// S* = S/n: the robots each behaviour of the strategy is evolved with, for a
+    /// team of S robots (MODEL.md §9).
+    pub const fn evolved_team_size(self, team_size: u32) -> u32 {
+        team_size / self.subtasks()
+    }
+
     /// n, the subtasks the strategy evolves separately: a budget of Ẽ evaluations
     /// buys each of them Ẽ/n generations (MODEL.md §9).
     pub const fn subtasks(self) -> u32 {
@@ -49,7 +63,8 @@ impl Strategy {
     /// validated [`Experiment`](crate::experiment::Experiment) guarantees.
     pub fn members(self, team_size: u32, budget: u32, run: u32) -> Vec<GenomeRef> {
         let generation = budget / self.subtasks();
-        let member = |behaviour, evolved_with| GenomeRef {
+        let evolved_with = self.evolved_team_size(team_size);
+        let member = |behaviour| GenomeRef {
             run: RunKey {
                 behaviour,
                 team_size: evolved_with,
@@ -59,12 +74,15 @@ impl Strategy {
         };
         match self {
             Self::Generalist => {
-                vec![member(Behaviour::Generalist, team_size); team_size as usize]
+                vec![member(Behaviour::Generalist); team_size as usize]
             }
             Self::Specialist => {
-                let half = team_size / 2;
-                let mut members = vec![member(Behaviour::Dropper, half); half as usize];
-                members.extend(vec![member(Behaviour::Collector, half); half as usize]);
+                let droppers = evolved_with as usize;
+                let mut members = vec![member(Behaviour::Dropper); droppers];
+                members.extend(vec![
+                    member(Behaviour::Collector);
+                    team_size as usize - droppers
+                ]);
                 members
             }
         }
@@ -80,6 +98,15 @@ impl fmt::Display for Strategy {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_behaviour_belongs_to_one_strategy_evolved_with_s_over_n() {
+        assert_eq!(Strategy::of(Behaviour::Generalist), Strategy::Generalist);
+        assert_eq!(Strategy::of(Behaviour::Dropper), Strategy::Specialist);
+        assert_eq!(Strategy::of(Behaviour::Collector), Strategy::Specialist);
+        assert_eq!(Strategy::Generalist.evolved_team_size(6), 6);
+        assert_eq!(Strategy::Specialist.evolved_team_size(6), 3);
+    }
 
     #[test]
     fn generalists_use_generation_budget_of_their_own_team_size() {
