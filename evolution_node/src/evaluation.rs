@@ -16,8 +16,8 @@ use crate::experiment::{Experiment, Simulation};
 /// the same setting.
 pub fn evolution_setting(simulation: &Simulation, identity: &RunIdentity) -> EvolutionSetting {
     EvolutionSetting {
-        behaviour: identity.behaviour,
-        team_size: identity.team_size,
+        behaviour: identity.key.behaviour,
+        team_size: identity.key.team_size,
         simulation: simulation.setting(),
     }
 }
@@ -134,6 +134,7 @@ fn dds_evaluator(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ea::RunKey;
     use controller_node::{Behaviour, Network};
     use sim_node::arena::Area;
     use sim_node::episode::run_episode;
@@ -141,9 +142,11 @@ mod tests {
     fn identity(behaviour: Behaviour, team_size: u32) -> RunIdentity {
         RunIdentity {
             experiment_seed: 3,
-            behaviour,
-            team_size,
-            run: 0,
+            key: RunKey {
+                behaviour,
+                team_size,
+                run: 0,
+            },
         }
     }
 

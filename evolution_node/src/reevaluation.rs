@@ -150,12 +150,7 @@ pub fn reevaluate_run(
     sampling: Sampling,
 ) -> Result<Vec<ReevaluatedGeneration>, ReevaluationError> {
     let identity = &run.identity;
-    let dir = runlog::run_dir(
-        experiment,
-        identity.behaviour,
-        identity.team_size,
-        identity.run,
-    );
+    let dir = runlog::run_dir(experiment, identity.key);
     let records = runlog::read_generations(&dir).map_err(|source| ReevaluationError::Log {
         dir: dir.clone(),
         source: Box::new(source),

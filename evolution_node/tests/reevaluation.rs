@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 use controller_node::Behaviour;
-use evolution_node::ea::RunIdentity;
+use evolution_node::ea::{RunIdentity, RunKey};
 use evolution_node::evaluation::evolution_setting;
 use evolution_node::experiment::Experiment;
 use evolution_node::reevaluation::{self, REEVALUATION_FILE};
@@ -83,9 +83,11 @@ fn reevaluation_is_the_best_genomes_on_fresh_seeds_and_the_report_shows_it() {
     let experiment = Experiment::load(&dir.join("e.toml"), &[]).unwrap();
     let identity = RunIdentity {
         experiment_seed: 11,
-        behaviour: Behaviour::Generalist,
-        team_size: 2,
-        run: 1,
+        key: RunKey {
+            behaviour: Behaviour::Generalist,
+            team_size: 2,
+            run: 1,
+        },
     };
     let run_dir = dir.join("out/evolution/generalist-s2-run1");
     let rows = reevaluation::read(&run_dir).unwrap().unwrap();

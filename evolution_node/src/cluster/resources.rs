@@ -63,7 +63,7 @@ pub fn run_cpu_seconds(experiment: &Experiment, run: &EvolutionRun) -> f64 {
     f64::from(run.generations)
         * f64::from(experiment.ea().population)
         * episode_cpu_ms(
-            run.identity.team_size,
+            run.identity.key.team_size,
             simulation.substeps_per_tick,
             simulation.episode_ticks(),
         )

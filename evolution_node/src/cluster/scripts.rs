@@ -16,7 +16,7 @@ use super::resources::{
 use super::status::ExperimentStatus;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
-use crate::runlog::run_dir_name;
+
 use crate::runner::{RunError, RunState};
 
 /// The exit code with which `evolution_node evolve` says "stopped by a signal at a
@@ -284,7 +284,7 @@ pub fn write_batch_scripts(
             .iter()
             .map(|run| {
                 let id = run.identity;
-                format!("{}:{}:{}", id.behaviour, id.team_size, id.run)
+                format!("{}:{}:{}", id.key.behaviour, id.key.team_size, id.key.run)
             })
             .collect();
         let mut text = String::from("#!/bin/bash\n");
@@ -293,7 +293,7 @@ pub fn write_batch_scripts(
             "# Written by `evolution_node slurm`: the evolutionary runs of {:?} not yet\n# finished, one array task per run ({}), each resumed from its checkpoint.",
             experiment.name(),
             runs.iter()
-                .map(|r| run_dir_name(r.identity.behaviour, r.identity.team_size, r.identity.run))
+                .map(|r| r.identity.key.dir_name())
                 .collect::<Vec<_>>()
                 .join(", ")
         );

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
 use crate::report::OutputPaths;
-use crate::runlog::{run_dir, run_dir_name};
+use crate::runlog::run_dir;
 use crate::runner::{RunError, RunState, run_state};
 
 /// One evolutionary run and its state.
@@ -57,9 +57,9 @@ impl ExperimentStatus {
             .evolution_runs()
             .map(|run| {
                 let id = run.identity;
-                let dir = run_dir(experiment, id.behaviour, id.team_size, id.run);
+                let dir = run_dir(experiment, id.key);
                 Ok(RunStatus {
-                    name: run_dir_name(id.behaviour, id.team_size, id.run),
+                    name: id.key.dir_name(),
                     generations: run.generations,
                     state: run_state(&dir)?,
                 })

@@ -228,15 +228,18 @@ impl Evolution {
 mod tests {
     use super::super::evaluate::ParallelEvaluator;
     use super::*;
+    use crate::ea::RunKey;
     use controller_node::Behaviour;
     use std::convert::Infallible;
 
     fn identity() -> RunIdentity {
         RunIdentity {
             experiment_seed: 2026,
-            behaviour: Behaviour::Collector,
-            team_size: 2,
-            run: 3,
+            key: RunKey {
+                behaviour: Behaviour::Collector,
+                team_size: 2,
+                run: 3,
+            },
         }
     }
 

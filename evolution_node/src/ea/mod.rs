@@ -10,6 +10,7 @@ mod evolution;
 mod operators;
 mod params;
 mod random;
+mod run_key;
 mod seed;
 mod stats;
 
@@ -19,5 +20,6 @@ pub use params::{
     CROSSOVER_PROBABILITY, EaParams, GENOME_LENGTH, INIT_HIGH, INIT_LOW, InvalidParameter,
     MUTATION_PROBABILITY, MUTATION_SIGMA, POPULATION, TOURNAMENT_SIZE,
 };
+pub use run_key::RunKey;
 pub use seed::{RunIdentity, episode_seed, splitmix64, trial_seed};
 pub use stats::GenerationStats;

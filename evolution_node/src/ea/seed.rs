@@ -10,6 +10,8 @@ use serde::{Deserialize, Serialize};
 
 use controller_node::Behaviour;
 
+use super::run_key::RunKey;
+
 /// SplitMix64's increment, the golden ratio as a 64-bit fraction.
 const GOLDEN_GAMMA: u64 = 0x9E37_79B9_7F4A_7C15;
 
@@ -56,19 +58,15 @@ const fn behaviour_code(behaviour: Behaviour) -> u64 {
     }
 }
 
-/// Who an evolutionary run is: its experiment's seed, the behaviour evolved, the
-/// team size S* it is evolved in, and the run's number (0-based) among the
-/// independent runs of that behaviour and S* (MODEL.md §8).
+/// Who an evolutionary run is: its experiment's seed and which run of the
+/// experiment it is (MODEL.md §8).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct RunIdentity {
     /// The experiment's seed.
     pub experiment_seed: u64,
-    /// The behaviour evolved.
-    pub behaviour: Behaviour,
-    /// S*: robots in each evaluation episode, all sharing the genome.
-    pub team_size: u32,
-    /// The run's number, 0-based.
-    pub run: u32,
+    /// The behaviour, S* and run number.
+    #[serde(flatten)]
+    pub key: RunKey,
 }
 
 impl RunIdentity {
@@ -76,9 +74,9 @@ impl RunIdentity {
         [
             domain as u64,
             self.experiment_seed,
-            behaviour_code(self.behaviour),
-            u64::from(self.team_size),
-            u64::from(self.run),
+            behaviour_code(self.key.behaviour),
+            u64::from(self.key.team_size),
+            u64::from(self.key.run),
         ]
     }
 
@@ -130,9 +128,11 @@ pub fn episode_seed(
 ) -> u64 {
     RunIdentity {
         experiment_seed,
-        behaviour,
-        team_size,
-        run,
+        key: RunKey {
+            behaviour,
+            team_size,
+            run,
+        },
     }
     .episode_seed(generation, index)
 }
@@ -195,9 +195,11 @@ mod tests {
     fn domains_do_not_collide() {
         let id = RunIdentity {
             experiment_seed: 1,
-            behaviour: Behaviour::Generalist,
-            team_size: 2,
-            run: 0,
+            key: RunKey {
+                behaviour: Behaviour::Generalist,
+                team_size: 2,
+                run: 0,
+            },
         };
         let seeds = [
             id.episode_seed(1, 0),

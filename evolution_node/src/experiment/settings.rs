@@ -14,7 +14,7 @@ use toml::Table;
 use super::error::ExperimentError;
 use super::overrides::Override;
 use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluation};
-use crate::ea::{EaParams, RunIdentity};
+use crate::ea::{EaParams, RunIdentity, RunKey};
 use crate::postevaluation::{BestGenome, Strategy};
 
 /// The post-evaluation budgets Ẽ of MODEL.md §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
@@ -353,9 +353,11 @@ impl Experiment {
                 (0..self.runs).map(move |run| EvolutionRun {
                     identity: RunIdentity {
                         experiment_seed: self.seed,
-                        behaviour: plan.behaviour,
-                        team_size,
-                        run,
+                        key: RunKey {
+                            behaviour: plan.behaviour,
+                            team_size,
+                            run,
+                        },
                     },
                     generations: plan.generations,
                 })

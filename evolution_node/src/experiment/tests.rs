@@ -140,9 +140,9 @@ fn evolution_runs_are_ordered_by_behaviour_team_size_run() {
         .map(|r| {
             assert_eq!(r.identity.experiment_seed, 7);
             (
-                r.identity.behaviour,
-                r.identity.team_size,
-                r.identity.run,
+                r.identity.key.behaviour,
+                r.identity.key.team_size,
+                r.identity.key.run,
                 r.generations,
             )
         })

@@ -1,32 +1,12 @@
 //! Where the evolved genomes come from: the archive of evolutionary runs.
 
 use std::error::Error;
-use std::fmt;
 use std::path::PathBuf;
 
-use controller_node::{Behaviour, Genome};
+use controller_node::Genome;
+
+pub use crate::ea::RunKey;
 use thiserror::Error;
-
-/// One evolutionary run: behaviour, the team size S* it was evolved with, its number.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct RunKey {
-    /// The behaviour evolved.
-    pub behaviour: Behaviour,
-    /// S*.
-    pub team_size: u32,
-    /// The run's number, 0-based.
-    pub run: u32,
-}
-
-impl fmt::Display for RunKey {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} run {} (S* = {})",
-            self.behaviour, self.run, self.team_size
-        )
-    }
-}
 
 /// The best genome of one generation of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

@@ -58,7 +58,7 @@ impl DiskArchive {
     }
 
     fn dir(&self, run: &RunKey) -> PathBuf {
-        runlog::run_dir(&self.experiment, run.behaviour, run.team_size, run.run)
+        runlog::run_dir(&self.experiment, *run)
     }
 
     fn read(&self, run: &RunKey) -> Result<RunSummary, ArchiveError> {

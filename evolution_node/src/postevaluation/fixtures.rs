@@ -114,9 +114,9 @@ pub(crate) fn full_archive(experiment: &Experiment) -> MemoryArchive {
     let mut archive = MemoryArchive::default();
     for run in experiment.evolution_runs() {
         let key = RunKey {
-            behaviour: run.identity.behaviour,
-            team_size: run.identity.team_size,
-            run: run.identity.run,
+            behaviour: run.identity.key.behaviour,
+            team_size: run.identity.key.team_size,
+            run: run.identity.key.run,
         };
         archive.add_run(key, run.generations, |r, g| f64::from(r.run + g));
     }

@@ -249,11 +249,11 @@ fn disk_archive_reads_what_the_runner_wrote() {
     for run in experiment.evolution_runs() {
         let id = run.identity;
         let key = RunKey {
-            behaviour: id.behaviour,
-            team_size: id.team_size,
-            run: id.run,
+            behaviour: id.key.behaviour,
+            team_size: id.key.team_size,
+            run: id.key.run,
         };
-        let run_dir = crate::runlog::run_dir(&experiment, id.behaviour, id.team_size, id.run);
+        let run_dir = crate::runlog::run_dir(&experiment, id.key);
         let logged = crate::runlog::read_generations(&run_dir).unwrap();
         let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
         assert_eq!(archive.best_fitness(&key).unwrap(), best);
@@ -305,7 +305,14 @@ fn disk_archive_reads_what_the_runner_wrote() {
 fn a_run_directory_that_is_gone_is_named_with_its_path() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = evolved_on_disk(dir.path());
-    let gone = crate::runlog::run_dir(&experiment, Behaviour::Dropper, 2, 1);
+    let gone = crate::runlog::run_dir(
+        &experiment,
+        RunKey {
+            behaviour: Behaviour::Dropper,
+            team_size: 2,
+            run: 1,
+        },
+    );
     std::fs::remove_dir_all(&gone).unwrap();
     let error = post_evaluate(
         &experiment,
@@ -386,12 +393,7 @@ fn disk_archive_serves_the_best_so_far_genomes_from_its_cache_and_the_log() {
         for strategy in Strategy::ALL {
             let team = Team::load(&archive, strategy, 2, budget, 0, BestGenome::SoFar).unwrap();
             for (member, network) in team.members.iter().zip(&team.networks) {
-                let run_dir = crate::runlog::run_dir(
-                    &so_far,
-                    member.run.behaviour,
-                    member.run.team_size,
-                    member.run.run,
-                );
+                let run_dir = crate::runlog::run_dir(&so_far, member.run);
                 let logged = crate::runlog::read_generations(&run_dir).unwrap();
                 let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
                 let nominal = budget / strategy.subtasks();

@@ -2,8 +2,7 @@
 
 use std::path::PathBuf;
 
-use controller_node::Behaviour;
-
+use crate::ea::RunKey;
 use crate::experiment::Experiment;
 
 /// The resolved experiment.
@@ -17,18 +16,13 @@ pub const JOURNAL_FILE: &str = "generations.jsonl";
 /// The EA's state after the last journalled generation.
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
 
-/// The name of a run's directory: `<behaviour>-s<S*>-run<r>`, e.g. `dropper-s2-run0`.
-pub fn run_dir_name(behaviour: Behaviour, team_size: u32, run: u32) -> String {
-    format!("{behaviour}-s{team_size}-run{run}")
-}
-
-/// The directory of run `run` (0-based) of `behaviour` evolved with S* = `team_size`:
-/// `<output_dir>/evolution/<behaviour>-s<S*>-run<r>`.
-pub fn run_dir(experiment: &Experiment, behaviour: Behaviour, team_size: u32, run: u32) -> PathBuf {
+/// The directory of `run`: `<output_dir>/evolution/<behaviour>-s<S*>-run<r>`
+/// ([`RunKey::dir_name`]).
+pub fn run_dir(experiment: &Experiment, run: RunKey) -> PathBuf {
     experiment
         .output_dir()
         .join("evolution")
-        .join(run_dir_name(behaviour, team_size, run))
+        .join(run.dir_name())
 }
 
 #[cfg(test)]
@@ -43,7 +37,14 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            run_dir(&experiment, Behaviour::Collector, 3, 4),
+            run_dir(
+                &experiment,
+                RunKey {
+                    behaviour: controller_node::Behaviour::Collector,
+                    team_size: 3,
+                    run: 4
+                }
+            ),
             PathBuf::from("bags/t/evolution/collector-s3-run4")
         );
     }

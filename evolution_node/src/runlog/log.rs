@@ -38,9 +38,9 @@ pub fn generation_message(identity: &RunIdentity, stats: &GenerationStats) -> Ge
             },
             "",
         ),
-        behaviour: identity.behaviour.name().to_owned(),
-        team_size: identity.team_size,
-        run: identity.run,
+        behaviour: identity.key.behaviour.name().to_owned(),
+        team_size: identity.key.team_size,
+        run: identity.key.run,
         generation: stats.generation,
         best: stats.best,
         mean: stats.mean,
@@ -68,9 +68,12 @@ fn log_bytes(
     bag.add_metadata(
         RUN_METADATA,
         BTreeMap::from([
-            ("behaviour".to_owned(), identity.behaviour.name().to_owned()),
-            ("team_size".to_owned(), identity.team_size.to_string()),
-            ("run".to_owned(), identity.run.to_string()),
+            (
+                "behaviour".to_owned(),
+                identity.key.behaviour.name().to_owned(),
+            ),
+            ("team_size".to_owned(), identity.key.team_size.to_string()),
+            ("run".to_owned(), identity.key.run.to_string()),
         ]),
     )?;
     for stats in generations {
@@ -178,13 +181,16 @@ fn genome_file(run_dir: &Path, message: GenerationMessage) -> Result<GenomeFile,
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ea::RunKey;
 
     fn identity() -> RunIdentity {
         RunIdentity {
             experiment_seed: 99,
-            behaviour: Behaviour::Dropper,
-            team_size: 2,
-            run: 1,
+            key: RunKey {
+                behaviour: Behaviour::Dropper,
+                team_size: 2,
+                run: 1,
+            },
         }
     }
 

@@ -26,9 +26,7 @@ mod stats_csv;
 
 pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_text};
 pub use error::RunLogError;
-pub use layout::{
-    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, STATS_FILE, run_dir, run_dir_name,
-};
+pub use layout::{CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, STATS_FILE, run_dir};
 pub use log::{
     EXPERIMENT_METADATA, GENERATION_TOPIC, RUN_METADATA, best_genome, best_of_run,
     generation_message, read_generations, write_log,

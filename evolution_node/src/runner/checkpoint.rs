@@ -67,7 +67,7 @@ impl RunCheckpoint {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ea::{EaParams, Evolution, RunIdentity};
+    use crate::ea::{EaParams, Evolution, RunIdentity, RunKey};
     use controller_node::Behaviour;
 
     #[test]
@@ -79,9 +79,11 @@ mod tests {
         };
         let identity = RunIdentity {
             experiment_seed: 5,
-            behaviour: Behaviour::Collector,
-            team_size: 1,
-            run: 2,
+            key: RunKey {
+                behaviour: Behaviour::Collector,
+                team_size: 1,
+                run: 2,
+            },
         };
         let evolution = Evolution::new(params, identity).unwrap();
         let dir = tempfile::tempdir().unwrap();
@@ -105,9 +107,11 @@ mod tests {
         };
         let identity = RunIdentity {
             experiment_seed: 1,
-            behaviour: Behaviour::Dropper,
-            team_size: 1,
-            run: 0,
+            key: RunKey {
+                behaviour: Behaviour::Dropper,
+                team_size: 1,
+                run: 0,
+            },
         };
         let evolution = Evolution::new(params, identity).unwrap();
         let dir = tempfile::tempdir().unwrap();

@@ -16,7 +16,7 @@ use crate::evaluation::{Workers, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::runlog::{
     CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, SNAPSHOT_EVERY, STATS_FILE,
-    config_file_text, config_of_file_text, run_dir, run_dir_name, write_log,
+    config_file_text, config_of_file_text, run_dir, write_log,
 };
 
 /// How a run ended.
@@ -197,12 +197,7 @@ pub fn evolve_run(
     resume: bool,
     progress: &dyn Progress,
 ) -> Result<RunOutcome, RunError> {
-    let dir = run_dir(
-        experiment,
-        run.identity.behaviour,
-        run.identity.team_size,
-        run.identity.run,
-    );
+    let dir = run_dir(experiment, run.identity.key);
     let _lock = lock_all([dir.clone()])?;
     evolve_in(
         dir,
@@ -254,7 +249,7 @@ pub fn evolve_until(
     // Every run's directory is locked before any run starts, and until all are done.
     let _locks = lock_all(runs.iter().map(|run| {
         let id = &run.identity;
-        run_dir(experiment, id.behaviour, id.team_size, id.run)
+        run_dir(experiment, id.key)
     }))?;
     let results: Vec<Result<RunOutcome, RunError>> = runs
         .par_iter()
@@ -264,14 +259,14 @@ pub fn evolve_until(
             let result = evaluator_for(workers, experiment, id)
                 .map_err(RunError::from)
                 .and_then(|evaluator| {
-                    let dir = run_dir(experiment, id.behaviour, id.team_size, id.run);
+                    let dir = run_dir(experiment, id.key);
                     evolve_in(dir, experiment, run, &*evaluator, resume, progress, stop)
                 });
             if result.is_err() {
                 stop.store(true, Ordering::Relaxed);
             }
             result.map_err(|error| RunError::Run {
-                name: run_dir_name(id.behaviour, id.team_size, id.run),
+                name: id.key.dir_name(),
                 source: Box::new(error),
             })
         })
@@ -317,7 +312,7 @@ mod tests {
 
     fn dir_of(experiment: &Experiment) -> PathBuf {
         let id = first_run(experiment).identity;
-        run_dir(experiment, id.behaviour, id.team_size, id.run)
+        run_dir(experiment, id.key)
     }
 
     #[test]

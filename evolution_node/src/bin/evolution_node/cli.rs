@@ -15,7 +15,7 @@ use evolution_node::evaluation::Workers;
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
 use evolution_node::postevaluation::{Part, RecordPolicy};
 use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
-use evolution_node::runlog::{best_genome, best_of_run, run_dir, run_dir_name};
+use evolution_node::runlog::{best_genome, best_of_run, run_dir};
 use evolution_node::runner::{RunOutcome, evolve_until};
 
 use crate::progress::Bars;
@@ -274,9 +274,11 @@ impl std::str::FromStr for Selection {
 
 impl Selection {
     fn matches(&self, run: &EvolutionRun) -> bool {
-        self.behaviour == run.identity.behaviour
-            && self.team_size.is_none_or(|s| s == run.identity.team_size)
-            && self.run.is_none_or(|r| r == run.identity.run)
+        self.behaviour == run.identity.key.behaviour
+            && self
+                .team_size
+                .is_none_or(|s| s == run.identity.key.team_size)
+            && self.run.is_none_or(|r| r == run.identity.key.run)
     }
 
     fn describe(&self) -> String {
@@ -376,17 +378,12 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     );
     for run in &runs {
         let identity = &run.identity;
-        let name = run_dir_name(identity.behaviour, identity.team_size, identity.run);
+        let name = identity.key.dir_name();
         bar.set_message(name.clone());
         let rows = pool
             .install(|| reevaluate_run(&experiment, run, sampling))
             .with_context(|| format!("re-evaluating {name}"))?;
-        let dir = run_dir(
-            &experiment,
-            identity.behaviour,
-            identity.team_size,
-            identity.run,
-        );
+        let dir = run_dir(&experiment, identity.key);
         write_reevaluation(&dir, &rows)?;
         bar.inc(rows.len() as u64 * u64::from(args.episodes));
     }

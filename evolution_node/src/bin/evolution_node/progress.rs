@@ -6,7 +6,6 @@ use std::time::Instant;
 
 use evolution_node::ea::GenerationStats;
 use evolution_node::experiment::EvolutionRun;
-use evolution_node::runlog::run_dir_name;
 use evolution_node::runner::{Progress, RunOutcome};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 
@@ -24,11 +23,7 @@ struct Bar {
 }
 
 fn key(run: &EvolutionRun) -> String {
-    run_dir_name(
-        run.identity.behaviour,
-        run.identity.team_size,
-        run.identity.run,
-    )
+    run.identity.key.dir_name()
 }
 
 impl Bars {
