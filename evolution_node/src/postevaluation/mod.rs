@@ -30,7 +30,7 @@ pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
 pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
-pub use plan::{Trial, trial_plan};
+pub use plan::{TeamKey, Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
 pub use selection::BestGenome;
 pub use strategy::Strategy;

@@ -23,6 +23,32 @@ pub struct Trial {
     pub seed: u64,
 }
 
+/// Which team a trial runs: S robots of one strategy, with the genomes of budget Ẽ
+/// from one evolutionary run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct TeamKey {
+    /// S, robots in the team.
+    pub team_size: u32,
+    /// Generalists or specialists.
+    pub strategy: Strategy,
+    /// The evaluation budget Ẽ.
+    pub budget: u32,
+    /// The evolutionary run the team's genomes come from, 0-based.
+    pub run: u32,
+}
+
+impl Trial {
+    /// The team the trial runs.
+    pub fn team(&self) -> TeamKey {
+        TeamKey {
+            team_size: self.team_size,
+            strategy: self.strategy,
+            budget: self.budget,
+            run: self.run,
+        }
+    }
+}
+
 /// Every trial of the experiment's post-evaluation (empty without one), ordered by
 /// team size (as the experiment lists them), strategy (generalist first), budget
 /// (ascending), run, trial.

@@ -4,30 +4,33 @@ use controller_node::{Behaviour, Network};
 
 use super::archive::{GenomeRef, RunArchive};
 use super::error::PostEvaluationError;
+use super::plan::TeamKey;
 use super::selection::BestGenome;
-use super::strategy::Strategy;
 
 /// The robots of one strategy's team for one budget and run, in robot order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Team {
-    /// The genome of each robot (see [`Strategy::members`]).
+    /// The genome of each robot (see [`Strategy::members`](super::Strategy::members)).
     pub members: Vec<GenomeRef>,
     /// Each robot's network, built from its member's genome.
     pub networks: Vec<Network>,
 }
 
 impl Team {
-    /// Reads the genomes of `strategy`'s team of `team_size` robots for `budget` from
-    /// run `run` of `archive`, each distinct genome once; `best` says which
-    /// generation's best genome the budget's generation Ẽ/n stands for.
+    /// Reads the genomes of `team` (S robots of a strategy, budget Ẽ, run) from
+    /// `archive`, each distinct genome once; `best` says which generation's best
+    /// genome the budget's generation Ẽ/n stands for.
     pub fn load(
         archive: &dyn RunArchive,
-        strategy: Strategy,
-        team_size: u32,
-        budget: u32,
-        run: u32,
+        team: TeamKey,
         best: BestGenome,
     ) -> Result<Self, PostEvaluationError> {
+        let TeamKey {
+            team_size,
+            strategy,
+            budget,
+            run,
+        } = team;
         let genome_error = |source| PostEvaluationError::Genome {
             strategy,
             team_size,

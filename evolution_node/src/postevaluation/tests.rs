@@ -106,10 +106,12 @@ fn specialist_team_is_droppers_then_collectors_of_the_same_run_at_half_the_budge
     // run 1 with S* = 2; robots 2, 3 the best collector of the same generation and run.
     let team = Team::load(
         &archive,
-        Strategy::Specialist,
-        4,
-        4,
-        1,
+        TeamKey {
+            team_size: 4,
+            strategy: Strategy::Specialist,
+            budget: 4,
+            run: 1,
+        },
         BestGenome::Generation,
     )
     .unwrap();
@@ -139,10 +141,12 @@ fn specialist_team_is_droppers_then_collectors_of_the_same_run_at_half_the_budge
     // The generalists of S = 4 at Ẽ = 4: generation 4 of generalist run 1, S* = 4.
     let team = Team::load(
         &archive,
-        Strategy::Generalist,
-        4,
-        4,
-        1,
+        TeamKey {
+            team_size: 4,
+            strategy: Strategy::Generalist,
+            budget: 4,
+            run: 1,
+        },
         BestGenome::Generation,
     )
     .unwrap();
@@ -354,7 +358,19 @@ fn best_so_far_teams_take_the_best_logged_generation_up_to_the_budgets() {
         archive.add_run(run, 2, |_, g| f64::from(10 - g));
     }
     let code = |team: &Team| -> Vec<f64> { team.networks.iter().map(|n| n.genes()[0]).collect() };
-    let at = |strategy, best| Team::load(&archive, strategy, 4, 4, 1, best).unwrap();
+    let at = |strategy, best| {
+        Team::load(
+            &archive,
+            TeamKey {
+                team_size: 4,
+                strategy,
+                budget: 4,
+                run: 1,
+            },
+            best,
+        )
+        .unwrap()
+    };
     let of_generation = at(Strategy::Generalist, BestGenome::Generation);
     assert_eq!(code(&of_generation), [gene_code(&generalist, 4); 4]);
     let so_far = at(Strategy::Generalist, BestGenome::SoFar);
@@ -391,7 +407,17 @@ fn disk_archive_serves_the_best_so_far_genomes_from_its_cache_and_the_log() {
     let post = so_far.post_evaluation().unwrap();
     for &budget in post.budgets() {
         for strategy in Strategy::ALL {
-            let team = Team::load(&archive, strategy, 2, budget, 0, BestGenome::SoFar).unwrap();
+            let team = Team::load(
+                &archive,
+                TeamKey {
+                    team_size: 2,
+                    strategy,
+                    budget,
+                    run: 0,
+                },
+                BestGenome::SoFar,
+            )
+            .unwrap();
             for (member, network) in team.members.iter().zip(&team.networks) {
                 let run_dir = crate::runlog::run_dir(&so_far, member.run);
                 let logged = crate::runlog::read_generations(&run_dir).unwrap();

@@ -11,7 +11,7 @@ use sim_node::episode::{Scenario, Trace, run_episode_traced};
 
 use super::archive::RunArchive;
 use super::error::PostEvaluationError;
-use super::plan::{Trial, trial_plan};
+use super::plan::{TeamKey, Trial, trial_plan};
 use super::recording::{TrialBags, run_trial};
 use super::selection::BestGenome;
 use super::strategy::Strategy;
@@ -51,13 +51,6 @@ impl TrialRecord {
             c_target,
         }
     }
-}
-
-/// Which team a trial runs: (S, strategy, budget, run).
-type TeamKey = (u32, Strategy, u32, u32);
-
-fn team_key(trial: &Trial) -> TeamKey {
-    (trial.team_size, trial.strategy, trial.budget, trial.run)
 }
 
 /// The full task (source → target) with `team_size` robots, simulated in the
@@ -115,16 +108,16 @@ pub fn evaluate_trials(
         .map_or(BestGenome::default(), |post| post.best_genome());
     let mut teams: BTreeMap<TeamKey, Team> = BTreeMap::new();
     for trial in plan {
-        if let Entry::Vacant(slot) = teams.entry(team_key(trial)) {
-            let &(team_size, strategy, budget, run) = slot.key();
-            slot.insert(Team::load(archive, strategy, team_size, budget, run, best)?);
+        if let Entry::Vacant(slot) = teams.entry(trial.team()) {
+            let team = *slot.key();
+            slot.insert(Team::load(archive, team, best)?);
         }
     }
     progress.set_length(plan.len() as u64);
     let records = plan
         .par_iter()
         .map(|trial| {
-            let team = &teams[&team_key(trial)];
+            let team = &teams[&trial.team()];
             let scenario = full_task_scenario(experiment, trial.team_size);
             let c_target = run_trial(experiment, &scenario, team, trial, bags)?;
             progress.inc(1);

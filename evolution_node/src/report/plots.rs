@@ -11,7 +11,7 @@ use crate::figures::{
     trajectories,
 };
 use crate::postevaluation::{
-    RunArchive, Strategy, Team, Trial, full_task_scenario, trace_trial, trial_seed,
+    RunArchive, Strategy, Team, TeamKey, Trial, full_task_scenario, trace_trial, trial_seed,
 };
 
 /// Team size of the trajectory figure (the paper's appendix A), when post-evaluated.
@@ -97,10 +97,12 @@ pub fn draw_trajectories(
         };
         let team = Team::load(
             archive,
-            strategy,
-            team_size,
-            budget,
-            run,
+            TeamKey {
+                team_size,
+                strategy,
+                budget,
+                run,
+            },
             post.best_genome(),
         )?;
         let (c_target, trace) = trace_trial(experiment, &team, &trial)?;
