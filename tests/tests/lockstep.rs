@@ -24,9 +24,15 @@ fn network(path: &Path) -> Network {
     Network::new(&GenomeFile::load(path).unwrap().genome)
 }
 
-/// Runs sim_node and one controller_node per genome on `domain`; the sim's
-/// stdout, and its trace and bag bytes.
-fn dds_trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str) -> (String, Vec<u8>, Vec<u8>) {
+/// Runs sim_node (with `extra` flags) and one controller_node per genome on
+/// `domain`; the sim's stdout, and its trace and bag bytes.
+fn dds_trial_with(
+    dir: &Path,
+    genomes: &[&Path],
+    domain: u16,
+    tag: &str,
+    extra: &[&str],
+) -> (String, Vec<u8>, Vec<u8>) {
     let trace = dir.join(format!("{tag}.csv"));
     let bag = dir.join(format!("{tag}.mcap"));
     let controllers: Vec<Node> = genomes
@@ -48,21 +54,28 @@ fn dds_trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str) -> (String, 
         })
         .collect();
     // Flags and ROS parameters mixed, as a launch file would pass them.
+    let mut args = vec![
+        "--trace",
+        trace.to_str().unwrap(),
+        "--bag",
+        bag.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
     let sim = Node::start(
         &binary("sim_node"),
         &[
-            "--trace",
-            trace.to_str().unwrap(),
-            "--bag",
-            bag.to_str().unwrap(),
-            "--ros-args",
-            "-p",
-            &format!("robots:={}", genomes.len()),
-            "-p",
-            &format!("ticks:={TICKS}"),
-            "-p",
-            &format!("seed:={SEED}"),
-        ],
+            args.as_slice(),
+            &[
+                "--ros-args",
+                "-p",
+                &format!("robots:={}", genomes.len()),
+                "-p",
+                &format!("ticks:={TICKS}"),
+                "-p",
+                &format!("seed:={SEED}"),
+            ],
+        ]
+        .concat(),
         domain,
     );
     let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
@@ -76,6 +89,22 @@ fn dds_trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str) -> (String, 
         std::fs::read(trace).unwrap(),
         std::fs::read(bag).unwrap(),
     )
+}
+
+/// [`dds_trial_with`] at the paper's setting.
+fn dds_trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str) -> (String, Vec<u8>, Vec<u8>) {
+    dds_trial_with(dir, genomes, domain, tag, &[])
+}
+
+/// The messages of a bag as (topic, log time, CDR).
+fn stream(bag: &BagReader) -> Vec<(String, u64, Vec<u8>)> {
+    bag.messages()
+        .unwrap()
+        .map(|m| {
+            let m = m.unwrap();
+            (m.topic().to_owned(), m.log_time(), m.cdr().to_vec())
+        })
+        .collect()
 }
 
 #[test]
@@ -135,15 +164,6 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     assert_eq!(recorded, result);
     let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
     assert_eq!(in_process.topics().unwrap(), reader.topics().unwrap());
-    let stream = |bag: &BagReader| -> Vec<(String, u64, Vec<u8>)> {
-        bag.messages()
-            .unwrap()
-            .map(|m| {
-                let m = m.unwrap();
-                (m.topic().to_owned(), m.log_time(), m.cdr().to_vec())
-            })
-            .collect()
-    };
     let (ours, dds) = (stream(&in_process), stream(&reader));
     assert_eq!(ours.len(), dds.len());
     for (k, (a, b)) in ours.iter().zip(&dds).enumerate() {
@@ -160,6 +180,75 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     // A re-run records the same bytes: log time is simulation time.
     let (_, _, bag_again) = dds_trial(dir.path(), &[&dropper, &collector], 42, "second");
     assert!(bag_again == bag, "a re-run recorded a different bag");
+}
+
+#[test]
+fn lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit() {
+    if !dds_allowed("lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit") {
+        return;
+    }
+    // 8 ticks per second: every tick lasts 0.125 s, in the physics, the stamps, the
+    // trace and the bag's log times alike.
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 3);
+    let setting = SimulationSetting::new(8, TICKS, SimulationSetting::PAPER.physics.substeps);
+    let scenario = Scenario::new(Behaviour::Generalist, 2, &setting);
+    let net = network(&genome);
+    let (result, trace) = run_episode_traced(&scenario, SEED, &[&net, &net]).unwrap();
+    let mut expected = Vec::new();
+    trace.write_csv(0.125, &mut expected).unwrap();
+    // At 10 Hz the same seed and genome give another trajectory: the rate matters.
+    let paper = Scenario::new(
+        Behaviour::Generalist,
+        2,
+        &SimulationSetting {
+            ticks: TICKS,
+            ..SimulationSetting::PAPER
+        },
+    );
+    let (_, paper_trace) = run_episode_traced(&paper, SEED, &[&net, &net]).unwrap();
+    assert_ne!(
+        trace.ticks[TICKS as usize],
+        paper_trace.ticks[TICKS as usize]
+    );
+
+    let (stdout, dds_trace, bag) = dds_trial_with(
+        dir.path(),
+        &[&genome, &genome],
+        45,
+        "rate8",
+        &["--ticks-per-second", "8"],
+    );
+    assert_eq!(stdout.trim(), format!("deliveries: {}", result.deliveries));
+    assert!(
+        dds_trace == expected,
+        "the DDS trajectory at 8 Hz differs from the in-process one"
+    );
+    let reader = BagReader::from_bytes(bag);
+    let status: Vec<(u64, EpisodeStatus)> = reader.read_topic("/episode/status").unwrap();
+    let (last_time, last) = status.last().unwrap();
+    assert_eq!(last.state, EpisodeStatus::STATE_FINISHED);
+    assert_eq!(*last_time, u64::from(TICKS) * 125_000_000);
+    // The bag says the tick length, so it replays as recorded.
+    let tick_seconds: Vec<String> = reader
+        .metadata()
+        .unwrap()
+        .iter()
+        .filter_map(|record| record.entries.get("tick_seconds").cloned())
+        .collect();
+    assert_eq!(tick_seconds, ["0.125"]);
+    let metadata = TrialMetadata::new(&scenario, SEED);
+    // The same trial recorded in process: the same messages at the same log times.
+    let names = TopicNames::new("/", 2);
+    let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
+    record_trial(&scenario, SEED, &[&net, &net], &mut recorder).unwrap();
+    let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
+    let (ours, dds) = (stream(&in_process), stream(&reader));
+    assert_eq!(ours.len(), dds.len());
+    assert!(
+        ours == dds,
+        "the 8 Hz bags differ between in process and DDS"
+    );
 }
 
 #[test]
