@@ -4,7 +4,7 @@
 //! `extract-genome`.
 //!
 //! The log holds one `foraging_msgs/msg/GenerationStats` per generation on
-//! [`GENERATION_TOPIC`]. Its one reading rule: the messages on that topic are
+//! [`topics::GENERATION`]. Its one reading rule: the messages on that topic are
 //! generations 1, 2, 3, … in order, or the log is an error naming the file; messages
 //! on other topics are not generations and are skipped. (The file is replaced
 //! atomically, so it is never torn; an unreadable bag is an error too.)
@@ -13,10 +13,8 @@ use std::path::{Path, PathBuf};
 
 use msgs::bag::{BagError, BagReader};
 use msgs::foraging_msgs::GenerationStats;
+use msgs::topics;
 use thiserror::Error;
-
-/// The topic of the per-generation messages.
-pub const GENERATION_TOPIC: &str = "/evolution/generation";
 
 /// Why an evolution log could not be read. Every variant names the file.
 #[derive(Debug, Error)]
@@ -52,7 +50,7 @@ pub fn read_generations(path: &Path) -> Result<Vec<GenerationStats>, EvolutionLo
     };
     let messages = BagReader::open(path)
         .map_err(bag_error)?
-        .read_topic::<GenerationStats>(GENERATION_TOPIC)
+        .read_topic::<GenerationStats>(topics::GENERATION.name())
         .map_err(bag_error)?;
     messages
         .into_iter()
@@ -98,9 +96,9 @@ mod tests {
         let path = log_of(
             dir.path(),
             &[
-                (GENERATION_TOPIC, 1),
+                (topics::GENERATION.name(), 1),
                 ("/elsewhere", 7),
-                (GENERATION_TOPIC, 2),
+                (topics::GENERATION.name(), 2),
             ],
         );
         let read = read_generations(&path).unwrap();
@@ -117,8 +115,8 @@ mod tests {
             let path = log_of(
                 dir.path(),
                 &[
-                    (GENERATION_TOPIC, generations[0]),
-                    (GENERATION_TOPIC, generations[1]),
+                    (topics::GENERATION.name(), generations[0]),
+                    (topics::GENERATION.name(), generations[1]),
                 ],
             );
             let error = read_generations(&path).unwrap_err();
@@ -133,7 +131,13 @@ mod tests {
     #[test]
     fn a_torn_or_missing_log_is_an_error_naming_it() {
         let dir = tempfile::tempdir().unwrap();
-        let path = log_of(dir.path(), &[(GENERATION_TOPIC, 1), (GENERATION_TOPIC, 2)]);
+        let path = log_of(
+            dir.path(),
+            &[
+                (topics::GENERATION.name(), 1),
+                (topics::GENERATION.name(), 2),
+            ],
+        );
         let bytes = std::fs::read(&path).unwrap();
         std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
         let error = read_generations(&path).unwrap_err();

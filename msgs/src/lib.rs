@@ -17,6 +17,9 @@
 //! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile;
 //! [`type_hash`] computes each type's RIHS01 hash (REP 2011).
 //!
+//! [`topics`] is the registry of the stack's topics (name, message type and
+//! [`qos`]) that nodes, bags and tests derive theirs from.
+//!
 //! [`atomic_file`] is the stack's one atomic file replacement, and [`kill_point`]
 //! the test hook that kills the process in the middle of a write.
 //!
@@ -37,12 +40,14 @@ pub mod builtin_interfaces;
 pub mod foraging_msgs;
 pub mod geometry_msgs;
 pub mod kill_point;
+pub mod qos;
 #[cfg(feature = "ros2")]
 pub mod ros;
 pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
+pub mod topics;
 pub mod type_hash;
 pub mod version;
 pub mod visualization_msgs;

@@ -10,7 +10,8 @@ use controller_node::Behaviour;
 use controller_node::drive::DifferentialDrive;
 use integration_tests::{Node, binary, dds_allowed, genome_file};
 use msgs::geometry_msgs::{Twist, Vector3};
-use msgs::ros::{RosArgs, RosNode, qos};
+use msgs::ros::{RosArgs, RosNode};
+use msgs::topics;
 
 /// Longer than any wait here on a loaded machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
@@ -79,9 +80,7 @@ fn a_teleop_twist_drives_a_simulated_foot_bot() {
         let stop = Arc::clone(&stop);
         std::thread::spawn(move || {
             let mut node = RosNode::on_domain(DOMAIN, "teleop", "/", &RosArgs::default()).unwrap();
-            let publisher = node
-                .publisher::<Twist>("/footbot_0/cmd_vel", &qos::control())
-                .unwrap();
+            let publisher = topics::CMD_VEL.of(0).publisher(&mut node).unwrap();
             while !stop.load(Ordering::Relaxed) {
                 publisher.publish(twist).unwrap();
                 std::thread::sleep(Duration::from_millis(20));

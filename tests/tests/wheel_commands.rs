@@ -16,10 +16,11 @@ use controller_node::Behaviour;
 use integration_tests::{Node, binary, dds_allowed, genome_file};
 use msgs::bag::BagReader;
 use msgs::builtin_interfaces::Time;
-use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
-use msgs::ros::{RosArgs, RosNode, qos, stamp_of_tick};
+use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
+use msgs::ros::{RosArgs, RosNode, stamp_of_tick};
 use msgs::std_msgs::Header;
 use msgs::tf2_msgs::TFMessage;
+use msgs::topics;
 use sim_node::node::COMMAND_CHECKS_METADATA;
 
 /// Long enough for the trial on a loaded 2-core machine; a hang fails.
@@ -76,12 +77,8 @@ fn count(json: &str, key: &str) -> u64 {
 fn bad_controller(stop: Arc<AtomicBool>, sim_pid: u32, memory: Arc<[AtomicU64; 2]>) {
     let mut node = RosNode::on_domain(DOMAIN, "bad_controller", "/footbot_1", &RosArgs::default())
         .expect("a DDS participant");
-    let sensors = node
-        .subscription::<FootBotSensors>("sensors", &qos::control())
-        .unwrap();
-    let commands = node
-        .publisher::<WheelVelocities>("cmd_wheels", &qos::control())
-        .unwrap();
+    let sensors = topics::SENSORS.own().subscription(&mut node).unwrap();
+    let commands = topics::CMD_WHEELS.own().publisher(&mut node).unwrap();
     let own = "footbot_1/base_link";
     let mut polls = 0u64;
     while !stop.load(Ordering::Relaxed) {
@@ -118,9 +115,7 @@ fn bad_controller(stop: Arc<AtomicBool>, sim_pid: u32, memory: Arc<[AtomicU64; 2
 fn flood(stop: Arc<AtomicBool>) -> u64 {
     let mut node = RosNode::on_domain(DOMAIN, "flood", "/footbot_1", &RosArgs::default())
         .expect("a DDS participant");
-    let commands = node
-        .publisher::<WheelVelocities>("cmd_wheels", &qos::control())
-        .unwrap();
+    let commands = topics::CMD_WHEELS.own().publisher(&mut node).unwrap();
     let far = Time {
         sec: 1_000_000,
         nanosec: 0,

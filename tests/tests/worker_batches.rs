@@ -13,7 +13,7 @@ use integration_tests::{Node, binary, dds_allowed};
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults};
 use msgs::ros::ros2_client::{Publisher, Subscription};
 use msgs::ros::{RosArgs, RosNode};
-use sim_node::worker::protocol::{BATCHES_TOPIC, RESULTS_TOPIC, work_qos};
+use msgs::topics;
 use sim_node::worker::{MAX_EPISODES, MAX_TICKS, MAX_WAITING};
 
 /// Long enough for any wait here on a loaded 2-core machine; a hang fails.
@@ -52,8 +52,8 @@ impl Dispatcher {
         let mut node = RosNode::on_domain(domain, "bad_dispatcher", "/", &RosArgs::default())
             .expect("a DDS participant");
         Dispatcher {
-            batches: node.publisher(BATCHES_TOPIC, &work_qos()).unwrap(),
-            results: node.subscription(RESULTS_TOPIC, &work_qos()).unwrap(),
+            batches: topics::BATCHES.publisher(&mut node).unwrap(),
+            results: topics::RESULTS.subscription(&mut node).unwrap(),
             _node: node,
         }
     }

@@ -110,7 +110,7 @@ fn run() -> anyhow::Result<ExitCode> {
         .enable_all()
         .build()
         .context("starting the async runtime")?;
-    let namespace = format!("/footbot_{}", args.robot);
+    let namespace = format!("/{}", msgs::topics::robot_name(args.robot));
     let mut ros_node = RosNode::new(node::NODE_NAME, &namespace, &ros)?;
     runtime.spawn(ros_node.spinner()?);
     ros_node.log(LogLevel::Info, &format!("running {source:?}"));

@@ -1,11 +1,12 @@
 //! Readings in, wheel velocities (and/or a Twist) out.
 
 use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
-use msgs::geometry_msgs::Twist;
+use msgs::qos::Qos;
 use msgs::ros::ros2_client::{Publisher, Subscription};
-use msgs::ros::{LogLevel, RosError, RosNode, error_chain, qos};
+use msgs::ros::{LogLevel, RosError, RosNode, error_chain};
 use msgs::sensor_msgs::LaserScan;
 use msgs::std_msgs::Header;
+use msgs::topics;
 
 use crate::drive::DifferentialDrive;
 use crate::lidar::LidarFolding;
@@ -81,19 +82,20 @@ pub async fn run(
     network: &Network,
     options: &ControlOptions,
 ) -> Result<(), RosError> {
-    let control = qos::control();
-    let sensors = node.subscription::<FootBotSensors>("sensors", &control)?;
+    let sensors = topics::SENSORS.own().subscription(node)?;
     let wheels = match options.wheels {
-        true => Some(node.publisher::<WheelVelocities>("cmd_wheels", &control)?),
+        true => Some(topics::CMD_WHEELS.own().publisher(node)?),
         false => None,
     };
     let twist = match options.twist {
-        true => Some(node.publisher::<Twist>("cmd_vel", &control)?),
+        true => Some(topics::CMD_VEL.own().publisher(node)?),
         false => None,
     };
     let scans = match options.lidar_from_scan {
         Some(folding) => Some((
-            node.subscription::<LaserScan>("scan", &qos::sensor_data())?,
+            topics::SCAN
+                .own()
+                .subscription_with(node, Qos::SENSOR_DATA)?,
             folding,
         )),
         None => None,

@@ -81,10 +81,10 @@ pub fn best_genome_of_generation(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::evolution_log::GENERATION_TOPIC;
     use crate::network::GENOME_LENGTH;
     use msgs::bag::{BagOptions, BagWriter};
     use msgs::foraging_msgs::GenerationStats;
+    use msgs::topics;
 
     fn log_with_generations(dir: &Path) -> PathBuf {
         let path = dir.join("log.mcap");
@@ -95,7 +95,7 @@ mod tests {
                 best_genome: vec![f64::from(generation); GENOME_LENGTH],
                 ..GenerationStats::default()
             };
-            bag.write(GENERATION_TOPIC, u64::from(generation), &stats)
+            bag.write(topics::GENERATION.name(), u64::from(generation), &stats)
                 .unwrap();
         }
         bag.finish().unwrap();

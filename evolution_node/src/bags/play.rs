@@ -5,8 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use msgs::bag::{Durability, Reliability, TopicQos};
-use msgs::ros::ros2_client::qos::{Durability as DdsDurability, History};
+use msgs::bag::TopicQos;
+use msgs::qos::Qos;
+use msgs::ros::qos::profile;
 use msgs::ros::ros2_client::{Publisher, QosProfile};
 use msgs::ros::{RosNode, shutdown_signal};
 use tokio::time::Instant;
@@ -67,21 +68,17 @@ macro_rules! publishers {
 
 for_each_recorded_type!(publishers);
 
-/// The DDS profile of a recorded QoS.
-pub(super) fn dds_qos(qos: TopicQos) -> QosProfile {
-    let mut profile = QosProfile::publisher_default();
-    profile = match qos.reliability {
-        Reliability::Reliable => profile.reliability_reliable(
-            msgs::ros::ros2_client::qos::WhenFull::Wait(Duration::from_secs(1)),
-        ),
-        Reliability::BestEffort => profile.reliability_best_effort(),
-    };
-    let durability = match qos.durability {
-        Durability::Volatile => DdsDurability::Volatile,
-        Durability::TransientLocal => DdsDurability::TransientLocal,
-    };
-    profile.durability(durability).history(History::KeepLast {
-        depth: qos.depth.max(1) as usize,
+/// How long a played reliable publisher waits for room in its send window.
+const PLAY_MAX_BLOCKING: Duration = Duration::from_secs(1);
+
+/// The DDS profile a recorded QoS is played with.
+fn played_qos(recorded: TopicQos) -> QosProfile {
+    profile(Qos {
+        policies: TopicQos {
+            depth: recorded.depth.max(1),
+            ..recorded
+        },
+        max_blocking: PLAY_MAX_BLOCKING,
     })
 }
 
@@ -132,7 +129,7 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
                 .unwrap_or(TopicQos::RELIABLE);
             publishers.insert(
                 topic.clone(),
-                AnyPublisher::new(&mut node, topic, message, &dds_qos(qos))?,
+                AnyPublisher::new(&mut node, topic, message, &played_qos(qos))?,
             );
         }
     }

@@ -7,14 +7,16 @@ use std::time::Duration;
 use msgs::bag::{BagOptions, BagWriter, TopicQos};
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::EpisodeStatus;
+use msgs::qos::Qos;
+use msgs::ros::qos::profile;
 use msgs::ros::ros2_client::Subscription;
 use msgs::ros::{RosNode, shutdown_signal};
+use msgs::topics::{self, TopicInfo};
 use sim_node::trial::TopicNames;
 use tokio::time::Instant;
 
-use super::decode::AnyMessage;
+use super::decode::{AnyMessage, KNOWN_TYPES};
 use super::error::BagToolError;
-use super::play::dds_qos;
 
 /// What to record.
 #[derive(Debug, Clone)]
@@ -33,37 +35,15 @@ pub struct RecordOptions {
     pub domain: Option<u16>,
 }
 
-/// The type and QoS of a topic, known from its name (the stack's topics).
-fn topic_kind(topic: &str) -> Option<(&'static str, TopicQos)> {
-    use msgs::RosMessage;
-    let telemetry = TopicQos {
-        depth: 1,
-        ..TopicQos::RELIABLE
-    };
-    let control = TopicQos {
-        depth: 16,
-        ..TopicQos::RELIABLE
-    };
-    let last = topic.rsplit('/').next().unwrap_or("");
-    Some(match last {
-        "clock" => (msgs::rosgraph_msgs::Clock::TYPE_NAME, telemetry),
-        "sensors" => (msgs::foraging_msgs::FootBotSensors::TYPE_NAME, control),
-        "cmd_wheels" => (msgs::foraging_msgs::WheelVelocities::TYPE_NAME, control),
-        "scan" => (msgs::sensor_msgs::LaserScan::TYPE_NAME, telemetry),
-        "tf" => (msgs::tf2_msgs::TFMessage::TYPE_NAME, telemetry),
-        "objects" => (msgs::geometry_msgs::PoseArray::TYPE_NAME, telemetry),
-        "markers" => (
-            msgs::visualization_msgs::MarkerArray::TYPE_NAME,
-            TopicQos::LATCHED,
-        ),
-        "status" => (EpisodeStatus::TYPE_NAME, telemetry),
-        "generation" => (
-            msgs::foraging_msgs::GenerationStats::TYPE_NAME,
-            TopicQos::RELIABLE,
-        ),
-        _ => return None,
-    })
+/// The type and QoS of one of the stack's topics that this tool can record,
+/// known from its name.
+fn recordable(topic: &str) -> Option<TopicInfo> {
+    topics::find(topic).filter(|info| KNOWN_TYPES.contains(&info.type_name))
 }
+
+/// How many samples of a topic `bag record` keeps unread: more than a
+/// publisher's history, so a busy moment loses nothing.
+const RECORDER_DEPTH: u32 = 1000;
 
 macro_rules! subscriptions {
     ($($variant:ident($ty:ty)),* $(,)?) => {
@@ -72,10 +52,12 @@ macro_rules! subscriptions {
         }
 
         impl AnySubscription {
-            fn new(node: &mut RosNode, topic: &str, type_name: &str, qos: TopicQos) -> Result<AnySubscription, BagToolError> {
+            fn new(node: &mut RosNode, topic: &str, type_name: &str, qos: Qos) -> Result<AnySubscription, BagToolError> {
                 use msgs::RosMessage;
-                let mut profile = dds_qos(qos);
-                profile = profile.history(msgs::ros::ros2_client::qos::History::KeepLast { depth: 1000 });
+                let profile = profile(Qos {
+                    policies: TopicQos { depth: RECORDER_DEPTH, ..qos.policies },
+                    ..qos
+                });
                 $(
                     if type_name == <$ty>::TYPE_NAME {
                         return Ok(AnySubscription::$variant(node.subscription::<$ty>(topic, &profile)?));
@@ -150,15 +132,21 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     let mut bag = BagWriter::create(&options.output, BagOptions::default()).map_err(write_error)?;
     let mut subscriptions = Vec::with_capacity(topics.len());
     for topic in &topics {
-        let (type_name, qos) = topic_kind(topic).ok_or_else(|| {
+        let info = recordable(topic).ok_or_else(|| {
+            let names: Vec<String> = topics::all()
+                .into_iter()
+                .filter(|info| KNOWN_TYPES.contains(&info.type_name))
+                .map(|info| info.name)
+                .collect();
             BagToolError::Usage(format!(
-                "{topic}: not one of the stack's topics (clock, tf, objects, arena/markers, episode/status, footbot_<i>/sensors|scan|cmd_wheels, evolution/generation)"
+                "{topic}: not one of the stack's recorded topics ({}; a robot's as footbot_<i>/…)",
+                names.join(", ")
             ))
         })?;
-        declare(&mut bag, topic, type_name, qos).map_err(write_error)?;
+        declare(&mut bag, topic, info.type_name, info.qos.policies).map_err(write_error)?;
         subscriptions.push((
             topic.clone(),
-            AnySubscription::new(&mut node, topic, type_name, qos)?,
+            AnySubscription::new(&mut node, topic, info.type_name, info.qos)?,
         ));
     }
     let result = runtime.block_on(async {

@@ -15,7 +15,7 @@ pub enum DistributedError {
     /// No worker was heard of (or none was left) for the discovery timeout.
     #[error(
         "no sim_node worker heard on {topic} for {waited:?}: start workers (`sim_node --worker`) on the same ROS_DOMAIN_ID",
-        topic = sim_node::worker::protocol::WORKERS_TOPIC
+        topic = msgs::topics::WORKERS.name()
     )]
     NoWorkers {
         /// How long the evaluator waited.

@@ -5,13 +5,11 @@ use std::sync::{Arc, mpsc};
 use std::thread::{self, JoinHandle};
 use std::time::{Duration, Instant};
 
-use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
+use msgs::foraging_msgs::EpisodeTask;
 use msgs::ros::ros2_client::ReadError;
 use msgs::ros::{LogLevel, RosArgs, RosError, RosNode};
+use msgs::topics;
 use sim_node::episode::EvolutionSetting;
-use sim_node::worker::protocol::{
-    BATCHES_TOPIC, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
-};
 use tokio::sync::mpsc as async_mpsc;
 
 use super::dispatcher::{DispatchConfig, Dispatcher, JobId, ResultsRejection};
@@ -218,9 +216,9 @@ fn dispatch_thread(
     let endpoints = (|| {
         runtime.spawn(node.spinner()?);
         Ok::<_, msgs::ros::RosError>((
-            node.publisher::<EvaluationBatch>(BATCHES_TOPIC, &work_qos())?,
-            node.subscription::<WorkerStatus>(WORKERS_TOPIC, &heartbeat_qos())?,
-            node.subscription::<EvaluationResults>(RESULTS_TOPIC, &work_qos())?,
+            topics::BATCHES.publisher(&mut node)?,
+            topics::WORKERS.subscription(&mut node)?,
+            topics::RESULTS.subscription(&mut node)?,
         ))
     })();
     let (batches, statuses, results) = match endpoints {

@@ -7,10 +7,11 @@ use std::path::Path;
 use controller_node::evolution_log;
 use controller_node::{Behaviour, Genome, GenomeFile};
 use msgs::atomic_file::write_atomically;
-use msgs::bag::{BagOptions, BagWriter, TopicQos};
+use msgs::bag::{BagOptions, BagWriter};
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::GenerationStats as GenerationMessage;
 use msgs::std_msgs::Header;
+use msgs::topics::GENERATION;
 
 use super::error::RunLogError;
 use super::layout::{LOG_FILE, STATS_FILE};
@@ -18,7 +19,6 @@ use super::record::GenerationRecord;
 use super::stats_csv::stats_csv;
 use crate::ea::{GenerationStats, RunIdentity};
 
-pub use controller_node::evolution_log::GENERATION_TOPIC;
 /// The MCAP metadata record holding the resolved experiment, under key `config`.
 pub const EXPERIMENT_METADATA: &str = "experiment";
 /// The MCAP metadata record naming the run: keys `behaviour`, `team_size`, `run`.
@@ -60,7 +60,7 @@ fn log_bytes(
     generations: &[GenerationStats],
 ) -> Result<Vec<u8>, msgs::bag::BagError> {
     let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default())?;
-    bag.declare_topic::<GenerationMessage>(GENERATION_TOPIC, TopicQos::RELIABLE)?;
+    bag.declare(GENERATION.name(), &GENERATION)?;
     bag.add_metadata(
         EXPERIMENT_METADATA,
         BTreeMap::from([("config".to_owned(), config.to_owned())]),
@@ -75,7 +75,7 @@ fn log_bytes(
     )?;
     for stats in generations {
         bag.write(
-            GENERATION_TOPIC,
+            GENERATION.name(),
             u64::from(stats.generation) * NANOS_PER_GENERATION,
             &generation_message(identity, stats),
         )?;
@@ -234,7 +234,7 @@ mod tests {
         let bag = msgs::bag::BagReader::open(dir.path().join(LOG_FILE)).unwrap();
         let topics = bag.topics().unwrap();
         assert_eq!(topics.len(), 1);
-        assert_eq!(topics[0].topic, GENERATION_TOPIC);
+        assert_eq!(topics[0].topic, GENERATION.name());
         assert_eq!(topics[0].type_name, "foraging_msgs/msg/GenerationStats");
         assert_eq!(
             (
@@ -250,7 +250,7 @@ mod tests {
         assert_eq!(metadata[1].entries["config"], "name = \"x\"\n");
         assert_eq!(metadata[2].entries["behaviour"], "dropper");
         let times: Vec<u64> = bag
-            .read_topic::<GenerationMessage>(GENERATION_TOPIC)
+            .read_topic::<GenerationMessage>(GENERATION.name())
             .unwrap()
             .into_iter()
             .map(|(t, m)| {

@@ -5,7 +5,7 @@
 //! | file | what |
 //! |---|---|
 //! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) under a comment line naming the software that started the run ([`config_file_text`]) |
-//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`GENERATION_TOPIC`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`]; the software that wrote it as metadata `software` (as every bag) |
+//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`msgs::topics::GENERATION`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`]; the software that wrote it as metadata `software` (as every bag) |
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
 //! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
@@ -30,8 +30,8 @@ pub use layout::{
     CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, STATS_FILE, run_dir, run_dir_name,
 };
 pub use log::{
-    EXPERIMENT_METADATA, GENERATION_TOPIC, RUN_METADATA, best_genome, best_of_run,
-    generation_message, read_generations, write_log,
+    EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
+    read_generations, write_log,
 };
 pub use record::GenerationRecord;
 pub use stats_csv::stats_csv;

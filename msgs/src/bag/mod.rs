@@ -19,8 +19,8 @@ mod reader;
 mod scan;
 mod writer;
 
+pub use crate::qos::{Durability, Reliability, TopicQos};
 pub use error::BagError;
-pub use qos::{Durability, Reliability, TopicQos};
 pub use reader::{BagMessage, BagMetadata, BagReader, BagStatistics, TopicInfo};
 pub use scan::BagScan;
 pub use writer::{BagCompression, BagOptions, BagWriter};

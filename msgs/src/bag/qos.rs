@@ -1,59 +1,12 @@
-//! The QoS of a recorded topic, and its `offered_qos_profiles` YAML.
+//! A recorded topic's QoS as its `offered_qos_profiles` YAML.
 
-/// Delivery guarantee of a topic.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Reliability {
-    /// Every sample is delivered (retransmitted if needed).
-    Reliable,
-    /// Samples may be lost.
-    BestEffort,
-}
-
-/// Whether late subscribers get samples published before they joined.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Durability {
-    /// Only samples published after the subscription.
-    Volatile,
-    /// The last `depth` samples too ("latched"), e.g. `/arena/markers`.
-    TransientLocal,
-}
-
-/// The QoS a topic's publisher offers, as recorded in a bag.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct TopicQos {
-    /// Reliability.
-    pub reliability: Reliability,
-    /// Durability.
-    pub durability: Durability,
-    /// History depth (keep last).
-    pub depth: u32,
-}
-
-impl Default for TopicQos {
-    fn default() -> Self {
-        Self::RELIABLE
-    }
-}
+use crate::qos::{Durability, Reliability, TopicQos};
 
 /// rosbag2's spelling of an infinite duration (`RMW_DURATION_INFINITE`,
 /// i64::MAX nanoseconds, split into seconds and nanoseconds).
 const INFINITE_DURATION: &str = "\n    sec: 9223372036\n    nsec: 854775807";
 
 impl TopicQos {
-    /// Reliable, volatile, keep last 10: rclcpp's default for publishers.
-    pub const RELIABLE: Self = Self {
-        reliability: Reliability::Reliable,
-        durability: Durability::Volatile,
-        depth: 10,
-    };
-    /// Reliable, transient local, keep last 1: a latched topic such as
-    /// `/arena/markers`.
-    pub const LATCHED: Self = Self {
-        reliability: Reliability::Reliable,
-        durability: Durability::TransientLocal,
-        depth: 1,
-    };
-
     /// The `offered_qos_profiles` value: a YAML list with one profile, its
     /// policies as rmw's enum numbers, the form rosbag2 Humble writes.
     ///

@@ -11,6 +11,7 @@ use super::{
     BagError, MESSAGE_ENCODING, PROFILE, QOS_METADATA_KEY, SCHEMA_ENCODING, SOFTWARE_METADATA,
     TYPE_HASH_METADATA_KEY, TopicQos, software_metadata,
 };
+use crate::topics::Topic;
 use crate::{RosMessage, encode_cdr_into};
 
 /// Chunk compression of a bag.
@@ -141,6 +142,16 @@ impl<W: Write + Seek> BagWriter<W> {
         }
         self.add_channel::<T>(topic, qos)?;
         Ok(())
+    }
+
+    /// Registers `name` (the full name `topic` resolves to) as the registered
+    /// `topic`: its message type and the QoS it is offered with live (see
+    /// [`BagWriter::declare_topic`]).
+    ///
+    /// # Errors
+    /// As [`BagWriter::declare_topic`].
+    pub fn declare<T: RosMessage>(&mut self, name: &str, topic: &Topic<T>) -> Result<(), BagError> {
+        self.declare_topic::<T>(name, topic.qos().policies)
     }
 
     /// Writes a metadata record (e.g. an experiment's configuration).

@@ -7,7 +7,8 @@
 //!   would put a second type on `/clock`);
 //! * [`shutdown_signal`]: SIGINT / SIGTERM, so a node drops its participant
 //!   and peers see it leave;
-//! * [`qos`]: the QoS profiles the topics of the stack use.
+//! * [`qos`]: the DDS profile of a [`crate::qos::Qos`], and the typed
+//!   publishers and subscriptions of the registry's [`crate::topics`].
 //!
 //! A node's `main` is, in outline:
 //!

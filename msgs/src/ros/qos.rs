@@ -1,39 +1,95 @@
-//! QoS profiles of the stack's topics.
+//! The DDS profile of a [`Qos`], and a registered topic's endpoints.
 
-use std::time::Duration;
+use ros2_client::qos::{Durability as DdsDurability, History, WhenFull};
+use ros2_client::{Publisher, QosProfile, Subscription};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
 
-use ros2_client::QosProfile;
-use ros2_client::qos::{Durability, History, WhenFull};
+use super::{RosError, RosNode};
+use crate::RosMessage;
+use crate::qos::{Durability, Qos, Reliability};
+use crate::topics::Topic;
 
-/// Sensors and commands: reliable, volatile, the last few samples. Lockstep
-/// needs every sample, and a reader keeps only the latest ones because a stale
-/// sample is of no use to a controller.
-pub fn control() -> QosProfile {
-    QosProfile::publisher_default()
-        .reliability_reliable(WhenFull::Wait(Duration::from_secs(1)))
-        .history(History::KeepLast { depth: 16 })
+/// The ros2-client profile of `qos`.
+pub fn profile(qos: Qos) -> QosProfile {
+    let policies = qos.policies;
+    let profile = match policies.reliability {
+        Reliability::Reliable => {
+            QosProfile::publisher_default().reliability_reliable(WhenFull::Wait(qos.max_blocking))
+        }
+        Reliability::BestEffort => QosProfile::publisher_default().reliability_best_effort(),
+    };
+    profile
+        .durability(match policies.durability {
+            Durability::Volatile => DdsDurability::Volatile,
+            Durability::TransientLocal => DdsDurability::TransientLocal,
+        })
+        .history(History::KeepLast {
+            depth: policies.depth as usize,
+        })
 }
 
-/// Telemetry (`/clock`, `/tf`, scans, objects, status): reliable, volatile,
-/// keep the last sample: what `ros2 topic echo` and RViz expect by default.
-pub fn telemetry() -> QosProfile {
-    QosProfile::publisher_default().history(History::KeepLast { depth: 1 })
+impl<T: RosMessage + Serialize> Topic<T> {
+    /// A publisher on the topic, with its QoS.
+    pub fn publisher(&self, node: &mut RosNode) -> Result<Publisher<T>, RosError> {
+        node.publisher::<T>(self.name(), &profile(self.qos()))
+    }
 }
 
-/// Latched topics (`/arena/markers`): transient local, so late joiners (RViz
-/// started after the simulator) still get them.
-pub fn latched() -> QosProfile {
-    QosProfile::publisher_default()
-        .durability(Durability::TransientLocal)
-        .history(History::KeepLast { depth: 1 })
+impl<T: RosMessage + DeserializeOwned + 'static> Topic<T> {
+    /// A subscription to the topic, with its QoS.
+    pub fn subscription(&self, node: &mut RosNode) -> Result<Subscription<T>, RosError> {
+        self.subscription_with(node, self.qos())
+    }
+
+    /// A subscription to the topic with another QoS (a reader of real sensors'
+    /// best-effort samples, a recorder keeping more samples).
+    pub fn subscription_with(
+        &self,
+        node: &mut RosNode,
+        qos: Qos,
+    ) -> Result<Subscription<T>, RosError> {
+        node.subscription::<T>(self.name(), &profile(qos))
+    }
 }
 
-/// Readings from real sensors (a robot driver's `scan`): best effort, keep the
-/// last sample. A best-effort reader matches both best-effort writers (what
-/// laser drivers use, rclcpp's `SensorDataQoS`) and reliable ones (the
-/// simulator's telemetry).
-pub fn sensor_data() -> QosProfile {
-    QosProfile::publisher_default()
-        .reliability_best_effort()
-        .history(History::KeepLast { depth: 1 })
+#[cfg(test)]
+mod tests {
+    use std::time::Duration;
+
+    use super::*;
+
+    #[test]
+    fn profiles_are_the_stacks() {
+        // The profiles the nodes were built with before the registry.
+        assert_eq!(
+            profile(Qos::CONTROL),
+            QosProfile::publisher_default()
+                .reliability_reliable(WhenFull::Wait(Duration::from_secs(1)))
+                .history(History::KeepLast { depth: 16 })
+        );
+        assert_eq!(
+            profile(Qos::TELEMETRY),
+            QosProfile::publisher_default().history(History::KeepLast { depth: 1 })
+        );
+        assert_eq!(
+            profile(Qos::LATCHED),
+            QosProfile::publisher_default()
+                .durability(DdsDurability::TransientLocal)
+                .history(History::KeepLast { depth: 1 })
+        );
+        assert_eq!(
+            profile(Qos::SENSOR_DATA),
+            QosProfile::publisher_default()
+                .reliability_best_effort()
+                .history(History::KeepLast { depth: 1 })
+        );
+        assert_eq!(
+            profile(Qos::WORK),
+            QosProfile::publisher_default()
+                .reliability_reliable(WhenFull::Wait(Duration::from_secs(1)))
+                .durability(DdsDurability::TransientLocal)
+                .history(History::KeepLast { depth: 64 })
+        );
+    }
 }

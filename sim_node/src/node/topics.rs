@@ -4,16 +4,16 @@ use msgs::RosMessage;
 use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
 use msgs::geometry_msgs::{PoseArray, Twist};
 use msgs::ros::ros2_client::{Publisher, Subscription};
-use msgs::ros::{RosError, RosNode, qos};
+use msgs::ros::{RosError, RosNode};
 use msgs::rosgraph_msgs::Clock;
 use msgs::sensor_msgs::LaserScan;
 use msgs::tf2_msgs::TFMessage;
+use msgs::topics::{self, Topic};
 use msgs::visualization_msgs::MarkerArray;
 use serde::Serialize;
 
 use super::error::SimNodeError;
-use super::robot_name;
-use crate::trial::{TopicNames, TrialMessage, topic_name};
+use crate::trial::{TopicNames, TrialMessage};
 
 /// A publisher and the topic's resolved name (the name it is recorded under).
 pub struct Outlet<T: Serialize> {
@@ -22,14 +22,10 @@ pub struct Outlet<T: Serialize> {
 }
 
 impl<T: RosMessage + Serialize + Clone + std::fmt::Debug> Outlet<T> {
-    fn new(
-        node: &mut RosNode,
-        name: &str,
-        qos: &msgs::ros::ros2_client::QosProfile,
-    ) -> Result<Self, RosError> {
+    fn new(node: &mut RosNode, topic: &Topic<T>) -> Result<Self, RosError> {
         Ok(Outlet {
-            publisher: node.publisher::<T>(name, qos)?,
-            name: resolve(node, name),
+            publisher: topic.publisher(node)?,
+            name: topic.resolve(node.node().namespace()),
         })
     }
 
@@ -96,31 +92,25 @@ impl SimTopics {
         robots: usize,
         velocity_commands: bool,
     ) -> Result<SimTopics, SimNodeError> {
-        let control = qos::control();
-        let telemetry = qos::telemetry();
-        let markers = Outlet::new(node, "arena/markers", &qos::latched())?;
+        let markers = Outlet::new(node, &topics::MARKERS)?;
         let mut robot_topics = Vec::with_capacity(robots);
         for i in 0..robots {
-            let robot = robot_name(i);
-            let commands_topic = format!("{robot}/cmd_wheels");
             robot_topics.push(RobotTopics {
-                sensors: Outlet::new(node, &format!("{robot}/sensors"), &control)?,
-                scan: Outlet::new(node, &format!("{robot}/scan"), &telemetry)?,
-                commands: node.subscription::<WheelVelocities>(&commands_topic, &control)?,
+                sensors: Outlet::new(node, &topics::SENSORS.of(i))?,
+                scan: Outlet::new(node, &topics::SCAN.of(i))?,
+                commands: topics::CMD_WHEELS.of(i).subscription(node)?,
                 velocity: match velocity_commands {
-                    true => {
-                        Some(node.subscription::<Twist>(&format!("{robot}/cmd_vel"), &control)?)
-                    }
+                    true => Some(topics::CMD_VEL.of(i).subscription(node)?),
                     false => None,
                 },
             });
         }
         Ok(SimTopics {
-            clock: Outlet::new(node, "clock", &telemetry)?,
-            tf: Outlet::new(node, "tf", &telemetry)?,
-            objects: Outlet::new(node, "objects", &telemetry)?,
+            clock: Outlet::new(node, &topics::CLOCK)?,
+            tf: Outlet::new(node, &topics::TF)?,
+            objects: Outlet::new(node, &topics::OBJECTS)?,
             markers,
-            status: Outlet::new(node, "episode/status", &telemetry)?,
+            status: Outlet::new(node, &topics::EPISODE_STATUS)?,
             robots: robot_topics,
         })
     }
@@ -158,9 +148,4 @@ impl SimTopics {
             .filter(|&i| !self.robots[i].is_connected(node))
             .collect()
     }
-}
-
-/// `name` relative to the node's namespace, as a full topic name.
-fn resolve(node: &RosNode, name: &str) -> String {
-    topic_name(node.node().namespace(), name)
 }

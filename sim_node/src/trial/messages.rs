@@ -20,14 +20,11 @@ use crate::sensors::{LIDAR_RAYS, SensorReadings};
 /// The fixed frame of the arena: origin at its corner (0, 0), z up.
 pub const ARENA_FRAME: &str = "arena";
 
-/// Name of robot `i` (its namespace without the slash): `footbot_<i>`.
-pub fn robot_name(robot: usize) -> String {
-    format!("footbot_{robot}")
-}
+pub use msgs::topics::robot_name;
 
 /// Frame of robot `i`'s body: `footbot_<i>/base_link`.
 pub fn base_link(robot: usize) -> String {
-    format!("footbot_{robot}/base_link")
+    format!("{}/base_link", robot_name(robot))
 }
 
 /// `/clock` at `stamp`.

@@ -22,6 +22,6 @@ pub mod stream;
 
 pub use message::{TrialMessage, TrialSink};
 pub use metadata::{MetadataError, TRIAL_METADATA, TrialMetadata, software_version};
-pub use names::{RobotTopicNames, TopicNames, topic_name};
+pub use names::{RobotTopicNames, TopicNames};
 pub use record::{TrialError, record_trial};
 pub use recorder::{FLUSH_EVERY_TICKS, TRIAL_BAG_OPTIONS, TrialRecorder};

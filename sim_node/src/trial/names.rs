@@ -1,13 +1,6 @@
 //! The topics of a trial, resolved in a namespace.
 
-/// `name` (relative) in `namespace`, as a full topic name: `/clock` in the root
-/// namespace, `/lab/clock` in `/lab`.
-pub fn topic_name(namespace: &str, name: &str) -> String {
-    match namespace {
-        "/" | "" => format!("/{name}"),
-        ns => format!("{ns}/{name}"),
-    }
-}
+use msgs::topics;
 
 /// One robot's topics.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -40,21 +33,17 @@ pub struct TopicNames {
 impl TopicNames {
     /// The topics of `robots` foot-bots in `namespace`.
     pub fn new(namespace: &str, robots: usize) -> TopicNames {
-        let name = |n: &str| topic_name(namespace, n);
         TopicNames {
-            clock: name("clock"),
-            tf: name("tf"),
-            objects: name("objects"),
-            markers: name("arena/markers"),
-            status: name("episode/status"),
+            clock: topics::CLOCK.resolve(namespace),
+            tf: topics::TF.resolve(namespace),
+            objects: topics::OBJECTS.resolve(namespace),
+            markers: topics::MARKERS.resolve(namespace),
+            status: topics::EPISODE_STATUS.resolve(namespace),
             robots: (0..robots)
-                .map(|i| {
-                    let robot = crate::node::robot_name(i);
-                    RobotTopicNames {
-                        sensors: name(&format!("{robot}/sensors")),
-                        scan: name(&format!("{robot}/scan")),
-                        commands: name(&format!("{robot}/cmd_wheels")),
-                    }
+                .map(|i| RobotTopicNames {
+                    sensors: topics::SENSORS.of(i).resolve(namespace),
+                    scan: topics::SCAN.of(i).resolve(namespace),
+                    commands: topics::CMD_WHEELS.of(i).resolve(namespace),
                 })
                 .collect(),
         }

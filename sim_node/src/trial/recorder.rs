@@ -5,15 +5,9 @@ use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
 use msgs::RosMessage;
-use msgs::bag::{
-    BagCompression, BagError, BagOptions, BagWriter, Durability, Reliability, TopicQos,
-};
-use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
-use msgs::geometry_msgs::PoseArray;
-use msgs::rosgraph_msgs::Clock;
-use msgs::sensor_msgs::LaserScan;
-use msgs::tf2_msgs::TFMessage;
-use msgs::visualization_msgs::MarkerArray;
+use msgs::bag::{BagCompression, BagError, BagOptions, BagWriter};
+use msgs::foraging_msgs::EpisodeStatus;
+use msgs::topics;
 
 use super::message::{TrialMessage, TrialSink};
 use super::metadata::TrialMetadata;
@@ -33,21 +27,8 @@ pub const TRIAL_BAG_OPTIONS: BagOptions = BagOptions {
     chunk_size: 1024 * 1024,
 };
 
-/// What `msgs::ros::qos::control` offers: sensors and commands.
-const CONTROL: TopicQos = TopicQos {
-    reliability: Reliability::Reliable,
-    durability: Durability::Volatile,
-    depth: 16,
-};
-/// What `msgs::ros::qos::telemetry` offers: clock, tf, objects, scans, status.
-const TELEMETRY: TopicQos = TopicQos {
-    reliability: Reliability::Reliable,
-    durability: Durability::Volatile,
-    depth: 1,
-};
-
 /// Records a trial's messages on their topics, with the QoS the simulator node
-/// offers on each (the arena markers transient local).
+/// offers on each ([`msgs::topics`]; the arena markers transient local).
 pub struct TrialRecorder<W: Write + Seek = BufWriter<File>> {
     bag: BagWriter<W>,
     names: TopicNames,
@@ -98,15 +79,15 @@ impl<W: Write + Seek> TrialRecorder<W> {
         if let Some(metadata) = metadata {
             bag.add_metadata(super::metadata::TRIAL_METADATA, metadata.to_entries())?;
         }
-        bag.declare_topic::<MarkerArray>(&names.markers, TopicQos::LATCHED)?;
-        bag.declare_topic::<Clock>(&names.clock, TELEMETRY)?;
-        bag.declare_topic::<TFMessage>(&names.tf, TELEMETRY)?;
-        bag.declare_topic::<PoseArray>(&names.objects, TELEMETRY)?;
-        bag.declare_topic::<EpisodeStatus>(&names.status, TELEMETRY)?;
-        for robot in &names.robots {
-            bag.declare_topic::<FootBotSensors>(&robot.sensors, CONTROL)?;
-            bag.declare_topic::<LaserScan>(&robot.scan, TELEMETRY)?;
-            bag.declare_topic::<WheelVelocities>(&robot.commands, CONTROL)?;
+        bag.declare(&names.markers, &topics::MARKERS)?;
+        bag.declare(&names.clock, &topics::CLOCK)?;
+        bag.declare(&names.tf, &topics::TF)?;
+        bag.declare(&names.objects, &topics::OBJECTS)?;
+        bag.declare(&names.status, &topics::EPISODE_STATUS)?;
+        for (i, robot) in names.robots.iter().enumerate() {
+            bag.declare(&robot.sensors, &topics::SENSORS.of(i))?;
+            bag.declare(&robot.scan, &topics::SCAN.of(i))?;
+            bag.declare(&robot.commands, &topics::CMD_WHEELS.of(i))?;
         }
         bag.flush()?;
         Ok(TrialRecorder { bag, names })

@@ -1,6 +1,6 @@
 //! Worker mode: `sim_node` as a simulation worker of distributed evolution.
 //!
-//! A worker announces itself on [`WORKERS_TOPIC`](protocol::WORKERS_TOPIC), takes
+//! A worker announces itself on [`WORKERS`](msgs::topics::WORKERS), takes
 //! the batches addressed to it by name, evaluates each batch's episodes on its
 //! threads (the same [`EvolutionSetting::fitness`] the in-process evaluator
 //! calls) and publishes their fitness. The evolution node's side is

@@ -7,13 +7,12 @@ use std::thread;
 use msgs::foraging_msgs::{EvaluationBatch, EvaluationResults, WorkerStatus};
 use msgs::ros::ros2_client::ReadError;
 use msgs::ros::{LogLevel, RosArgs, RosError, RosNode, shutdown_signal};
+use msgs::topics;
 use tokio::sync::mpsc as async_mpsc;
 
 use super::error::WorkerError;
 use super::evaluate::evaluate_batch;
-use super::protocol::{
-    BATCHES_TOPIC, HEARTBEAT_PERIOD, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
-};
+use super::protocol::HEARTBEAT_PERIOD;
 use super::queue::{Arrival, BatchQueue};
 
 /// How a worker runs.
@@ -106,9 +105,9 @@ async fn serve(
     to_compute: &mpsc::Sender<EvaluationBatch>,
     results: &mut async_mpsc::UnboundedReceiver<EvaluationResults>,
 ) -> Result<(), WorkerError> {
-    let heartbeats = node.publisher::<WorkerStatus>(WORKERS_TOPIC, &heartbeat_qos())?;
-    let results_out = node.publisher::<EvaluationResults>(RESULTS_TOPIC, &work_qos())?;
-    let batches_in = node.subscription::<EvaluationBatch>(BATCHES_TOPIC, &work_qos())?;
+    let heartbeats = topics::WORKERS.publisher(node)?;
+    let results_out = topics::RESULTS.publisher(node)?;
+    let batches_in = topics::BATCHES.subscription(node)?;
     let mut queue = BatchQueue::new(name);
     let mut undecodable = 0u64;
     let mut ticker = tokio::time::interval(HEARTBEAT_PERIOD);
