@@ -5,7 +5,6 @@ find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 find_package(builtin_interfaces REQUIRED)
 find_package(std_msgs REQUIRED)
-find_package(action_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/FootBotSensors.msg"
@@ -16,9 +15,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/EvaluationBatch.msg"
   "msg/EvaluationResults.msg"
   "msg/WorkerStatus.msg"
-  "srv/GetWorkerStatus.srv"
-  "action/EvaluateBatch.action"
-  DEPENDENCIES builtin_interfaces std_msgs action_msgs
+  DEPENDENCIES builtin_interfaces std_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

@@ -4,7 +4,7 @@
   <name>foraging_msgs</name>
   <version>0.1.0</version>
   <description>
-    Messages, services and actions of the evolutionary foraging stack (foot-bot
+    Messages of the evolutionary foraging stack (foot-bot
     sensors and wheel commands, episode and generation reports, and the worker
     protocol of distributed evolution).
   </description>
@@ -16,7 +16,6 @@
 
   <depend>builtin_interfaces</depend>
   <depend>std_msgs</depend>
-  <depend>action_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
 

@@ -8,9 +8,9 @@
 //! * standard types: [`builtin_interfaces`], [`std_msgs`], [`rosgraph_msgs`],
 //!   [`geometry_msgs`], [`sensor_msgs`], [`tf2_msgs`], [`visualization_msgs`]
 //!   (definitions of ROS 2 Jazzy);
-//! * our own interface package [`foraging_msgs`], whose `.msg`, `.srv` and
-//!   `.action` files next to this crate's `Cargo.toml` are the single source of
-//!   truth (and build with colcon as a real ROS 2 package).
+//! * our own interface package [`foraging_msgs`], whose `.msg` files next to
+//!   this crate's `Cargo.toml` are the single source of truth (and build with
+//!   colcon as a real ROS 2 package).
 //!
 //! [`RosMessage`] gives each type its ROS name and its `ros2msg` schema;
 //! [`encode_cdr`] / [`decode_cdr`] convert to and from the serialized form stored

@@ -11,11 +11,9 @@ pub const SCHEMA_SEPARATOR: &str =
 pub trait RosMessage: Serialize + DeserializeOwned {
     /// ROS package, e.g. `"foraging_msgs"`.
     const PACKAGE: &'static str;
-    /// Interface kind: `"msg"`, or `"srv"` / `"action"` for the parts of
-    /// services and actions.
+    /// Interface kind: `"msg"` (the stack defines no services or actions).
     const KIND: &'static str;
-    /// Type name inside the package, e.g. `"FootBotSensors"` or
-    /// `"EvaluateBatch_Goal"`.
+    /// Type name inside the package, e.g. `"FootBotSensors"`.
     const NAME: &'static str;
     /// Full ROS 2 name, e.g. `"foraging_msgs/msg/FootBotSensors"` (the MCAP
     /// schema name rosbag2 uses).
@@ -58,16 +56,10 @@ macro_rules! msg_text {
 /// Implements [`RosMessage`] (and, with feature `ros2`, `ros2_client::Message`).
 ///
 /// `impl_ros_message!(Type => pkg/Name, deps: [pkg/Dep, ...])` takes the
-/// definition from the `.msg` file; `impl_ros_message!(Type => pkg/kind/Name,
-/// text: "...", deps: [...])` takes it from a literal (parts of services and
-/// actions, whose files hold several definitions).
+/// definition from the `.msg` file.
 macro_rules! impl_ros_message {
     ($ty:ty => $pkg:ident / $name:ident, deps: [$($dpkg:ident / $dname:ident),* $(,)?]) => {
         impl_ros_message!(@impl $ty, $pkg, msg, $name, [msg_text!($pkg, $name)], [$($dpkg / $dname),*]);
-    };
-    ($ty:ty => $pkg:ident / $kind:ident / $name:ident, text: $text:literal,
-     deps: [$($dpkg:ident / $dname:ident),* $(,)?]) => {
-        impl_ros_message!(@impl $ty, $pkg, $kind, $name, [$text], [$($dpkg / $dname),*]);
     };
     (@impl $ty:ty, $pkg:ident, $kind:ident, $name:ident, [$($own:tt)*],
      [$($dpkg:ident / $dname:ident),*]) => {
@@ -111,8 +103,8 @@ mod tests {
             "foraging_msgs::msg::dds_::FootBotSensors_"
         );
         assert_eq!(
-            foraging_msgs::EvaluateBatchGoal::dds_type_name(),
-            "foraging_msgs::action::dds_::EvaluateBatch_Goal_"
+            geometry_msgs::PoseArray::dds_type_name(),
+            "geometry_msgs::msg::dds_::PoseArray_"
         );
         assert_eq!(std_msgs::Header::TYPE_NAME, "std_msgs/msg/Header");
     }

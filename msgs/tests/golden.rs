@@ -5,7 +5,6 @@
 mod common;
 
 use common::*;
-use msgs::foraging_msgs::*;
 use msgs::{RosMessage, decode_cdr, encode_cdr};
 
 /// Encodes `msg`, compares with the golden file, and decodes the golden bytes
@@ -83,27 +82,6 @@ fn worker_protocol() {
     check(batch_sample());
     check(results_sample());
     check(worker_status_sample());
-}
-
-#[test]
-fn service_and_action_parts() {
-    check(GetWorkerStatusRequest {
-        worker: "sim_a".into(),
-    });
-    check(GetWorkerStatusResponse {
-        status: worker_status_sample(),
-    });
-    check(EvaluateBatchGoal {
-        batch: batch_sample(),
-    });
-    check(EvaluateBatchResult {
-        indices: vec![5],
-        fitness: vec![8.0],
-    });
-    check(EvaluateBatchFeedback {
-        episodes_done: 1,
-        episodes_total: 2,
-    });
 }
 
 #[test]

@@ -89,11 +89,6 @@ macro_rules! all_types {
         $check::<EvaluationBatch>();
         $check::<EvaluationResults>();
         $check::<WorkerStatus>();
-        $check::<GetWorkerStatusRequest>();
-        $check::<GetWorkerStatusResponse>();
-        $check::<EvaluateBatchGoal>();
-        $check::<EvaluateBatchResult>();
-        $check::<EvaluateBatchFeedback>();
     };
 }
 

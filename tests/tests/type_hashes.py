@@ -4,7 +4,7 @@
 Reads lines `TYPE_NAME HASH` on stdin (what the Rust side computed) and compares
 each with `rosbags`' own hash of that type: for the standard types from rosbags'
 ROS 2 Jazzy typestore (its own copies of the definitions), for `foraging_msgs`
-from the package's .msg/.srv/.action files. Exits non-zero on any difference.
+from the package's .msg files. Exits non-zero on any difference.
 
     python3 tests/tests/type_hashes.py MSGS_DIR < hashes.txt
 """
@@ -16,21 +16,10 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 
 def foraging_types(msgs_dir):
-    """The foraging_msgs definitions: messages, service and action parts."""
+    """The foraging_msgs definitions."""
     types = {}
     for path in sorted((msgs_dir / 'msg').glob('*.msg')):
         types.update(get_types_from_msg(path.read_text(), f'foraging_msgs/msg/{path.stem}'))
-    parts = {'srv': ['Request', 'Response'], 'action': ['Goal', 'Result', 'Feedback']}
-    for kind, names in parts.items():
-        for path in sorted((msgs_dir / kind).glob(f'*.{kind}')):
-            sections = path.read_text().split('\n---\n')
-            assert len(sections) == len(names), path
-            for name, text in zip(names, sections, strict=True):
-                typename = f'foraging_msgs/{kind}/{path.stem}_{name}'
-                # rosbags files a non-msg name under `.../srv/msg/...`: one type
-                # per section, registered under its real name.
-                (definition,) = get_types_from_msg(text, typename).values()
-                types[typename] = definition
     return types
 
 

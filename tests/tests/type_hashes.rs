@@ -48,11 +48,6 @@ fn every_type_hash_equals_rosbags() {
         foraging_msgs::GenerationStats,
         foraging_msgs::WheelVelocities,
         foraging_msgs::WorkerStatus,
-        foraging_msgs::GetWorkerStatusRequest,
-        foraging_msgs::GetWorkerStatusResponse,
-        foraging_msgs::EvaluateBatchGoal,
-        foraging_msgs::EvaluateBatchResult,
-        foraging_msgs::EvaluateBatchFeedback,
     ];
     let python = test_python("rosbags");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");

@@ -1,6 +1,6 @@
 //! `foraging_msgs`: our own interface package.
 //!
-//! The `.msg`, `.srv` and `.action` files in `msgs/{msg,srv,action}` are the single
+//! The `.msg` files in `msgs/msg` are the single
 //! source of truth: the schemas embed them verbatim, and colcon builds them for ROS
 //! users. Values are `float64` on purpose: the in-process episode computes in
 //! `f64` and the DDS path must give bit-identical trajectories.
@@ -11,7 +11,4 @@ mod worker;
 
 pub use episode::{EpisodeStatus, GenerationStats};
 pub use robot::{FootBotSensors, WheelVelocities};
-pub use worker::{
-    EpisodeTask, EvaluateBatchFeedback, EvaluateBatchGoal, EvaluateBatchResult, EvaluationBatch,
-    EvaluationResults, GetWorkerStatusRequest, GetWorkerStatusResponse, WorkerStatus,
-};
+pub use worker::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};

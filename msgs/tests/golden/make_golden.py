@@ -21,17 +21,7 @@ import numpy as np
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 HERE = Path(__file__).resolve().parent
-MSGS = HERE.parent.parent  # the msgs crate: msg/, srv/, action/
-
-# Sections of srv/ and action/ files, registered as messages of those names.
-SECTIONS = {
-    'srv/GetWorkerStatus.srv': ['GetWorkerStatus_Request', 'GetWorkerStatus_Response'],
-    'action/EvaluateBatch.action': [
-        'EvaluateBatch_Goal',
-        'EvaluateBatch_Result',
-        'EvaluateBatch_Feedback',
-    ],
-}
+MSGS = HERE.parent.parent  # the msgs crate: msg/
 
 
 def typestore_with_ours():
@@ -39,11 +29,6 @@ def typestore_with_ours():
     types = {}
     for path in sorted((MSGS / 'msg').glob('*.msg')):
         types.update(get_types_from_msg(path.read_text(), f'foraging_msgs/msg/{path.stem}'))
-    for file, names in SECTIONS.items():
-        kind = file.split('/')[0]
-        parts = (MSGS / file).read_text().split('---\n')
-        for name, text in zip(names, parts, strict=True):
-            types.update(get_types_from_msg(text, f'foraging_msgs/{kind}/{name}'))
     store.register(types)
     return store
 
@@ -51,11 +36,6 @@ def typestore_with_ours():
 def main():
     ts = typestore_with_ours()
     T = dict(ts.types)
-    # rosbags files service sections as 'pkg/srv/msg/Name'; the bytes do not
-    # depend on the name, so alias them to their ROS names.
-    for key in list(T):
-        if '/srv/msg/' in key:
-            T[key.replace('/srv/msg/', '/srv/')] = T[key]
 
     def time(sec, nanosec):
         return T['builtin_interfaces/msg/Time'](sec=sec, nanosec=nanosec)
@@ -201,21 +181,6 @@ def main():
             error_kind=0,
         ),
         'foraging_msgs__WorkerStatus': worker_status,
-        'foraging_msgs__GetWorkerStatus_Request': T[
-            'foraging_msgs/srv/GetWorkerStatus_Request'
-        ](worker='sim_a'),
-        'foraging_msgs__GetWorkerStatus_Response': T[
-            'foraging_msgs/srv/GetWorkerStatus_Response'
-        ](status=worker_status),
-        'foraging_msgs__EvaluateBatch_Goal': T['foraging_msgs/action/EvaluateBatch_Goal'](
-            batch=batch
-        ),
-        'foraging_msgs__EvaluateBatch_Result': T['foraging_msgs/action/EvaluateBatch_Result'](
-            indices=u32([5]), fitness=f64([8.0])
-        ),
-        'foraging_msgs__EvaluateBatch_Feedback': T[
-            'foraging_msgs/action/EvaluateBatch_Feedback'
-        ](episodes_done=1, episodes_total=2),
     }
     for name, msg in samples.items():
         data = ts.serialize_cdr(msg, msg.__msgtype__, little_endian=True)

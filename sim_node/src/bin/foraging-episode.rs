@@ -17,24 +17,13 @@ use clap::{Parser, ValueEnum};
 use controller_node::{Behaviour, GenomeFile, Network};
 use msgs::bag::{BagCompression, BagOptions};
 use sim_node::episode::{
-    EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, SimulationSetting, TICKS_PER_SECOND, Trace,
+    EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, SimulationSetting, TICKS_PER_SECOND, Task, Trace,
     run_episode, run_episode_traced,
 };
 use sim_node::physics::{Engine, PhysicsParams};
 use sim_node::scene::Scene;
 use sim_node::slope::{SlideRest, SlopeSpeedRule};
 use sim_node::trial::{TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial};
-
-/// The scenario an episode runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum Task {
-    /// Objects from the source to the target (post-evaluation; generalists and teams).
-    Full,
-    /// The dropper's subtask: objects from the source into the cache.
-    Dropper,
-    /// The collector's subtask: objects from the cache to the target.
-    Collector,
-}
 
 /// Which physics engine computes the contacts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -261,11 +250,7 @@ fn run(args: Args) -> Result<()> {
     ) = match (&args.genome, &args.dropper, &args.collector) {
         (Some(path), _, _) => {
             let file = load(path)?;
-            let task = match file.behaviour {
-                Behaviour::Generalist => Task::Full,
-                Behaviour::Dropper => Task::Dropper,
-                Behaviour::Collector => Task::Collector,
-            };
+            let task = Task::of(file.behaviour);
             (
                 vec![Network::new(&file.genome)],
                 vec![file.behaviour],
@@ -293,11 +278,7 @@ fn run(args: Args) -> Result<()> {
             "a specialist team needs an even number of robots (S/2 droppers + S/2 collectors), got {robots}"
         );
     }
-    let behaviour = match args.task.unwrap_or(default_task) {
-        Task::Full => Behaviour::Generalist,
-        Task::Dropper => Behaviour::Dropper,
-        Task::Collector => Behaviour::Collector,
-    };
+    let behaviour = args.task.unwrap_or(default_task).behaviour();
     let scenario = Scenario::new(behaviour, robots, &args.setting());
     let member = |i: usize| (i * networks.len()) / robots.max(1);
     let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();

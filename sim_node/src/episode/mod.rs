@@ -1,8 +1,8 @@
 //! Episodes: a scenario and a seed in, deliveries (and optionally a trace) out.
 //!
 //! [`SimulationSetting`] is how every episode is simulated (the paper's tick rate,
-//! episode length and sub-steps are defined here); [`Scenario::new`] adds a task and a
-//! team to it; [`EvolutionSetting::fitness`] is what an episode of evolution scores.
+//! episode length and sub-steps are defined here); [`Scenario::new`] adds a task
+//! ([`Task`], as command lines name it) and a team to it; [`EvolutionSetting::fitness`] is what an episode of evolution scores.
 //!
 //! [`Episode`] is the stepper (reset with a seed, sense, apply one command per robot,
 //! advance one tick); [`run_episode`] drives it with in-process networks. A node that
@@ -16,6 +16,7 @@ mod runner;
 mod scenario;
 mod setting;
 mod stepper;
+mod task;
 mod trace;
 
 pub use choices::ModelChoices;
@@ -29,4 +30,5 @@ pub use setting::{
     EPISODE_SECONDS, SUBSTEPS_PER_TICK, SettingError, SimulationSetting, TICKS_PER_SECOND,
 };
 pub use stepper::{Episode, EpisodeError, Layout, TickReport};
+pub use task::Task;
 pub use trace::{ObjectRecord, RobotRecord, TickRecord, Trace};

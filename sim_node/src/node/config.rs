@@ -5,11 +5,10 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use clap::{Parser, ValueEnum};
-use controller_node::Behaviour;
 
 use crate::episode::{
     EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, ScenarioError, SimulationSetting,
-    TICKS_PER_SECOND,
+    TICKS_PER_SECOND, Task,
 };
 
 /// How the simulator paces the episode.
@@ -22,19 +21,6 @@ pub enum Mode {
     /// (WheelVelocities on cmd_wheels, or a Twist on cmd_vel from teleop or a
     /// controller), as a robot's hardware would.
     FreeRun,
-}
-
-/// The task the objects follow.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Task {
-    /// The full foraging task, source → target (post-evaluation, specialist teams).
-    Full,
-    /// A generalist's evolution scenario (the full task too).
-    Generalist,
-    /// The dropper's subtask, source → cache.
-    Dropper,
-    /// The collector's subtask, cache → target.
-    Collector,
 }
 
 /// Command line of the simulator node. Every flag can also be given as a ROS
@@ -131,11 +117,7 @@ pub struct SimConfig {
 impl SimArgs {
     /// Checks the flags and builds the settings.
     pub fn validate(&self) -> Result<SimConfig, ConfigError> {
-        let behaviour = match self.behaviour {
-            Task::Full | Task::Generalist => Behaviour::Generalist,
-            Task::Dropper => Behaviour::Dropper,
-            Task::Collector => Behaviour::Collector,
-        };
+        let behaviour = self.behaviour.behaviour();
         let setting = SimulationSetting::new(self.ticks_per_second, self.ticks, self.substeps);
         let scenario = Scenario::new(behaviour, self.robots, &setting);
         scenario.validate()?;
@@ -164,6 +146,7 @@ fn seconds(name: &'static str, value: f64) -> Result<Duration, ConfigError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use controller_node::Behaviour;
 
     fn args(line: &str) -> SimArgs {
         SimArgs::try_parse_from(line.split_whitespace()).unwrap()

@@ -33,7 +33,7 @@ pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
 pub use commands::{
     COMMAND_CHECKS_METADATA, CommandCounts, Rejection, TAKES_PER_WAKE, check as check_command,
 };
-pub use config::{ConfigError, Mode, SimArgs, SimConfig, Task};
+pub use config::{ConfigError, Mode, SimArgs, SimConfig};
 pub use error::SimNodeError;
 pub use lockstep::RESEND_INTERVAL;
 pub use simulation::SimOutcome;
