@@ -20,4 +20,4 @@ pub use params::{
     MUTATION_PROBABILITY, MUTATION_SIGMA, POPULATION, TOURNAMENT_SIZE,
 };
 pub use seed::{RunIdentity, episode_seed, splitmix64, trial_seed};
-pub use stats::GenerationStats;
+pub use stats::{GenerationStats, best_index};

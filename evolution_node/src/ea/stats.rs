@@ -1,4 +1,6 @@
-//! What is logged of every generation (MODEL.md §8).
+//! What is logged of every generation (MODEL.md §8): the one domain type, which
+//! the run log writes as (and reads back from) its wire form
+//! `foraging_msgs/msg/GenerationStats`.
 
 use serde::{Deserialize, Serialize};
 
@@ -29,10 +31,7 @@ impl GenerationStats {
     pub(crate) fn new(generation: u32, fitness: Vec<f64>, population: &[Vec<f64>]) -> Self {
         debug_assert!(!fitness.is_empty() && fitness.len() == population.len());
         let n = fitness.len() as f64;
-        let best_index = fitness
-            .iter()
-            .enumerate()
-            .fold(0, |best, (i, &f)| if f > fitness[best] { i } else { best });
+        let best_index = best_index(&fitness);
         let mean = fitness.iter().sum::<f64>() / n;
         let variance = fitness.iter().map(|f| (f - mean) * (f - mean)).sum::<f64>() / n;
         let mut sorted = fitness.clone();
@@ -54,6 +53,15 @@ impl GenerationStats {
             fitness,
         }
     }
+}
+
+/// Index of the best of `fitness`: the fittest, ties going to the lowest index
+/// (0 for none).
+pub fn best_index(fitness: &[f64]) -> usize {
+    fitness
+        .iter()
+        .enumerate()
+        .fold(0, |best, (i, &f)| if f > fitness[best] { i } else { best })
 }
 
 #[cfg(test)]

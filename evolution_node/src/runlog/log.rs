@@ -15,9 +15,8 @@ use msgs::topics::GENERATION;
 
 use super::error::RunLogError;
 use super::layout::{LOG_FILE, STATS_FILE};
-use super::record::GenerationRecord;
 use super::stats_csv::stats_csv;
-use crate::ea::{GenerationStats, RunIdentity};
+use crate::ea::{GenerationStats, RunIdentity, best_index};
 
 /// The MCAP metadata record holding the resolved experiment, under key `config`.
 pub const EXPERIMENT_METADATA: &str = "experiment";
@@ -110,11 +109,27 @@ fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunLogError> 
 
 /// The generations logged in `run_dir`'s `log.mcap`, 1, 2, 3, … in order. For a run
 /// still going, that is the last snapshot (every `SNAPSHOT_EVERY` generations).
-pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationRecord>, RunLogError> {
+pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationStats>, RunLogError> {
     Ok(read_messages(run_dir)?
         .into_iter()
-        .map(GenerationRecord::from)
+        .map(generation_stats)
         .collect())
+}
+
+/// The statistics a generation's message carries (the inverse of
+/// [`generation_message`]; the best index, which the message leaves out, is
+/// found again from the fitness by the same rule).
+fn generation_stats(message: GenerationMessage) -> GenerationStats {
+    GenerationStats {
+        generation: message.generation,
+        best: message.best,
+        mean: message.mean,
+        median: message.median,
+        std: message.std,
+        best_index: best_index(&message.fitness) as u32,
+        fitness: message.fitness,
+        best_genome: message.best_genome,
+    }
 }
 
 /// The best genome of `generation` (1-based) as a genome file for `controller_node`.
@@ -214,18 +229,8 @@ mod tests {
     #[test]
     fn the_log_reads_back_as_written() {
         let dir = written(3);
-        let records = read_generations(dir.path()).unwrap();
-        assert_eq!(records.len(), 3);
-        for (record, g) in records.iter().zip(1..) {
-            let expected = generation(g);
-            assert_eq!(record.generation, g);
-            assert_eq!(
-                (record.best, record.mean, record.median, record.std),
-                (expected.best, expected.mean, expected.median, expected.std)
-            );
-            assert_eq!(record.fitness, expected.fitness);
-            assert_eq!(record.best_genome, expected.best_genome);
-        }
+        let expected: Vec<GenerationStats> = (1..=3).map(generation).collect();
+        assert_eq!(read_generations(dir.path()).unwrap(), expected);
     }
 
     #[test]

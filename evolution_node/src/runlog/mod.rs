@@ -21,7 +21,6 @@ mod config_file;
 mod error;
 mod layout;
 mod log;
-mod record;
 mod stats_csv;
 
 pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_text};
@@ -33,7 +32,6 @@ pub use log::{
     EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
     read_generations, write_log,
 };
-pub use record::GenerationRecord;
 pub use stats_csv::stats_csv;
 
 /// Generations between two rewrites of `log.mcap` and `stats.csv` during a run.
