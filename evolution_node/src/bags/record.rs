@@ -235,3 +235,24 @@ fn declare(
     );
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recordable_topics_are_the_registrys_of_known_types() {
+        let qos = |topic: &str| recordable(topic).map(|info| info.qos.policies);
+        assert_eq!(qos("/arena/markers"), Some(TopicQos::LATCHED));
+        assert_eq!(
+            qos("/footbot_3/sensors"),
+            Some(topics::SENSORS.own().qos().policies)
+        );
+        assert_eq!(qos("/evolution/generation"), Some(TopicQos::RELIABLE));
+        // Registered, but of types this tool does not decode.
+        assert_eq!(qos("/footbot_0/cmd_vel"), None);
+        assert_eq!(qos("/evolution/batches"), None);
+        // Not the stack's.
+        assert_eq!(qos("/markers"), None);
+    }
+}
