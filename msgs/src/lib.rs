@@ -8,14 +8,17 @@
 //! * standard types: [`builtin_interfaces`], [`std_msgs`], [`rosgraph_msgs`],
 //!   [`geometry_msgs`], [`sensor_msgs`], [`tf2_msgs`], [`visualization_msgs`]
 //!   (definitions of ROS 2 Jazzy);
-//! * our own interface package [`foraging_msgs`], whose `.msg`, `.srv` and
-//!   `.action` files next to this crate's `Cargo.toml` are the single source of
-//!   truth (and build with colcon as a real ROS 2 package).
+//! * our own interface package [`foraging_msgs`], whose `.msg` files next to
+//!   this crate's `Cargo.toml` are the single source of truth (and build with
+//!   colcon as a real ROS 2 package).
 //!
 //! [`RosMessage`] gives each type its ROS name and its `ros2msg` schema;
 //! [`encode_cdr`] / [`decode_cdr`] convert to and from the serialized form stored
 //! in bags; [`bag`] writes and reads MCAP files of the `ros2` profile;
 //! [`type_hash`] computes each type's RIHS01 hash (REP 2011).
+//!
+//! [`topics`] is the registry of the stack's topics (name, message type and
+//! [`qos`]) that nodes, bags and tests derive theirs from.
 //!
 //! [`atomic_file`] is the stack's one atomic file replacement, and [`kill_point`]
 //! the test hook that kills the process in the middle of a write.
@@ -37,12 +40,14 @@ pub mod builtin_interfaces;
 pub mod foraging_msgs;
 pub mod geometry_msgs;
 pub mod kill_point;
+pub mod qos;
 #[cfg(feature = "ros2")]
 pub mod ros;
 pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
+pub mod topics;
 pub mod type_hash;
 pub mod version;
 pub mod visualization_msgs;

@@ -22,4 +22,4 @@ pub use params::{
 };
 pub use run_key::RunKey;
 pub use seed::{RunIdentity, episode_seed, splitmix64, trial_seed};
-pub use stats::GenerationStats;
+pub use stats::{GenerationStats, best_index};

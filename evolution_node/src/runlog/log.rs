@@ -7,18 +7,17 @@ use std::path::Path;
 use controller_node::evolution_log;
 use controller_node::{Behaviour, Genome, GenomeFile};
 use msgs::atomic_file::write_atomically;
-use msgs::bag::{BagOptions, BagWriter, TopicQos};
+use msgs::bag::{BagOptions, BagWriter};
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::GenerationStats as GenerationMessage;
 use msgs::std_msgs::Header;
+use msgs::topics::GENERATION;
 
 use super::error::RunLogError;
 use super::layout::{LOG_FILE, STATS_FILE};
-use super::record::GenerationRecord;
 use super::stats_csv::stats_csv;
-use crate::ea::{GenerationStats, RunIdentity};
+use crate::ea::{GenerationStats, RunIdentity, best_index};
 
-pub use controller_node::evolution_log::GENERATION_TOPIC;
 /// The MCAP metadata record holding the resolved experiment, under key `config`.
 pub const EXPERIMENT_METADATA: &str = "experiment";
 /// The MCAP metadata record naming the run: keys `behaviour`, `team_size`, `run`.
@@ -60,7 +59,7 @@ fn log_bytes(
     generations: &[GenerationStats],
 ) -> Result<Vec<u8>, msgs::bag::BagError> {
     let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default())?;
-    bag.declare_topic::<GenerationMessage>(GENERATION_TOPIC, TopicQos::RELIABLE)?;
+    bag.declare(GENERATION.name(), &GENERATION)?;
     bag.add_metadata(
         EXPERIMENT_METADATA,
         BTreeMap::from([("config".to_owned(), config.to_owned())]),
@@ -78,7 +77,7 @@ fn log_bytes(
     )?;
     for stats in generations {
         bag.write(
-            GENERATION_TOPIC,
+            GENERATION.name(),
             u64::from(stats.generation) * NANOS_PER_GENERATION,
             &generation_message(identity, stats),
         )?;
@@ -113,11 +112,27 @@ fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunLogError> 
 
 /// The generations logged in `run_dir`'s `log.mcap`, 1, 2, 3, … in order. For a run
 /// still going, that is the last snapshot (every `SNAPSHOT_EVERY` generations).
-pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationRecord>, RunLogError> {
+pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationStats>, RunLogError> {
     Ok(read_messages(run_dir)?
         .into_iter()
-        .map(GenerationRecord::from)
+        .map(generation_stats)
         .collect())
+}
+
+/// The statistics a generation's message carries (the inverse of
+/// [`generation_message`]; the best index, which the message leaves out, is
+/// found again from the fitness by the same rule).
+fn generation_stats(message: GenerationMessage) -> GenerationStats {
+    GenerationStats {
+        generation: message.generation,
+        best: message.best,
+        mean: message.mean,
+        median: message.median,
+        std: message.std,
+        best_index: best_index(&message.fitness) as u32,
+        fitness: message.fitness,
+        best_genome: message.best_genome,
+    }
 }
 
 /// The best genome of `generation` (1-based) as a genome file for `controller_node`.
@@ -220,18 +235,8 @@ mod tests {
     #[test]
     fn the_log_reads_back_as_written() {
         let dir = written(3);
-        let records = read_generations(dir.path()).unwrap();
-        assert_eq!(records.len(), 3);
-        for (record, g) in records.iter().zip(1..) {
-            let expected = generation(g);
-            assert_eq!(record.generation, g);
-            assert_eq!(
-                (record.best, record.mean, record.median, record.std),
-                (expected.best, expected.mean, expected.median, expected.std)
-            );
-            assert_eq!(record.fitness, expected.fitness);
-            assert_eq!(record.best_genome, expected.best_genome);
-        }
+        let expected: Vec<GenerationStats> = (1..=3).map(generation).collect();
+        assert_eq!(read_generations(dir.path()).unwrap(), expected);
     }
 
     #[test]
@@ -240,7 +245,7 @@ mod tests {
         let bag = msgs::bag::BagReader::open(dir.path().join(LOG_FILE)).unwrap();
         let topics = bag.topics().unwrap();
         assert_eq!(topics.len(), 1);
-        assert_eq!(topics[0].topic, GENERATION_TOPIC);
+        assert_eq!(topics[0].topic, GENERATION.name());
         assert_eq!(topics[0].type_name, "foraging_msgs/msg/GenerationStats");
         assert_eq!(
             (
@@ -256,7 +261,7 @@ mod tests {
         assert_eq!(metadata[1].entries["config"], "name = \"x\"\n");
         assert_eq!(metadata[2].entries["behaviour"], "dropper");
         let times: Vec<u64> = bag
-            .read_topic::<GenerationMessage>(GENERATION_TOPIC)
+            .read_topic::<GenerationMessage>(GENERATION.name())
             .unwrap()
             .into_iter()
             .map(|(t, m)| {
