@@ -6,7 +6,9 @@ use std::fmt;
 use sim_node::episode::{EvolutionSetting, FitnessError, ScenarioError};
 use thiserror::Error;
 
-use crate::distributed::{DdsEvaluator, DistributedError, WorkerPool, WorkerPoolOptions};
+use crate::distributed::{
+    DdsEvaluator, DispatchConfig, DistributedError, WorkerPool, WorkerPoolOptions,
+};
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
 use crate::experiment::{Experiment, Simulation};
 
@@ -77,6 +79,25 @@ impl fmt::Display for Workers {
     }
 }
 
+/// Where the episodes are simulated and, over DDS, how batches are dispatched.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct WorkerSetup {
+    /// Where the episodes are simulated.
+    pub workers: Workers,
+    /// Timing and sizes of dispatching (used with [`Workers::Dds`]).
+    pub dispatch: DispatchConfig,
+}
+
+impl From<Workers> for WorkerSetup {
+    /// `workers` with the default dispatching.
+    fn from(workers: Workers) -> Self {
+        Self {
+            workers,
+            dispatch: DispatchConfig::default(),
+        }
+    }
+}
+
 /// Why no evaluator could be set up for a run.
 #[derive(Debug, Error)]
 pub enum EvaluatorSetupError {
@@ -97,10 +118,11 @@ pub enum EvaluatorSetupError {
 /// The evaluator of the run `identity` of `experiment` on `workers`: the one place
 /// where the kind of workers is chosen.
 pub fn evaluator_for(
-    workers: Workers,
+    workers: impl Into<WorkerSetup>,
     experiment: &Experiment,
     identity: &RunIdentity,
 ) -> Result<Box<dyn Evaluator + Send + Sync>, EvaluatorSetupError> {
+    let WorkerSetup { workers, dispatch } = workers.into();
     match workers {
         Workers::InProcess => Ok(Box::new(InProcessEvaluator::new(evolution_setting(
             experiment.simulation(),
@@ -116,7 +138,7 @@ pub fn evaluator_for(
             {
                 return Err(EvaluatorSetupError::NotOverDds(setting, value));
             }
-            Ok(Box::new(dds_evaluator(experiment, identity)?))
+            Ok(Box::new(dds_evaluator(experiment, identity, dispatch)?))
         }
     }
 }
@@ -126,8 +148,12 @@ pub fn evaluator_for(
 fn dds_evaluator(
     experiment: &Experiment,
     identity: &RunIdentity,
+    dispatch: DispatchConfig,
 ) -> Result<DdsEvaluator, DistributedError> {
-    let pool = WorkerPool::connect(WorkerPoolOptions::default())?;
+    let pool = WorkerPool::connect(WorkerPoolOptions {
+        dispatch,
+        ..WorkerPoolOptions::default()
+    })?;
     Ok(pool.evaluator(evolution_setting(experiment.simulation(), identity)))
 }
 

@@ -127,9 +127,15 @@ impl Node {
     /// Starts `binary` with `args` on DDS domain `domain`; its stdout is
     /// captured, its stderr forwarded line by line to [`Node::stderr_lines`].
     pub fn start(binary: &Path, args: &[&str], domain: u16) -> Node {
+        Node::start_with_env(binary, args, domain, &[])
+    }
+
+    /// As [`Node::start`], with the environment variables `env` set too.
+    pub fn start_with_env(binary: &Path, args: &[&str], domain: u16, env: &[(&str, &str)]) -> Node {
         let mut child = Command::new(binary)
             .args(args)
             .env("ROS_DOMAIN_ID", domain.to_string())
+            .envs(env.iter().copied())
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())

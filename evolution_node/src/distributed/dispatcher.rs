@@ -11,14 +11,26 @@
 //!   they were, to the next worker with room;
 //! * a batch a worker holds while it reports itself idle (its results lost, or
 //!   the batch never arrived) is sent to it again after `resend_after`;
+//! * a batch a worker has held for `batch_timeout` (it is heard, but hung) goes
+//!   to another worker; the late worker gets no new batch until it answers one;
 //! * results are taken once per (batch, index): repeats and strays are ignored;
+//! * only a worker a batch was sent to may answer it, and only a trusted one;
 //! * results must be the whole batch, each of its individuals once, with a
 //!   finite fitness ≥ 0 ([`ResultsRejection`]); malformed results are ignored,
 //!   their batch goes to another worker and the worker that sent them is no
-//!   longer trusted with batches;
-//! * a job with work left and no live worker for `discovery_timeout` fails.
+//!   longer trusted with batches (nor are results for a batch never sent to it);
+//! * a batch whose episodes failed on a worker is tried again, on another
+//!   worker where there is one, up to `episode_attempts` failures, and then
+//!   its job fails; a bad request or a bad genome fails its job at once (the
+//!   evolution node's fault, which no other worker would fix);
+//! * a job with work left and no worker that can take it (live and not late)
+//!   for `discovery_timeout` fails.
+//!
+//! What the operator should hear of (a worker lost, a batch late, an episode
+//! retried, a worker distrusted) comes out as [`DispatchEvent`]s.
 
 use std::collections::{BTreeMap, BTreeSet, VecDeque};
+use std::fmt;
 use std::ops::Range;
 use std::time::Duration;
 
@@ -41,7 +53,20 @@ pub struct DispatchConfig {
     pub episodes_per_thread: u32,
     /// Batches a worker may hold at once (more than one hides the round trip).
     pub batches_in_flight: usize,
+    /// A batch held this long without results goes to another worker (its
+    /// holder, heard but hung, gets no new batch until it answers one).
+    pub batch_timeout: Duration,
+    /// Failures of a batch's episodes (each on another worker where there is
+    /// one) before its job fails.
+    pub episode_attempts: u32,
 }
+
+/// The default [`DispatchConfig::batch_timeout`]: far longer than a batch of
+/// the paper's episodes takes on one core.
+pub const DEFAULT_BATCH_TIMEOUT: Duration = Duration::from_secs(600);
+
+/// The default [`DispatchConfig::episode_attempts`].
+pub const DEFAULT_EPISODE_ATTEMPTS: u32 = 3;
 
 impl Default for DispatchConfig {
     fn default() -> Self {
@@ -51,6 +76,8 @@ impl Default for DispatchConfig {
             resend_after: Duration::from_secs(1),
             episodes_per_thread: 4,
             batches_in_flight: 2,
+            batch_timeout: DEFAULT_BATCH_TIMEOUT,
+            episode_attempts: DEFAULT_EPISODE_ATTEMPTS,
         }
     }
 }
@@ -65,6 +92,22 @@ pub enum ResultsRejection {
     /// complete (a repeat, after a resend), or never sent.
     #[error("results of batch {batch_id} from {worker}: no such batch is outstanding")]
     UnknownBatch {
+        /// The sender's name.
+        worker: String,
+        /// The batch named.
+        batch_id: u64,
+    },
+    /// The batch was never sent to the sender.
+    #[error("results of batch {batch_id} from {worker}: the batch was never sent to it")]
+    NotSent {
+        /// The sender's name.
+        worker: String,
+        /// The batch named.
+        batch_id: u64,
+    },
+    /// The sender is no longer trusted (it sent malformed results before).
+    #[error("results of batch {batch_id} from {worker}: it is no longer trusted")]
+    Distrusted {
         /// The sender's name.
         worker: String,
         /// The batch named.
@@ -122,8 +165,102 @@ pub enum Malformation {
 pub struct RejectedResults {
     /// Results of batches not outstanding.
     pub unknown_batch: u64,
+    /// Results of a batch never sent to their sender.
+    pub not_sent: u64,
+    /// Results from a distrusted worker.
+    pub distrusted: u64,
     /// Results that did not match their batch.
     pub malformed: u64,
+}
+
+impl RejectedResults {
+    /// Rejections of results no honest worker sends (all but unknown batches,
+    /// which repeats after a resend are).
+    pub fn suspect(&self) -> u64 {
+        self.not_sent + self.distrusted + self.malformed
+    }
+}
+
+/// Something the dispatcher did that its operator should hear of.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum DispatchEvent {
+    /// A worker left, or was not heard for the liveness timeout: its batches
+    /// go to other workers.
+    WorkerLost {
+        /// The worker.
+        worker: String,
+        /// Whether it announced that it leaves.
+        leaving: bool,
+        /// The batches it held.
+        batches: Vec<u64>,
+    },
+    /// A worker held a batch for the batch timeout: the batch goes to another.
+    BatchLate {
+        /// The worker.
+        worker: String,
+        /// The batch.
+        batch_id: u64,
+    },
+    /// A batch's episodes failed on a worker: it is tried again.
+    EpisodeRetried {
+        /// The worker it failed on.
+        worker: String,
+        /// The batch.
+        batch_id: u64,
+        /// Failures of this batch so far.
+        failures: u32,
+        /// The worker's reason.
+        message: String,
+    },
+    /// A worker sent results that are not a batch's: it gets no more batches.
+    WorkerDistrusted {
+        /// The worker.
+        worker: String,
+        /// The batches it held, which go to other workers.
+        batches: Vec<u64>,
+    },
+}
+
+impl fmt::Display for DispatchEvent {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DispatchEvent::WorkerLost {
+                worker,
+                leaving,
+                batches,
+            } => {
+                let why = if *leaving { "left" } else { "is no longer heard" };
+                write!(f, "worker {worker} {why}; {}", back(batches))
+            }
+            DispatchEvent::BatchLate { worker, batch_id } => write!(
+                f,
+                "worker {worker} is late with batch {batch_id}: it goes to another worker"
+            ),
+            DispatchEvent::EpisodeRetried {
+                worker,
+                batch_id,
+                failures,
+                message,
+            } => write!(
+                f,
+                "batch {batch_id} failed on worker {worker} (failure {failures}), it is tried again: {message}"
+            ),
+            DispatchEvent::WorkerDistrusted { worker, batches } => write!(
+                f,
+                "worker {worker} is no longer trusted; {}",
+                back(batches)
+            ),
+        }
+    }
+}
+
+/// "batches 1, 2 go to other workers", or that there were none.
+fn back(batches: &[u64]) -> String {
+    if batches.is_empty() {
+        return "it held no batch".into();
+    }
+    let ids: Vec<String> = batches.iter().map(u64::to_string).collect();
+    format!("its batches {} go to other workers", ids.join(", "))
 }
 
 #[derive(Debug)]
@@ -143,6 +280,21 @@ struct Batch {
     job: JobId,
     positions: Range<usize>,
     holder: Option<String>,
+    /// Every worker it was sent to: only they may answer it.
+    sent_to: BTreeSet<String>,
+    /// The workers its episodes failed on.
+    failed_on: BTreeSet<String>,
+    /// Failures of its episodes so far.
+    failures: u32,
+}
+
+/// A batch a worker holds.
+#[derive(Debug, Clone, Copy)]
+struct Held {
+    /// When it was first sent to the worker.
+    since: Duration,
+    /// When it was last sent to the worker.
+    sent: Duration,
 }
 
 #[derive(Debug)]
@@ -151,8 +303,10 @@ struct Worker {
     last_heard: Duration,
     idle_at: Option<Duration>,
     leaving: bool,
-    /// Held batches and when each was last sent.
-    holding: BTreeMap<u64, Duration>,
+    /// It held a batch for the batch timeout and has not answered one since.
+    late: bool,
+    /// Held batches.
+    holding: BTreeMap<u64, Held>,
 }
 
 /// Hands a generation's episodes to workers and gathers their fitness.
@@ -168,6 +322,7 @@ pub struct Dispatcher {
     workers: BTreeMap<String, Worker>,
     distrusted: BTreeSet<String>,
     rejected: RejectedResults,
+    events: Vec<DispatchEvent>,
     last_live: Duration,
 }
 
@@ -186,6 +341,7 @@ impl Dispatcher {
             workers: BTreeMap::new(),
             distrusted: BTreeSet::new(),
             rejected: RejectedResults::default(),
+            events: Vec::new(),
             last_live: Duration::ZERO,
         }
     }
@@ -203,6 +359,11 @@ impl Dispatcher {
     /// Names of the workers currently live.
     pub fn live_workers(&self) -> Vec<&str> {
         self.workers.keys().map(String::as_str).collect()
+    }
+
+    /// What happened since the last call, for the operator's log.
+    pub fn take_events(&mut self) -> Vec<DispatchEvent> {
+        std::mem::take(&mut self.events)
     }
 
     /// Adds a job: `tasks[i]` is evaluated with `genomes[i]` in `setting`.
@@ -246,6 +407,7 @@ impl Dispatcher {
                 last_heard: now,
                 idle_at: None,
                 leaving: false,
+                late: false,
                 holding: BTreeMap::new(),
             });
         worker.threads = status.threads.max(1);
@@ -255,43 +417,52 @@ impl Dispatcher {
     }
 
     /// Takes in results. Results of a batch not outstanding (repeats, strays,
-    /// other sessions') are ignored; malformed ones too, and then their batch
-    /// is given back and their sender, if it holds the batch, distrusted. Either
-    /// way the reason is returned, for the caller to log.
+    /// other sessions') are ignored; so are results from a worker the batch was
+    /// never sent to or that is distrusted, and malformed ones, whose sender is
+    /// then distrusted and whose batch is given back. Either way the reason is
+    /// returned, for the caller to log. A failed episode gives the batch back,
+    /// to be tried again, until the job fails after `episode_attempts`.
     pub fn on_results(&mut self, results: &EvaluationResults) -> Result<(), ResultsRejection> {
-        let Some(batch) = self.batches.get(&results.batch_id) else {
+        let worker = results.worker.as_str();
+        let batch_id = results.batch_id;
+        if self.distrusted.contains(worker) {
+            self.rejected.distrusted += 1;
+            return Err(ResultsRejection::Distrusted {
+                worker: worker.to_owned(),
+                batch_id,
+            });
+        }
+        let Some(batch) = self.batches.get(&batch_id) else {
             self.rejected.unknown_batch += 1;
             return Err(ResultsRejection::UnknownBatch {
-                worker: results.worker.clone(),
-                batch_id: results.batch_id,
+                worker: worker.to_owned(),
+                batch_id,
             });
         };
+        if !batch.sent_to.contains(worker) {
+            self.rejected.not_sent += 1;
+            self.distrust(worker);
+            return Err(ResultsRejection::NotSent {
+                worker: worker.to_owned(),
+                batch_id,
+            });
+        }
         let job_id = batch.job;
         let positions = batch.positions.clone();
-        let holder = batch.holder.clone();
         let Some(job) = self.jobs.get_mut(&job_id) else {
             return Ok(());
         };
         if !results.error.is_empty() {
-            if job.failure.is_none() {
-                job.failure = Some(DistributedError::WorkerFailed {
-                    worker: results.worker.clone(),
-                    batch_id: results.batch_id,
-                    kind: FailureKind::of(results.error_kind),
-                    message: results.error.clone(),
-                });
-            }
+            self.on_failure(results);
             return Ok(());
         }
         let tasks = &job.tasks[positions.clone()];
         if let Err(problem) = check_results(results, tasks) {
             self.rejected.malformed += 1;
-            if holder.as_deref() == Some(results.worker.as_str()) {
-                self.distrust(&results.worker);
-            }
+            self.distrust(worker);
             return Err(ResultsRejection::Malformed {
-                worker: results.worker.clone(),
-                batch_id: results.batch_id,
+                worker: worker.to_owned(),
+                batch_id,
                 problem,
             });
         }
@@ -304,35 +475,111 @@ impl Dispatcher {
                 job.missing -= 1;
             }
         }
-        self.release(results.batch_id);
+        if let Some(sender) = self.workers.get_mut(worker) {
+            sender.late = false;
+        }
+        self.release(batch_id);
         Ok(())
+    }
+
+    /// A worker's error for a batch it was sent: a bad request or genome fails
+    /// the job; a failed episode (or an error of a kind unknown here) is tried
+    /// again elsewhere, up to `episode_attempts` failures.
+    fn on_failure(&mut self, results: &EvaluationResults) {
+        let worker = results.worker.as_str();
+        let batch_id = results.batch_id;
+        let kind = FailureKind::of(results.error_kind);
+        let batch = self.batches.get_mut(&batch_id).expect("checked");
+        let holder = batch.holder.clone();
+        let job = self.jobs.get_mut(&batch.job).expect("checked");
+        if matches!(kind, FailureKind::BadRequest | FailureKind::BadGenome) {
+            job.failure.get_or_insert(DistributedError::WorkerFailed {
+                worker: worker.to_owned(),
+                batch_id,
+                kind,
+                message: results.error.clone(),
+            });
+            return;
+        }
+        // A repeat of a failure already counted (its worker no longer holds the batch).
+        if !batch.failed_on.insert(worker.to_owned()) && holder.as_deref() != Some(worker) {
+            return;
+        }
+        batch.failures += 1;
+        let failures = batch.failures;
+        if failures >= self.config.episode_attempts {
+            job.failure.get_or_insert(DistributedError::AttemptsExhausted {
+                batch_id,
+                failures,
+                workers: batch.failed_on.iter().cloned().collect(),
+                worker: worker.to_owned(),
+                kind,
+                message: results.error.clone(),
+            });
+            return;
+        }
+        self.events.push(DispatchEvent::EpisodeRetried {
+            worker: worker.to_owned(),
+            batch_id,
+            failures,
+            message: results.error.clone(),
+        });
+        if holder.as_deref() == Some(worker) {
+            self.unassign(batch_id);
+        }
+    }
+
+    /// Takes a batch from its holder and puts it back in the queue.
+    fn unassign(&mut self, batch_id: u64) {
+        let Some(batch) = self.batches.get_mut(&batch_id) else {
+            return;
+        };
+        if let Some(holder) = batch.holder.take()
+            && let Some(worker) = self.workers.get_mut(&holder)
+        {
+            worker.holding.remove(&batch_id);
+        }
+        if !self.returned.contains(&batch_id) {
+            self.returned.push_back(batch_id);
+        }
     }
 
     /// Takes `name` out of the pool for good: its batches go back to the queue.
     fn distrust(&mut self, name: &str) {
-        self.distrusted.insert(name.to_owned());
-        if let Some(worker) = self.workers.remove(name) {
-            self.give_back(worker);
+        if !self.distrusted.insert(name.to_owned()) {
+            return;
         }
+        let batches = match self.workers.remove(name) {
+            Some(worker) => self.give_back(worker),
+            None => Vec::new(),
+        };
+        self.events.push(DispatchEvent::WorkerDistrusted {
+            worker: name.to_owned(),
+            batches,
+        });
     }
 
-    /// Puts a removed worker's batches back in the queue.
-    fn give_back(&mut self, worker: Worker) {
+    /// Puts a removed worker's batches back in the queue; their ids.
+    fn give_back(&mut self, worker: Worker) -> Vec<u64> {
+        let mut given = Vec::new();
         for batch_id in worker.holding.into_keys() {
             if let Some(batch) = self.batches.get_mut(&batch_id) {
                 batch.holder = None;
                 self.returned.push_back(batch_id);
+                given.push(batch_id);
             }
         }
+        given
     }
 
     /// The batches to publish now: to workers with room, and again to idle ones.
     pub fn poll(&mut self, now: Duration) -> Vec<EvaluationBatch> {
         self.expire(now);
+        self.take_late(now);
         let mut out = Vec::new();
         self.resend(now, &mut out);
         self.assign(now, &mut out);
-        if !self.workers.is_empty() {
+        if self.workers.values().any(|w| !w.late) {
             self.last_live = now;
         }
         self.fail_without_workers(now);
@@ -394,7 +641,33 @@ impl Dispatcher {
             .collect();
         for name in gone {
             let worker = self.workers.remove(&name).expect("listed above");
-            self.give_back(worker);
+            let leaving = worker.leaving;
+            let batches = self.give_back(worker);
+            self.events.push(DispatchEvent::WorkerLost {
+                worker: name,
+                leaving,
+                batches,
+            });
+        }
+    }
+
+    /// Takes from their holders the batches held for the batch timeout.
+    fn take_late(&mut self, now: Duration) {
+        let timeout = self.config.batch_timeout;
+        let mut late = Vec::new();
+        for (name, worker) in &mut self.workers {
+            for (&batch_id, held) in &worker.holding {
+                if now.saturating_sub(held.since) >= timeout {
+                    late.push((name.clone(), batch_id));
+                }
+            }
+            if late.iter().any(|(n, _)| n == name) {
+                worker.late = true;
+            }
+        }
+        for (worker, batch_id) in late {
+            self.unassign(batch_id);
+            self.events.push(DispatchEvent::BatchLate { worker, batch_id });
         }
     }
 
@@ -405,9 +678,9 @@ impl Dispatcher {
             let Some(idle_at) = worker.idle_at else {
                 continue;
             };
-            for (&batch_id, sent) in &mut worker.holding {
-                if idle_at >= *sent + after {
-                    *sent = now;
+            for (&batch_id, held) in &mut worker.holding {
+                if idle_at >= held.sent + after {
+                    held.sent = now;
                     again.push((name.clone(), batch_id));
                 }
             }
@@ -424,17 +697,25 @@ impl Dispatcher {
             let names: Vec<String> = self
                 .workers
                 .iter()
-                .filter(|(_, w)| w.holding.len() < self.config.batches_in_flight)
+                .filter(|(_, w)| !w.late && w.holding.len() < self.config.batches_in_flight)
                 .map(|(name, _)| name.clone())
                 .collect();
             for name in names {
                 let threads = self.workers[&name].threads;
-                let Some(batch_id) = self.next_batch_for(threads) else {
-                    return;
+                let Some(batch_id) = self.next_batch_for(&name, threads) else {
+                    continue;
                 };
-                self.batches.get_mut(&batch_id).expect("exists").holder = Some(name.clone());
+                let batch = self.batches.get_mut(&batch_id).expect("exists");
+                batch.holder = Some(name.clone());
+                batch.sent_to.insert(name.clone());
                 let worker = self.workers.get_mut(&name).expect("exists");
-                worker.holding.insert(batch_id, now);
+                worker.holding.insert(
+                    batch_id,
+                    Held {
+                        since: now,
+                        sent: now,
+                    },
+                );
                 worker.idle_at = None;
                 out.push(self.message(batch_id, &name));
                 assigned = true;
@@ -445,9 +726,17 @@ impl Dispatcher {
         }
     }
 
-    fn next_batch_for(&mut self, threads: u32) -> Option<u64> {
-        if let Some(batch_id) = self.returned.pop_front() {
-            return Some(batch_id);
+    /// The batch for worker `name`: a returned one first, unless its episodes
+    /// failed on `name` and some other live worker has not failed it; else a new
+    /// one of `threads × episodes_per_thread` episodes of the oldest job.
+    fn next_batch_for(&mut self, name: &str, threads: u32) -> Option<u64> {
+        let (workers, batches) = (&self.workers, &self.batches);
+        let for_this = self.returned.iter().position(|id| {
+            let failed_on = &batches[id].failed_on;
+            !failed_on.contains(name) || workers.keys().all(|w| failed_on.contains(w))
+        });
+        if let Some(at) = for_this {
+            return self.returned.remove(at);
         }
         let size = (threads * self.config.episodes_per_thread).max(1) as usize;
         let (&job_id, job) = self
@@ -465,6 +754,9 @@ impl Dispatcher {
                 job: job_id,
                 positions: start..end,
                 holder: None,
+                sent_to: BTreeSet::new(),
+                failed_on: BTreeSet::new(),
+                failures: 0,
             },
         );
         Some(batch_id)
@@ -485,15 +777,19 @@ impl Dispatcher {
     }
 
     fn fail_without_workers(&mut self, now: Duration) {
-        if !self.workers.is_empty() {
+        if self.workers.values().any(|w| !w.late) {
             return;
         }
+        let late: Vec<String> = self.workers.keys().cloned().collect();
         let timeout = self.config.discovery_timeout;
         let last_live = self.last_live;
         for job in self.jobs.values_mut() {
             let since = job.submitted.max(last_live);
             if job.failure.is_none() && job.missing > 0 && now.saturating_sub(since) >= timeout {
-                job.failure = Some(DistributedError::NoWorkers { waited: timeout });
+                job.failure = Some(DistributedError::NoWorkers {
+                    waited: timeout,
+                    late: late.clone(),
+                });
             }
         }
     }
@@ -553,6 +849,8 @@ mod tests {
             resend_after: ms(500),
             episodes_per_thread: 2,
             batches_in_flight: 1,
+            batch_timeout: ms(3000),
+            episode_attempts: 3,
         }
     }
 
@@ -718,13 +1016,21 @@ mod tests {
         let finished = d.take_finished();
         assert!(matches!(
             finished[0].1,
-            Err(DistributedError::NoWorkers { waited }) if waited == ms(5000)
+            Err(DistributedError::NoWorkers { waited, ref late }) if waited == ms(5000) && late.is_empty()
         ));
     }
 
     #[test]
     fn losing_the_last_worker_starts_the_discovery_timeout() {
-        let mut d = Dispatcher::new(config(), 0);
+        // A batch timeout that does not come into it.
+        let late = ms(60_000);
+        let mut d = Dispatcher::new(
+            DispatchConfig {
+                batch_timeout: late,
+                ..config()
+            },
+            0,
+        );
         submit(&mut d, 2, ms(0));
         d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
         d.poll(ms(0));
@@ -864,6 +1170,185 @@ mod tests {
         );
         d.on_results(&answer(&again[0])).unwrap();
         assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0]);
+    }
+
+    /// What a worker failing its episodes would answer.
+    fn episode_failed(batch: &EvaluationBatch) -> EvaluationResults {
+        EvaluationResults {
+            worker: batch.worker.clone(),
+            batch_id: batch.batch_id,
+            error: "episode of individual 0: episode failed".into(),
+            error_kind: EvaluationResults::ERROR_EPISODE_FAILED,
+            ..EvaluationResults::default()
+        }
+    }
+
+    #[test]
+    fn a_batch_held_past_the_batch_timeout_goes_to_another_worker_and_counts_once() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 4, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        let (to_a, to_b) = (&sent[0], &sent[1]);
+        d.on_results(&answer(to_b)).unwrap();
+        // a is heard throughout, busy, but never answers.
+        for t in [1000, 2000, 2999] {
+            d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(t));
+            d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(t));
+            assert!(d.poll(ms(t)).is_empty());
+        }
+        d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(3000));
+        let again = d.poll(ms(3000));
+        assert_eq!(again.len(), 1);
+        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("b", to_a.batch_id));
+        assert_eq!(again[0].tasks, to_a.tasks);
+        assert_eq!(
+            d.take_events(),
+            vec![DispatchEvent::BatchLate {
+                worker: "a".into(),
+                batch_id: to_a.batch_id
+            }]
+        );
+        // The late worker's results still count (it was sent the batch), once.
+        d.on_results(&answer(to_a)).unwrap();
+        assert!(matches!(
+            d.on_results(&answer(&again[0])),
+            Err(ResultsRejection::UnknownBatch { .. })
+        ));
+        assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0, 20.0, 30.0]);
+    }
+
+    #[test]
+    fn a_late_worker_gets_no_new_batch_until_it_answers() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 4, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let first = d.poll(ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(3000));
+        // Late: its batch is taken back, and neither it nor a new one is given to it.
+        assert!(d.poll(ms(3000)).is_empty());
+        d.on_results(&answer(&first[0])).unwrap();
+        let next = d.poll(ms(3100));
+        assert_eq!(next.len(), 1);
+        assert_eq!(next[0].tasks[0].index, 2);
+    }
+
+    #[test]
+    fn a_hung_worker_alone_fails_the_job_after_the_discovery_timeout_naming_it() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.poll(ms(0));
+        // Late from 3 s on (last able at 2.9 s): 5 s later, with no other worker, the job fails.
+        for t in (100..=7900).step_by(100) {
+            d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(t));
+            d.poll(ms(t));
+            if t < 7900 {
+                assert!(d.take_finished().is_empty(), "failed early, at {t} ms");
+            }
+        }
+        let finished = d.take_finished();
+        match &finished[0].1 {
+            Err(error @ DistributedError::NoWorkers { late, .. }) => {
+                assert_eq!(late, &vec!["a".to_owned()]);
+                assert!(error.to_string().contains("late with a batch: a"), "{error}");
+            }
+            other => panic!("expected no workers, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn results_for_a_batch_never_sent_are_refused_and_their_sender_distrusted() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 4, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.on_status(&status("liar", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        let (to_a, to_liar) = (&sent[0], &sent[1]);
+        // The liar answers a's batch (well formed, all zeros) under its own name.
+        let mut forged = answer(to_a);
+        forged.worker = "liar".into();
+        forged.fitness = vec![0.0; 2];
+        assert_eq!(
+            d.on_results(&forged),
+            Err(ResultsRejection::NotSent {
+                worker: "liar".into(),
+                batch_id: to_a.batch_id
+            })
+        );
+        assert_eq!(d.distrusted_workers(), vec!["liar"]);
+        assert_eq!(
+            d.take_events(),
+            vec![DispatchEvent::WorkerDistrusted {
+                worker: "liar".into(),
+                batches: vec![to_liar.batch_id]
+            }]
+        );
+        // Even its answer to its own batch is refused now; the batch goes to a.
+        assert!(matches!(
+            d.on_results(&answer(to_liar)),
+            Err(ResultsRejection::Distrusted { .. })
+        ));
+        assert_eq!(
+            d.rejected(),
+            RejectedResults {
+                not_sent: 1,
+                distrusted: 1,
+                ..RejectedResults::default()
+            }
+        );
+        d.on_results(&answer(to_a)).unwrap();
+        let again = d.poll(ms(10));
+        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("a", to_liar.batch_id));
+        d.on_results(&answer(&again[0])).unwrap();
+        assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0, 20.0, 30.0]);
+    }
+
+    #[test]
+    fn a_failed_episode_is_retried_on_another_worker() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        assert_eq!(sent.len(), 1);
+        assert_eq!(sent[0].worker, "a");
+        d.on_results(&episode_failed(&sent[0])).unwrap();
+        // A repeat of the same failure is not a second one.
+        d.on_results(&episode_failed(&sent[0])).unwrap();
+        let again = d.poll(ms(10));
+        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("b", sent[0].batch_id));
+        assert!(matches!(
+            &d.take_events()[..],
+            [DispatchEvent::EpisodeRetried { worker, failures: 1, .. }] if worker == "a"
+        ));
+        d.on_results(&answer(&again[0])).unwrap();
+        assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0]);
+    }
+
+    #[test]
+    fn episode_failures_are_bounded_then_the_job_fails_naming_them() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
+        // Failed on a, then on b, then (every worker having failed it) on a again.
+        for (t, worker) in [(0, "a"), (10, "b"), (20, "a")] {
+            let sent = d.poll(ms(t));
+            assert_eq!(sent.len(), 1, "at {t} ms");
+            assert_eq!(sent[0].worker, worker);
+            d.on_results(&episode_failed(&sent[0])).unwrap();
+        }
+        match &d.take_finished()[0].1 {
+            Err(error @ DistributedError::AttemptsExhausted { failures, workers, worker, kind, .. }) => {
+                assert_eq!(*failures, 3);
+                assert_eq!(workers, &vec!["a".to_owned(), "b".to_owned()]);
+                assert_eq!((worker.as_str(), *kind), ("a", FailureKind::EpisodeFailed));
+                assert!(error.to_string().contains("failed 3 times (on a, b)"), "{error}");
+            }
+            other => panic!("expected the attempts to be exhausted, got {other:?}"),
+        }
     }
 
     proptest! {

@@ -12,14 +12,18 @@ use thiserror::Error;
 /// fails, so the sources are shared.
 #[derive(Debug, Error, Clone)]
 pub enum DistributedError {
-    /// No worker was heard of (or none was left) for the discovery timeout.
+    /// No worker that can take work was heard of (or none was left) for the
+    /// discovery timeout.
     #[error(
-        "no sim_node worker heard on {topic} for {waited:?}: start workers (`sim_node --worker`) on the same ROS_DOMAIN_ID",
+        "no sim_node worker {} on {topic} for {waited:?}: start workers (`sim_node --worker`) on the same ROS_DOMAIN_ID",
+        able(late),
         topic = sim_node::worker::protocol::WORKERS_TOPIC
     )]
     NoWorkers {
         /// How long the evaluator waited.
         waited: Duration,
+        /// Workers heard, but late with a batch (hung), so given no work.
+        late: Vec<String>,
     },
     /// A worker could not evaluate a batch.
     #[error("worker {worker} could not evaluate batch {batch_id} ({kind}): {message}")]
@@ -31,6 +35,25 @@ pub enum DistributedError {
         /// What kind of failure the worker reported.
         kind: FailureKind,
         /// The worker's reason.
+        message: String,
+    },
+    /// A batch's episodes failed on every attempt allowed.
+    #[error(
+        "batch {batch_id} failed {failures} times (on {}), the last on worker {worker} ({kind}): {message}",
+        workers.join(", ")
+    )]
+    AttemptsExhausted {
+        /// The batch.
+        batch_id: u64,
+        /// Its failures.
+        failures: u32,
+        /// The workers it failed on.
+        workers: Vec<String>,
+        /// The worker of the last failure.
+        worker: String,
+        /// What kind of failure that worker reported.
+        kind: FailureKind,
+        /// That worker's reason.
         message: String,
     },
     /// Genomes of one generation have different lengths.
@@ -58,6 +81,18 @@ pub enum DistributedError {
     /// The evaluator's DDS thread is gone.
     #[error("the DDS evaluation thread has stopped")]
     Stopped,
+}
+
+/// "heard" or, with late workers, which workers were heard but are late.
+fn able(late: &[String]) -> String {
+    if late.is_empty() {
+        "heard".into()
+    } else {
+        format!(
+            "that can take work heard (heard but late with a batch: {})",
+            late.join(", ")
+        )
+    }
 }
 
 impl From<RosError> for DistributedError {

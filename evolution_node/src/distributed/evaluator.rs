@@ -261,14 +261,18 @@ fn dispatch_thread(
                         }
                         Err(rejection) => node.log(
                             LogLevel::Warn,
-                            &format!("ignored: {rejection} ({} malformed so far)", dispatcher.rejected().malformed),
+                            &format!("ignored: {rejection} ({} suspect results so far)", dispatcher.rejected().suspect()),
                         ),
                     },
                     Err(e) => unreadable.note(&node, "results", &e),
                 },
                 _ = ticker.tick() => {}
             }
-            for batch in dispatcher.poll(start.elapsed()) {
+            let sent = dispatcher.poll(start.elapsed());
+            for event in dispatcher.take_events() {
+                node.log(LogLevel::Warn, &event.to_string());
+            }
+            for batch in sent {
                 if let Err(e) = batches.publish(batch) {
                     let error = DistributedError::from(RosError::write("a batch", e));
                     for (_, reply) in std::mem::take(&mut replies) {

@@ -12,8 +12,8 @@ mod error;
 mod evaluator;
 
 pub use dispatcher::{
-    DispatchConfig, Dispatcher, JobId, Malformation, RejectedResults, ResultsRejection,
-    check_results,
+    DEFAULT_BATCH_TIMEOUT, DEFAULT_EPISODE_ATTEMPTS, DispatchConfig, DispatchEvent, Dispatcher,
+    JobId, Malformation, RejectedResults, ResultsRejection, check_results,
 };
 pub use error::{DistributedError, FailureKind};
 pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};

@@ -12,7 +12,7 @@ use super::error::RunError;
 use super::journal::{Journal, read_journal};
 use super::lock::lock_all;
 use crate::ea::{Evaluator, Evolution, GenerationStats};
-use crate::evaluation::{Workers, evaluator_for};
+use crate::evaluation::{WorkerSetup, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::runlog::{
     CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, SNAPSHOT_EVERY, STATS_FILE,
@@ -224,7 +224,7 @@ pub fn evolve_run(
 pub fn evolve(
     experiment: &Experiment,
     runs: &[EvolutionRun],
-    workers: Workers,
+    workers: impl Into<WorkerSetup>,
     resume: bool,
     progress: &dyn Progress,
 ) -> Result<Vec<RunOutcome>, RunError> {
@@ -246,11 +246,12 @@ pub fn evolve(
 pub fn evolve_until(
     experiment: &Experiment,
     runs: &[EvolutionRun],
-    workers: Workers,
+    workers: impl Into<WorkerSetup>,
     resume: bool,
     progress: &dyn Progress,
     stop: &AtomicBool,
 ) -> Result<Vec<RunOutcome>, RunError> {
+    let workers = workers.into();
     // Every run's directory is locked before any run starts, and until all are done.
     let _locks = lock_all(runs.iter().map(|run| {
         let id = &run.identity;
@@ -283,6 +284,7 @@ pub fn evolve_until(
 mod tests {
     use super::*;
     use crate::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator};
+    use crate::evaluation::Workers;
     use crate::runlog::read_generations;
     use std::convert::Infallible;
     use std::path::Path;

@@ -36,6 +36,7 @@ pub use commands::{
 pub use config::{ConfigError, Mode, SimArgs, SimConfig, Task};
 pub use error::SimNodeError;
 pub use lockstep::RESEND_INTERVAL;
+pub use recording::TRIAL_END_METADATA;
 pub use simulation::SimOutcome;
 
 /// Default name of the simulator node.

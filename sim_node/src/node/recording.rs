@@ -8,6 +8,12 @@ use msgs::bag::BagError;
 
 use crate::trial::{TopicNames, TrialMessage, TrialMetadata, TrialRecorder};
 
+/// Name of the metadata record that says why a trial ended before its last tick
+/// (written only then, after the messages): `state` (`aborted`), `tick` (the
+/// tick it ended at; the bag holds every message up to it) and `reason` (the
+/// error, e.g. which robot's controller fell silent).
+pub const TRIAL_END_METADATA: &str = "trial_end";
+
 /// An optional MCAP recording: without a path, recording does nothing.
 pub struct Recorder {
     bag: Option<TrialRecorder>,

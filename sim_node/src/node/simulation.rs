@@ -12,7 +12,7 @@ use msgs::ros::RosNode;
 use super::commands::{COMMAND_CHECKS_METADATA, CommandCounts};
 use super::config::SimConfig;
 use super::error::SimNodeError;
-use super::recording::Recorder;
+use super::recording::{Recorder, TRIAL_END_METADATA};
 use super::topics::SimTopics;
 use crate::episode::{Episode, TickRecord, Trace};
 use crate::trial::{TrialMessage, TrialMetadata, TrialSink, messages, stream};
@@ -165,7 +165,18 @@ impl Simulation {
             Some(error) => (EpisodeStatus::STATE_ABORTED, msgs::ros::error_chain(error)),
         };
         let (episode, mut out) = self.outgoing();
-        stream::end(episode, state, message, &mut out)?;
+        stream::end(episode, state, message.clone(), &mut out)?;
+        if error.is_some() {
+            let entries = [
+                ("state", "aborted".to_owned()),
+                ("tick", self.episode.tick().to_string()),
+                ("reason", message),
+            ];
+            self.recorder.add_metadata(
+                TRIAL_END_METADATA,
+                entries.map(|(k, v)| (k.to_owned(), v)).into(),
+            )?;
+        }
         if self.command_counts.any_bad() {
             self.recorder
                 .add_metadata(COMMAND_CHECKS_METADATA, self.command_counts.entries())?;

@@ -25,6 +25,9 @@ pub enum WorkerError {
     /// DDS failed.
     #[error(transparent)]
     Ros(#[from] RosError),
+    /// The test hook names a fault it does not know.
+    #[error("{variable}={0:?} is not a fault (hang, nan-fitness, short-fitness, foreign-results, episode-failed)", variable = super::fault::WORKER_FAULT_VARIABLE)]
+    UnknownFault(String),
     /// The thread that evaluates batches is gone (it panicked).
     #[error("the batch thread has stopped")]
     ComputeStopped,

@@ -14,6 +14,7 @@ mod args;
 mod batch;
 mod error;
 mod evaluate;
+pub mod fault;
 mod node;
 pub mod protocol;
 mod queue;

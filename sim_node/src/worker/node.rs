@@ -11,6 +11,7 @@ use tokio::sync::mpsc as async_mpsc;
 
 use super::error::WorkerError;
 use super::evaluate::evaluate_batch;
+use super::fault;
 use super::protocol::{
     BATCHES_TOPIC, HEARTBEAT_PERIOD, RESULTS_TOPIC, WORKERS_TOPIC, heartbeat_qos, work_qos,
 };
@@ -48,6 +49,7 @@ pub fn default_worker_name() -> String {
 
 /// Runs a worker until SIGINT or SIGTERM, then announces that it leaves.
 pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
+    let armed_fault = fault::check().map_err(WorkerError::UnknownFault)?;
     let threads = options.threads.max(1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -63,6 +65,12 @@ pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
         })?;
     let mut node = RosNode::new(&options.name, "/", &options.ros_args)?;
     runtime.spawn(node.spinner()?);
+    if let Some(armed) = armed_fault {
+        node.log(
+            LogLevel::Warn,
+            &format!("test hook {}: {armed:?}", fault::WORKER_FAULT_VARIABLE),
+        );
+    }
 
     // Episodes run on their own thread: batches go there, results come back.
     let (to_compute, batches) = mpsc::channel::<EvaluationBatch>();
@@ -72,7 +80,8 @@ pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
         .name("batches".into())
         .spawn(move || {
             for batch in batches {
-                let outcome = pool.install(|| evaluate_batch(&batch, &name));
+                fault::before_batch();
+                let outcome = fault::tamper(pool.install(|| evaluate_batch(&batch, &name)));
                 if computed.send(outcome).is_err() {
                     break;
                 }
@@ -141,13 +150,19 @@ async fn serve(
                     }
                     Err(e) => return Err(RosError::read("batches", e).into()),
                 };
+                let forged = fault::forged(&batch, name);
                 match queue.receive(batch) {
+                    Arrival::NotMine => {
+                        if let Some(forged) = forged {
+                            publish(&results_out, forged, "results")?;
+                        }
+                    }
                     Arrival::AlreadyFinished(done) => publish(&results_out, done, "results")?,
                     Arrival::Refused(refusal) => {
                         node.log(LogLevel::Warn, &refusal.error);
                         publish(&results_out, refusal, "results")?;
                     }
-                    Arrival::Queued | Arrival::NotMine | Arrival::AlreadyHeld => {}
+                    Arrival::Queued | Arrival::AlreadyHeld => {}
                 }
             }
             Some(done) = results.recv() => {

@@ -11,7 +11,8 @@ use evolution_node::cluster::{
     EXIT_STOPPED, ExperimentStatus, SlurmOptions, ensure_not_queued, job_names, submit,
     write_batch_scripts,
 };
-use evolution_node::evaluation::Workers;
+use evolution_node::distributed::{DEFAULT_BATCH_TIMEOUT, DispatchConfig};
+use evolution_node::evaluation::{WorkerSetup, Workers};
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
 use evolution_node::postevaluation::{Part, RecordPolicy};
 use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
@@ -214,6 +215,19 @@ struct EvolveArgs {
     /// `dds` (sim_node workers over DDS).
     #[arg(long, value_name = "WORKERS", value_enum, default_value_t)]
     workers: Workers,
+    /// With `--workers dds`: seconds a worker may hold a batch without answering
+    /// (it is heard, but hung) before the batch goes to another worker. The
+    /// results do not depend on it.
+    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_BATCH_TIMEOUT.as_secs_f64(), value_parser = positive_seconds)]
+    batch_timeout: f64,
+}
+
+/// A number of seconds > 0 and finite.
+fn positive_seconds(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(seconds) if seconds.is_finite() && seconds > 0.0 => Ok(seconds),
+        _ => Err(format!("{text:?} is not a number of seconds > 0")),
+    }
 }
 
 #[derive(Debug, Args)]
@@ -356,6 +370,13 @@ fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
 fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     let experiment = load_experiment(&args.experiment)?;
     let runs = selected_runs(&experiment, &args.only)?;
+    let workers = WorkerSetup {
+        workers: args.workers,
+        dispatch: DispatchConfig {
+            batch_timeout: std::time::Duration::from_secs_f64(args.batch_timeout),
+            ..DispatchConfig::default()
+        },
+    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.map_or(0, |n| n as usize))
         .build()
@@ -536,7 +557,7 @@ fn evolve_experiment(args: &EvolveArgs) -> Result<Experiment> {
         .context("cannot install the signal handlers")?;
     }
     let outcomes = pool
-        .install(|| evolve_until(&experiment, &runs, args.workers, args.resume, &bars, &stop))
+        .install(|| evolve_until(&experiment, &runs, workers, args.resume, &bars, &stop))
         .with_context(|| format!("evolving {}", experiment.name()))?;
     evolved.store(true, Ordering::SeqCst);
     if stop.load(Ordering::SeqCst) && outcomes.contains(&RunOutcome::Stopped) {
