@@ -370,13 +370,6 @@ fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
 fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     let experiment = load_experiment(&args.experiment)?;
     let runs = selected_runs(&experiment, &args.only)?;
-    let workers = WorkerSetup {
-        workers: args.workers,
-        dispatch: DispatchConfig {
-            batch_timeout: std::time::Duration::from_secs_f64(args.batch_timeout),
-            ..DispatchConfig::default()
-        },
-    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.map_or(0, |n| n as usize))
         .build()
@@ -529,6 +522,13 @@ fn evolve_experiment(args: &EvolveArgs) -> Result<Experiment> {
     let experiment = Experiment::load(&args.experiment, &args.set)
         .with_context(|| format!("experiment {}", args.experiment.display()))?;
     let runs = selected_runs(&experiment, &args.only)?;
+    let workers = WorkerSetup {
+        workers: args.workers,
+        dispatch: DispatchConfig {
+            batch_timeout: std::time::Duration::from_secs_f64(args.batch_timeout),
+            ..DispatchConfig::default()
+        },
+    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.map_or(0, |n| n as usize))
         .build()
