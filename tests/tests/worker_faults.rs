@@ -310,13 +310,18 @@ fn episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason() {
     const DOMAIN: u16 = 165;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
-    let _failing = worker("sim_failing", DOMAIN, Some("episode-failed"));
+    // Three workers whose episodes all fail: a batch is tried on each, once.
+    let _failing = ["sim_fail_a", "sim_fail_b", "sim_fail_c"]
+        .map(|name| worker(name, DOMAIN, Some("episode-failed")));
     let (evolution, lines) = Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert_eq!(status.code(), Some(1), "evolve should fail");
     assert!(
-        said(&seen, "failed 3 times (on sim_failing), the last on worker sim_failing (episode failed): FORAGING_WORKER_FAULT=episode-failed: episode failed"),
+        said(
+            &seen,
+            "failed 3 times (on sim_fail_a, sim_fail_b, sim_fail_c), the last on worker sim_fail_"
+        ) && said(&seen, "(episode failed): FORAGING_WORKER_FAULT=episode-failed: episode failed"),
         "the run's error does not say why"
     );
     assert!(log.is_none(), "a failed run wrote a log");

@@ -19,10 +19,11 @@
 //!   finite fitness ≥ 0 ([`ResultsRejection`]); malformed results are ignored,
 //!   their batch goes to another worker and the worker that sent them is no
 //!   longer trusted with batches (nor are results for a batch never sent to it);
-//! * a batch whose episodes failed on a worker is tried again, on another
-//!   worker where there is one, up to `episode_attempts` failures, and then
-//!   its job fails; a bad request or a bad genome fails its job at once (the
-//!   evolution node's fault, which no other worker would fix);
+//! * a batch whose episodes failed on a worker is tried again on a worker it
+//!   has not failed on, up to `episode_attempts` failures, and then its job
+//!   fails; so does it when no such worker is live for `discovery_timeout`;
+//!   a bad request or a bad genome fails its job at once (the evolution
+//!   node's fault, which no other worker would fix);
 //! * a job with work left and no worker that can take it (live and not late)
 //!   for `discovery_timeout` fails.
 //!
@@ -56,8 +57,8 @@ pub struct DispatchConfig {
     /// A batch held this long without results goes to another worker (its
     /// holder, heard but hung, gets no new batch until it answers one).
     pub batch_timeout: Duration,
-    /// Failures of a batch's episodes (each on another worker where there is
-    /// one) before its job fails.
+    /// Failures of a batch's episodes (each on another worker) before its job
+    /// fails.
     pub episode_attempts: u32,
 }
 
@@ -286,6 +287,10 @@ struct Batch {
     failed_on: BTreeSet<String>,
     /// Failures of its episodes so far.
     failures: u32,
+    /// Since when no live worker it has not failed on is there to take it.
+    stranded_since: Option<Duration>,
+    /// The last failure: its worker, kind and reason.
+    last_failure: Option<(String, FailureKind, String)>,
 }
 
 /// A batch a worker holds.
@@ -506,6 +511,7 @@ impl Dispatcher {
             return;
         }
         batch.failures += 1;
+        batch.last_failure = Some((worker.to_owned(), kind, results.error.clone()));
         let failures = batch.failures;
         if failures >= self.config.episode_attempts {
             job.failure.get_or_insert(DistributedError::AttemptsExhausted {
@@ -583,6 +589,7 @@ impl Dispatcher {
             self.last_live = now;
         }
         self.fail_without_workers(now);
+        self.fail_stranded(now);
         out
     }
 
@@ -727,14 +734,14 @@ impl Dispatcher {
     }
 
     /// The batch for worker `name`: a returned one first, unless its episodes
-    /// failed on `name` and some other live worker has not failed it; else a new
-    /// one of `threads × episodes_per_thread` episodes of the oldest job.
+    /// failed on `name`; else a new one of `threads × episodes_per_thread`
+    /// episodes of the oldest job.
     fn next_batch_for(&mut self, name: &str, threads: u32) -> Option<u64> {
-        let (workers, batches) = (&self.workers, &self.batches);
-        let for_this = self.returned.iter().position(|id| {
-            let failed_on = &batches[id].failed_on;
-            !failed_on.contains(name) || workers.keys().all(|w| failed_on.contains(w))
-        });
+        let batches = &self.batches;
+        let for_this = self
+            .returned
+            .iter()
+            .position(|id| !batches[id].failed_on.contains(name));
         if let Some(at) = for_this {
             return self.returned.remove(at);
         }
@@ -757,6 +764,8 @@ impl Dispatcher {
                 sent_to: BTreeSet::new(),
                 failed_on: BTreeSet::new(),
                 failures: 0,
+                stranded_since: None,
+                last_failure: None,
             },
         );
         Some(batch_id)
@@ -774,6 +783,40 @@ impl Dispatcher {
         };
         job.setting.write_into(&mut message);
         message
+    }
+
+    /// Fails the jobs of returned batches that failed on every live worker for
+    /// the discovery timeout.
+    fn fail_stranded(&mut self, now: Duration) {
+        let timeout = self.config.discovery_timeout;
+        for id in &self.returned {
+            let batch = self.batches.get_mut(id).expect("returned batches exist");
+            let Some((worker, kind, message)) = &batch.last_failure else {
+                continue;
+            };
+            let others = self
+                .workers
+                .iter()
+                .any(|(name, w)| !w.late && !batch.failed_on.contains(name));
+            if others {
+                batch.stranded_since = None;
+                continue;
+            }
+            let since = *batch.stranded_since.get_or_insert(now);
+            if now.saturating_sub(since) >= timeout
+                && let Some(job) = self.jobs.get_mut(&batch.job)
+            {
+                job.failure.get_or_insert(DistributedError::NoOtherWorker {
+                    batch_id: *id,
+                    failures: batch.failures,
+                    workers: batch.failed_on.iter().cloned().collect(),
+                    waited: timeout,
+                    worker: worker.clone(),
+                    kind: *kind,
+                    message: message.clone(),
+                });
+            }
+        }
     }
 
     fn fail_without_workers(&mut self, now: Duration) {
@@ -1331,10 +1374,11 @@ mod tests {
     fn episode_failures_are_bounded_then_the_job_fails_naming_them() {
         let mut d = Dispatcher::new(config(), 0);
         submit(&mut d, 2, ms(0));
-        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
-        d.on_status(&status("b", WorkerStatus::STATE_IDLE, 1), ms(0));
-        // Failed on a, then on b, then (every worker having failed it) on a again.
-        for (t, worker) in [(0, "a"), (10, "b"), (20, "a")] {
+        for worker in ["a", "b", "c"] {
+            d.on_status(&status(worker, WorkerStatus::STATE_IDLE, 1), ms(0));
+        }
+        // Failed on a, then on b, then on c: the third failure is the last.
+        for (t, worker) in [(0, "a"), (10, "b"), (20, "c")] {
             let sent = d.poll(ms(t));
             assert_eq!(sent.len(), 1, "at {t} ms");
             assert_eq!(sent[0].worker, worker);
@@ -1343,11 +1387,35 @@ mod tests {
         match &d.take_finished()[0].1 {
             Err(error @ DistributedError::AttemptsExhausted { failures, workers, worker, kind, .. }) => {
                 assert_eq!(*failures, 3);
-                assert_eq!(workers, &vec!["a".to_owned(), "b".to_owned()]);
-                assert_eq!((worker.as_str(), *kind), ("a", FailureKind::EpisodeFailed));
-                assert!(error.to_string().contains("failed 3 times (on a, b)"), "{error}");
+                assert_eq!(workers, &vec!["a".to_owned(), "b".to_owned(), "c".to_owned()]);
+                assert_eq!((worker.as_str(), *kind), ("c", FailureKind::EpisodeFailed));
+                assert!(error.to_string().contains("failed 3 times (on a, b, c)"), "{error}");
             }
             other => panic!("expected the attempts to be exhausted, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_failed_batch_waits_for_another_worker_then_fails_its_job() {
+        let mut d = Dispatcher::new(config(), 0);
+        submit(&mut d, 2, ms(0));
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(0));
+        let sent = d.poll(ms(0));
+        d.on_results(&episode_failed(&sent[0])).unwrap();
+        // Not again to a, which is heard throughout; no other worker comes.
+        for t in (100..5100).step_by(100) {
+            d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(t));
+            assert!(d.poll(ms(t)).is_empty(), "sent again at {t} ms");
+            assert!(d.take_finished().is_empty(), "failed early, at {t} ms");
+        }
+        d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(5100));
+        d.poll(ms(5100));
+        match &d.take_finished()[0].1 {
+            Err(error @ DistributedError::NoOtherWorker { failures: 1, workers, .. }) => {
+                assert_eq!(workers, &vec!["a".to_owned()]);
+                assert!(error.to_string().contains("no other worker took it"), "{error}");
+            }
+            other => panic!("expected no other worker, got {other:?}"),
         }
     }
 

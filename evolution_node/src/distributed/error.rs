@@ -56,6 +56,28 @@ pub enum DistributedError {
         /// That worker's reason.
         message: String,
     },
+    /// A batch's episodes failed on every worker it was tried on, and no other
+    /// worker was live for the discovery timeout.
+    #[error(
+        "batch {batch_id} failed {failures} times (on {}) and no other worker took it for {waited:?}; the last failure, on worker {worker} ({kind}): {message}",
+        workers.join(", ")
+    )]
+    NoOtherWorker {
+        /// The batch.
+        batch_id: u64,
+        /// Its failures.
+        failures: u32,
+        /// The workers it failed on.
+        workers: Vec<String>,
+        /// How long it waited for another worker.
+        waited: Duration,
+        /// The worker of the last failure.
+        worker: String,
+        /// What kind of failure that worker reported.
+        kind: FailureKind,
+        /// That worker's reason.
+        message: String,
+    },
     /// Genomes of one generation have different lengths.
     #[error("genome of individual {index} has {got} genes, the first one {expected}")]
     GenomeLength {
