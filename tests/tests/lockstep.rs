@@ -260,3 +260,107 @@ fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
         "{errors:#?}"
     );
 }
+
+#[test]
+fn a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag() {
+    if !dds_allowed("a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag") {
+        return;
+    }
+    const DOMAIN: u16 = 166;
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 4);
+    let bag = dir.path().join("stalled.mcap");
+    let controllers: Vec<Node> = (0..2)
+        .map(|i| {
+            Node::start(
+                &binary("controller_node"),
+                &[
+                    "--genome",
+                    genome.to_str().unwrap(),
+                    "--robot",
+                    &i.to_string(),
+                ],
+                DOMAIN,
+            )
+        })
+        .collect();
+    // An episode far too long to end by itself during the test.
+    let mut sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "2",
+            "--ticks",
+            "100000000",
+            "--command-timeout",
+            "2",
+            "--bag",
+            bag.to_str().unwrap(),
+        ],
+        DOMAIN,
+    );
+    let lines = sim.stderr_lines();
+    assert!(
+        lines
+            .iter()
+            .any(|line| line.contains("controllers connected")),
+        "the episode never started"
+    );
+    // Robot 1's controller stops (SIGSTOP) once some ticks have run: it stays in
+    // DDS discovery but never answers again.
+    std::thread::sleep(Duration::from_millis(500));
+    let stalled = controllers[1].id().to_string();
+    assert!(
+        std::process::Command::new("kill")
+            .args(["-STOP", &stalled])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let (status, _) = sim.wait(LIMIT).expect("sim_node gave up in time");
+    let _ = std::process::Command::new("kill")
+        .args(["-CONT", &stalled])
+        .status();
+    assert!(!status.success());
+    let errors: Vec<String> = lines.iter().collect();
+    let error = errors
+        .iter()
+        .find(|l| l.contains("controller of footbot_1 silent at tick"))
+        .unwrap_or_else(|| panic!("no error naming footbot_1: {errors:#?}"));
+    assert!(error.contains("no command within 2.0 s"), "{error}");
+    let tick: u32 = error
+        .split("silent at tick ")
+        .nth(1)
+        .and_then(|rest| rest.split(':').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no tick in {error}"));
+    assert!(tick > 0, "stalled before the first tick");
+    // The bag is finished (readable, summary and all) and holds every tick up to
+    // the stall: each tick's state, and the commands of every tick stepped.
+    let reader = BagReader::open(&bag).unwrap();
+    let clock: Vec<(u64, msgs::rosgraph_msgs::Clock)> = reader.read_topic("/clock").unwrap();
+    assert_eq!(clock.len(), tick as usize + 1);
+    for robot in 0..2 {
+        let commands: Vec<(u64, WheelVelocities)> = reader
+            .read_topic(&format!("/footbot_{robot}/cmd_wheels"))
+            .unwrap();
+        assert_eq!(commands.len(), tick as usize, "robot {robot}");
+    }
+    // It says why the trial ended: the last status, and a metadata record.
+    let status: Vec<(u64, EpisodeStatus)> = reader.read_topic("/episode/status").unwrap();
+    let last = &status.last().unwrap().1;
+    assert_eq!(last.state, EpisodeStatus::STATE_ABORTED);
+    assert!(
+        last.message.contains("footbot_1 silent"),
+        "{}",
+        last.message
+    );
+    let metadata = reader.metadata().unwrap();
+    let end = metadata
+        .iter()
+        .find(|m| m.name == sim_node::node::TRIAL_END_METADATA)
+        .expect("a trial_end metadata record");
+    assert_eq!(end.entries["state"], "aborted");
+    assert_eq!(end.entries["tick"], tick.to_string());
+    assert_eq!(end.entries["reason"], last.message);
+}

@@ -51,7 +51,13 @@ struct Evolution {
 }
 
 impl Evolution {
-    fn start(dir: &Path, experiment: &Path, workers: &str, domain: u16, extra: &[&str]) -> (Evolution, Receiver<String>) {
+    fn start(
+        dir: &Path,
+        experiment: &Path,
+        workers: &str,
+        domain: u16,
+        extra: &[&str],
+    ) -> (Evolution, Receiver<String>) {
         std::fs::create_dir_all(dir).unwrap();
         let mut child = Command::new(binary("evolution_node"))
             .current_dir(dir)
@@ -102,9 +108,13 @@ impl Drop for Evolution {
 
 /// The in-process run's log of `experiment`.
 fn in_process(dir: &Path, experiment: &Path) -> Vec<u8> {
-    let (evolution, _) = Evolution::start(&dir.join("in-process"), experiment, "in-process", 0, &[]);
+    let (evolution, _) =
+        Evolution::start(&dir.join("in-process"), experiment, "in-process", 0, &[]);
     let (status, log) = evolution.finish();
-    assert!(status.success(), "the in-process evolution failed: {status}");
+    assert!(
+        status.success(),
+        "the in-process evolution failed: {status}"
+    );
     log.expect("the in-process run's log")
 }
 
@@ -163,7 +173,8 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
     let stopped_lines = stopped.stderr_lines();
     let pid = stopped.id();
     let _survivor = worker("sim_survivor", DOMAIN, None);
-    let (evolution, lines) = Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
+    let (evolution, lines) =
+        Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
     // Stopped as it starts a batch: it stays in DDS discovery, but is silent.
     assert!(
         wait_for(&stopped_lines, " episodes"),
@@ -199,7 +210,8 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
 
 #[test]
 fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout() {
-    if !dds_allowed("a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout") {
+    if !dds_allowed("a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout")
+    {
         return;
     }
     const DOMAIN: u16 = 162;
@@ -252,14 +264,21 @@ fn garbage_results_are_refused_logged_and_their_batches_run_elsewhere() {
         worker("sim_forger", DOMAIN, Some("foreign-results")),
         worker("sim_honest", DOMAIN, None),
     ];
-    let (evolution, lines) = Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
+    let (evolution, lines) =
+        Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert!(status.success(), "evolve failed: {status}");
     for (refusal, what) in [
         ("from sim_nan: fitness NaN of individual ", "a NaN fitness"),
-        ("from sim_short: 4 indices but 3 fitness values", "a fitness short"),
-        ("from sim_forger: the batch was never sent to it", "a forged result"),
+        (
+            "from sim_short: 4 indices but 3 fitness values",
+            "a fitness short",
+        ),
+        (
+            "from sim_forger: the batch was never sent to it",
+            "a forged result",
+        ),
     ] {
         assert!(said(&seen, refusal), "{what} was not refused");
     }
@@ -288,12 +307,16 @@ fn a_failed_episode_is_run_again_on_another_worker() {
         worker("sim_failing", DOMAIN, Some("episode-failed")),
         worker("sim_sound", DOMAIN, None),
     ];
-    let (evolution, lines) = Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
+    let (evolution, lines) =
+        Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert!(status.success(), "evolve failed: {status}");
     assert!(
-        said(&seen, "failed on worker sim_failing (failure 1), it is tried again"),
+        said(
+            &seen,
+            "failed on worker sim_failing (failure 1), it is tried again"
+        ),
         "the failed batch was not retried"
     );
     assert!(
@@ -313,7 +336,8 @@ fn episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason() {
     // Three workers whose episodes all fail: a batch is tried on each, once.
     let _failing = ["sim_fail_a", "sim_fail_b", "sim_fail_c"]
         .map(|name| worker(name, DOMAIN, Some("episode-failed")));
-    let (evolution, lines) = Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
+    let (evolution, lines) =
+        Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert_eq!(status.code(), Some(1), "evolve should fail");
@@ -321,7 +345,10 @@ fn episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason() {
         said(
             &seen,
             "failed 3 times (on sim_fail_a, sim_fail_b, sim_fail_c), the last on worker sim_fail_"
-        ) && said(&seen, "(episode failed): FORAGING_WORKER_FAULT=episode-failed: episode failed"),
+        ) && said(
+            &seen,
+            "(episode failed): FORAGING_WORKER_FAULT=episode-failed: episode failed"
+        ),
         "the run's error does not say why"
     );
     assert!(log.is_none(), "a failed run wrote a log");

@@ -230,7 +230,11 @@ impl fmt::Display for DispatchEvent {
                 leaving,
                 batches,
             } => {
-                let why = if *leaving { "left" } else { "is no longer heard" };
+                let why = if *leaving {
+                    "left"
+                } else {
+                    "is no longer heard"
+                };
                 write!(f, "worker {worker} {why}; {}", back(batches))
             }
             DispatchEvent::BatchLate { worker, batch_id } => write!(
@@ -246,11 +250,9 @@ impl fmt::Display for DispatchEvent {
                 f,
                 "batch {batch_id} failed on worker {worker} (failure {failures}), it is tried again: {message}"
             ),
-            DispatchEvent::WorkerDistrusted { worker, batches } => write!(
-                f,
-                "worker {worker} is no longer trusted; {}",
-                back(batches)
-            ),
+            DispatchEvent::WorkerDistrusted { worker, batches } => {
+                write!(f, "worker {worker} is no longer trusted; {}", back(batches))
+            }
         }
     }
 }
@@ -514,14 +516,15 @@ impl Dispatcher {
         batch.last_failure = Some((worker.to_owned(), kind, results.error.clone()));
         let failures = batch.failures;
         if failures >= self.config.episode_attempts {
-            job.failure.get_or_insert(DistributedError::AttemptsExhausted {
-                batch_id,
-                failures,
-                workers: batch.failed_on.iter().cloned().collect(),
-                worker: worker.to_owned(),
-                kind,
-                message: results.error.clone(),
-            });
+            job.failure
+                .get_or_insert(DistributedError::AttemptsExhausted {
+                    batch_id,
+                    failures,
+                    workers: batch.failed_on.iter().cloned().collect(),
+                    worker: worker.to_owned(),
+                    kind,
+                    message: results.error.clone(),
+                });
             return;
         }
         self.events.push(DispatchEvent::EpisodeRetried {
@@ -674,7 +677,8 @@ impl Dispatcher {
         }
         for (worker, batch_id) in late {
             self.unassign(batch_id);
-            self.events.push(DispatchEvent::BatchLate { worker, batch_id });
+            self.events
+                .push(DispatchEvent::BatchLate { worker, batch_id });
         }
     }
 
@@ -1244,7 +1248,10 @@ mod tests {
         d.on_status(&status("a", WorkerStatus::STATE_BUSY, 1), ms(3000));
         let again = d.poll(ms(3000));
         assert_eq!(again.len(), 1);
-        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("b", to_a.batch_id));
+        assert_eq!(
+            (again[0].worker.as_str(), again[0].batch_id),
+            ("b", to_a.batch_id)
+        );
         assert_eq!(again[0].tasks, to_a.tasks);
         assert_eq!(
             d.take_events(),
@@ -1259,7 +1266,10 @@ mod tests {
             d.on_results(&answer(&again[0])),
             Err(ResultsRejection::UnknownBatch { .. })
         ));
-        assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0, 20.0, 30.0]);
+        assert_eq!(
+            d.take_finished()[0].1.as_ref().unwrap(),
+            &vec![0.0, 10.0, 20.0, 30.0]
+        );
     }
 
     #[test]
@@ -1295,7 +1305,10 @@ mod tests {
         match &finished[0].1 {
             Err(error @ DistributedError::NoWorkers { late, .. }) => {
                 assert_eq!(late, &vec!["a".to_owned()]);
-                assert!(error.to_string().contains("late with a batch: a"), "{error}");
+                assert!(
+                    error.to_string().contains("late with a batch: a"),
+                    "{error}"
+                );
             }
             other => panic!("expected no workers, got {other:?}"),
         }
@@ -1343,9 +1356,15 @@ mod tests {
         );
         d.on_results(&answer(to_a)).unwrap();
         let again = d.poll(ms(10));
-        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("a", to_liar.batch_id));
+        assert_eq!(
+            (again[0].worker.as_str(), again[0].batch_id),
+            ("a", to_liar.batch_id)
+        );
         d.on_results(&answer(&again[0])).unwrap();
-        assert_eq!(d.take_finished()[0].1.as_ref().unwrap(), &vec![0.0, 10.0, 20.0, 30.0]);
+        assert_eq!(
+            d.take_finished()[0].1.as_ref().unwrap(),
+            &vec![0.0, 10.0, 20.0, 30.0]
+        );
     }
 
     #[test]
@@ -1361,7 +1380,10 @@ mod tests {
         // A repeat of the same failure is not a second one.
         d.on_results(&episode_failed(&sent[0])).unwrap();
         let again = d.poll(ms(10));
-        assert_eq!((again[0].worker.as_str(), again[0].batch_id), ("b", sent[0].batch_id));
+        assert_eq!(
+            (again[0].worker.as_str(), again[0].batch_id),
+            ("b", sent[0].batch_id)
+        );
         assert!(matches!(
             &d.take_events()[..],
             [DispatchEvent::EpisodeRetried { worker, failures: 1, .. }] if worker == "a"
@@ -1385,11 +1407,25 @@ mod tests {
             d.on_results(&episode_failed(&sent[0])).unwrap();
         }
         match &d.take_finished()[0].1 {
-            Err(error @ DistributedError::AttemptsExhausted { failures, workers, worker, kind, .. }) => {
+            Err(
+                error @ DistributedError::AttemptsExhausted {
+                    failures,
+                    workers,
+                    worker,
+                    kind,
+                    ..
+                },
+            ) => {
                 assert_eq!(*failures, 3);
-                assert_eq!(workers, &vec!["a".to_owned(), "b".to_owned(), "c".to_owned()]);
+                assert_eq!(
+                    workers,
+                    &vec!["a".to_owned(), "b".to_owned(), "c".to_owned()]
+                );
                 assert_eq!((worker.as_str(), *kind), ("c", FailureKind::EpisodeFailed));
-                assert!(error.to_string().contains("failed 3 times (on a, b, c)"), "{error}");
+                assert!(
+                    error.to_string().contains("failed 3 times (on a, b, c)"),
+                    "{error}"
+                );
             }
             other => panic!("expected the attempts to be exhausted, got {other:?}"),
         }
@@ -1411,9 +1447,18 @@ mod tests {
         d.on_status(&status("a", WorkerStatus::STATE_IDLE, 1), ms(5100));
         d.poll(ms(5100));
         match &d.take_finished()[0].1 {
-            Err(error @ DistributedError::NoOtherWorker { failures: 1, workers, .. }) => {
+            Err(
+                error @ DistributedError::NoOtherWorker {
+                    failures: 1,
+                    workers,
+                    ..
+                },
+            ) => {
                 assert_eq!(workers, &vec!["a".to_owned()]);
-                assert!(error.to_string().contains("no other worker took it"), "{error}");
+                assert!(
+                    error.to_string().contains("no other worker took it"),
+                    "{error}"
+                );
             }
             other => panic!("expected no other worker, got {other:?}"),
         }
