@@ -2,7 +2,8 @@
 //! (see malformed_cdr.py) publishes truncated, huge-length and invalid-UTF-8
 //! samples under our type names on every topic the nodes subscribe to. Each node
 //! skips and counts them and goes on: the simulator finishes its lockstep trial,
-//! the controller keeps answering, a worker keeps serving. Run inside
+//! the controller keeps answering, a worker keeps serving, an evolution over DDS
+//! writes the in-process run's log. Run inside
 //! `../shared/netns`; needs Cyclone DDS's Python binding (`scripts/test`
 //! installs it into target/python-venv).
 
@@ -163,4 +164,75 @@ fn malformed_batches_do_not_stop_a_worker() {
     );
     // Still serving: it leaves cleanly when asked.
     assert!(worker.terminate().success());
+}
+
+#[test]
+fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
+    if !dds_allowed("malformed_heartbeats_and_results_do_not_stop_an_evolution") {
+        return;
+    }
+    const DOMAIN: u16 = 167;
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = dir.path().join("tiny.toml");
+    std::fs::write(
+        &experiment,
+        "name = \"tiny\"\nseed = 11\noutput_dir = \"out\"\nruns = 1\n\n\
+         [ea]\npopulation = 8\n\n[simulation]\nepisode_seconds = 10\n\n\
+         [behaviours.generalist]\nteam_sizes = [2]\ngenerations = 6\n",
+    )
+    .unwrap();
+    let evolve = |workers: &str, sub: &str| {
+        let run_dir = dir.path().join(sub);
+        std::fs::create_dir_all(&run_dir).unwrap();
+        let child = Command::new(binary("evolution_node"))
+            .current_dir(&run_dir)
+            .args(["evolve", experiment.to_str().unwrap(), "--workers", workers])
+            .env("ROS_DOMAIN_ID", DOMAIN.to_string())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("running evolution_node");
+        (
+            child,
+            run_dir.join("out/evolution/generalist-s2-run0/log.mcap"),
+        )
+    };
+    let (reference, reference_log) = evolve("in-process", "in-process");
+    assert!(reference.wait_with_output().unwrap().status.success());
+    let _worker = Node::start(
+        &binary("sim_node"),
+        &["--worker", "--name", "sim_honest", "--threads", "1"],
+        DOMAIN,
+    );
+    let (mut over_dds, log) = evolve("dds", "dds");
+    let stderr = over_dds.stderr.take().unwrap();
+    let (send, lines) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            eprintln!("  evolve| {line}");
+            let _ = send.send(line);
+        }
+    });
+    let (peer, _) = hostile_peer(
+        DOMAIN,
+        3,
+        &[
+            "rt/evolution/workers=foraging_msgs::msg::dds_::WorkerStatus_",
+            "rt/evolution/results=foraging_msgs::msg::dds_::EvaluationResults_",
+        ],
+    );
+    assert!(peer_finished(peer) > 0);
+    let status = over_dds.wait().unwrap();
+    let seen: Vec<String> = lines.into_iter().collect();
+    assert!(status.success(), "evolve failed: {status}");
+    for what in ["unreadable heartbeat ignored", "unreadable results ignored"] {
+        assert!(
+            seen.iter().any(|l| l.contains(what)),
+            "no {what:?} in the log"
+        );
+    }
+    assert!(
+        std::fs::read(log).unwrap() == std::fs::read(reference_log).unwrap(),
+        "the DDS run's log differs from the in-process one"
+    );
 }
