@@ -178,7 +178,7 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
         &experiment,
         "name = \"tiny\"\nseed = 11\noutput_dir = \"out\"\nruns = 1\n\n\
          [ea]\npopulation = 8\n\n[simulation]\nepisode_seconds = 10\n\n\
-         [behaviours.generalist]\nteam_sizes = [2]\ngenerations = 6\n",
+         [behaviours.generalist]\nteam_sizes = [2]\ngenerations = 3\n",
     )
     .unwrap();
     let evolve = |workers: &str, sub: &str| {
@@ -199,11 +199,9 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
     };
     let (reference, reference_log) = evolve("in-process", "in-process");
     assert!(reference.wait_with_output().unwrap().status.success());
-    let _worker = Node::start(
-        &binary("sim_node"),
-        &["--worker", "--name", "sim_honest", "--threads", "1"],
-        DOMAIN,
-    );
+    // The evolution starts with no worker (it waits for one, at most its
+    // discovery timeout of 30 s): the peer's writers match its readers, then a
+    // worker comes while the malformed samples keep coming.
     let (mut over_dds, log) = evolve("dds", "dds");
     let stderr = over_dds.stderr.take().unwrap();
     let (send, lines) = std::sync::mpsc::channel();
@@ -213,13 +211,22 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
             let _ = send.send(line);
         }
     });
-    let (peer, _) = hostile_peer(
+    let (peer, peer_lines) = hostile_peer(
         DOMAIN,
-        3,
+        5,
         &[
             "rt/evolution/workers=foraging_msgs::msg::dds_::WorkerStatus_",
             "rt/evolution/results=foraging_msgs::msg::dds_::EvaluationResults_",
         ],
+    );
+    assert!(
+        says(&peer_lines, "all writers matched"),
+        "the peer never matched the evolution node's readers"
+    );
+    let _worker = Node::start(
+        &binary("sim_node"),
+        &["--worker", "--name", "sim_honest", "--threads", "1"],
+        DOMAIN,
     );
     assert!(peer_finished(peer) > 0);
     let status = over_dds.wait().unwrap();
