@@ -12,7 +12,7 @@ use super::error::RunError;
 use super::journal::{Journal, read_journal};
 use super::lock::lock_all;
 use crate::ea::{Evaluator, Evolution, GenerationStats};
-use crate::evaluation::{Workers, evaluator_for};
+use crate::evaluation::{WorkerSetup, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::runlog::{
     CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, SNAPSHOT_EVERY, STATS_FILE,
@@ -219,7 +219,7 @@ pub fn evolve_run(
 pub fn evolve(
     experiment: &Experiment,
     runs: &[EvolutionRun],
-    workers: Workers,
+    workers: impl Into<WorkerSetup>,
     resume: bool,
     progress: &dyn Progress,
 ) -> Result<Vec<RunOutcome>, RunError> {
@@ -241,11 +241,12 @@ pub fn evolve(
 pub fn evolve_until(
     experiment: &Experiment,
     runs: &[EvolutionRun],
-    workers: Workers,
+    workers: impl Into<WorkerSetup>,
     resume: bool,
     progress: &dyn Progress,
     stop: &AtomicBool,
 ) -> Result<Vec<RunOutcome>, RunError> {
+    let workers = workers.into();
     // Every run's directory is locked before any run starts, and until all are done.
     let _locks = lock_all(runs.iter().map(|run| {
         let id = &run.identity;
@@ -278,6 +279,7 @@ pub fn evolve_until(
 mod tests {
     use super::*;
     use crate::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator};
+    use crate::evaluation::Workers;
     use crate::runlog::read_generations;
     use std::convert::Infallible;
     use std::path::Path;
@@ -421,9 +423,20 @@ mod tests {
     #[test]
     fn a_failing_run_names_itself() {
         let tmp = tempfile::tempdir().unwrap();
-        let experiment = tiny(tmp.path());
+        // A setting DDS workers cannot run: the evaluator is refused before any DDS
+        // participant is created (unit tests run outside the network namespace).
+        let experiment = Experiment::from_toml_str(
+            &tiny(tmp.path()).to_toml_string().unwrap(),
+            &["simulation.slide_rest=\"cache\"".parse().unwrap()],
+        )
+        .unwrap();
         let runs: Vec<_> = experiment.evolution_runs().collect();
         let error = evolve(&experiment, &runs, Workers::Dds, false, &SilentProgress).unwrap_err();
         assert!(error.to_string().contains("dropper-s1-run"), "{error}");
+        let chain: Vec<String> =
+            std::iter::successors(Some(&error as &dyn std::error::Error), |e| e.source())
+                .map(ToString::to_string)
+                .collect();
+        assert!(chain.iter().any(|e| e.contains("slide_rest")), "{chain:?}");
     }
 }
