@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::statistics;
+
 /// One evaluated generation: its fitness statistics and its best genome.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GenerationStats {
@@ -34,14 +36,7 @@ impl GenerationStats {
         let best_index = best_index(&fitness);
         let mean = fitness.iter().sum::<f64>() / n;
         let variance = fitness.iter().map(|f| (f - mean) * (f - mean)).sum::<f64>() / n;
-        let mut sorted = fitness.clone();
-        sorted.sort_by(f64::total_cmp);
-        let middle = sorted.len() / 2;
-        let median = if sorted.len() % 2 == 1 {
-            sorted[middle]
-        } else {
-            (sorted[middle - 1] + sorted[middle]) / 2.0
-        };
+        let median = statistics::median(&fitness).unwrap_or(f64::NAN);
         Self {
             generation,
             best: fitness[best_index],
