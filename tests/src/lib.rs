@@ -116,6 +116,38 @@ pub fn genome_file(dir: &Path, behaviour: Behaviour, seed: u32) -> PathBuf {
     path
 }
 
+/// An SROS2 keystore in `dir/keystore` with `enclaves`, for DDS `domain`, made
+/// by `scripts/make-keystore` (openssl only); its path.
+pub fn make_keystore(dir: &Path, domain: u16, enclaves: &[&str]) -> PathBuf {
+    let keystore = dir.join("keystore");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/make-keystore");
+    let output = Command::new(script)
+        .args(["--domain", &domain.to_string()])
+        .arg(&keystore)
+        .args(enclaves)
+        .output()
+        .expect("running scripts/make-keystore");
+    assert!(
+        output.status.success(),
+        "scripts/make-keystore failed:\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    keystore
+}
+
+/// The environment that makes a node run secured, enforced, from `keystore`, as
+/// ROS 2 users set it (`ROS_SECURITY_ENABLE=true`, `ROS_SECURITY_STRATEGY=Enforce`,
+/// `ROS_SECURITY_KEYSTORE`); the enclave comes from `--ros-args --enclave` or
+/// `ROS_SECURITY_ENCLAVE_OVERRIDE`.
+pub fn secured(keystore: &Path) -> Vec<(&'static str, String)> {
+    use msgs::ros::security::{ENABLE_VARIABLE, KEYSTORE_VARIABLE, STRATEGY_VARIABLE};
+    vec![
+        (ENABLE_VARIABLE, "true".into()),
+        (STRATEGY_VARIABLE, "Enforce".into()),
+        (KEYSTORE_VARIABLE, keystore.display().to_string()),
+    ]
+}
+
 /// A child process killed (SIGKILL) and reaped when dropped, so a failing
 /// test leaves no node behind.
 pub struct Node {
@@ -127,9 +159,21 @@ impl Node {
     /// Starts `binary` with `args` on DDS domain `domain`; its stdout is
     /// captured, its stderr forwarded line by line to [`Node::stderr_lines`].
     pub fn start(binary: &Path, args: &[&str], domain: u16) -> Node {
+        Node::start_with_env(binary, args, domain, &[])
+    }
+
+    /// [`Node::start`] with the environment variables `env` set too (e.g.
+    /// [`secured`]'s).
+    pub fn start_with_env(
+        binary: &Path,
+        args: &[&str],
+        domain: u16,
+        env: &[(&str, String)],
+    ) -> Node {
         let mut child = Command::new(binary)
             .args(args)
             .env("ROS_DOMAIN_ID", domain.to_string())
+            .envs(env.iter().map(|(k, v)| (k, v)))
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())

@@ -108,6 +108,9 @@ pub struct RosArgs {
     pub remappings: Vec<(String, String)>,
     /// `--log-level LEVEL`.
     pub log_level: Option<LogLevel>,
+    /// `-e ENCLAVE` / `--enclave ENCLAVE`: the SROS2 enclave whose keystore
+    /// directory the node's DDS Security uses (see [`super::security`]).
+    pub enclave: Option<String>,
 }
 
 /// Parameters every ROS 2 launch may pass that our nodes have no use for.
@@ -143,6 +146,7 @@ impl RosArgs {
                         let level = level.rsplit(":=").next().unwrap_or_default();
                         ros.log_level = Some(LogLevel::parse(level)?);
                     }
+                    "-e" | "--enclave" => ros.enclave = Some(text(value(&mut args, &arg)?)?),
                     "--enable-rosout-logs" | "--disable-stdout-logs" | "--enable-stdout-logs" => {}
                     other => {
                         return Err(RosError::Arguments(format!(
@@ -259,6 +263,16 @@ mod tests {
         assert_eq!(ros.remap("sensors"), "/x/s");
         assert_eq!(ros.remap("cmd_wheels"), "cmd_wheels");
         assert_eq!(ros.log_level, Some(LogLevel::Warn));
+        assert_eq!(ros.enclave, None);
+    }
+
+    #[test]
+    fn the_enclave_is_read_in_both_spellings() {
+        let (_, ros) = split("c --ros-args --enclave /trial/sim");
+        assert_eq!(ros.enclave.as_deref(), Some("/trial/sim"));
+        let (_, ros) = split("c --ros-args -e /a -e /footbot_0/controller");
+        assert_eq!(ros.enclave.as_deref(), Some("/footbot_0/controller"));
+        assert!(RosArgs::split("c --ros-args --enclave".split_whitespace()).is_err());
     }
 
     #[test]

@@ -26,6 +26,27 @@ pub enum RosError {
         #[source]
         source: CreateError,
     },
+    /// DDS Security was asked for and cannot be set up (see [`super::security`]).
+    #[error("DDS Security: {0}")]
+    Security(#[from] super::security::SecurityError),
+    /// The secured DDS participant could not be created: RustDDS refused the
+    /// enclave's files (a bad certificate, key, signature or document, or
+    /// permissions that do not grant the domain).
+    #[error(
+        "DDS Security: cannot join domain {domain_id} with enclave {enclave} ({directory}); \
+         check its files (docs/SECURITY.md)"
+    )]
+    SecuredParticipant {
+        /// The domain.
+        domain_id: u16,
+        /// The enclave's name.
+        enclave: String,
+        /// The enclave's directory.
+        directory: String,
+        /// ros2-client's (RustDDS's) reason.
+        #[source]
+        source: CreateError,
+    },
     /// The ROS node could not be created in the participant.
     #[error("DDS: cannot create the node {name}")]
     Node {

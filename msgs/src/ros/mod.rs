@@ -7,7 +7,9 @@
 //!   would put a second type on `/clock`);
 //! * [`shutdown_signal`]: SIGINT / SIGTERM, so a node drops its participant
 //!   and peers see it leave;
-//! * [`qos`]: the QoS profiles the topics of the stack use.
+//! * [`qos`]: the QoS profiles the topics of the stack use;
+//! * [`security`]: DDS Security from an SROS2 keystore, as `ROS_SECURITY_*` and
+//!   `--enclave` ask (compiled in by the `security` feature).
 //!
 //! A node's `main` is, in outline:
 //!
@@ -36,6 +38,7 @@ mod error;
 mod graph;
 mod node;
 pub mod qos;
+pub mod security;
 mod shutdown;
 mod time;
 

@@ -11,6 +11,7 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 use super::graph::Matches;
+use super::security::Security;
 use super::{LogLevel, RosArgs, RosError};
 use crate::RosMessage;
 
@@ -54,12 +55,14 @@ pub struct RosNode {
     remap: RosArgs,
     log_level: LogLevel,
     matches: Matches,
+    security: Security,
 }
 
 impl RosNode {
     /// Creates the node `default_name` (unless `-r __node:=` renames it) in
     /// namespace `default_namespace` (unless `-r __ns:=`), on the domain of
-    /// `ROS_DOMAIN_ID`, with rosout logging.
+    /// `ROS_DOMAIN_ID`, with rosout logging; secured when `ROS_SECURITY_ENABLE`
+    /// asks for it (see [`super::security`]).
     pub fn new(
         default_name: &str,
         default_namespace: &str,
@@ -85,8 +88,8 @@ impl RosNode {
         let namespace = if namespace.is_empty() { "/" } else { namespace };
         let node_name = NodeName::new(namespace, name)
             .map_err(|e| RosError::Name(format!("{namespace} {name}: {e}")))?;
-        let context = Context::with_options(ContextOptions::new().domain_id(domain_id))
-            .map_err(|source| RosError::Participant { domain_id, source })?;
+        let security = Security::from_env(ros_args.enclave.as_deref())?;
+        let context = participant(domain_id, &security)?;
         let full_name = node_name.fully_qualified_name();
         let node = context
             .new_node(node_name, NodeOptions::new().enable_rosout(true))
@@ -94,13 +97,31 @@ impl RosNode {
                 name: full_name,
                 source,
             })?;
-        Ok(RosNode {
+        let node = RosNode {
             node,
             context,
             remap: ros_args.clone(),
             log_level: ros_args.log_level.unwrap_or(LogLevel::Info),
             matches: Matches::default(),
-        })
+            security,
+        };
+        match &node.security {
+            Security::Off => {}
+            Security::Enclave { name, directory } => node.log(
+                LogLevel::Info,
+                &format!("DDS Security: enclave {name} ({})", directory.display()),
+            ),
+            Security::Unsecured { reason } => node.log(
+                LogLevel::Warn,
+                &format!("DDS Security asked for but not used (permissive): {reason}"),
+            ),
+        }
+        Ok(node)
+    }
+
+    /// Whether and how the node's participant is secured.
+    pub fn security(&self) -> &Security {
+        &self.security
     }
 
     /// The background task that keeps the node's view of the graph up to date
@@ -220,6 +241,32 @@ impl RosNode {
         self.node
             .logging_handle()
             .rosout_raw(stamp, level, &name, message, file!(), "", line!());
+    }
+}
+
+/// The DDS participant on `domain_id`, secured with the enclave's files when
+/// `security` says so.
+fn participant(domain_id: u16, security: &Security) -> Result<Context, RosError> {
+    let options = ContextOptions::new().domain_id(domain_id);
+    match security {
+        Security::Off | Security::Unsecured { .. } => Context::with_options(options)
+            .map_err(|source| RosError::Participant { domain_id, source }),
+        // RustDDS's built-in plugins on the files' standard names. SROS2 keys are
+        // not encrypted, and RustDDS reads no password.
+        #[cfg(feature = "security")]
+        Security::Enclave { name, directory } => {
+            Context::with_options(options.enable_security(directory, String::new())).map_err(
+                |source| RosError::SecuredParticipant {
+                    domain_id,
+                    enclave: name.clone(),
+                    directory: directory.display().to_string(),
+                    source,
+                },
+            )
+        }
+        // `Security::resolve` gives no enclave without the feature.
+        #[cfg(not(feature = "security"))]
+        Security::Enclave { .. } => Err(super::security::SecurityError::NotBuilt.into()),
     }
 }
 

@@ -1,0 +1,536 @@
+//! DDS Security (issue 14, "Security"; docs/SECURITY.md): nodes secured with an
+//! SROS2 keystore that `scripts/make-keystore` makes in a temporary directory.
+//!
+//! * Secured, the simulator and two controllers run a lockstep trial whose trace
+//!   and bag are byte for byte those of the open trial and of the in-process one.
+//! * Participants without credentials (a node of ours, `evolution_node bag
+//!   record`, and Eclipse Cyclone DDS from Python, see stranger_dds.py) see the
+//!   topics of an open trial and drive its robot; of a secured trial they see
+//!   nothing and move nothing.
+//! * A missing or bad enclave stops a node with an error that says what is wrong.
+//!
+//! Run inside `../shared/netns`; needs openssl and Cyclone DDS's Python binding
+//! (`scripts/test` installs it into target/python-venv).
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::Receiver;
+use std::thread;
+use std::time::Duration;
+
+use controller_node::{Behaviour, GenomeFile, Network};
+use integration_tests::{
+    Node, binary, dds_allowed, genome_file, make_keystore, secured, test_python,
+};
+use msgs::bag::BagReader;
+use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
+use msgs::ros::security::{ENCLAVE_OVERRIDE_VARIABLE, Security};
+use msgs::ros::{RosArgs, RosNode, qos};
+use msgs::rosgraph_msgs::Clock;
+use msgs::std_msgs::Header;
+use sim_node::episode::{Scenario, SimulationSetting, run_episode_traced};
+
+/// Long enough for any wait here on a loaded 2-core machine; a hang fails.
+const LIMIT: Duration = Duration::from_secs(180);
+const TICKS: u32 = 60;
+const SEED: u64 = 29;
+/// The enclaves of a trial: one per node, named after it as SROS2 users do.
+const SIM_ENCLAVE: &str = "/sim_node";
+
+fn controller_enclave(robot: usize) -> String {
+    format!("/footbot_{robot}/controller_node")
+}
+
+/// The lines a node wrote to stderr, once it has exited.
+fn drain(lines: Receiver<String>) -> Vec<String> {
+    lines.iter().collect()
+}
+
+/// What one trial leaves: the simulator's stdout, trace and bag, and every
+/// node's stderr.
+struct Trial {
+    stdout: String,
+    trace: Vec<u8>,
+    bag: Vec<u8>,
+    stderr: Vec<String>,
+}
+
+/// Runs `sim_node` (`sim_args` added) and one `controller_node` per genome on
+/// `domain`, secured from `keystore` when given: the controllers' enclaves by
+/// `--ros-args --enclave`, the simulator's by `ROS_SECURITY_ENCLAVE_OVERRIDE`,
+/// the two ways ROS 2 offers.
+fn trial(
+    dir: &Path,
+    genomes: &[&Path],
+    domain: u16,
+    tag: &str,
+    keystore: Option<&Path>,
+    sim_args: &[&str],
+) -> Trial {
+    let env = keystore.map(secured).unwrap_or_default();
+    let trace = dir.join(format!("{tag}.csv"));
+    let bag = dir.join(format!("{tag}.mcap"));
+    let mut controllers: Vec<(Node, Receiver<String>)> = genomes
+        .iter()
+        .enumerate()
+        .map(|(i, genome)| {
+            let robot = i.to_string();
+            let enclave = controller_enclave(i);
+            let mut args = vec!["--genome", genome.to_str().unwrap(), "--robot", &robot];
+            if keystore.is_some() {
+                args.extend(["--ros-args", "--enclave", &enclave]);
+            }
+            let mut node = Node::start_with_env(&binary("controller_node"), &args, domain, &env);
+            let lines = node.stderr_lines();
+            (node, lines)
+        })
+        .collect();
+    let mut sim_env = env.clone();
+    if keystore.is_some() {
+        sim_env.push((ENCLAVE_OVERRIDE_VARIABLE, SIM_ENCLAVE.into()));
+    }
+    let robots = genomes.len().to_string();
+    let ticks = TICKS.to_string();
+    let seed = SEED.to_string();
+    let mut args = vec![
+        "--robots",
+        &robots,
+        "--ticks",
+        &ticks,
+        "--seed",
+        &seed,
+        "--discovery-timeout",
+        "90",
+        "--trace",
+        trace.to_str().unwrap(),
+        "--bag",
+        bag.to_str().unwrap(),
+    ];
+    args.extend(sim_args);
+    let mut sim = Node::start_with_env(&binary("sim_node"), &args, domain, &sim_env);
+    let sim_lines = sim.stderr_lines();
+    let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
+    let mut stderr = drain(sim_lines);
+    assert!(status.success(), "sim_node failed: {status}: {stderr:#?}");
+    for (controller, lines) in controllers.drain(..) {
+        assert!(controller.terminate().success(), "a controller failed");
+        stderr.extend(drain(lines));
+    }
+    Trial {
+        stdout,
+        trace: std::fs::read(trace).unwrap(),
+        bag: std::fs::read(bag).unwrap(),
+        stderr,
+    }
+}
+
+/// Whether `stderr` says the node of `enclave` ran secured.
+fn ran_secured(stderr: &[String], enclave: &str) -> bool {
+    let said = format!("DDS Security: enclave {enclave} (");
+    stderr.iter().any(|line| line.contains(&said))
+}
+
+#[test]
+fn secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones() {
+    if !dds_allowed("secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones") {
+        return;
+    }
+    const OPEN: u16 = 211;
+    const SECURED: u16 = 212;
+    let dir = tempfile::tempdir().unwrap();
+    let keystore = make_keystore(
+        dir.path(),
+        SECURED,
+        &[SIM_ENCLAVE, &controller_enclave(0), &controller_enclave(1)],
+    );
+    let dropper = genome_file(dir.path(), Behaviour::Dropper, 4);
+    let collector = genome_file(dir.path(), Behaviour::Collector, 5);
+
+    // The in-process trial: what both DDS trials must reproduce.
+    let setting = SimulationSetting {
+        ticks: TICKS,
+        ..SimulationSetting::PAPER
+    };
+    let scenario = Scenario::new(Behaviour::Generalist, 2, &setting);
+    let network = |path: &Path| Network::new(&GenomeFile::load(path).unwrap().genome);
+    let (net_d, net_c) = (network(&dropper), network(&collector));
+    let (result, in_process) = run_episode_traced(&scenario, SEED, &[&net_d, &net_c]).unwrap();
+    let mut expected = Vec::new();
+    in_process
+        .write_csv(scenario.tick_seconds(), &mut expected)
+        .unwrap();
+    // The comparison means something only if the robots moved.
+    assert_ne!(
+        in_process.ticks[0].robots[0].pose,
+        in_process.ticks[TICKS as usize].robots[0].pose
+    );
+
+    let genomes = [dropper.as_path(), collector.as_path()];
+    let open = trial(dir.path(), &genomes, OPEN, "open", None, &[]);
+    let secure = trial(
+        dir.path(),
+        &genomes,
+        SECURED,
+        "secured",
+        Some(&keystore),
+        &[],
+    );
+
+    // Security was on in every node of the secured trial, and in none of the open one.
+    for enclave in [SIM_ENCLAVE, &controller_enclave(0), &controller_enclave(1)] {
+        assert!(
+            ran_secured(&secure.stderr, enclave),
+            "{enclave} did not run secured: {:#?}",
+            secure.stderr
+        );
+    }
+    assert!(!open.stderr.iter().any(|l| l.contains("DDS Security")));
+
+    let deliveries = format!("deliveries: {}", result.deliveries);
+    assert_eq!(open.stdout.trim(), deliveries);
+    assert_eq!(secure.stdout.trim(), deliveries);
+    assert!(
+        open.trace == expected,
+        "the open trial's trajectory differs from the in-process one"
+    );
+    assert!(
+        secure.trace == expected,
+        "the secured trial's trajectory differs from the in-process one"
+    );
+    assert!(
+        secure.bag == open.bag,
+        "the secured trial recorded a different bag"
+    );
+    // And the bag holds the whole trial: every robot's command at every tick.
+    let commands: Vec<(u64, WheelVelocities)> = BagReader::from_bytes(secure.bag)
+        .read_topic("/footbot_1/cmd_wheels")
+        .unwrap();
+    assert_eq!(commands.len(), TICKS as usize);
+}
+
+/// What our unsecured stranger saw and sent.
+#[derive(Debug, Default)]
+struct Seen {
+    readings: u64,
+    clocks: u64,
+    written: u64,
+}
+
+/// Robot 0's wheel command of the Rust stranger and of the Cyclone DDS one: speeds
+/// no controller of ours would send, so a trace shows whose command was acted on.
+const OUR_STRANGER: (f64, f64) = (0.123_456, 0.654_321);
+const CYCLONE_STRANGER: (f64, f64) = (0.314_159, 0.271_828);
+
+/// An unsecured participant of our own stack (msgs' RosNode, as every binary
+/// uses it) on `domain`: reads robot 0's sensors and /clock, and floods robot
+/// 0's cmd_wheels with [`OUR_STRANGER`] (stamp 0, no frame: what a free-running
+/// simulator takes), until `stop`.
+fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
+    let mut node = RosNode::on_domain(domain, "stranger", "/", &RosArgs::default())
+        .expect("a DDS participant");
+    assert_eq!(node.security(), &Security::Off, "the stranger has no credentials");
+    let sensors = node
+        .subscription::<FootBotSensors>("/footbot_0/sensors", &qos::control())
+        .unwrap();
+    let clock = node
+        .subscription::<Clock>("/clock", &qos::telemetry())
+        .unwrap();
+    let commands = node
+        .publisher::<WheelVelocities>("/footbot_0/cmd_wheels", &qos::control())
+        .unwrap();
+    let command = WheelVelocities {
+        header: Header::default(),
+        left: OUR_STRANGER.0,
+        right: OUR_STRANGER.1,
+    };
+    let mut seen = Seen::default();
+    while !stop.load(Ordering::Relaxed) {
+        while let Ok(Some(_)) = sensors.take() {
+            seen.readings += 1;
+        }
+        while let Ok(Some(_)) = clock.take() {
+            seen.clocks += 1;
+        }
+        if commands.publish(command.clone()).is_ok() {
+            seen.written += 1;
+        }
+        thread::sleep(Duration::from_millis(2));
+    }
+    seen
+}
+
+/// The Cyclone DDS stranger (stranger_dds.py) on `domain`, until SIGTERM.
+fn cyclone_stranger(domain: u16) -> Child {
+    let python = test_python("cyclonedds");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/stranger_dds.py");
+    let mut child = Command::new(python)
+        .arg(script)
+        .args([domain.to_string(), "300".into()])
+        .args([CYCLONE_STRANGER.0.to_string(), CYCLONE_STRANGER.1.to_string()])
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starting stranger_dds.py");
+    let stderr = child.stderr.take().expect("piped stderr");
+    thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            eprintln!("  cyclone| {line}");
+        }
+    });
+    child
+}
+
+/// The Cyclone DDS stranger's JSON line, after SIGTERM.
+fn cyclone_report(mut child: Child) -> String {
+    let _ = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status();
+    let mut out = String::new();
+    std::io::Read::read_to_string(&mut child.stdout.take().unwrap(), &mut out).unwrap();
+    assert!(child.wait().unwrap().success(), "stranger_dds.py failed");
+    out.trim().to_owned()
+}
+
+/// The number `key` of a flat JSON line (`"key":12`).
+fn json_number(json: &str, key: &str) -> u64 {
+    let at = json
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("no {key} in {json}"))
+        + key.len()
+        + 3;
+    json[at..]
+        .trim_start()
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect::<String>()
+        .parse()
+        .unwrap_or_else(|_| panic!("{key} is not a number in {json}"))
+}
+
+/// The topic names of other participants the Cyclone DDS stranger discovered.
+fn cyclone_topics(json: &str) -> Vec<String> {
+    let at = json.find("\"topics\": [").expect("topics") + "\"topics\": [".len();
+    let list = &json[at..at + json[at..].find(']').expect("end of topics")];
+    list.split(',')
+        .map(|t| t.trim().trim_matches('"').to_owned())
+        .filter(|t| !t.is_empty())
+        .collect()
+}
+
+/// Robot 0's (left, right) wheel commands of a trace, tick by tick.
+fn robot_0_commands(trace: &[u8]) -> Vec<(f64, f64)> {
+    let csv = std::str::from_utf8(trace).unwrap();
+    csv.lines()
+        .filter(|l| l.contains(",footbot_0,"))
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            (cells[6].parse().unwrap(), cells[7].parse().unwrap())
+        })
+        .collect()
+}
+
+/// Messages of every topic in the bag at `path`.
+fn messages_in(path: &Path) -> usize {
+    BagReader::open(path)
+        .unwrap()
+        .messages()
+        .unwrap()
+        .filter(Result::is_ok)
+        .count()
+}
+
+/// What the strangers saw of a free-running trial on `domain` (secured from
+/// `keystore` when given) and did to it.
+struct Encounter {
+    ours: Seen,
+    cyclone: String,
+    recorded: usize,
+    trial: Trial,
+}
+
+/// A free-running trial of one robot and its controller, with three strangers
+/// on the domain from before it starts to after it ends: [`our_stranger`],
+/// [`cyclone_stranger`] and an unsecured `evolution_node bag record` of every
+/// topic.
+fn encounter(dir: &Path, genome: &Path, domain: u16, keystore: Option<&Path>) -> Encounter {
+    let tag = if keystore.is_some() { "secured" } else { "open" };
+    let recording: PathBuf = dir.join(format!("{tag}-stranger.mcap"));
+    let recorder = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "record",
+            "-o",
+            recording.to_str().unwrap(),
+            "--robots",
+            "1",
+        ],
+        domain,
+    );
+    let cyclone = cyclone_stranger(domain);
+    let stop = Arc::new(AtomicBool::new(false));
+    let ours = {
+        let stop = Arc::clone(&stop);
+        thread::spawn(move || our_stranger(domain, stop))
+    };
+    let trial = trial(
+        dir,
+        &[genome],
+        domain,
+        tag,
+        keystore,
+        &["--mode", "free-run", "--real-time-factor", "1", "--json"],
+    );
+    stop.store(true, Ordering::Relaxed);
+    let ours = ours.join().expect("our stranger");
+    let cyclone = cyclone_report(cyclone);
+    assert!(recorder.terminate().success(), "bag record failed");
+    Encounter {
+        ours,
+        cyclone,
+        recorded: messages_in(&recording),
+        trial,
+    }
+}
+
+#[test]
+fn strangers_without_credentials_neither_see_nor_drive_a_secured_robot() {
+    if !dds_allowed("strangers_without_credentials_neither_see_nor_drive_a_secured_robot") {
+        return;
+    }
+    const OPEN: u16 = 213;
+    const SECURED: u16 = 214;
+    let dir = tempfile::tempdir().unwrap();
+    let keystore = make_keystore(
+        dir.path(),
+        SECURED,
+        &[SIM_ENCLAVE, &controller_enclave(0)],
+    );
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 6);
+
+    // Open: every stranger sees the robot's topics and drives it.
+    let open = encounter(dir.path(), &genome, OPEN, None);
+    eprintln!("open: ours {:?}, cyclone {}", open.ours, open.cyclone);
+    assert!(open.ours.readings > 0 && open.ours.clocks > 0, "{:?}", open.ours);
+    assert!(json_number(&open.cyclone, "readings") > 0, "{}", open.cyclone);
+    let topics = cyclone_topics(&open.cyclone);
+    assert!(
+        topics.iter().any(|t| t == "rt/footbot_0/sensors"),
+        "{topics:?}"
+    );
+    assert!(open.recorded > 0, "bag record recorded nothing of an open trial");
+    let acted_on = robot_0_commands(&open.trial.trace);
+    assert!(acted_on.contains(&OUR_STRANGER), "{acted_on:?}");
+    assert!(acted_on.contains(&CYCLONE_STRANGER), "{acted_on:?}");
+
+    // Secured: nobody without credentials sees a topic or a message, or moves the robot.
+    let secure = encounter(dir.path(), &genome, SECURED, Some(&keystore));
+    eprintln!("secured: ours {:?}, cyclone {}", secure.ours, secure.cyclone);
+    for enclave in [SIM_ENCLAVE, &controller_enclave(0)] {
+        assert!(ran_secured(&secure.trial.stderr, enclave), "{enclave}");
+    }
+    assert!(secure.ours.written > 0 && secure.ours.readings == 0 && secure.ours.clocks == 0);
+    assert!(json_number(&secure.cyclone, "written") > 0);
+    assert_eq!(json_number(&secure.cyclone, "readings"), 0, "{}", secure.cyclone);
+    assert_eq!(json_number(&secure.cyclone, "clocks"), 0, "{}", secure.cyclone);
+    assert!(secure.cyclone.contains("\"matched\": false"), "{}", secure.cyclone);
+    let topics = cyclone_topics(&secure.cyclone);
+    assert!(topics.is_empty(), "the Cyclone stranger discovered {topics:?}");
+    assert_eq!(secure.recorded, 0, "bag record recorded a secured trial");
+    let acted_on = robot_0_commands(&secure.trial.trace);
+    assert!(
+        !acted_on.contains(&OUR_STRANGER) && !acted_on.contains(&CYCLONE_STRANGER),
+        "a stranger's command was acted on: {acted_on:?}"
+    );
+    // The robot's own controller did drive it, and no command was refused.
+    assert!(acted_on.iter().any(|&c| c != (0.0, 0.0)), "{acted_on:?}");
+    for count in ["clamped", "early", "foreign_frame", "undecodable"] {
+        assert_eq!(json_number(&secure.trial.stdout, count), 0, "{count}");
+    }
+}
+
+/// Runs a secured `sim_node` on `domain` with enclave `enclave` of `keystore`
+/// and returns its exit status's success and its stderr.
+fn secured_sim(keystore: &Path, enclave: &str, domain: u16) -> (bool, Vec<String>) {
+    let mut env = secured(keystore);
+    env.push((ENCLAVE_OVERRIDE_VARIABLE, enclave.into()));
+    let mut sim = Node::start_with_env(
+        &binary("sim_node"),
+        &["--robots", "1", "--discovery-timeout", "5"],
+        domain,
+        &env,
+    );
+    let lines = sim.stderr_lines();
+    let (status, _) = sim.wait(LIMIT).expect("sim_node ended in time");
+    (status.success(), drain(lines))
+}
+
+#[test]
+fn a_missing_or_bad_enclave_stops_a_node_with_a_clear_error() {
+    if !dds_allowed("a_missing_or_bad_enclave_stops_a_node_with_a_clear_error") {
+        return;
+    }
+    const DOMAIN: u16 = 215;
+    let dir = tempfile::tempdir().unwrap();
+    let keystore = make_keystore(dir.path(), DOMAIN, &[SIM_ENCLAVE, "/tampered", "/stranger"]);
+    let no_panic = |stderr: &[String]| !stderr.iter().any(|l| l.contains("panicked"));
+
+    // An enclave that is not in the keystore.
+    let (ok, stderr) = secured_sim(&keystore, "/footbot_3/sim_node", DOMAIN);
+    assert!(!ok && no_panic(&stderr));
+    let said = stderr.join("\n");
+    assert!(
+        said.contains("DDS Security: enclave /footbot_3/sim_node:")
+            && said.contains("enclaves/footbot_3/sim_node is missing")
+            && said.contains("ros2 security create_enclave"),
+        "{said}"
+    );
+
+    // Permissions whose signed text was changed ("rt/*" → "rt/a"): the signature fails.
+    let permissions = keystore.join("enclaves/tampered/permissions.p7s");
+    let text = std::fs::read_to_string(&permissions).unwrap();
+    assert!(text.contains("<topic>rt/*</topic>"));
+    std::fs::write(&permissions, text.replace("<topic>rt/*</topic>", "<topic>rt/a</topic>"))
+        .unwrap();
+    let (ok, stderr) = secured_sim(&keystore, "/tampered", DOMAIN);
+    assert!(!ok && no_panic(&stderr));
+    let said = stderr.join("\n");
+    assert!(
+        said.contains(&format!(
+            "DDS Security: cannot join domain {DOMAIN} with enclave /tampered"
+        )),
+        "{said}"
+    );
+
+    // An identity from another keystore's CA.
+    let other = make_keystore(&dir.path().join("other"), DOMAIN, &["/stranger"]);
+    for file in ["cert.pem", "key.pem"] {
+        std::fs::copy(
+            other.join("enclaves/stranger").join(file),
+            keystore.join("enclaves/stranger").join(file),
+        )
+        .unwrap();
+    }
+    let (ok, stderr) = secured_sim(&keystore, "/stranger", DOMAIN);
+    assert!(!ok && no_panic(&stderr));
+    let said = stderr.join("\n");
+    assert!(
+        said.contains(&format!(
+            "DDS Security: cannot join domain {DOMAIN} with enclave /stranger"
+        )),
+        "{said}"
+    );
+
+    // And the good enclave gets as far as waiting for its controller.
+    let (ok, stderr) = secured_sim(&keystore, SIM_ENCLAVE, DOMAIN);
+    assert!(!ok && no_panic(&stderr));
+    assert!(ran_secured(&stderr, SIM_ENCLAVE), "{stderr:#?}");
+    assert!(
+        stderr.iter().any(|l| l.contains("no controller for footbot_0")),
+        "{stderr:#?}"
+    );
+}
