@@ -58,18 +58,11 @@ struct Trial {
     stderr: Vec<String>,
 }
 
-/// Runs `sim_node` (`sim_args` added) and one `controller_node` per genome on
+/// Runs `sim_node` (lockstep) and one `controller_node` per genome on
 /// `domain`, secured from `keystore` when given: the controllers' enclaves by
 /// `--ros-args --enclave`, the simulator's by `ROS_SECURITY_ENCLAVE_OVERRIDE`,
 /// the two ways ROS 2 offers.
-fn trial(
-    dir: &Path,
-    genomes: &[&Path],
-    domain: u16,
-    tag: &str,
-    keystore: Option<&Path>,
-    sim_args: &[&str],
-) -> Trial {
+fn trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str, keystore: Option<&Path>) -> Trial {
     let env = keystore.map(secured).unwrap_or_default();
     let trace = dir.join(format!("{tag}.csv"));
     let bag = dir.join(format!("{tag}.mcap"));
@@ -95,7 +88,7 @@ fn trial(
     let robots = genomes.len().to_string();
     let ticks = TICKS.to_string();
     let seed = SEED.to_string();
-    let mut args = vec![
+    let args = [
         "--robots",
         &robots,
         "--ticks",
@@ -109,7 +102,6 @@ fn trial(
         "--bag",
         bag.to_str().unwrap(),
     ];
-    args.extend(sim_args);
     let mut sim = Node::start_with_env(&binary("sim_node"), &args, domain, &sim_env);
     let sim_lines = sim.stderr_lines();
     let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
@@ -169,15 +161,8 @@ fn secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones() {
     );
 
     let genomes = [dropper.as_path(), collector.as_path()];
-    let open = trial(dir.path(), &genomes, OPEN, "open", None, &[]);
-    let secure = trial(
-        dir.path(),
-        &genomes,
-        SECURED,
-        "secured",
-        Some(&keystore),
-        &[],
-    );
+    let open = trial(dir.path(), &genomes, OPEN, "open", None);
+    let secure = trial(dir.path(), &genomes, SECURED, "secured", Some(&keystore));
 
     // Security was on in every node of the secured trial, and in none of the open one.
     for enclave in [SIM_ENCLAVE, &controller_enclave(0), &controller_enclave(1)] {
@@ -211,27 +196,39 @@ fn secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones() {
     assert_eq!(commands.len(), TICKS as usize);
 }
 
-/// What our unsecured stranger saw and sent.
+/// What our unsecured stranger saw and did.
 #[derive(Debug, Default)]
 struct Seen {
     readings: u64,
     clocks: u64,
     written: u64,
+    /// The most subscriptions its command publisher was ever matched with.
+    matched: usize,
 }
 
-/// Robot 0's wheel command of the Rust stranger and of the Cyclone DDS one: speeds
-/// no controller of ours would send, so a trace shows whose command was acted on.
+/// Robot 0's wheel command from our stranger and robot 1's from the Cyclone DDS
+/// one: speeds no controller of ours sends, so a trace shows whose command was
+/// acted on.
 const OUR_STRANGER: (f64, f64) = (0.123_456, 0.654_321);
 const CYCLONE_STRANGER: (f64, f64) = (0.314_159, 0.271_828);
 
 /// An unsecured participant of our own stack (msgs' RosNode, as every binary
-/// uses it) on `domain`: reads robot 0's sensors and /clock, and floods robot
-/// 0's cmd_wheels with [`OUR_STRANGER`] (stamp 0, no frame: what a free-running
-/// simulator takes), until `stop`.
+/// uses it) on `domain`, as robot 0's controller would be: reads its sensors and
+/// /clock and floods its cmd_wheels with [`OUR_STRANGER`] (stamp 0, no frame:
+/// what a free-running simulator acts on), until `stop`.
 fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
     let mut node = RosNode::on_domain(domain, "stranger", "/", &RosArgs::default())
         .expect("a DDS participant");
-    assert_eq!(node.security(), &Security::Off, "the stranger has no credentials");
+    assert_eq!(
+        node.security(),
+        &Security::Off,
+        "the stranger has no credentials"
+    );
+    runtime.spawn(node.spinner().unwrap());
     let sensors = node
         .subscription::<FootBotSensors>("/footbot_0/sensors", &qos::control())
         .unwrap();
@@ -257,19 +254,26 @@ fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
         if commands.publish(command.clone()).is_ok() {
             seen.written += 1;
         }
-        thread::sleep(Duration::from_millis(2));
+        seen.matched = seen.matched.max(node.subscription_count(&commands));
+        // Runs the spinner a little.
+        runtime.block_on(tokio::time::sleep(Duration::from_millis(2)));
     }
+    drop(runtime);
     seen
 }
 
-/// The Cyclone DDS stranger (stranger_dds.py) on `domain`, until SIGTERM.
+/// The Cyclone DDS stranger (stranger_dds.py) on `domain` as robot 1's
+/// controller would be, until SIGTERM.
 fn cyclone_stranger(domain: u16) -> Child {
     let python = test_python("cyclonedds");
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/stranger_dds.py");
     let mut child = Command::new(python)
         .arg(script)
-        .args([domain.to_string(), "300".into()])
-        .args([CYCLONE_STRANGER.0.to_string(), CYCLONE_STRANGER.1.to_string()])
+        .args([domain.to_string(), "300".into(), "1".into()])
+        .args([
+            CYCLONE_STRANGER.0.to_string(),
+            CYCLONE_STRANGER.1.to_string(),
+        ])
         .env("ROS_DOMAIN_ID", domain.to_string())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -321,11 +325,12 @@ fn cyclone_topics(json: &str) -> Vec<String> {
         .collect()
 }
 
-/// Robot 0's (left, right) wheel commands of a trace, tick by tick.
-fn robot_0_commands(trace: &[u8]) -> Vec<(f64, f64)> {
+/// Robot `robot`'s (left, right) wheel commands of a trace, tick by tick.
+fn commands_of(trace: &[u8], robot: usize) -> Vec<(f64, f64)> {
     let csv = std::str::from_utf8(trace).unwrap();
+    let entity = format!(",footbot_{robot},");
     csv.lines()
-        .filter(|l| l.contains(",footbot_0,"))
+        .filter(|l| l.contains(&entity))
         .map(|l| {
             let cells: Vec<&str> = l.split(',').collect();
             (cells[6].parse().unwrap(), cells[7].parse().unwrap())
@@ -343,21 +348,23 @@ fn messages_in(path: &Path) -> usize {
         .count()
 }
 
-/// What the strangers saw of a free-running trial on `domain` (secured from
-/// `keystore` when given) and did to it.
+/// What the strangers saw of a trial and did to it.
 struct Encounter {
     ours: Seen,
     cyclone: String,
     recorded: usize,
-    trial: Trial,
 }
 
-/// A free-running trial of one robot and its controller, with three strangers
-/// on the domain from before it starts to after it ends: [`our_stranger`],
-/// [`cyclone_stranger`] and an unsecured `evolution_node bag record` of every
-/// topic.
-fn encounter(dir: &Path, genome: &Path, domain: u16, keystore: Option<&Path>) -> Encounter {
-    let tag = if keystore.is_some() { "secured" } else { "open" };
+/// Runs `during` (a trial on `domain`) with three strangers on the domain from
+/// before it starts to after it ends: [`our_stranger`] as robot 0's controller,
+/// [`cyclone_stranger`] as robot 1's, and an unsecured `evolution_node bag
+/// record` of every topic.
+fn with_strangers<T>(
+    dir: &Path,
+    domain: u16,
+    tag: &str,
+    during: impl FnOnce() -> T,
+) -> (Encounter, T) {
     let recording: PathBuf = dir.join(format!("{tag}-stranger.mcap"));
     let recorder = Node::start(
         &binary("evolution_node"),
@@ -367,7 +374,7 @@ fn encounter(dir: &Path, genome: &Path, domain: u16, keystore: Option<&Path>) ->
             "-o",
             recording.to_str().unwrap(),
             "--robots",
-            "1",
+            "2",
         ],
         domain,
     );
@@ -377,24 +384,63 @@ fn encounter(dir: &Path, genome: &Path, domain: u16, keystore: Option<&Path>) ->
         let stop = Arc::clone(&stop);
         thread::spawn(move || our_stranger(domain, stop))
     };
-    let trial = trial(
-        dir,
-        &[genome],
-        domain,
-        tag,
-        keystore,
-        &["--mode", "free-run", "--real-time-factor", "1", "--json"],
-    );
+    let result = during();
     stop.store(true, Ordering::Relaxed);
     let ours = ours.join().expect("our stranger");
     let cyclone = cyclone_report(cyclone);
     assert!(recorder.terminate().success(), "bag record failed");
-    Encounter {
+    let encounter = Encounter {
         ours,
         cyclone,
         recorded: messages_in(&recording),
-        trial,
+    };
+    eprintln!(
+        "{tag}: ours {:?}, cyclone {}, bag record {} messages",
+        encounter.ours, encounter.cyclone, encounter.recorded
+    );
+    (encounter, result)
+}
+
+/// A free-running simulator of two robots on `domain` for [`TICKS`] ticks,
+/// tracing, secured from `keystore` when given, with `--discovery-timeout
+/// discovery`; its exit status's success, stdout, trace and stderr.
+fn free_running_sim(
+    dir: &Path,
+    domain: u16,
+    tag: &str,
+    keystore: Option<&Path>,
+    discovery: &str,
+) -> (bool, String, Vec<u8>, Vec<String>) {
+    let mut env = keystore.map(secured).unwrap_or_default();
+    if keystore.is_some() {
+        env.push((ENCLAVE_OVERRIDE_VARIABLE, SIM_ENCLAVE.into()));
     }
+    let trace = dir.join(format!("{tag}.csv"));
+    let ticks = TICKS.to_string();
+    let mut sim = Node::start_with_env(
+        &binary("sim_node"),
+        &[
+            "--mode",
+            "free-run",
+            "--robots",
+            "2",
+            "--ticks",
+            &ticks,
+            "--real-time-factor",
+            "2",
+            "--discovery-timeout",
+            discovery,
+            "--json",
+            "--trace",
+            trace.to_str().unwrap(),
+        ],
+        domain,
+        &env,
+    );
+    let lines = sim.stderr_lines();
+    let (status, stdout) = sim.wait(LIMIT).expect("sim_node ended in time");
+    let trace = std::fs::read(trace).unwrap_or_default();
+    (status.success(), stdout, trace, drain(lines))
 }
 
 #[test]
@@ -405,52 +451,147 @@ fn strangers_without_credentials_neither_see_nor_drive_a_secured_robot() {
     const OPEN: u16 = 213;
     const SECURED: u16 = 214;
     let dir = tempfile::tempdir().unwrap();
+    let path = dir.path();
     let keystore = make_keystore(
-        dir.path(),
+        path,
         SECURED,
-        &[SIM_ENCLAVE, &controller_enclave(0)],
+        &[SIM_ENCLAVE, &controller_enclave(0), &controller_enclave(1)],
     );
-    let genome = genome_file(dir.path(), Behaviour::Generalist, 6);
 
-    // Open: every stranger sees the robot's topics and drives it.
-    let open = encounter(dir.path(), &genome, OPEN, None);
-    eprintln!("open: ours {:?}, cyclone {}", open.ours, open.cyclone);
-    assert!(open.ours.readings > 0 && open.ours.clocks > 0, "{:?}", open.ours);
-    assert!(json_number(&open.cyclone, "readings") > 0, "{}", open.cyclone);
+    // Open: the strangers are taken for the robots' controllers, see every topic
+    // and drive both robots.
+    let (open, (ok, _, trace, _)) = with_strangers(path, OPEN, "open", || {
+        free_running_sim(path, OPEN, "open", None, "60")
+    });
+    assert!(ok, "the open trial failed");
+    assert!(
+        open.ours.readings > 0 && open.ours.clocks > 0 && open.ours.matched > 0,
+        "{:?}",
+        open.ours
+    );
+    assert!(
+        json_number(&open.cyclone, "readings") > 0,
+        "{}",
+        open.cyclone
+    );
+    assert!(
+        open.cyclone.contains("\"matched\": true"),
+        "{}",
+        open.cyclone
+    );
     let topics = cyclone_topics(&open.cyclone);
     assert!(
-        topics.iter().any(|t| t == "rt/footbot_0/sensors"),
+        topics.iter().any(|t| t == "rt/footbot_1/sensors"),
         "{topics:?}"
     );
-    assert!(open.recorded > 0, "bag record recorded nothing of an open trial");
-    let acted_on = robot_0_commands(&open.trial.trace);
-    assert!(acted_on.contains(&OUR_STRANGER), "{acted_on:?}");
-    assert!(acted_on.contains(&CYCLONE_STRANGER), "{acted_on:?}");
-
-    // Secured: nobody without credentials sees a topic or a message, or moves the robot.
-    let secure = encounter(dir.path(), &genome, SECURED, Some(&keystore));
-    eprintln!("secured: ours {:?}, cyclone {}", secure.ours, secure.cyclone);
-    for enclave in [SIM_ENCLAVE, &controller_enclave(0)] {
-        assert!(ran_secured(&secure.trial.stderr, enclave), "{enclave}");
-    }
-    assert!(secure.ours.written > 0 && secure.ours.readings == 0 && secure.ours.clocks == 0);
-    assert!(json_number(&secure.cyclone, "written") > 0);
-    assert_eq!(json_number(&secure.cyclone, "readings"), 0, "{}", secure.cyclone);
-    assert_eq!(json_number(&secure.cyclone, "clocks"), 0, "{}", secure.cyclone);
-    assert!(secure.cyclone.contains("\"matched\": false"), "{}", secure.cyclone);
-    let topics = cyclone_topics(&secure.cyclone);
-    assert!(topics.is_empty(), "the Cyclone stranger discovered {topics:?}");
-    assert_eq!(secure.recorded, 0, "bag record recorded a secured trial");
-    let acted_on = robot_0_commands(&secure.trial.trace);
     assert!(
-        !acted_on.contains(&OUR_STRANGER) && !acted_on.contains(&CYCLONE_STRANGER),
-        "a stranger's command was acted on: {acted_on:?}"
+        open.recorded > 0,
+        "bag record recorded nothing of an open trial"
     );
-    // The robot's own controller did drive it, and no command was refused.
-    assert!(acted_on.iter().any(|&c| c != (0.0, 0.0)), "{acted_on:?}");
-    for count in ["clamped", "early", "foreign_frame", "undecodable"] {
-        assert_eq!(json_number(&secure.trial.stdout, count), 0, "{count}");
+    assert!(
+        commands_of(&trace, 0).contains(&OUR_STRANGER),
+        "{:?}",
+        commands_of(&trace, 0)
+    );
+    assert!(
+        commands_of(&trace, 1).contains(&CYCLONE_STRANGER),
+        "{:?}",
+        commands_of(&trace, 1)
+    );
+
+    // Secured, strangers only: the simulator sees no controller, and no robot moves.
+    let (alone, (ok, _, trace, stderr)) = with_strangers(path, SECURED, "alone", || {
+        free_running_sim(path, SECURED, "alone", Some(&keystore), "10")
+    });
+    assert!(
+        !ok,
+        "a secured simulator ran with strangers for controllers"
+    );
+    assert!(ran_secured(&stderr, SIM_ENCLAVE), "{stderr:#?}");
+    assert!(
+        stderr
+            .iter()
+            .any(|l| l.contains("no controller for footbot_0, footbot_1")),
+        "{stderr:#?}"
+    );
+    for robot in [0, 1] {
+        assert!(commands_of(&trace, robot).iter().all(|&c| c == (0.0, 0.0)));
     }
+    assert_nothing_seen(&alone);
+
+    // Secured, with the robots' own (secured) controllers: the trial runs, and the
+    // strangers still see nothing and reach nothing.
+    let genomes = [
+        genome_file(path, Behaviour::Generalist, 6),
+        genome_file(path, Behaviour::Generalist, 7),
+    ];
+    let (secure, (ok, stdout, trace, stderr)) = with_strangers(path, SECURED, "secured", || {
+        let env = secured(&keystore);
+        let controllers: Vec<Node> = genomes
+            .iter()
+            .enumerate()
+            .map(|(i, genome)| {
+                let robot = i.to_string();
+                let enclave = controller_enclave(i);
+                Node::start_with_env(
+                    &binary("controller_node"),
+                    &[
+                        "--genome",
+                        genome.to_str().unwrap(),
+                        "--robot",
+                        &robot,
+                        "--ros-args",
+                        "-e",
+                        &enclave,
+                    ],
+                    SECURED,
+                    &env,
+                )
+            })
+            .collect();
+        let result = free_running_sim(path, SECURED, "secured", Some(&keystore), "90");
+        for controller in controllers {
+            assert!(controller.terminate().success(), "a controller failed");
+        }
+        result
+    });
+    assert!(ok, "the secured trial failed: {stderr:#?}");
+    assert_nothing_seen(&secure);
+    for (robot, stranger) in [(0, OUR_STRANGER), (1, CYCLONE_STRANGER)] {
+        let acted_on = commands_of(&trace, robot);
+        assert!(
+            !acted_on.contains(&stranger),
+            "a stranger drove robot {robot}: {acted_on:?}"
+        );
+        // The robot's own controller drove it.
+        assert!(acted_on.iter().any(|&c| c != (0.0, 0.0)), "{acted_on:?}");
+    }
+    for count in ["clamped", "early", "foreign_frame", "undecodable"] {
+        assert_eq!(json_number(&stdout, count), 0, "{count}: {stdout}");
+    }
+}
+
+/// The strangers of a secured trial saw no topic and no message, and matched no
+/// reader with their commands (while sending them all along).
+fn assert_nothing_seen(encounter: &Encounter) {
+    let ours = &encounter.ours;
+    assert!(ours.written > 0, "{ours:?}");
+    assert_eq!(
+        (ours.readings, ours.clocks, ours.matched),
+        (0, 0, 0),
+        "{ours:?}"
+    );
+    let cyclone = &encounter.cyclone;
+    assert!(json_number(cyclone, "written") > 0, "{cyclone}");
+    assert_eq!(json_number(cyclone, "readings"), 0, "{cyclone}");
+    assert_eq!(json_number(cyclone, "clocks"), 0, "{cyclone}");
+    assert!(cyclone.contains("\"matched\": false"), "{cyclone}");
+    let topics = cyclone_topics(cyclone);
+    assert!(
+        topics.is_empty(),
+        "the Cyclone stranger discovered {topics:?}"
+    );
+    assert_eq!(encounter.recorded, 0, "bag record recorded a secured trial");
 }
 
 /// Runs a secured `sim_node` on `domain` with enclave `enclave` of `keystore`
@@ -494,8 +635,11 @@ fn a_missing_or_bad_enclave_stops_a_node_with_a_clear_error() {
     let permissions = keystore.join("enclaves/tampered/permissions.p7s");
     let text = std::fs::read_to_string(&permissions).unwrap();
     assert!(text.contains("<topic>rt/*</topic>"));
-    std::fs::write(&permissions, text.replace("<topic>rt/*</topic>", "<topic>rt/a</topic>"))
-        .unwrap();
+    std::fs::write(
+        &permissions,
+        text.replace("<topic>rt/*</topic>", "<topic>rt/a</topic>"),
+    )
+    .unwrap();
     let (ok, stderr) = secured_sim(&keystore, "/tampered", DOMAIN);
     assert!(!ok && no_panic(&stderr));
     let said = stderr.join("\n");
@@ -530,7 +674,9 @@ fn a_missing_or_bad_enclave_stops_a_node_with_a_clear_error() {
     assert!(!ok && no_panic(&stderr));
     assert!(ran_secured(&stderr, SIM_ENCLAVE), "{stderr:#?}");
     assert!(
-        stderr.iter().any(|l| l.contains("no controller for footbot_0")),
+        stderr
+            .iter()
+            .any(|l| l.contains("no controller for footbot_0")),
         "{stderr:#?}"
     );
 }

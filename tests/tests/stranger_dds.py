@@ -8,7 +8,7 @@ command a free-running simulator would act on (stamp 0, no frame) and no
 controller of ours sends: left LEFT, right RIGHT m/s. A simulator that acts on
 one writes it to its trace.
 
-Usage: python stranger_dds.py DOMAIN SECONDS LEFT RIGHT. Prints one JSON line:
+Usage: python stranger_dds.py DOMAIN SECONDS ROBOT LEFT RIGHT. Prints one JSON line:
 the topic names of other participants' publications discovered, the counts of
 readings and clock messages received and of commands written, and whether its
 writer matched any reader.
@@ -63,8 +63,8 @@ class WheelVelocities(IdlStruct, typename="foraging_msgs::msg::dds_::WheelVeloci
 
 
 def main() -> int:
-    domain, seconds = int(sys.argv[1]), float(sys.argv[2])
-    left, right = float(sys.argv[3]), float(sys.argv[4])
+    domain, seconds, robot = int(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3])
+    left, right = float(sys.argv[4]), float(sys.argv[5])
     stop = []
     signal.signal(signal.SIGTERM, lambda *_: stop.append(True))
     participant = DomainParticipant(domain)
@@ -74,10 +74,10 @@ def main() -> int:
     )
     clock_reader = DataReader(participant, Topic(participant, "rt/clock", Clock), qos=reliable)
     sensors_reader = DataReader(
-        participant, Topic(participant, "rt/footbot_0/sensors", FootBotSensors), qos=reliable
+        participant, Topic(participant, f"rt/footbot_{robot}/sensors", FootBotSensors), qos=reliable
     )
     commands = DataWriter(
-        participant, Topic(participant, "rt/footbot_0/cmd_wheels", WheelVelocities), qos=reliable
+        participant, Topic(participant, f"rt/footbot_{robot}/cmd_wheels", WheelVelocities), qos=reliable
     )
     publications = BuiltinDataReader(participant, BuiltinTopicDcpsPublication)
     command = WheelVelocities(
@@ -88,7 +88,7 @@ def main() -> int:
     deadline = time.monotonic() + seconds
     while not stop and time.monotonic() < deadline:
         for sample in publications.take(N=100):
-            if str(sample.participant_key) != own:
+            if str(sample.participant_key) != own and sample.topic_name:
                 topics.add(sample.topic_name)
         clocks += len(clock_reader.take(N=100))
         readings += len(sensors_reader.take(N=100))

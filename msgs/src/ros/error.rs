@@ -27,7 +27,7 @@ pub enum RosError {
         source: CreateError,
     },
     /// DDS Security was asked for and cannot be set up (see [`super::security`]).
-    #[error("DDS Security: {0}")]
+    #[error("DDS Security")]
     Security(#[from] super::security::SecurityError),
     /// The secured DDS participant could not be created: RustDDS refused the
     /// enclave's files (a bad certificate, key, signature or document, or

@@ -254,16 +254,15 @@ fn participant(domain_id: u16, security: &Security) -> Result<Context, RosError>
         // RustDDS's built-in plugins on the files' standard names. SROS2 keys are
         // not encrypted, and RustDDS reads no password.
         #[cfg(feature = "security")]
-        Security::Enclave { name, directory } => {
-            Context::with_options(options.enable_security(directory, String::new())).map_err(
-                |source| RosError::SecuredParticipant {
-                    domain_id,
-                    enclave: name.clone(),
-                    directory: directory.display().to_string(),
-                    source,
-                },
-            )
-        }
+        Security::Enclave { name, directory } => Context::with_options(
+            options.enable_security(directory, String::new()),
+        )
+        .map_err(|source| RosError::SecuredParticipant {
+            domain_id,
+            enclave: name.clone(),
+            directory: directory.display().to_string(),
+            source,
+        }),
         // `Security::resolve` gives no enclave without the feature.
         #[cfg(not(feature = "security"))]
         Security::Enclave { .. } => Err(super::security::SecurityError::NotBuilt.into()),

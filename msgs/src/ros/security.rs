@@ -87,8 +87,8 @@ pub enum SecurityError {
     EnclaveName(String),
     /// Enforced, and the enclave's directory or one of its files is missing.
     #[error(
-        "enclave {enclave}: {path} is missing ({source}); create the enclave with \
-         `ros2 security create_enclave {keystore} {enclave}` or scripts/make-keystore"
+        "enclave {enclave}: {path} is missing (create the enclave with \
+         `ros2 security create_enclave {keystore} {enclave}` or scripts/make-keystore)"
     )]
     Missing {
         /// The enclave.
@@ -249,7 +249,10 @@ mod tests {
     #[test]
     fn security_is_off_unless_enable_is_exactly_true() {
         for enable in [None, Some("false"), Some("TRUE"), Some("1")] {
-            let mut vars = vec![(KEYSTORE_VARIABLE, "/nowhere"), (STRATEGY_VARIABLE, "Enforce")];
+            let mut vars = vec![
+                (KEYSTORE_VARIABLE, "/nowhere"),
+                (STRATEGY_VARIABLE, "Enforce"),
+            ];
             if let Some(value) = enable {
                 vars.push((ENABLE_VARIABLE, value));
             }
