@@ -256,7 +256,7 @@ fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
         }
         seen.matched = seen.matched.max(node.subscription_count(&commands));
         // Runs the spinner a little.
-        runtime.block_on(tokio::time::sleep(Duration::from_millis(2)));
+        runtime.block_on(async { tokio::time::sleep(Duration::from_millis(2)).await });
     }
     drop(runtime);
     seen
