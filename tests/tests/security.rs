@@ -202,7 +202,8 @@ struct Seen {
     readings: u64,
     clocks: u64,
     written: u64,
-    /// The most subscriptions its command publisher was ever matched with.
+    /// The most publishers its sensors subscription was ever matched with (only
+    /// a simulator publishes sensors).
     matched: usize,
 }
 
@@ -254,7 +255,7 @@ fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
         if commands.publish(command.clone()).is_ok() {
             seen.written += 1;
         }
-        seen.matched = seen.matched.max(node.subscription_count(&commands));
+        seen.matched = seen.matched.max(node.publisher_count(&sensors));
         // Runs the spinner a little.
         runtime.block_on(async { tokio::time::sleep(Duration::from_millis(2)).await });
     }
@@ -338,13 +339,28 @@ fn commands_of(trace: &[u8], robot: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Messages of every topic in the bag at `path`.
-fn messages_in(path: &Path) -> usize {
+/// The topics only the simulator publishes (the strangers publish commands, and
+/// see each other's: they are all open).
+const SIMULATOR_TOPICS: [&str; 9] = [
+    "rt/clock",
+    "rt/tf",
+    "rt/objects",
+    "rt/arena/markers",
+    "rt/episode/status",
+    "rt/footbot_0/sensors",
+    "rt/footbot_1/sensors",
+    "rt/footbot_0/scan",
+    "rt/footbot_1/scan",
+];
+
+/// Messages of the bag at `path` on [`SIMULATOR_TOPICS`].
+fn simulator_messages_in(path: &Path) -> usize {
     BagReader::open(path)
         .unwrap()
         .messages()
         .unwrap()
-        .filter(Result::is_ok)
+        .filter_map(Result::ok)
+        .filter(|m| SIMULATOR_TOPICS.contains(&format!("rt{}", m.topic()).as_str()))
         .count()
 }
 
@@ -392,7 +408,7 @@ fn with_strangers<T>(
     let encounter = Encounter {
         ours,
         cyclone,
-        recorded: messages_in(&recording),
+        recorded: simulator_messages_in(&recording),
     };
     eprintln!(
         "{tag}: ours {:?}, cyclone {}, bag record {} messages",
@@ -571,8 +587,8 @@ fn strangers_without_credentials_neither_see_nor_drive_a_secured_robot() {
     }
 }
 
-/// The strangers of a secured trial saw no topic and no message, and matched no
-/// reader with their commands (while sending them all along).
+/// The strangers of a secured trial saw none of the simulator's topics or
+/// messages and matched no publisher of sensors (while sending commands all along).
 fn assert_nothing_seen(encounter: &Encounter) {
     let ours = &encounter.ours;
     assert!(ours.written > 0, "{ours:?}");
@@ -588,7 +604,9 @@ fn assert_nothing_seen(encounter: &Encounter) {
     assert!(cyclone.contains("\"matched\": false"), "{cyclone}");
     let topics = cyclone_topics(cyclone);
     assert!(
-        topics.is_empty(),
+        !topics
+            .iter()
+            .any(|t| SIMULATOR_TOPICS.contains(&t.as_str())),
         "the Cyclone stranger discovered {topics:?}"
     );
     assert_eq!(encounter.recorded, 0, "bag record recorded a secured trial");

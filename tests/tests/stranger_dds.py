@@ -11,7 +11,7 @@ one writes it to its trace.
 Usage: python stranger_dds.py DOMAIN SECONDS ROBOT LEFT RIGHT. Prints one JSON line:
 the topic names of other participants' publications discovered, the counts of
 readings and clock messages received and of commands written, and whether its
-writer matched any reader.
+sensors reader ever matched a writer (only a simulator publishes sensors).
 """
 import json
 import signal
@@ -94,7 +94,7 @@ def main() -> int:
         readings += len(sensors_reader.take(N=100))
         commands.write(command)
         written += 1
-        matched = matched or len(commands.get_matched_subscriptions()) > 0
+        matched = matched or len(sensors_reader.get_matched_publications()) > 0
         time.sleep(0.002)
     print(json.dumps({
         "topics": sorted(topics),
