@@ -8,7 +8,9 @@
 //! * [`shutdown_signal`]: SIGINT / SIGTERM, so a node drops its participant
 //!   and peers see it leave;
 //! * [`qos`]: the DDS profile of a [`crate::qos::Qos`], and the typed
-//!   publishers and subscriptions of the registry's [`crate::topics`].
+//!   publishers and subscriptions of the registry's [`crate::topics`];
+//! * [`security`]: DDS Security from an SROS2 keystore, as `ROS_SECURITY_*` and
+//!   `--enclave` ask (compiled in by the `security` feature).
 //!
 //! A node's `main` is, in outline:
 //!
@@ -37,6 +39,7 @@ mod error;
 mod graph;
 mod node;
 pub mod qos;
+pub mod security;
 mod shutdown;
 mod time;
 
