@@ -26,11 +26,11 @@ use integration_tests::{
     Node, binary, dds_allowed, genome_file, make_keystore, secured, test_python,
 };
 use msgs::bag::BagReader;
-use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
+use msgs::foraging_msgs::WheelVelocities;
 use msgs::ros::security::{ENCLAVE_OVERRIDE_VARIABLE, Security};
-use msgs::ros::{RosArgs, RosNode, qos};
-use msgs::rosgraph_msgs::Clock;
+use msgs::ros::{RosArgs, RosNode};
 use msgs::std_msgs::Header;
+use msgs::topics;
 use sim_node::episode::{Scenario, SimulationSetting, run_episode_traced};
 
 /// Long enough for any wait here on a loaded 2-core machine; a hang fails.
@@ -230,15 +230,9 @@ fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
         "the stranger has no credentials"
     );
     runtime.spawn(node.spinner().unwrap());
-    let sensors = node
-        .subscription::<FootBotSensors>("/footbot_0/sensors", &qos::control())
-        .unwrap();
-    let clock = node
-        .subscription::<Clock>("/clock", &qos::telemetry())
-        .unwrap();
-    let commands = node
-        .publisher::<WheelVelocities>("/footbot_0/cmd_wheels", &qos::control())
-        .unwrap();
+    let sensors = topics::SENSORS.of(0).subscription(&mut node).unwrap();
+    let clock = topics::CLOCK.subscription(&mut node).unwrap();
+    let commands = topics::CMD_WHEELS.of(0).publisher(&mut node).unwrap();
     let command = WheelVelocities {
         header: Header::default(),
         left: OUR_STRANGER.0,
