@@ -39,6 +39,9 @@ fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order(
     let sensors: Vec<(u64, msgs::foraging_msgs::FootBotSensors)> =
         expected.read_topic("/footbot_0/sensors").unwrap();
     let clock: Vec<(u64, msgs::rosgraph_msgs::Clock)> = expected.read_topic("/clock").unwrap();
+    // Built before the subscriber starts: a first build of the binaries can take
+    // longer than the subscriber's deadline.
+    let evolution_node = binary("evolution_node");
     let subscriber = Command::new(python)
         .arg(&script)
         .args([domain.to_string(), sensors.len().to_string()])
@@ -47,7 +50,7 @@ fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order(
         .spawn()
         .unwrap();
     let player = Node::start(
-        &binary("evolution_node"),
+        &evolution_node,
         &[
             "bag",
             "play",

@@ -92,21 +92,21 @@ fn a_worker_killed_holding_a_batch_changes_nothing() {
     // 10 s episodes: a batch of 4 takes long enough to be killed while running.
     let experiment = experiment(dir.path(), 10);
     let in_process = evolve(&dir.path().join("in-process"), &experiment, "in-process", 0);
+    // The doomed worker alone first, so that it is the one given a batch; the
+    // survivor comes once it has been killed holding it.
     let mut doomed = worker("sim_doomed", 72);
     let lines = doomed.stderr_lines();
+    let run = {
+        let (dds_dir, experiment) = (dir.path().join("dds"), experiment.clone());
+        std::thread::spawn(move || evolve(&dds_dir, &experiment, "dds", 72))
+    };
+    // The worker logs each batch as it starts it: kill it right then.
+    let started = std::iter::from_fn(|| lines.recv_timeout(LIMIT).ok())
+        .any(|line| line.contains("batch ") && line.contains(" episodes"));
+    doomed.kill();
+    assert!(started, "the doomed worker never started a batch");
     let _survivor = worker("sim_survivor", 72);
-    let killer = std::thread::spawn(move || {
-        // The worker logs each batch as it starts it: kill it right then.
-        let started = std::iter::from_fn(|| lines.recv_timeout(LIMIT).ok())
-            .any(|line| line.contains("batch ") && line.contains(" episodes"));
-        doomed.kill();
-        started
-    });
-    let over_dds = evolve(&dir.path().join("dds"), &experiment, "dds", 72);
-    assert!(
-        killer.join().unwrap(),
-        "the doomed worker never started a batch"
-    );
+    let over_dds = run.join().expect("the DDS run ended");
     assert!(
         in_process == over_dds,
         "the DDS run's log differs from the in-process one"
