@@ -303,12 +303,18 @@ fn a_failed_episode_is_run_again_on_another_worker() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
     let reference = in_process(dir.path(), &experiment);
-    let _workers = [
-        worker("sim_failing", DOMAIN, Some("episode-failed")),
-        worker("sim_sound", DOMAIN, None),
-    ];
+    let mut failing = worker("sim_failing", DOMAIN, Some("episode-failed"));
+    let failing_lines = failing.stderr_lines();
     let (evolution, lines) =
         Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
+    // The sound worker joins only once the failing one holds a batch: started
+    // together, the sound one could take every batch first. Its failed batch
+    // waits (up to the discovery timeout) for a worker it has not failed on.
+    assert!(
+        wait_for(&failing_lines, " episodes"),
+        "sim_failing never started a batch"
+    );
+    let _sound = worker("sim_sound", DOMAIN, None);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert!(status.success(), "evolve failed: {status}");
