@@ -4,17 +4,22 @@ Works with the `launch` of ROS 2 Humble and Jazzy alike (only ExecuteProcess,
 OpaqueFunction and OnProcessExit -> Shutdown, which both have; the XML attribute
 `on_exit="shutdown"` exists only from Jazzy on):
 
-    ros2 launch launch_scripts/trial.launch.py dropper:=d.json collector:=c.json robots:=4 seed:=3
-    ros2 launch sim_node trial.launch.py dropper:=d.json collector:=c.json   # colcon-installed
+    ros2 launch launch_scripts/trial.launch.py team:=team/ seed:=3
+    ros2 launch launch_scripts/trial.launch.py genome:=g.genome robots:=4
+    ros2 launch sim_node trial.launch.py team:=team/   # colcon-installed
 
-Robots 0..S/2-1 run the dropper genome, S/2..S-1 the collector genome (give the
-same file twice for a homogeneous team). The executables are taken from the
+`team` is a directory of robot_<i>.genome files, i = 0..S-1, as `evolution_node
+extract-team` writes it (which robots are droppers and which collectors is decided
+there, once); robot i runs robot_<i>.genome. Or `genome` and `robots`: a
+homogeneous team of S robots running one genome file. The executables are taken from the
 colcon install (`install/<pkg>/lib/<pkg>/`) when ament knows the packages, else
 from PATH (e.g. `export PATH=$PWD/target/release:$PATH` after `cargo build
 --release -p sim_node -p controller_node`). When the simulator exits at the end
 of the episode, the launch shuts down, stopping the controllers.
 """
 
+import os
+import re
 import shutil
 
 from launch import LaunchDescription
@@ -44,20 +49,38 @@ def executable(package):
     return shutil.which(package) or package
 
 
+def team_genomes(team, genome, robots):
+    """Robot i's genome file, for every robot: from the team directory, or one file S times."""
+    if bool(team) == bool(genome):
+        raise ValueError('give either team:=DIR (robot_<i>.genome files) or genome:=FILE')
+    if genome:
+        if int(robots) < 1:
+            raise ValueError(f'robots must be at least 1, got {robots}')
+        return [genome] * int(robots)
+    present = set(os.listdir(team)) if os.path.isdir(team) else set()
+    count = len([name for name in present if re.fullmatch(r'robot_\d+\.genome', name)])
+    if count == 0:
+        raise ValueError(f'{team} holds no robot_<i>.genome (write it with evolution_node extract-team)')
+    genomes = [os.path.join(team, f'robot_{i}.genome') for i in range(count)]
+    missing = [g for g in genomes if os.path.basename(g) not in present]
+    if missing:
+        raise ValueError(f'{team} has {count} genome files but no {os.path.basename(missing[0])}')
+    return genomes
+
+
 def nodes(context):
     """The processes of the trial, from the launch arguments."""
     arg = lambda name: LaunchConfiguration(name).perform(context)  # noqa: E731
-    robots = int(arg('robots'))
-    if robots < 1:
-        raise ValueError(f'robots must be at least 1, got {robots}')
-    controllers = []
-    for i in range(robots):
-        genome = arg('dropper') if i < robots // 2 or robots == 1 else arg('collector')
-        controllers.append(ExecuteProcess(
+    genomes = team_genomes(arg('team'), arg('genome'), arg('robots'))
+    robots = len(genomes)
+    controllers = [
+        ExecuteProcess(
             name=f'controller_{i}',
             cmd=[executable('controller_node'), '--genome', genome, '--robot', str(i)],
             output='screen',
-        ))
+        )
+        for i, genome in enumerate(genomes)
+    ]
     sim = ExecuteProcess(
         name='sim',
         cmd=[
@@ -76,10 +99,10 @@ def nodes(context):
 def generate_launch_description():
     """Arguments, then the processes (see the module docstring)."""
     return LaunchDescription([
-        DeclareLaunchArgument('dropper', description='genome file of robots 0..S/2-1'),
-        DeclareLaunchArgument('collector', description='genome file of robots S/2..S-1'),
-        DeclareLaunchArgument('robots', default_value='2', description='team size S'),
-        DeclareLaunchArgument('seed', default_value='0', description='seed of the trial'),
+        DeclareLaunchArgument('team', default_value='', description='directory of robot_<i>.genome files (evolution_node extract-team)'),
+        DeclareLaunchArgument('genome', default_value='', description='one genome file for a homogeneous team (with robots)'),
+        DeclareLaunchArgument('robots', default_value='2', description='team size S with genome'),
+        DeclareLaunchArgument('seed', default_value='0', description='episode seed of the trial'),
         DeclareLaunchArgument('ticks', default_value='600', description='control ticks (10 per second)'),
         DeclareLaunchArgument('mode', default_value='lockstep', description='lockstep or free-run'),
         DeclareLaunchArgument('bag', default_value='trial.mcap', description='recording of the trial'),

@@ -2,37 +2,51 @@
 # A post-evaluation trial as 1 + S processes over DDS, in lockstep:
 # sim_node plus one controller_node per robot.
 #
-#   launch_scripts/trial.sh --robots S --seed N GENOME [GENOME2]
+#   launch_scripts/trial.sh [--seed N] TEAM_DIR
+#   launch_scripts/trial.sh --robots S [--seed N] GENOME
 #
-# One genome: a homogeneous (generalist) team. Two genomes: a specialist team,
-# robots 0..S/2-1 run GENOME (the dropper), robots S/2..S-1 run GENOME2 (the
-# collector). Prints the deliveries. Extra sim_node flags go after `--`
+# TEAM_DIR holds robot_<i>.genome for i = 0..S-1, as `evolution_node extract-team`
+# writes it (which robots are droppers and which collectors is decided there, once);
+# robot i runs robot_<i>.genome. One GENOME file: a homogeneous team of S robots.
+# N is the episode seed. Prints the deliveries. Extra sim_node flags go after `--`
 # (e.g. `-- --bag trial.mcap --ticks 100`). Binaries: $BIN_DIR (default
 # target/release, built with `cargo build --release -p sim_node -p controller_node`).
 # Set ROS_DOMAIN_ID to keep trials apart; on this project's machines run it inside
 # ../shared/netns. Every child is stopped (SIGTERM) when the script exits.
 set -euo pipefail
 
-robots=2
+robots=
 seed=0
-genomes=()
+team=
 sim_extra=()
+usage() { echo "trial.sh: $1 (see trial.sh --help)" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --) shift; sim_extra=("$@"); break ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
-    *) genomes+=("$1"); shift ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -*) usage "unknown option $1" ;;
+    *) [ -z "$team" ] || usage "give one team directory or one genome file"; team="$1"; shift ;;
   esac
 done
-if [ ${#genomes[@]} -lt 1 ] || [ ${#genomes[@]} -gt 2 ]; then
-  echo "trial.sh: give one genome (homogeneous team) or two (dropper, collector)" >&2
-  exit 2
-fi
-if [ ${#genomes[@]} -eq 2 ] && [ $((robots % 2)) -ne 0 ]; then
-  echo "trial.sh: a specialist team needs an even number of robots" >&2
-  exit 2
+[ -n "$team" ] || usage "give a team directory or a genome file"
+genomes=()
+if [ -d "$team" ]; then
+  [ -z "$robots" ] || usage "--robots is the number of robot_<i>.genome files in $team"
+  n=$(find "$team" -maxdepth 1 -name 'robot_*.genome' | wc -l)
+  [ "$n" -ge 1 ] || usage "$team holds no robot_<i>.genome (write it with evolution_node extract-team)"
+  for ((i = 0; i < n; i++)); do
+    [ -f "$team/robot_$i.genome" ] || usage "$team has $n genome files but no robot_$i.genome"
+    genomes+=("$team/robot_$i.genome")
+  done
+  robots=$n
+elif [ -f "$team" ]; then
+  robots="${robots:-2}"
+  [[ "$robots" =~ ^[1-9][0-9]*$ ]] || usage "--robots must be a positive number, got $robots"
+  for ((i = 0; i < robots; i++)); do genomes+=("$team"); done
+else
+  usage "no such team directory or genome file: $team"
 fi
 
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -45,11 +59,7 @@ cleanup() {
 trap cleanup EXIT INT TERM
 
 for ((i = 0; i < robots; i++)); do
-  genome="${genomes[0]}"
-  if [ ${#genomes[@]} -eq 2 ] && [ "$i" -ge $((robots / 2)) ]; then
-    genome="${genomes[1]}"
-  fi
-  "$bin/controller_node" --genome "$genome" --ros-args -r "__ns:=/footbot_$i" &
+  "$bin/controller_node" --genome "${genomes[$i]}" --ros-args -r "__ns:=/footbot_$i" &
   children+=($!)
 done
 

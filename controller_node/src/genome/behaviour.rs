@@ -33,6 +33,22 @@ impl Behaviour {
     }
 }
 
+impl Behaviour {
+    /// The role of each robot of a specialist team of `robots` robots, in robot
+    /// order: the first S/2 are droppers, the other S/2 collectors (MODEL.md §9).
+    /// Every team of specialists — post-evaluation, `foraging-episode`,
+    /// `evolution_node extract-team` — is laid out by this one rule.
+    pub fn specialist_team(robots: usize) -> impl Iterator<Item = Behaviour> {
+        (0..robots).map(move |robot| {
+            if robot < robots / 2 {
+                Self::Dropper
+            } else {
+                Self::Collector
+            }
+        })
+    }
+}
+
 impl fmt::Display for Behaviour {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
@@ -64,6 +80,18 @@ impl FromStr for Behaviour {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_specialist_team_is_droppers_then_as_many_collectors() {
+        use Behaviour::{Collector, Dropper};
+        let team = |s| Behaviour::specialist_team(s).collect::<Vec<_>>();
+        assert_eq!(team(2), [Dropper, Collector]);
+        assert_eq!(
+            team(6),
+            [Dropper, Dropper, Dropper, Collector, Collector, Collector]
+        );
+        assert!(team(0).is_empty());
+    }
 
     #[test]
     fn names_round_trip_through_display_from_str_and_serde() {

@@ -2,13 +2,16 @@
 
 use std::fmt;
 
+use clap::ValueEnum;
 use controller_node::Behaviour;
 use serde::{Deserialize, Serialize};
 
 use super::archive::{GenomeRef, RunKey};
 
 /// A way of solving the full task with S robots (MODEL.md §9).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, ValueEnum,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Strategy {
     /// S robots sharing the generalist genome evolved with S* = S (n = 1 subtask).
@@ -76,15 +79,9 @@ impl Strategy {
             Self::Generalist => {
                 vec![member(Behaviour::Generalist); team_size as usize]
             }
-            Self::Specialist => {
-                let droppers = evolved_with as usize;
-                let mut members = vec![member(Behaviour::Dropper); droppers];
-                members.extend(vec![
-                    member(Behaviour::Collector);
-                    team_size as usize - droppers
-                ]);
-                members
-            }
+            Self::Specialist => Behaviour::specialist_team(team_size as usize)
+                .map(member)
+                .collect(),
         }
     }
 }

@@ -7,6 +7,16 @@ use super::error::PostEvaluationError;
 use super::plan::TeamKey;
 use super::selection::BestGenome;
 
+/// The error of a genome of `team` that could not be read.
+fn genome_error(team: TeamKey) -> impl Fn(super::ArchiveError) -> PostEvaluationError {
+    move |source| PostEvaluationError::Genome {
+        strategy: team.strategy,
+        team_size: team.team_size,
+        budget: team.budget,
+        source,
+    }
+}
+
 /// The robots of one strategy's team for one budget and run, in robot order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Team {
@@ -25,32 +35,14 @@ impl Team {
         team: TeamKey,
         best: BestGenome,
     ) -> Result<Self, PostEvaluationError> {
-        let TeamKey {
-            team_size,
-            strategy,
-            budget,
-            run,
-        } = team;
-        let genome_error = |source| PostEvaluationError::Genome {
-            strategy,
-            team_size,
-            budget,
-            source,
-        };
-        let mut members = strategy.members(team_size, budget, run);
-        if !best.is_generation() {
-            for member in &mut members {
-                let fitness = archive.best_fitness(&member.run).map_err(genome_error)?;
-                member.generation = best.generation(member.generation, &fitness);
-            }
-        }
+        let members = Self::members(archive, team, best)?;
         let mut loaded: Vec<(GenomeRef, Network)> = Vec::new();
         let mut networks = Vec::with_capacity(members.len());
         for member in &members {
             let network = match loaded.iter().find(|(m, _)| m == member) {
                 Some((_, network)) => network.clone(),
                 None => {
-                    let genome = archive.best_genome(member).map_err(genome_error)?;
+                    let genome = archive.best_genome(member).map_err(genome_error(team))?;
                     let network = Network::new(&genome);
                     loaded.push((*member, network.clone()));
                     network
@@ -59,6 +51,25 @@ impl Team {
             networks.push(network);
         }
         Ok(Self { members, networks })
+    }
+
+    /// Which genome each robot of `team` runs, in robot order: the strategy's
+    /// members, with the generation that `best` reads generation Ẽ/n as.
+    pub fn members(
+        archive: &dyn RunArchive,
+        team: TeamKey,
+        best: BestGenome,
+    ) -> Result<Vec<GenomeRef>, PostEvaluationError> {
+        let mut members = team.strategy.members(team.team_size, team.budget, team.run);
+        if !best.is_generation() {
+            for member in &mut members {
+                let fitness = archive
+                    .best_fitness(&member.run)
+                    .map_err(genome_error(team))?;
+                member.generation = best.generation(member.generation, &fitness);
+            }
+        }
+        Ok(members)
     }
 
     /// The controllers in the form the simulator takes them.

@@ -9,7 +9,7 @@
 
 use std::fs::File;
 use std::io::BufWriter;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
@@ -70,11 +70,15 @@ enum TraceFormat {
 #[command(name = "foraging-episode", version = msgs::SOFTWARE_VERSION)]
 struct Args {
     /// Genome file driving every robot (a homogeneous team).
-    #[arg(long, conflicts_with_all = ["dropper", "collector", "scene"], required_unless_present_any = ["dropper", "collector", "scene"])]
+    #[arg(long, conflicts_with_all = ["dropper", "collector", "scene", "team"], required_unless_present_any = ["dropper", "collector", "scene", "team"])]
     genome: Option<PathBuf>,
+    /// A team directory of robot_<i>.genome files, i = 0..S-1, as `evolution_node
+    /// extract-team` writes it: robot i runs robot_<i>.genome (the full task by default).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["dropper", "collector", "scene", "robots"])]
+    team: Option<PathBuf>,
     /// Run this constructed scene file (TOML; docs/SCENES.md) instead of an episode:
     /// no controllers, constant wheel commands; its ticks and sub-steps apply.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["dropper", "collector", "task", "robots", "seconds"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["dropper", "collector", "task", "robots", "seconds", "team"])]
     scene: Option<PathBuf>,
     /// Dropper genome of a specialist team: robots 0 .. S/2 (needs --collector).
     #[arg(long, requires = "collector")]
@@ -224,7 +228,7 @@ fn run_scene(args: &Args, path: &std::path::Path) -> Result<()> {
     Ok(())
 }
 
-fn load(path: &PathBuf) -> Result<GenomeFile> {
+fn load(path: &Path) -> Result<GenomeFile> {
     Ok(GenomeFile::load(path)?)
 }
 
@@ -238,49 +242,121 @@ fn main() -> ExitCode {
     }
 }
 
+/// The genomes an episode runs, from `--genome`, `--dropper`/`--collector` or `--team`.
+struct LoadedTeam {
+    /// The networks: one for a homogeneous team, dropper then collector for
+    /// specialists, one per robot for a team directory.
+    networks: Vec<Network>,
+    /// The behaviour each network was evolved for.
+    roles: Vec<Behaviour>,
+    /// Whether robots take the dropper and collector networks by the specialist rule.
+    specialists: bool,
+    /// S when `--robots` is not given.
+    default_robots: usize,
+    /// The scenario when `--task` is not given.
+    task: Task,
+}
+
+fn load_team(args: &Args) -> Result<LoadedTeam> {
+    match (&args.genome, &args.dropper, &args.collector, &args.team) {
+        (Some(path), _, _, _) => {
+            let file = load(path)?;
+            Ok(LoadedTeam {
+                networks: vec![Network::new(&file.genome)],
+                roles: vec![file.behaviour],
+                specialists: false,
+                default_robots: file.team_size as usize,
+                task: Task::of(file.behaviour),
+            })
+        }
+        (None, Some(d), Some(c), _) => {
+            let (dropper, collector) = (load(d)?, load(c)?);
+            Ok(LoadedTeam {
+                networks: vec![
+                    Network::new(&dropper.genome),
+                    Network::new(&collector.genome),
+                ],
+                roles: vec![Behaviour::Dropper, Behaviour::Collector],
+                specialists: true,
+                default_robots: 2 * dropper.team_size as usize,
+                task: Task::Full,
+            })
+        }
+        (None, None, None, Some(dir)) => {
+            let files = team_files(dir)?;
+            let loaded = files.iter().map(|f| load(f)).collect::<Result<Vec<_>>>()?;
+            Ok(LoadedTeam {
+                networks: loaded.iter().map(|f| Network::new(&f.genome)).collect(),
+                roles: loaded.iter().map(|f| f.behaviour).collect(),
+                specialists: false,
+                default_robots: loaded.len(),
+                task: Task::Full,
+            })
+        }
+        _ => bail!("give --genome, --dropper and --collector, or --team"),
+    }
+}
+
+/// robot_0.genome … robot_<S-1>.genome of a team directory, all present.
+fn team_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let entries = std::fs::read_dir(dir)
+        .with_context(|| format!("cannot read team directory {}", dir.display()))?;
+    let mut count = 0;
+    for entry in entries {
+        let name = entry?.file_name();
+        let name = name.to_string_lossy();
+        if name
+            .strip_prefix("robot_")
+            .and_then(|rest| rest.strip_suffix(".genome"))
+            .is_some_and(|i| i.parse::<usize>().is_ok())
+        {
+            count += 1;
+        }
+    }
+    if count == 0 {
+        bail!(
+            "{} holds no robot_<i>.genome (write it with evolution_node extract-team)",
+            dir.display()
+        );
+    }
+    (0..count)
+        .map(|i| {
+            let path = dir.join(format!("robot_{i}.genome"));
+            if path.is_file() {
+                Ok(path)
+            } else {
+                bail!(
+                    "{} has {count} genome files but no robot_{i}.genome",
+                    dir.display()
+                )
+            }
+        })
+        .collect()
+}
+
 fn run(args: Args) -> Result<()> {
     if let Some(path) = &args.scene {
         return run_scene(&args, path);
     }
-    let (networks, roles, default_robots, default_task): (
-        Vec<Network>,
-        Vec<Behaviour>,
-        usize,
-        Task,
-    ) = match (&args.genome, &args.dropper, &args.collector) {
-        (Some(path), _, _) => {
-            let file = load(path)?;
-            let task = Task::of(file.behaviour);
-            (
-                vec![Network::new(&file.genome)],
-                vec![file.behaviour],
-                file.team_size as usize,
-                task,
-            )
-        }
-        (None, Some(d), Some(c)) => {
-            let (dropper, collector) = (load(d)?, load(c)?);
-            (
-                vec![
-                    Network::new(&dropper.genome),
-                    Network::new(&collector.genome),
-                ],
-                vec![Behaviour::Dropper, Behaviour::Collector],
-                2 * dropper.team_size as usize,
-                Task::Full,
-            )
-        }
-        _ => bail!("give --genome, or --dropper and --collector"),
-    };
-    let robots = args.robots.unwrap_or(default_robots);
-    if networks.len() == 2 && !robots.is_multiple_of(2) {
+    let team = load_team(&args)?;
+    let robots = args.robots.unwrap_or(team.default_robots);
+    if team.specialists && !robots.is_multiple_of(2) {
         bail!(
             "a specialist team needs an even number of robots (S/2 droppers + S/2 collectors), got {robots}"
         );
     }
+    let (networks, roles) = (team.networks, team.roles);
+    let default_task = team.task;
     let behaviour = args.task.unwrap_or(default_task).behaviour();
     let scenario = Scenario::new(behaviour, robots, &args.setting());
-    let member = |i: usize| (i * networks.len()) / robots.max(1);
+    // One network per role of a specialist team, else one per robot or one for all.
+    let member = |i: usize| match (team.specialists, networks.len()) {
+        (true, _) => {
+            usize::from(Behaviour::specialist_team(robots).nth(i) == Some(Behaviour::Collector))
+        }
+        (false, 1) => 0,
+        (false, _) => i,
+    };
     let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();
     let recorded = if let Some(path) = &args.bag {
         let team: Vec<_> = (0..robots)

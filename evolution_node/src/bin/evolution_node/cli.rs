@@ -14,7 +14,9 @@ use evolution_node::cluster::{
 use evolution_node::distributed::{DEFAULT_BATCH_TIMEOUT, DispatchConfig};
 use evolution_node::evaluation::{WorkerSetup, Workers};
 use evolution_node::experiment::{EvolutionRun, Experiment, Override};
-use evolution_node::postevaluation::{Part, RecordPolicy};
+use evolution_node::postevaluation::{
+    BestGenome, DiskArchive, Part, RecordPolicy, Strategy, Team, TeamKey,
+};
 use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
 use evolution_node::runlog::{best_genome, best_of_run, run_dir};
 use evolution_node::runner::{RunOutcome, evolve_until};
@@ -40,6 +42,10 @@ enum Command {
     /// Writes the best genome of one generation of a run as a genome file for
     /// controller_node.
     ExtractGenome(ExtractArgs),
+    /// Writes the genome file of every robot of one post-evaluation team (S robots
+    /// of a strategy, at a budget, from a run) as <DIR>/robot_<i>.genome, for
+    /// launch_scripts/trial.sh, trial.launch.py or real robots.
+    ExtractTeam(ExtractTeamArgs),
     /// Post-evaluates the evolved runs on disk, then writes statistics, figures and
     /// report (what `run` does after evolving); with `--part`, only one (S, budget)
     /// part, into its own table.
@@ -247,6 +253,29 @@ struct ExtractArgs {
     output: PathBuf,
 }
 
+#[derive(Debug, Args)]
+struct ExtractTeamArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// S, the robots of the team.
+    #[arg(long, value_name = "S", value_parser = clap::value_parser!(u32).range(1..))]
+    team_size: u32,
+    /// Generalists (S copies of the generalist evolved with S* = S) or specialists
+    /// (S/2 droppers, then S/2 collectors, evolved with S* = S/2).
+    #[arg(long, value_enum)]
+    strategy: Strategy,
+    /// The evaluation budget Ẽ: the genomes are the best of generation Ẽ/n (or, with
+    /// the experiment's `best_genome = "so_far"`, the best up to it).
+    #[arg(long, value_name = "BUDGET", value_parser = clap::value_parser!(u32).range(1..))]
+    budget: u32,
+    /// The evolutionary run the genomes come from, 0-based.
+    #[arg(long, value_name = "R", default_value_t = 0)]
+    run: u32,
+    /// The directory to write robot_0.genome … robot_<S-1>.genome into (created).
+    #[arg(short, long, value_name = "DIR")]
+    output: PathBuf,
+}
+
 /// `--only behaviour[:S*[:run]]`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Selection {
@@ -324,6 +353,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             .context("after evolution")
         }
         Command::ExtractGenome(args) => extract_genome(&args),
+        Command::ExtractTeam(args) => extract_team(&args),
         Command::PostEvaluate(args) => post_evaluate(&args),
         Command::Report(args) => {
             let experiment = load_experiment(&args.experiment)?;
@@ -579,6 +609,49 @@ fn extract_genome(args: &ExtractArgs) -> Result<()> {
         file.generation,
         file.fitness
     );
+    Ok(())
+}
+
+fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
+    let experiment = load_experiment(&args.experiment)?;
+    let team = TeamKey {
+        team_size: args.team_size,
+        strategy: args.strategy,
+        budget: args.budget,
+        run: args.run,
+    };
+    let n = team.strategy.subtasks();
+    if !team.team_size.is_multiple_of(n) || !team.budget.is_multiple_of(n) {
+        bail!(
+            "a {} team needs S and the budget divisible by {n}, got S = {} and budget {}",
+            team.strategy,
+            team.team_size,
+            team.budget
+        );
+    }
+    let best = experiment
+        .post_evaluation()
+        .map_or(BestGenome::Generation, |p| p.best_genome());
+    let members = Team::members(&DiskArchive::new(&experiment), team, best)
+        .with_context(|| format!("the {} team of S = {}", team.strategy, team.team_size))?;
+    std::fs::create_dir_all(&args.output)
+        .with_context(|| format!("creating {}", display(&args.output)))?;
+    for (robot, member) in members.iter().enumerate() {
+        let run = run_dir(&experiment, member.run);
+        let file = best_genome(&run, member.generation)
+            .with_context(|| format!("reading run {}", display(&run)))?;
+        let path = args.output.join(format!("robot_{robot}.genome"));
+        file.save(&path)?;
+        println!(
+            "{}: {} S*={} run {} generation {} (fitness {})",
+            display(&path),
+            file.behaviour,
+            file.team_size,
+            file.run,
+            file.generation,
+            file.fitness
+        );
+    }
     Ok(())
 }
 

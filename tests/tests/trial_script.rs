@@ -1,0 +1,196 @@
+//! `evolution_node extract-team` and `launch_scripts/trial.sh`: a post-evaluation
+//! team written as one genome file per robot (the specialist layout decided once, in
+//! `Behaviour::specialist_team`), then run by the script as 1 + S processes over DDS
+//! in lockstep, gives the trace that `foraging-episode --team` gives in process.
+//! Run inside `../shared/netns`.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use controller_node::{Behaviour, GenomeFile};
+use integration_tests::{binary, dds_allowed};
+
+const DOMAIN: u16 = 93;
+const SEED: &str = "5";
+
+/// The golden experiment (every behaviour, seconds to evolve), evolved in `dir`.
+fn evolved(dir: &Path) -> PathBuf {
+    let experiment = dir.join("tiny.toml");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("golden/tiny.toml"),
+        &experiment,
+    )
+    .unwrap();
+    let status = Command::new(binary("evolution_node"))
+        .current_dir(dir)
+        .args(["evolve", "tiny.toml"])
+        .stderr(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(status.success(), "evolve failed: {status}");
+    experiment
+}
+
+fn extract_team(dir: &Path, strategy: &str, output: &str) -> Output {
+    Command::new(binary("evolution_node"))
+        .current_dir(dir)
+        .args([
+            "extract-team",
+            "tiny.toml",
+            "--team-size",
+            "2",
+            "--budget",
+            "4",
+        ])
+        .args(["--strategy", strategy, "-o", output])
+        .output()
+        .unwrap()
+}
+
+fn trial_sh(dir: &Path, args: &[&str]) -> Output {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../launch_scripts/trial.sh");
+    let bin_dir = binary("sim_node").parent().unwrap().to_owned();
+    Command::new("bash")
+        .arg(script)
+        .args(args)
+        .current_dir(dir)
+        .env("BIN_DIR", bin_dir)
+        .env("ROS_DOMAIN_ID", DOMAIN.to_string())
+        .output()
+        .unwrap()
+}
+
+/// `foraging-episode` with `team` flags, 4 s at the seed; its trace's bytes.
+fn episode_trace(dir: &Path, team: &[&str], name: &str) -> Vec<u8> {
+    let output = Command::new(binary("foraging-episode"))
+        .current_dir(dir)
+        .args(team)
+        .args(["--seconds", "4", "--seed", SEED, "--trace", name])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "foraging-episode {team:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    std::fs::read(dir.join(name)).unwrap()
+}
+
+#[test]
+fn an_extracted_specialist_team_runs_over_dds_as_in_process() {
+    if !dds_allowed("an_extracted_specialist_team_runs_over_dds_as_in_process") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let dir = dir.path();
+    evolved(dir);
+    let extracted = extract_team(dir, "specialist", "team");
+    assert!(
+        extracted.status.success(),
+        "extract-team: {}",
+        String::from_utf8_lossy(&extracted.stderr)
+    );
+    let roles: Vec<Behaviour> = (0..2)
+        .map(|i| {
+            GenomeFile::load(dir.join(format!("team/robot_{i}.genome")))
+                .unwrap()
+                .behaviour
+        })
+        .collect();
+    assert_eq!(roles, [Behaviour::Dropper, Behaviour::Collector]);
+
+    let team = episode_trace(dir, &["--team", "team"], "team.csv");
+    let pair = episode_trace(
+        dir,
+        &[
+            "--dropper",
+            "team/robot_0.genome",
+            "--collector",
+            "team/robot_1.genome",
+        ],
+        "pair.csv",
+    );
+    assert!(team == pair, "--team and --dropper/--collector differ");
+    let homogeneous = episode_trace(
+        dir,
+        &["--genome", "team/robot_0.genome", "--robots", "2"],
+        "one.csv",
+    );
+    assert!(
+        team != homogeneous,
+        "the collector's genome changes nothing: the comparison would prove nothing"
+    );
+
+    let trial = trial_sh(
+        dir,
+        &[
+            "--seed", SEED, "team", "--", "--ticks", "40", "--trace", "dds.csv",
+        ],
+    );
+    assert!(
+        trial.status.success(),
+        "trial.sh: {}",
+        String::from_utf8_lossy(&trial.stderr)
+    );
+    assert!(String::from_utf8_lossy(&trial.stdout).starts_with("deliveries: "));
+    assert!(
+        std::fs::read(dir.join("dds.csv")).unwrap() == team,
+        "trial.sh's trace differs from foraging-episode --team's"
+    );
+}
+
+#[test]
+fn bad_teams_are_refused_with_the_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    let dir = dir.path();
+    let genome = integration_tests::genome_file(dir, Behaviour::Dropper, 1);
+    std::fs::create_dir(dir.join("gap")).unwrap();
+    for i in [0, 2] {
+        std::fs::copy(&genome, dir.join(format!("gap/robot_{i}.genome"))).unwrap();
+    }
+    std::fs::create_dir(dir.join("empty")).unwrap();
+    for (args, reason) in [
+        (&["gap"][..], "gap has 2 genome files but no robot_1.genome"),
+        (&["empty"][..], "empty holds no robot_<i>.genome"),
+        (&["--robots", "3", "gap"][..], "--robots is the number of"),
+        (
+            &["missing"][..],
+            "no such team directory or genome file: missing",
+        ),
+        (&[][..], "give a team directory or a genome file"),
+        (
+            &["gap", "empty"][..],
+            "give one team directory or one genome file",
+        ),
+    ] {
+        let output = trial_sh(dir, args);
+        assert_eq!(output.status.code(), Some(2), "trial.sh {args:?}");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.contains(reason), "trial.sh {args:?}: {stderr}");
+    }
+    let odd = extract_team_in(dir);
+    assert!(!odd.status.success());
+    assert!(String::from_utf8_lossy(&odd.stderr).contains("divisible by 2"));
+}
+
+/// `extract-team` of an odd specialist team (refused before any run is read).
+fn extract_team_in(dir: &Path) -> Output {
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("golden/tiny.toml"),
+        dir.join("tiny.toml"),
+    )
+    .unwrap();
+    Command::new(binary("evolution_node"))
+        .current_dir(dir)
+        .args([
+            "extract-team",
+            "tiny.toml",
+            "--team-size",
+            "3",
+            "--budget",
+            "4",
+        ])
+        .args(["--strategy", "specialist", "-o", "odd"])
+        .output()
+        .unwrap()
+}
