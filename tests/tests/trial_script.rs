@@ -13,14 +13,20 @@ use integration_tests::{binary, dds_allowed};
 const DOMAIN: u16 = 93;
 const SEED: &str = "5";
 
-/// The golden experiment (every behaviour, seconds to evolve), evolved in `dir`.
-fn evolved(dir: &Path) -> PathBuf {
+/// The golden experiment (every behaviour, seconds to evolve), copied into `dir`.
+fn golden_experiment(dir: &Path) -> PathBuf {
     let experiment = dir.join("tiny.toml");
     std::fs::copy(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("golden/tiny.toml"),
         &experiment,
     )
     .unwrap();
+    experiment
+}
+
+/// The golden experiment, evolved in `dir`.
+fn evolved(dir: &Path) -> PathBuf {
+    let experiment = golden_experiment(dir);
     let status = Command::new(binary("evolution_node"))
         .current_dir(dir)
         .args(["evolve", "tiny.toml"])
@@ -31,18 +37,19 @@ fn evolved(dir: &Path) -> PathBuf {
     experiment
 }
 
-fn extract_team(dir: &Path, strategy: &str, output: &str) -> Output {
+/// `extract-team` of the golden experiment in `dir`: S robots of `strategy` at budget 4.
+fn extract_team(dir: &Path, team_size: &str, strategy: &str, output: &str) -> Output {
     Command::new(binary("evolution_node"))
         .current_dir(dir)
+        .args(["extract-team", "tiny.toml", "--budget", "4"])
         .args([
-            "extract-team",
-            "tiny.toml",
             "--team-size",
-            "2",
-            "--budget",
-            "4",
+            team_size,
+            "--strategy",
+            strategy,
+            "-o",
+            output,
         ])
-        .args(["--strategy", strategy, "-o", output])
         .output()
         .unwrap()
 }
@@ -84,7 +91,7 @@ fn an_extracted_specialist_team_runs_over_dds_as_in_process() {
     let dir = tempfile::tempdir().unwrap();
     let dir = dir.path();
     evolved(dir);
-    let extracted = extract_team(dir, "specialist", "team");
+    let extracted = extract_team(dir, "2", "specialist", "team");
     assert!(
         extracted.status.success(),
         "extract-team: {}",
@@ -168,29 +175,9 @@ fn bad_teams_are_refused_with_the_reason() {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(stderr.contains(reason), "trial.sh {args:?}: {stderr}");
     }
-    let odd = extract_team_in(dir);
+    // An odd specialist team is refused before any run is read.
+    golden_experiment(dir);
+    let odd = extract_team(dir, "3", "specialist", "odd");
     assert!(!odd.status.success());
     assert!(String::from_utf8_lossy(&odd.stderr).contains("divisible by 2"));
-}
-
-/// `extract-team` of an odd specialist team (refused before any run is read).
-fn extract_team_in(dir: &Path) -> Output {
-    std::fs::copy(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("golden/tiny.toml"),
-        dir.join("tiny.toml"),
-    )
-    .unwrap();
-    Command::new(binary("evolution_node"))
-        .current_dir(dir)
-        .args([
-            "extract-team",
-            "tiny.toml",
-            "--team-size",
-            "3",
-            "--budget",
-            "4",
-        ])
-        .args(["--strategy", "specialist", "-o", "odd"])
-        .output()
-        .unwrap()
 }

@@ -600,15 +600,7 @@ fn extract_genome(args: &ExtractArgs) -> Result<()> {
     }
     .with_context(|| format!("reading run {}", args.run_dir.display()))?;
     file.save(&args.output)?;
-    println!(
-        "{}: {} S*={} run {} generation {} (fitness {})",
-        display(&args.output),
-        file.behaviour,
-        file.team_size,
-        file.run,
-        file.generation,
-        file.fitness
-    );
+    println!("{}", written(&args.output, &file));
     Ok(())
 }
 
@@ -642,17 +634,22 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
             .with_context(|| format!("reading run {}", display(&run)))?;
         let path = args.output.join(format!("robot_{robot}.genome"));
         file.save(&path)?;
-        println!(
-            "{}: {} S*={} run {} generation {} (fitness {})",
-            display(&path),
-            file.behaviour,
-            file.team_size,
-            file.run,
-            file.generation,
-            file.fitness
-        );
+        println!("{}", written(&path, &file));
     }
     Ok(())
+}
+
+/// What `extract-genome` and `extract-team` print for a genome file they wrote.
+fn written(path: &Path, file: &controller_node::GenomeFile) -> String {
+    format!(
+        "{}: {} S*={} run {} generation {} (fitness {})",
+        display(path),
+        file.behaviour,
+        file.team_size,
+        file.run,
+        file.generation,
+        file.fitness
+    )
 }
 
 fn display(path: &Path) -> String {
