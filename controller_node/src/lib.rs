@@ -8,6 +8,9 @@
 //! run's log; [`drive`] converts wheel speeds to and from `geometry_msgs/Twist`, and
 //! [`lidar`] folds a real `sensor_msgs/LaserScan` into the 8 LiDAR inputs, so
 //! the controller runs on real robots (`docs/HARDWARE.md`).
+//!
+//! With the feature `ros2` (on by default), [`node::run`] runs the controller as a
+//! ROS 2 node over DDS; without it the crate has no DDS stack.
 
 pub mod drive;
 pub mod evolution_log;

@@ -6,11 +6,12 @@ use std::fmt;
 use sim_node::episode::{EvolutionSetting, FitnessError, ScenarioError};
 use thiserror::Error;
 
-use crate::distributed::{
-    DdsEvaluator, DispatchConfig, DistributedError, WorkerPool, WorkerPoolOptions,
-};
+use crate::distributed::{DispatchConfig, DistributedError};
+#[cfg(feature = "ros2")]
+use crate::distributed::{WorkerPool, WorkerPoolOptions};
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
 use crate::experiment::{Experiment, Simulation};
+use crate::features::WithoutRos2;
 
 /// The setting of every episode of the run `identity`: its behaviour (which fixes the
 /// areas, MODEL.md §7) and S*, in the experiment's simulation setting
@@ -113,6 +114,9 @@ pub enum EvaluatorSetupError {
         "simulation.{0} = {1} is not supported with --workers dds (the batch message carries no such field): use --workers in-process"
     )]
     NotOverDds(&'static str, String),
+    /// This build cannot evaluate over DDS.
+    #[error(transparent)]
+    WithoutRos2(#[from] WithoutRos2),
 }
 
 /// The evaluator of the run `identity` of `experiment` on `workers`: the one place
@@ -138,23 +142,37 @@ pub fn evaluator_for(
             {
                 return Err(EvaluatorSetupError::NotOverDds(setting, value));
             }
-            Ok(Box::new(dds_evaluator(experiment, identity, dispatch)?))
+            dds_evaluator(experiment, identity, dispatch)
         }
     }
 }
 
 /// An evaluator of the run `identity` of `experiment` on the `sim_node` workers of
 /// the `ROS_DOMAIN_ID` domain, through a participant of its own.
+#[cfg(feature = "ros2")]
 fn dds_evaluator(
     experiment: &Experiment,
     identity: &RunIdentity,
     dispatch: DispatchConfig,
-) -> Result<DdsEvaluator, DistributedError> {
+) -> Result<Box<dyn Evaluator + Send + Sync>, EvaluatorSetupError> {
     let pool = WorkerPool::connect(WorkerPoolOptions {
         dispatch,
         ..WorkerPoolOptions::default()
     })?;
-    Ok(pool.evaluator(evolution_setting(experiment.simulation(), identity)))
+    Ok(Box::new(pool.evaluator(evolution_setting(
+        experiment.simulation(),
+        identity,
+    ))))
+}
+
+/// Without the feature `ros2` there are no DDS workers to evaluate on.
+#[cfg(not(feature = "ros2"))]
+fn dds_evaluator(
+    _: &Experiment,
+    _: &RunIdentity,
+    _: DispatchConfig,
+) -> Result<Box<dyn Evaluator + Send + Sync>, EvaluatorSetupError> {
+    Err(WithoutRos2("--workers dds").into())
 }
 
 #[cfg(test)]
@@ -268,6 +286,27 @@ mod tests {
             assert_eq!(Workers::from_str(workers.name(), false), Ok(*workers));
         }
         assert!(Workers::from_str("grid", false).is_err());
+    }
+
+    #[cfg(not(feature = "ros2"))]
+    #[test]
+    fn dds_workers_are_refused_by_a_build_without_ros2() {
+        let experiment = Experiment::from_toml_str(
+            "name = \"x\"\nseed = 1\noutput_dir = \"/tmp/x\"\nruns = 1\n[behaviours.dropper]\nteam_sizes = [1]\ngenerations = 2\n",
+            &[],
+        )
+        .unwrap();
+        let error = evaluator_for(Workers::Dds, &experiment, &identity(Behaviour::Dropper, 1))
+            .err()
+            .expect("no DDS in this build");
+        assert!(matches!(
+            error,
+            EvaluatorSetupError::WithoutRos2(WithoutRos2("--workers dds"))
+        ));
+        assert!(
+            error.to_string().contains("built without the ros2 feature"),
+            "{error}"
+        );
     }
 
     #[test]

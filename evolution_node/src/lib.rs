@@ -1,10 +1,15 @@
 //! Evolution of foraging controllers: the EA, experiments, post-evaluation and statistics.
+//!
+//! With the feature `ros2` (on by default), a run can evaluate its generations on
+//! `sim_node` workers over DDS ([`distributed`]) and [`bags`] can play and record
+//! over DDS; without it everything else works in process ([`features`]).
 pub mod bags;
 pub mod cluster;
 pub mod distributed;
 pub mod ea;
 pub mod evaluation;
 pub mod experiment;
+pub mod features;
 pub mod figures;
 pub mod pipeline;
 pub mod postevaluation;

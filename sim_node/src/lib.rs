@@ -1,10 +1,15 @@
 //! The foraging simulator: arena, foot-bots and objects (ARGoS dynamics2d physics),
 //! sensors, episodes, and constructed scenes.
+//!
+//! With the feature `ros2` (on by default), [`node`] and the [`worker`] run the
+//! simulator as ROS 2 nodes over DDS; without it the crate is the in-process
+//! simulator (and the batch conversions the evolution node shares) alone.
 
 pub mod arena;
 pub mod body;
 pub mod episode;
 pub mod locomotion;
+#[cfg(feature = "ros2")]
 pub mod node;
 pub mod physics;
 pub mod placement;

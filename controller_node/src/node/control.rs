@@ -1,16 +1,23 @@
 //! Readings in, wheel velocities (and/or a Twist) out.
 
 use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
+#[cfg(feature = "ros2")]
 use msgs::qos::Qos;
+#[cfg(feature = "ros2")]
 use msgs::ros::ros2_client::{Publisher, Subscription};
+#[cfg(feature = "ros2")]
 use msgs::ros::{LogLevel, RosError, RosNode, error_chain};
+#[cfg(feature = "ros2")]
 use msgs::sensor_msgs::LaserScan;
 use msgs::std_msgs::Header;
+#[cfg(feature = "ros2")]
 use msgs::topics;
 
 use crate::drive::DifferentialDrive;
 use crate::lidar::LidarFolding;
-use crate::network::{GROUND, INPUTS, LIDAR, LIGHT, Network, PROXIMITY, WheelSpeeds};
+#[cfg(feature = "ros2")]
+use crate::network::WheelSpeeds;
+use crate::network::{GROUND, INPUTS, LIDAR, LIGHT, Network, PROXIMITY};
 
 /// What the controller publishes, and where its LiDAR inputs come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,6 +84,7 @@ pub fn with_lidar(mut reading: FootBotSensors, sectors: Option<[f64; 8]>) -> Foo
 /// Answers every reading on `sensors` with a command on `cmd_wheels` and/or
 /// `cmd_vel` (see [`ControlOptions`]) until the future is dropped (at
 /// shutdown) or DDS fails.
+#[cfg(feature = "ros2")]
 pub async fn run(
     node: &mut RosNode,
     network: &Network,
@@ -138,6 +146,7 @@ pub async fn run(
 }
 
 /// The sectors of the next scan, or never without a scan subscription.
+#[cfg(feature = "ros2")]
 async fn next_scan(
     scans: &Option<(Subscription<LaserScan>, LidarFolding)>,
 ) -> Result<[f64; 8], RosError> {
@@ -153,6 +162,7 @@ async fn next_scan(
     }
 }
 
+#[cfg(feature = "ros2")]
 fn publish<T: serde::Serialize + std::fmt::Debug>(
     publisher: &Option<Publisher<T>>,
     message: impl FnOnce() -> T,

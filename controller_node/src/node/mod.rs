@@ -7,11 +7,16 @@
 //! real `scan` (sensor_msgs/LaserScan). It knows nothing of a simulator: a
 //! hardware driver publishing the same sensors and obeying the same commands
 //! runs it unchanged (docs/HARDWARE.md).
+//!
+//! What a reading is answered with ([`answer`]) is pure, and the in-process
+//! trial answers with it too; [`run`], the node over DDS, needs the feature `ros2`.
 
 mod control;
 mod genome_source;
 
-pub use control::{ControlOptions, answer, inputs, run, with_lidar};
+#[cfg(feature = "ros2")]
+pub use control::run;
+pub use control::{ControlOptions, answer, inputs, with_lidar};
 pub use genome_source::{ControllerNodeError, GenomeSource, best_genome_of_generation};
 
 /// Default name of the controller node.

@@ -68,6 +68,7 @@ pub enum BagToolError {
     #[error("rendering: {0}")]
     Render(String),
     /// DDS failed.
+    #[cfg(feature = "ros2")]
     #[error(transparent)]
     Dds(#[from] msgs::ros::RosError),
     /// The async runtime could not be started.

@@ -1,6 +1,7 @@
 //! The `bag` command line's work: look into a recording (`info`), re-run the
 //! trial it holds and compare (`resim`), draw it (`render`), publish it onto DDS
-//! with its timing and QoS (`play`), and record DDS topics into a bag (`record`).
+//! with its timing and QoS (`play`), and record DDS topics into a bag (`record`);
+//! the last two with the feature `ros2`.
 //!
 //! Every trial bag carries a [`TrialMetadata`](sim_node::trial::TrialMetadata)
 //! record; post-evaluation bags are laid out as [`trial_bag_path`] says (see
@@ -28,7 +29,9 @@ macro_rules! for_each_recorded_type {
 mod decode;
 mod error;
 mod info;
+#[cfg(feature = "ros2")]
 mod play;
+#[cfg(feature = "ros2")]
 mod record;
 mod render;
 mod resim;
@@ -37,13 +40,16 @@ pub use crate::postevaluation::{BAGS_DIR, RecordPolicy, trial_bag_path};
 pub use decode::{AnyMessage, KNOWN_TYPES};
 pub use error::BagToolError;
 pub use info::{BagInfo, info};
+#[cfg(feature = "ros2")]
 pub use play::{PlayOptions, play};
+#[cfg(feature = "ros2")]
 pub use record::{RecordOptions, record};
 pub use render::{RenderOptions, RenderOutput, render};
 pub use resim::{Difference, ResimOptions, ResimOutcome, resim};
 
 /// The DDS node of `bag play` and `bag record`, named `name`, on `domain` (default:
 /// `ROS_DOMAIN_ID`), with its discovery spinner running on a current-thread runtime.
+#[cfg(feature = "ros2")]
 fn start_node(
     name: &str,
     domain: Option<u16>,

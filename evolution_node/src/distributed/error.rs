@@ -5,6 +5,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use msgs::foraging_msgs::EvaluationResults;
+#[cfg(feature = "ros2")]
 use msgs::ros::RosError;
 use thiserror::Error;
 
@@ -89,6 +90,7 @@ pub enum DistributedError {
         got: usize,
     },
     /// The DDS node could not be set up or failed.
+    #[cfg(feature = "ros2")]
     #[error(transparent)]
     Dds(Arc<RosError>),
     /// The evaluator's DDS thread or its async runtime could not be started.
@@ -117,6 +119,7 @@ fn able(late: &[String]) -> String {
     }
 }
 
+#[cfg(feature = "ros2")]
 impl From<RosError> for DistributedError {
     fn from(error: RosError) -> Self {
         DistributedError::Dds(Arc::new(error))

@@ -4,11 +4,12 @@
 //! in-process evaluator's, as each episode's seed is fixed by its identity.
 //!
 //! [`Dispatcher`] holds the protocol's rules and is tested without DDS;
-//! [`WorkerPool`] runs it on one DDS participant; [`DdsEvaluator`] is a run's
-//! [`Evaluator`](crate::ea::Evaluator).
+//! `WorkerPool` runs it on one DDS participant; `DdsEvaluator` is a run's
+//! [`Evaluator`](crate::ea::Evaluator) (both with the feature `ros2`).
 
 mod dispatcher;
 mod error;
+#[cfg(feature = "ros2")]
 mod evaluator;
 
 pub use dispatcher::{
@@ -16,4 +17,5 @@ pub use dispatcher::{
     JobId, Malformation, RejectedResults, ResultsRejection, check_results,
 };
 pub use error::{DistributedError, FailureKind};
+#[cfg(feature = "ros2")]
 pub use evaluator::{DdsEvaluator, WorkerPool, WorkerPoolOptions};

@@ -41,13 +41,14 @@ mod node;
 pub mod qos;
 pub mod security;
 mod shutdown;
-mod time;
 
+/// The stamps of control ticks (defined with `builtin_interfaces/Time`, as bags
+/// recorded without DDS need them too).
+pub use crate::builtin_interfaces::{stamp_of_tick, tick_of_stamp};
 pub use args::{LogLevel, ParamValue, RosArgs};
 pub use error::{RosError, error_chain};
 pub use node::{DOMAIN_ID_VARIABLE, MAX_DOMAIN_ID, RosNode, domain_id_from_env, parse_domain_id};
 pub use shutdown::{Shutdown, shutdown_signal};
-pub use time::{stamp_of_tick, tick_of_stamp};
 
 /// The ros2-client crate at the version the stack uses.
 pub use ros2_client;

@@ -253,7 +253,8 @@ mod tests {
         let mut sectors_seen = 0;
         for tick in 0..40 {
             for i in 0..4 {
-                let stamp = msgs::ros::stamp_of_tick(tick, crate::episode::TICKS_PER_SECOND);
+                let stamp =
+                    msgs::builtin_interfaces::stamp_of_tick(tick, crate::episode::TICKS_PER_SECOND);
                 let published = scan(i, stamp, 0.1, &episode.lidar_scan(i));
                 // As recorded in a bag and read back.
                 let recorded: LaserScan = msgs::decode_cdr(&msgs::encode_cdr(&published)).unwrap();

@@ -7,8 +7,8 @@
 //! [`end`] at T.
 
 use msgs::builtin_interfaces::Time;
+use msgs::builtin_interfaces::stamp_of_tick;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
-use msgs::ros::stamp_of_tick;
 
 use super::message::{TrialMessage, TrialSink};
 use super::messages;

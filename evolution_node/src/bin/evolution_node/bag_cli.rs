@@ -1,13 +1,18 @@
 //! `evolution_node bag …`: the bag command line (info, play, record, resim, render).
 
 use std::path::PathBuf;
+#[cfg(feature = "ros2")]
 use std::time::Duration;
 
-use anyhow::{Context, Result, bail};
+use anyhow::Result;
+#[cfg(feature = "ros2")]
+use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
-use evolution_node::bags::{
-    self, PlayOptions, RecordOptions, RenderOptions, ResimOptions, ResimOutcome,
-};
+use evolution_node::bags::{self, RenderOptions, ResimOptions, ResimOutcome};
+#[cfg(feature = "ros2")]
+use evolution_node::bags::{PlayOptions, RecordOptions};
+#[cfg(not(feature = "ros2"))]
+use evolution_node::features::WithoutRos2;
 
 /// Look into, replay, re-simulate and draw MCAP recordings.
 #[derive(Debug, Subcommand)]
@@ -37,6 +42,7 @@ pub enum BagCommand {
 }
 
 #[derive(Debug, Args)]
+#[cfg_attr(not(feature = "ros2"), allow(dead_code))]
 pub struct PlayArgs {
     /// The bag (.mcap).
     bag: PathBuf,
@@ -59,6 +65,7 @@ pub struct PlayArgs {
 }
 
 #[derive(Debug, Args)]
+#[cfg_attr(not(feature = "ros2"), allow(dead_code))]
 pub struct RecordArgs {
     /// The bag to write (.mcap).
     #[arg(short, long)]
@@ -117,6 +124,7 @@ pub struct RenderArgs {
     scale: f64,
 }
 
+#[cfg(feature = "ros2")]
 fn seconds(name: &str, value: f64) -> Result<Duration> {
     if value.is_finite() && value >= 0.0 {
         Ok(Duration::from_secs_f64(value))
@@ -137,36 +145,8 @@ pub fn execute(command: BagCommand) -> Result<()> {
             print!("{}", bags::info(&bag)?);
             Ok(())
         }
-        BagCommand::Play(args) => {
-            let options = PlayOptions {
-                bag: args.bag.clone(),
-                rate: args.rate,
-                repeat: args.repeat,
-                topics: args.topics,
-                wait_for_subscribers: seconds("--wait-for-subscribers", args.wait_for_subscribers)?,
-                domain: args.domain,
-            };
-            let published =
-                bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
-            println!("published {published} messages");
-            Ok(())
-        }
-        BagCommand::Record(args) => {
-            let options = RecordOptions {
-                output: args.output.clone(),
-                topics: args.topics,
-                robots: args.robots,
-                duration: args
-                    .duration
-                    .map(|d| seconds("--duration", d))
-                    .transpose()?,
-                until_finished: args.until_finished,
-                domain: args.domain,
-            };
-            let written = bags::record(&options)?;
-            println!("{}: {written} messages", args.output.display());
-            Ok(())
-        }
+        BagCommand::Play(args) => play(args),
+        BagCommand::Record(args) => record(args),
         BagCommand::Resim(args) => {
             let options = ResimOptions {
                 genomes: args.genomes,
@@ -198,4 +178,52 @@ pub fn execute(command: BagCommand) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// `bag play`: the bag onto DDS.
+#[cfg(feature = "ros2")]
+fn play(args: PlayArgs) -> Result<()> {
+    let options = PlayOptions {
+        bag: args.bag.clone(),
+        rate: args.rate,
+        repeat: args.repeat,
+        topics: args.topics,
+        wait_for_subscribers: seconds("--wait-for-subscribers", args.wait_for_subscribers)?,
+        domain: args.domain,
+    };
+    let published =
+        bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
+    println!("published {published} messages");
+    Ok(())
+}
+
+/// `bag record`: DDS topics into a bag.
+#[cfg(feature = "ros2")]
+fn record(args: RecordArgs) -> Result<()> {
+    let options = RecordOptions {
+        output: args.output.clone(),
+        topics: args.topics,
+        robots: args.robots,
+        duration: args
+            .duration
+            .map(|d| seconds("--duration", d))
+            .transpose()?,
+        until_finished: args.until_finished,
+        domain: args.domain,
+    };
+    let written = bags::record(&options)?;
+    println!("{}: {written} messages", args.output.display());
+    Ok(())
+}
+
+/// `bag play` in a build without DDS.
+#[cfg(not(feature = "ros2"))]
+fn play(_: PlayArgs) -> Result<()> {
+    Err(WithoutRos2("bag play").into())
+}
+
+/// `bag record` in a build without DDS.
+#[cfg(not(feature = "ros2"))]
+fn record(_: RecordArgs) -> Result<()> {
+    Err(WithoutRos2("bag record").into())
 }
