@@ -206,22 +206,124 @@ fn file_bag_round_trip() {
     assert_eq!(read, [(5, wheels_sample())]);
 }
 
-/// Inputs the `bag_reader` fuzz target (fuzz/) crashed on, each read with every
-/// reader entry point: each must give a value or an error, never abort.
+/// Set in the child process [`fuzzed_bags_give_errors_not_aborts`] reads the
+/// inputs in.
+const FUZZED_BAGS_CHILD: &str = "FORAGING_FUZZED_BAGS_CHILD";
+
+/// The child's address-space limit, KiB (`ulimit -v`): far above what reading a
+/// 100 kB bag needs, far below the 3 GB one string of the second finding claims.
+const FUZZED_BAGS_ADDRESS_SPACE_KIB: u64 = 1 << 20;
+
+/// Inputs the `bag_reader` fuzz target (fuzz/) crashed on, and one built like the
+/// second of them, each read with every reader entry point: each must give a value
+/// or an error, never abort.
+///
+/// The reading runs in a child process (this test binary again) under `ulimit -v`,
+/// as libFuzzer's memory limit did: an allocation of 3 GB that is never touched
+/// succeeds on an overcommitting Linux, so without a limit the second finding
+/// would pass unfixed.
 #[test]
 fn fuzzed_bags_give_errors_not_aborts() {
-    let inputs: [(&str, &[u8]); 1] = [(
-        "an inner record claiming 33 TB",
-        include_bytes!("data/bag_reader-mcap-inner-record-length.mcap"),
-    )];
+    if std::env::var_os(FUZZED_BAGS_CHILD).is_some() {
+        read_fuzzed_bags();
+        return;
+    }
+    let test_binary = std::env::current_exe().unwrap();
+    let output = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v {FUZZED_BAGS_ADDRESS_SPACE_KIB} && exec \"$0\" \"$@\""
+        ))
+        .arg(test_binary)
+        .args([
+            "fuzzed_bags_give_errors_not_aborts",
+            "--exact",
+            "--test-threads=1",
+        ])
+        .env(FUZZED_BAGS_CHILD, "1")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success() && stdout.contains("1 passed"),
+        "reading the fuzzed bags under ulimit -v {FUZZED_BAGS_ADDRESS_SPACE_KIB}: {}\n{stdout}\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// An MCAP record: opcode, u64 length, body.
+fn mcap_record(opcode: u8, body: &[u8]) -> Vec<u8> {
+    let mut record = vec![opcode];
+    record.extend_from_slice(&(body.len() as u64).to_le_bytes());
+    record.extend_from_slice(body);
+    record
+}
+
+/// An MCAP string: u32 length, bytes.
+fn mcap_string(text: &str) -> Vec<u8> {
+    let mut string = (text.len() as u32).to_le_bytes().to_vec();
+    string.extend_from_slice(text.as_bytes());
+    string
+}
+
+/// The magic, a header, and a schema record in the data section whose name
+/// claims 3 220 439 047 bytes (the second finding's length) with 20 bytes left.
+fn bag_with_a_schema_name_claiming_3_gb() -> Vec<u8> {
+    let mut bytes = mcap::MAGIC.to_vec();
+    let header = [mcap_string("ros2"), mcap_string("hand-built")].concat();
+    bytes.extend(mcap_record(0x01, &header));
+    let mut schema = 1u16.to_le_bytes().to_vec();
+    schema.extend_from_slice(&3_220_439_047u32.to_le_bytes());
+    schema.extend_from_slice(b"foraging_msgs/msg/Fo");
+    bytes.extend(mcap_record(0x03, &schema));
+    bytes
+}
+
+fn read_fuzzed_bags() {
+    let summary_string = include_bytes!("data/bag_reader-mcap-summary-string-length.mcap");
+    let inputs: [(&str, Vec<u8>); 3] = [
+        (
+            "an inner record claiming 33 TB",
+            include_bytes!("data/bag_reader-mcap-inner-record-length.mcap").to_vec(),
+        ),
+        (
+            "a summary schema's string claiming 3 GB",
+            summary_string.to_vec(),
+        ),
+        (
+            "a data section schema's name claiming 3 GB",
+            bag_with_a_schema_name_claiming_3_gb(),
+        ),
+    ];
     for (what, bytes) in inputs {
-        let bag = BagReader::from_bytes(bytes.to_vec());
+        let bag = BagReader::from_bytes(bytes);
         let _ = bag.topics();
         let _ = bag.statistics();
         let _ = bag.metadata();
+        let _ = bag.scan();
         let read: Result<Vec<_>, _> = bag.messages().and_then(|m| m.collect());
         assert!(read.is_err(), "{what}: read as a good bag");
         let (_, problem) = bag.recover_messages().expect("starts like an MCAP file");
         assert!(problem.is_some(), "{what}: recovered as a whole bag");
+    }
+    // The summary readers name the field that does not fit.
+    let bag = BagReader::from_bytes(summary_string.to_vec());
+    for error in [
+        bag.topics().map(drop),
+        bag.statistics().map(drop),
+        bag.metadata().map(drop),
+    ] {
+        assert!(
+            matches!(
+                error,
+                Err(BagError::FieldLength {
+                    opcode: 0x03,
+                    declared: 3_220_439_047,
+                    ..
+                })
+            ),
+            "{error:?}"
+        );
     }
 }

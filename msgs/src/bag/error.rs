@@ -12,6 +12,20 @@ pub enum BagError {
     /// The MCAP layer failed (malformed file, writer already failed, …).
     #[error("MCAP: {0}")]
     Mcap(#[source] mcap::McapError),
+    /// A record declares a field (a string, a map, an attachment's data) longer
+    /// than the bytes left in the record: the file is malformed, and reading the
+    /// field would have allocated what it declares.
+    #[error(
+        "MCAP record 0x{opcode:02x} declares a field of {declared} bytes with {available} left in the record"
+    )]
+    FieldLength {
+        /// The record's opcode.
+        opcode: u8,
+        /// The length the field declares.
+        declared: u64,
+        /// The bytes left in the record where the field starts.
+        available: usize,
+    },
     /// A message could not be encoded or decoded.
     #[error("CDR: {0}")]
     Cdr(#[from] CdrError),

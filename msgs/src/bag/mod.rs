@@ -13,6 +13,7 @@
 //! `name` (`foraging`), `version` ([`crate::SOFTWARE_VERSION`]) and `commit`
 //! ([`crate::version::GIT_COMMIT`]). Both depend on the commit only.
 
+mod bounded;
 mod error;
 mod qos;
 mod reader;

@@ -4,24 +4,9 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
+use super::bounded;
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 use crate::{RosMessage, decode_cdr};
-
-/// The messages of an MCAP file in file order, read to its end (or, with
-/// `skip_end_magic`, to its data end record).
-///
-/// mcap's `MessageStream` trusts each record's claimed length and allocates it (a
-/// 33 TB request from a 100 kB file, found by the `bag_reader` fuzz target), so this
-/// reads through the streaming reader with a bound on record lengths.
-pub(super) fn bounded_messages(
-    bytes: &[u8],
-    skip_end_magic: bool,
-) -> impl Iterator<Item = mcap::McapResult<mcap::Message<'static>>> + '_ {
-    let options = mcap::sans_io::LinearReaderOptions::default()
-        .with_skip_end_magic(skip_end_magic)
-        .with_record_length_limit(bytes.len().max(RECORD_LENGTH_FLOOR));
-    mcap::io::MessageReader::new_with_options(bytes, options)
-}
 
 /// An MCAP file starts with the magic bytes.
 pub(super) fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
@@ -31,11 +16,6 @@ pub(super) fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
         Err(BagError::Mcap(mcap::McapError::BadMagic))
     }
 }
-
-/// The longest record [`bounded_messages`] accepts when the file is shorter: a
-/// record in a compressed chunk may be longer than the file, and none of ours comes
-/// near this.
-const RECORD_LENGTH_FLOOR: usize = 64 << 20;
 
 /// An MCAP file held in memory.
 pub struct BagReader {
@@ -122,7 +102,7 @@ impl BagReader {
         &self,
     ) -> Result<impl Iterator<Item = Result<BagMessage<'_>, BagError>>, BagError> {
         check_magic(&self.bytes)?;
-        let stream = bounded_messages(&self.bytes, false);
+        let stream = bounded::Messages::new(&self.bytes, false);
         Ok(stream.map(|m| Ok(BagMessage { message: m? })))
     }
 
@@ -146,7 +126,7 @@ impl BagReader {
     /// # Errors
     /// [`BagError::Mcap`] if the summary is malformed; an empty list if there is none.
     pub fn topics(&self) -> Result<Vec<TopicInfo>, BagError> {
-        let Some(summary) = mcap::Summary::read(&self.bytes)? else {
+        let Some(summary) = bounded::summary(&self.bytes)? else {
             return Ok(Vec::new());
         };
         let counts = summary
@@ -156,7 +136,7 @@ impl BagReader {
             .unwrap_or_default();
         let mut topics: Vec<TopicInfo> = summary
             .channels
-            .values()
+            .iter()
             .map(|channel| {
                 let schema = channel.schema.as_deref();
                 TopicInfo {
@@ -179,7 +159,7 @@ impl BagReader {
     /// # Errors
     /// [`BagError::Mcap`] if the summary is malformed.
     pub fn statistics(&self) -> Result<Option<BagStatistics>, BagError> {
-        let stats = mcap::Summary::read(&self.bytes)?.and_then(|s| s.stats);
+        let stats = bounded::summary(&self.bytes)?.and_then(|s| s.stats);
         Ok(stats.map(|s| BagStatistics {
             message_count: s.message_count,
             schema_count: s.schema_count,
@@ -196,7 +176,7 @@ impl BagReader {
     /// # Errors
     /// [`BagError::Mcap`] if the summary or a metadata record is malformed.
     pub fn metadata(&self) -> Result<Vec<BagMetadata>, BagError> {
-        let Some(summary) = mcap::Summary::read(&self.bytes)? else {
+        let Some(summary) = bounded::summary(&self.bytes)? else {
             return Ok(Vec::new());
         };
         let mut indexes = summary.metadata_indexes;
@@ -204,7 +184,7 @@ impl BagReader {
         indexes
             .iter()
             .map(|index| {
-                let record = mcap::read::metadata(&self.bytes, index)?;
+                let record = bounded::metadata(&self.bytes, index)?;
                 Ok(BagMetadata {
                     name: record.name,
                     entries: record.metadata,

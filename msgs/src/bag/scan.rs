@@ -4,9 +4,11 @@
 
 use std::collections::BTreeMap;
 
-use mcap::read::Options;
+use mcap::records::Record;
+use mcap::sans_io::LinearReaderOptions;
 
-use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo, bounded_messages, check_magic};
+use super::bounded::{self, Records};
+use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo, check_magic};
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 
 /// A bag read from its first byte to its last readable record.
@@ -53,26 +55,27 @@ impl BagReader {
         let mut chunk_count = 0;
         let mut problem = None;
         let mut data_end = false;
-        for record in
-            mcap::read::LinearReader::new_with_options(bytes, Options::IgnoreEndMagic.into())?
-        {
+        let options = LinearReaderOptions::default()
+            .with_skip_end_magic(true)
+            .with_emit_chunks(true);
+        for record in Records::new(bytes, bytes.len(), options) {
             match record {
-                Ok(mcap::records::Record::Metadata(m)) => metadata.push(BagMetadata {
+                Ok(Record::Metadata(m)) => metadata.push(BagMetadata {
                     name: m.name,
                     entries: m.metadata,
                 }),
-                Ok(mcap::records::Record::Chunk { .. }) => chunk_count += 1,
-                Ok(mcap::records::Record::DataEnd(_)) => data_end = true,
+                Ok(Record::Chunk { .. }) => chunk_count += 1,
+                Ok(Record::DataEnd(_)) => data_end = true,
                 Ok(_) => {}
                 Err(e) => {
-                    problem = Some(cut_short(e));
+                    problem = Some(cut_short(&e));
                     break;
                 }
             }
         }
         let (messages, error) = self.recover_messages()?;
         if problem.is_none() {
-            problem = error.map(|e| cut_short_bag(&e));
+            problem = error.map(|e| cut_short(&e));
         }
         let mut topics: BTreeMap<String, TopicInfo> = BTreeMap::new();
         let mut time_range: Option<(u64, u64)> = None;
@@ -99,9 +102,8 @@ impl BagReader {
         }
         let whole = problem.is_none()
             && data_end
-            && mcap::read::footer(bytes).is_ok()
             && bytes.ends_with(mcap::MAGIC)
-            && matches!(mcap::Summary::read(bytes), Ok(Some(_)));
+            && matches!(bounded::summary(bytes), Ok(Some(_)));
         if !whole && problem.is_none() {
             problem = Some("the file ends before its summary and footer".to_owned());
         }
@@ -123,28 +125,19 @@ impl BagReader {
     /// [`BagError::Mcap`] if the file is not an MCAP file at all.
     pub fn recover_messages(&self) -> Result<(Vec<BagMessage<'_>>, Option<BagError>), BagError> {
         check_magic(self.bytes())?;
-        let stream = bounded_messages(self.bytes(), true);
+        let stream = bounded::Messages::new(self.bytes(), true);
         let mut messages = Vec::new();
         for message in stream {
             match message {
                 Ok(m) => messages.push(BagMessage::new(m)),
-                Err(e) => return Ok((messages, Some(e.into()))),
+                Err(e) => return Ok((messages, Some(e))),
             }
         }
         Ok((messages, None))
     }
 }
 
-fn cut_short(error: mcap::McapError) -> String {
-    match error {
-        mcap::McapError::UnexpectedEof | mcap::McapError::UnexpectedEoc => {
-            "the file ends inside a record (its writer stopped mid-chunk)".to_owned()
-        }
-        other => format!("damaged record: {other}"),
-    }
-}
-
-fn cut_short_bag(error: &BagError) -> String {
+fn cut_short(error: &BagError) -> String {
     match error {
         BagError::Mcap(mcap::McapError::UnexpectedEof | mcap::McapError::UnexpectedEoc) => {
             "the file ends inside a record (its writer stopped mid-chunk)".to_owned()

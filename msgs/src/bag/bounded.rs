@@ -1,0 +1,417 @@
+//! Reading an MCAP file's records with a bound on every length the file declares.
+//!
+//! The `mcap` crate trusts two kinds of length from the file and allocates them
+//! before it knows the bytes are there: a record's length (a 33 TB request from a
+//! 100 kB file, the `bag_reader` fuzz target's first finding) and, inside a record,
+//! a string's u32 length prefix (its parser reserves up to 4 GiB for one string: the
+//! second finding, a schema record in the summary). One rule bounds both here:
+//!
+//! - a record is at most [`record_length_limit`] long (the file's length, at least
+//!   [`RECORD_LENGTH_FLOOR`], since a record in a compressed chunk may be longer than
+//!   the file);
+//! - every length-prefixed field of a record (strings, string maps, integer maps,
+//!   the room for an attachment's data) fits in the bytes of the record after it,
+//!   checked by [`check_lengths`] before the record is handed to
+//!   [`mcap::parse_record`].
+//!
+//! Every reader of bags in the workspace goes through [`Records`] (messages, the
+//! summary, metadata records, the scan of a damaged file), so none calls the
+//! crate's own readers (`MessageStream`, `Summary::read`, `read::metadata`,
+//! `read::LinearReader`), which apply neither bound.
+
+use std::collections::BTreeSet;
+use std::sync::Arc;
+
+use mcap::read::ChannelAccumulator;
+use mcap::records::{MetadataIndex, Record, Statistics, op};
+use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
+
+use super::BagError;
+
+/// The longest record accepted when the file is shorter: a record in a compressed
+/// chunk may be longer than the file, and none of ours comes near this.
+pub(super) const RECORD_LENGTH_FLOOR: usize = 64 << 20;
+
+/// The longest record accepted in a file of `file_length` bytes.
+pub(super) fn record_length_limit(file_length: usize) -> usize {
+    file_length.max(RECORD_LENGTH_FLOOR)
+}
+
+/// Footer record and closing magic: opcode, record length, 20 bytes of body, magic.
+const FOOTER_AND_MAGIC: usize = 1 + 8 + 20 + 8;
+
+/// Checks that every length-prefixed field of a record body fits in the bytes
+/// after it, walking the fields in the order `mcap::parse_record` reads them.
+///
+/// # Errors
+/// [`BagError::FieldLength`] for the first field that does not fit (a truncated
+/// fixed-size field counts as one that does not fit).
+pub(super) fn check_lengths(opcode: u8, body: &[u8]) -> Result<(), BagError> {
+    let mut fields = Fields {
+        opcode,
+        body,
+        pos: 0,
+    };
+    match opcode {
+        op::HEADER => {
+            fields.string()?;
+            fields.string()?;
+        }
+        op::SCHEMA => {
+            fields.skip(2)?;
+            fields.string()?;
+            fields.string()?;
+        }
+        op::CHANNEL => {
+            fields.skip(2 + 2)?;
+            fields.string()?;
+            fields.string()?;
+            fields.string_map()?;
+        }
+        op::CHUNK => {
+            fields.skip(8 + 8 + 8 + 4)?;
+            fields.string()?;
+        }
+        op::CHUNK_INDEX => {
+            fields.skip(8 * 4)?;
+            fields.int_map(2 + 8)?;
+            fields.skip(8)?;
+            fields.string()?;
+        }
+        op::ATTACHMENT => {
+            fields.skip(8 + 8)?;
+            fields.string()?;
+            fields.string()?;
+            // The data's length and the CRC after the data.
+            fields.skip(8 + 4)?;
+        }
+        op::ATTACHMENT_INDEX => {
+            fields.skip(8 * 5)?;
+            fields.string()?;
+            fields.string()?;
+        }
+        op::METADATA => {
+            fields.string()?;
+            fields.string_map()?;
+        }
+        op::METADATA_INDEX => {
+            fields.skip(8 + 8)?;
+            fields.string()?;
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+/// Parses a record body after [`check_lengths`], into an owned record.
+///
+/// # Errors
+/// As [`check_lengths`], and [`BagError::Mcap`] if the record is malformed.
+pub(super) fn parse(opcode: u8, body: &[u8]) -> Result<Record<'static>, BagError> {
+    check_lengths(opcode, body)?;
+    Ok(mcap::parse_record(opcode, body)?.into_owned())
+}
+
+/// A cursor over a record body's fields.
+struct Fields<'a> {
+    opcode: u8,
+    body: &'a [u8],
+    pos: usize,
+}
+
+impl Fields<'_> {
+    fn remaining(&self) -> usize {
+        self.body.len() - self.pos
+    }
+
+    /// Moves past `n` bytes, which must be there.
+    fn skip(&mut self, n: u64) -> Result<(), BagError> {
+        let available = self.remaining();
+        match usize::try_from(n) {
+            Ok(n) if n <= available => {
+                self.pos += n;
+                Ok(())
+            }
+            _ => Err(BagError::FieldLength {
+                opcode: self.opcode,
+                declared: n,
+                available,
+            }),
+        }
+    }
+
+    fn u32(&mut self) -> Result<u32, BagError> {
+        let start = self.pos;
+        self.skip(4)?;
+        let bytes: [u8; 4] = self.body[start..self.pos]
+            .try_into()
+            .expect("skip(4) moved 4 bytes");
+        Ok(u32::from_le_bytes(bytes))
+    }
+
+    /// A string: a u32 length, then that many bytes.
+    fn string(&mut self) -> Result<(), BagError> {
+        let length = self.u32()?;
+        self.skip(u64::from(length))
+    }
+
+    /// A map of strings to strings: a u32 length in bytes, then key-value pairs
+    /// read while fewer than that many bytes have been read (as mcap reads it).
+    fn string_map(&mut self) -> Result<(), BagError> {
+        let length = self.u32()?;
+        if length as usize > self.remaining() {
+            return self.skip(u64::from(length));
+        }
+        let start = self.pos;
+        while self.pos - start < length as usize {
+            self.string()?;
+            self.string()?;
+        }
+        Ok(())
+    }
+
+    /// A map of fixed-size integer pairs of `entry` bytes: a u32 length in bytes,
+    /// then whole entries while fewer than that many bytes have been read.
+    fn int_map(&mut self, entry: u64) -> Result<(), BagError> {
+        let length = u64::from(self.u32()?);
+        self.skip(length.div_ceil(entry) * entry)
+    }
+}
+
+/// The records of an MCAP file (or of a section of one) in file order, parsed
+/// after [`check_lengths`], with records longer than [`record_length_limit`]
+/// refused. Nothing is yielded after the first error.
+pub(super) struct Records<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+    reader: LinearReader,
+    done: bool,
+}
+
+impl<'a> Records<'a> {
+    /// Reads `bytes` with `options` (whose record length limit is replaced by the
+    /// rule's, for a file of `file_length` bytes).
+    pub(super) fn new(bytes: &'a [u8], file_length: usize, options: LinearReaderOptions) -> Self {
+        let options = options.with_record_length_limit(record_length_limit(file_length));
+        Self {
+            bytes,
+            pos: 0,
+            reader: LinearReader::new_with_options(options),
+            done: false,
+        }
+    }
+}
+
+impl Iterator for Records<'_> {
+    type Item = Result<Record<'static>, BagError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.done {
+            return None;
+        }
+        let item = loop {
+            match self.reader.next_event() {
+                None => break None,
+                Some(Err(error)) => break Some(Err(error.into())),
+                Some(Ok(LinearReadEvent::ReadRequest(need))) => {
+                    let rest = &self.bytes[self.pos..];
+                    let n = need.min(rest.len());
+                    self.reader.insert(n).copy_from_slice(&rest[..n]);
+                    self.reader.notify_read(n);
+                    self.pos += n;
+                }
+                Some(Ok(LinearReadEvent::Record { opcode, data })) => {
+                    break Some(parse(opcode, data));
+                }
+            }
+        };
+        if !matches!(item, Some(Ok(_))) {
+            self.done = true;
+        }
+        item
+    }
+}
+
+/// The messages of an MCAP file in file order, each linked to its channel and
+/// schema (checked as mcap checks them), read to the end of the file or, with
+/// `skip_end_magic`, to its data end record. Nothing is yielded after the first
+/// error.
+///
+/// A data end record inside a chunk (which a chunk may not hold) ends the data
+/// section like one outside.
+pub(super) struct Messages<'a> {
+    records: Records<'a>,
+    channels: ChannelAccumulator<'static>,
+    skip_end_magic: bool,
+    past_data_end: bool,
+    done: bool,
+}
+
+impl<'a> Messages<'a> {
+    /// Reads the messages of the MCAP file `bytes`.
+    pub(super) fn new(bytes: &'a [u8], skip_end_magic: bool) -> Self {
+        let options = LinearReaderOptions::default().with_skip_end_magic(skip_end_magic);
+        Self {
+            records: Records::new(bytes, bytes.len(), options),
+            channels: ChannelAccumulator::default(),
+            skip_end_magic,
+            past_data_end: false,
+            done: false,
+        }
+    }
+
+    fn next_message(&mut self) -> Option<Result<mcap::Message<'static>, BagError>> {
+        for record in self.records.by_ref() {
+            let record = match record {
+                Ok(record) => record,
+                Err(error) => return Some(Err(error)),
+            };
+            // The summary repeats schemas and channels: read on to the end magic
+            // without re-checking them.
+            if self.past_data_end {
+                continue;
+            }
+            let linked = match record {
+                Record::DataEnd(_) if self.skip_end_magic => return None,
+                Record::DataEnd(_) => {
+                    self.past_data_end = true;
+                    Ok(())
+                }
+                Record::Schema { header, data } => self.channels.add_schema(header, data),
+                Record::Channel(channel) => self.channels.add_channel(channel),
+                Record::Message { header, data } => {
+                    return Some(match self.channels.get(header.channel_id) {
+                        Some(channel) => Ok(mcap::Message {
+                            channel,
+                            sequence: header.sequence,
+                            log_time: header.log_time,
+                            publish_time: header.publish_time,
+                            data,
+                        }),
+                        None => Err(mcap::McapError::UnknownChannel(
+                            header.sequence,
+                            header.channel_id,
+                        )
+                        .into()),
+                    });
+                }
+                _ => Ok(()),
+            };
+            if let Err(error) = linked {
+                return Some(Err(error.into()));
+            }
+        }
+        None
+    }
+}
+
+impl Iterator for Messages<'_> {
+    type Item = Result<mcap::Message<'static>, BagError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.done {
+            return None;
+        }
+        let item = self.next_message();
+        if !matches!(item, Some(Ok(_))) {
+            self.done = true;
+        }
+        item
+    }
+}
+
+/// What a bag's summary section holds that the readers use.
+#[derive(Default)]
+pub(super) struct Summary {
+    /// The statistics record, if there is one.
+    pub(super) stats: Option<Statistics>,
+    /// The channels, linked to their schemas, in the order of their ids.
+    pub(super) channels: Vec<Arc<mcap::Channel<'static>>>,
+    /// The metadata index records.
+    pub(super) metadata_indexes: Vec<MetadataIndex>,
+}
+
+/// Where the summary section starts, from the footer at the end of the file
+/// (`None` if the footer says there is no summary).
+///
+/// # Errors
+/// [`BagError::Mcap`] if the file does not end with a footer and the magic.
+pub(super) fn summary_start(bytes: &[u8]) -> Result<Option<u64>, BagError> {
+    if bytes.len() < mcap::MAGIC.len() + FOOTER_AND_MAGIC {
+        return Err(mcap::McapError::UnexpectedEof.into());
+    }
+    let footer = &bytes[bytes.len() - FOOTER_AND_MAGIC..];
+    if !footer.ends_with(mcap::MAGIC) {
+        return Err(mcap::McapError::BadMagic.into());
+    }
+    if footer[0] != op::FOOTER {
+        return Err(mcap::McapError::BadFooter.into());
+    }
+    let start = u64::from_le_bytes(footer[9..17].try_into().expect("8 bytes"));
+    Ok((start != 0).then_some(start))
+}
+
+/// The summary section of the MCAP file `bytes`, read from where its footer says
+/// it starts to the end of the file (`None` if the file has no summary).
+///
+/// # Errors
+/// [`BagError::Mcap`] if the footer or a summary record is malformed or the
+/// footer points outside the file; [`BagError::FieldLength`] as
+/// [`check_lengths`].
+pub(super) fn summary(bytes: &[u8]) -> Result<Option<Summary>, BagError> {
+    let Some(start) = summary_start(bytes)? else {
+        return Ok(None);
+    };
+    let section = usize::try_from(start)
+        .ok()
+        .and_then(|start| bytes.get(start..))
+        .ok_or(mcap::McapError::BadFooter)?;
+    let options = LinearReaderOptions::default().with_skip_start_magic(true);
+    let mut channels = ChannelAccumulator::default();
+    let mut channel_ids = BTreeSet::new();
+    let mut summary = Summary::default();
+    for record in Records::new(section, bytes.len(), options) {
+        match record? {
+            Record::Schema { header, data } => channels.add_schema(header, data)?,
+            Record::Channel(channel) => {
+                channel_ids.insert(channel.id);
+                channels.add_channel(channel)?;
+            }
+            Record::Statistics(stats) => summary.stats = Some(stats),
+            Record::MetadataIndex(index) => summary.metadata_indexes.push(index),
+            _ => {}
+        }
+    }
+    summary.channels = channel_ids
+        .into_iter()
+        .filter_map(|id| channels.get(id))
+        .collect();
+    Ok(Some(summary))
+}
+
+/// The metadata record an index in the summary points to.
+///
+/// # Errors
+/// [`BagError::Mcap`] (`BadIndex`) if the index points outside the file or not at
+/// exactly one metadata record; [`BagError::FieldLength`] as [`check_lengths`].
+pub(super) fn metadata(
+    bytes: &[u8],
+    index: &MetadataIndex,
+) -> Result<mcap::records::Metadata, BagError> {
+    let bad_index = || BagError::from(mcap::McapError::BadIndex);
+    let start = usize::try_from(index.offset).map_err(|_| bad_index())?;
+    let length = usize::try_from(index.length).map_err(|_| bad_index())?;
+    let record = start
+        .checked_add(length)
+        .and_then(|end| bytes.get(start..end))
+        .ok_or_else(bad_index)?;
+    let (&opcode, rest) = record.split_first().ok_or_else(bad_index)?;
+    let (body_length, body) = rest.split_first_chunk::<8>().ok_or_else(bad_index)?;
+    if opcode != op::METADATA || u64::from_le_bytes(*body_length) != body.len() as u64 {
+        return Err(bad_index());
+    }
+    match parse(opcode, body)? {
+        Record::Metadata(metadata) => Ok(metadata),
+        _ => Err(bad_index()),
+    }
+}
