@@ -2,7 +2,8 @@
 //! (see malformed_cdr.py) publishes truncated, huge-length and invalid-UTF-8
 //! samples under our type names on every topic the nodes subscribe to. Each node
 //! skips and counts them and goes on: the simulator finishes its lockstep trial,
-//! the controller keeps answering, a worker keeps serving, an evolution over DDS
+//! the controller keeps answering (its readings and its laser scans), `bag record`
+//! keeps recording what decodes, a worker keeps serving, an evolution over DDS
 //! writes the in-process run's log. Run inside
 //! `../shared/netns`; needs Cyclone DDS's Python binding (`scripts/test`
 //! installs it into target/python-venv).
@@ -15,6 +16,11 @@ use std::time::Duration;
 
 use controller_node::Behaviour;
 use integration_tests::{Node, binary, dds_allowed, genome_file, test_python};
+use msgs::RosMessage;
+use msgs::bag::BagReader;
+use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
+use msgs::sensor_msgs::LaserScan;
+use msgs::topics::{self, Topic};
 
 /// Long enough for any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
@@ -44,6 +50,11 @@ fn hostile_peer(domain: u16, seconds: u32, targets: &[&str]) -> (Child, Receiver
         }
     });
     (child, receive)
+}
+
+/// The peer's target for a topic of the registry: its DDS topic and type names.
+fn target<T: RosMessage>(topic: &Topic<T>) -> String {
+    format!("rt{}={}", topic.resolve("/"), T::dds_type_name())
 }
 
 /// Waits for the peer to end; fails unless every one of its writers matched.
@@ -243,3 +254,124 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
         "the DDS run's log differs from the in-process one"
     );
 }
+
+#[test]
+fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
+    if !dds_allowed("malformed_scans_stop_neither_the_controller_nor_bag_record") {
+        return;
+    }
+    const DOMAIN: u16 = 87;
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist, 7);
+    let bag = dir.path().join("recorded.mcap");
+    let (sensors, scan, commands, status) = (
+        topics::SENSORS.of(0),
+        topics::SCAN.of(0),
+        topics::CMD_WHEELS.of(0),
+        topics::EPISODE_STATUS,
+    );
+    let recorded = [
+        sensors.resolve("/"),
+        scan.resolve("/"),
+        commands.resolve("/"),
+        status.resolve("/"),
+    ];
+    let mut recorder = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "record",
+            "-o",
+            bag.to_str().unwrap(),
+            "--topics",
+            &recorded.join(","),
+            "--until-finished",
+        ],
+        DOMAIN,
+    );
+    let recorder_lines = recorder.stderr_lines();
+    let mut controller = Node::start(
+        &binary("controller_node"),
+        &[
+            "--genome",
+            genome.to_str().unwrap(),
+            "--lidar-from-scan",
+            "--ros-args",
+            "-r",
+            "__ns:=/footbot_0",
+        ],
+        DOMAIN,
+    );
+    let controller_lines = controller.stderr_lines();
+    // Malformed scans (to the controller and the recorder) and episode statuses
+    // (to the recorder) before the trial starts: both must have skipped some
+    // before a good sample comes, and keep going.
+    let (peer, peer_lines) = hostile_peer(DOMAIN, 4, &[&target(&scan), &target(&status)]);
+    assert!(
+        says(&peer_lines, "all writers matched"),
+        "the peer never matched the controller's and the recorder's readers"
+    );
+    assert!(
+        std::iter::from_fn(|| controller_lines.recv_timeout(LIMIT).ok())
+            .any(|line| line.contains("ignored (1 so far)") && line.contains("scans")),
+        "the controller never reported a skipped scan"
+    );
+    let mut skipped_by_recorder = vec![scan.resolve("/"), status.resolve("/")];
+    for line in std::iter::from_fn(|| recorder_lines.recv_timeout(LIMIT).ok()) {
+        if line.starts_with("bag record: ignored (") {
+            skipped_by_recorder.retain(|topic| !line.contains(&format!("{topic}:")));
+        }
+        if skipped_by_recorder.is_empty() {
+            break;
+        }
+    }
+    assert!(
+        skipped_by_recorder.is_empty(),
+        "bag record never reported a skipped sample on {skipped_by_recorder:?}"
+    );
+
+    let sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "1",
+            "--ticks",
+            &TICKS.to_string(),
+            "--json",
+            "--discovery-timeout",
+            "90",
+        ],
+        DOMAIN,
+    );
+    let (sim_status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
+    assert!(sim_status.success(), "sim_node failed: {sim_status}");
+    assert_eq!(count(stdout.trim(), "ticks"), u64::from(TICKS), "{stdout}");
+    assert!(peer_finished(peer) > 0);
+    // The controller answered every tick of the trial after the bad scans, and
+    // is still running: a clean shutdown exits 0.
+    assert!(controller.terminate().success());
+    let (recorder_status, stdout) = recorder
+        .wait(LIMIT)
+        .expect("bag record stopped at the end of the episode");
+    assert!(recorder_status.success(), "bag record failed: {stdout}");
+
+    // What it recorded is the trial's samples, every one of them readable as its
+    // topic's type: the malformed ones were not written.
+    let recorded = BagReader::open(&bag).unwrap();
+    let counts = [
+        recorded.read_topic::<FootBotSensors>(&sensors.resolve("/")).unwrap().len(),
+        recorded.read_topic::<LaserScan>(&scan.resolve("/")).unwrap().len(),
+        recorded.read_topic::<WheelVelocities>(&commands.resolve("/")).unwrap().len(),
+    ];
+    assert!(counts.iter().all(|&n| n > 0), "{counts:?} messages recorded");
+    let statuses = recorded
+        .read_topic::<EpisodeStatus>(&status.resolve("/"))
+        .unwrap();
+    assert!(
+        statuses
+            .last()
+            .is_some_and(|(_, s)| s.state != EpisodeStatus::STATE_RUNNING),
+        "the recording does not end with the episode's end"
+    );
+}
+

@@ -152,6 +152,7 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     let result = runtime.block_on(async {
         let deadline = options.duration.map(|d| Instant::now() + d);
         let mut written = 0u64;
+        let mut undecodable = 0u64;
         let mut last_time = 0u64;
         let mut finished = false;
         let work = async {
@@ -162,10 +163,12 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
                         let message = match subscription.take(topic) {
                             Ok(Some(message)) => message,
                             Ok(None) => break,
-                            // A peer's malformed sample: not recorded, the reader goes on.
+                            // A peer's malformed sample: not recorded (there is no
+                            // message to write), counted, and the reader goes on.
                             Err(error) if error.is_undecodable() => {
+                                undecodable += 1;
                                 eprintln!(
-                                    "bag record: ignored: {}",
+                                    "bag record: ignored ({undecodable} so far): {}",
                                     msgs::ros::error_chain(&error)
                                 );
                                 continue;
