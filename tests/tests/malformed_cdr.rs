@@ -359,11 +359,23 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
     // topic's type: the malformed ones were not written.
     let recorded = BagReader::open(&bag).unwrap();
     let counts = [
-        recorded.read_topic::<FootBotSensors>(&sensors.resolve("/")).unwrap().len(),
-        recorded.read_topic::<LaserScan>(&scan.resolve("/")).unwrap().len(),
-        recorded.read_topic::<WheelVelocities>(&commands.resolve("/")).unwrap().len(),
+        recorded
+            .read_topic::<FootBotSensors>(&sensors.resolve("/"))
+            .unwrap()
+            .len(),
+        recorded
+            .read_topic::<LaserScan>(&scan.resolve("/"))
+            .unwrap()
+            .len(),
+        recorded
+            .read_topic::<WheelVelocities>(&commands.resolve("/"))
+            .unwrap()
+            .len(),
     ];
-    assert!(counts.iter().all(|&n| n > 0), "{counts:?} messages recorded");
+    assert!(
+        counts.iter().all(|&n| n > 0),
+        "{counts:?} messages recorded"
+    );
     let statuses = recorded
         .read_topic::<EpisodeStatus>(&status.resolve("/"))
         .unwrap();
@@ -374,4 +386,3 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
         "the recording does not end with the episode's end"
     );
 }
-
