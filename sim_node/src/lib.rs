@@ -3,6 +3,7 @@
 
 pub mod arena;
 pub mod body;
+pub mod command_line;
 pub mod episode;
 pub mod locomotion;
 pub mod node;

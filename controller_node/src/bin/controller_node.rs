@@ -9,12 +9,11 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::Context as _;
 use clap::{Parser, ValueEnum};
 use controller_node::drive::{DifferentialDrive, FOOT_BOT_WHEEL_DISTANCE};
 use controller_node::lidar::{FOOT_BOT_RADIUS, LidarFolding};
 use controller_node::node::{self, ControlOptions, GenomeSource};
-use msgs::ros::{LogLevel, RosArgs, RosNode, shutdown_signal};
+use msgs::ros::{Ended, LogLevel, RosArgs, RunningNode, exit_status};
 
 /// Command line of the controller node (flags can also be `-p name:=value`).
 #[derive(Debug, Parser)]
@@ -76,13 +75,7 @@ enum Output {
 }
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(code) => code,
-        Err(error) => {
-            eprintln!("controller_node: {error:#}");
-            ExitCode::FAILURE
-        }
-    }
+    exit_status("controller_node", run())
 }
 
 fn run() -> anyhow::Result<ExitCode> {
@@ -106,26 +99,18 @@ fn run() -> anyhow::Result<ExitCode> {
         },
     };
     let network = source.network()?;
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .context("starting the async runtime")?;
     let namespace = format!("/{}", msgs::topics::robot_name(args.robot));
-    let mut ros_node = RosNode::new(node::NODE_NAME, &namespace, &ros)?;
-    runtime.spawn(ros_node.spinner()?);
-    ros_node.log(LogLevel::Info, &format!("running {source:?}"));
-    let result = runtime.block_on(async {
-        tokio::select! {
-            result = node::run(&mut ros_node, &network, &options) => Some(result),
-            signal = shutdown_signal() => { signal.ok(); None }
-        }
-    });
+    let mut running = RunningNode::start(node::NODE_NAME, &namespace, &ros)?;
+    running
+        .node()
+        .log(LogLevel::Info, &format!("running {source:?}"));
+    let ended =
+        running.until_shutdown(async |ros_node| node::run(ros_node, &network, &options).await)?;
     // The runtime first (it holds the spinner), then the node: peers see it leave.
-    drop(runtime);
-    drop(ros_node);
-    match result {
-        None => Ok(ExitCode::SUCCESS),
-        Some(Ok(())) => Ok(ExitCode::SUCCESS),
-        Some(Err(error)) => Err(error.into()),
+    drop(running);
+    // SIGINT / SIGTERM is how a controller is meant to stop.
+    if let Ended::Done(result) = ended {
+        result?;
     }
+    Ok(ExitCode::SUCCESS)
 }

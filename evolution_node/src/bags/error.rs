@@ -67,12 +67,10 @@ pub enum BagToolError {
     /// An image could not be drawn or written.
     #[error("rendering: {0}")]
     Render(String),
-    /// DDS failed.
+    /// The node could not be started (its runtime, its signal handlers, DDS),
+    /// or DDS failed.
     #[error(transparent)]
     Dds(#[from] msgs::ros::RosError),
-    /// The async runtime could not be started.
-    #[error("cannot start the async runtime")]
-    Runtime(#[source] std::io::Error),
     /// A message's type differs from the one its topic was created with.
     #[error("{topic}: the topic changed type")]
     TopicChangedType {

@@ -43,21 +43,13 @@ pub use render::{RenderOptions, RenderOutput, render};
 pub use resim::{Difference, ResimOptions, ResimOutcome, resim};
 
 /// The DDS node of `bag play` and `bag record`, named `name`, on `domain` (default:
-/// `ROS_DOMAIN_ID`), with its discovery spinner running on a current-thread runtime.
-fn start_node(
-    name: &str,
-    domain: Option<u16>,
-) -> Result<(tokio::runtime::Runtime, msgs::ros::RosNode), BagToolError> {
-    use msgs::ros::{RosArgs, RosNode};
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .map_err(BagToolError::Runtime)?;
-    let ros = RosArgs::default();
-    let mut node = match domain {
-        Some(d) => RosNode::on_domain(d, name, "/", &ros),
-        None => RosNode::new(name, "/", &ros),
-    }?;
-    runtime.spawn(node.spinner()?);
-    Ok((runtime, node))
+/// `ROS_DOMAIN_ID`), with its discovery spinner running.
+fn start_node(name: &str, domain: Option<u16>) -> Result<msgs::ros::RunningNode, BagToolError> {
+    use msgs::ros::{RosArgs, RunningNode};
+    Ok(RunningNode::start_on(
+        domain,
+        name,
+        "/",
+        &RosArgs::default(),
+    )?)
 }

@@ -9,7 +9,7 @@ use msgs::bag::TopicQos;
 use msgs::qos::Qos;
 use msgs::ros::qos::profile;
 use msgs::ros::ros2_client::{Publisher, QosProfile};
-use msgs::ros::{RosNode, shutdown_signal};
+use msgs::ros::{Ended, RosNode};
 use tokio::time::Instant;
 
 use super::decode::AnyMessage;
@@ -118,7 +118,7 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
             )));
         }
     }
-    let (runtime, mut node) = super::start_node("bag_play", options.domain)?;
+    let mut running = super::start_node("bag_play", options.domain)?;
     let mut publishers = std::collections::BTreeMap::new();
     for (topic, _, message) in &messages {
         if !publishers.contains_key(topic) {
@@ -129,20 +129,18 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
                 .unwrap_or(TopicQos::RELIABLE);
             publishers.insert(
                 topic.clone(),
-                AnyPublisher::new(&mut node, topic, message, &played_qos(qos))?,
+                AnyPublisher::new(running.node_mut(), topic, message, &played_qos(qos))?,
             );
         }
     }
-    let result = runtime.block_on(async {
-        tokio::select! {
-            played = run(&node, &publishers, &messages, options) => played,
-            _ = shutdown_signal() => Ok(0),
-        }
-    });
-    drop(runtime);
+    let ended =
+        running.until_shutdown(async |node| run(node, &publishers, &messages, options).await);
     drop(publishers);
-    drop(node);
-    result
+    drop(running);
+    match ended? {
+        Ended::Done(played) => played,
+        Ended::Signalled(_) => Ok(0),
+    }
 }
 
 async fn run(

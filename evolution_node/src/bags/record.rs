@@ -10,7 +10,7 @@ use msgs::foraging_msgs::EpisodeStatus;
 use msgs::qos::Qos;
 use msgs::ros::qos::profile;
 use msgs::ros::ros2_client::Subscription;
-use msgs::ros::{RosNode, shutdown_signal};
+use msgs::ros::{Ended, RosNode};
 use msgs::topics::{self, TopicInfo};
 use sim_node::trial::TopicNames;
 use tokio::time::Instant;
@@ -124,7 +124,7 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     } else {
         options.topics.clone()
     };
-    let (runtime, mut node) = super::start_node("bag_record", options.domain)?;
+    let mut running = super::start_node("bag_record", options.domain)?;
     let write_error = |source| BagToolError::Write {
         path: options.output.clone(),
         source,
@@ -146,66 +146,55 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
         declare(&mut bag, topic, info.type_name, info.qos.policies).map_err(write_error)?;
         subscriptions.push((
             topic.clone(),
-            AnySubscription::new(&mut node, topic, info.type_name, info.qos)?,
+            AnySubscription::new(running.node_mut(), topic, info.type_name, info.qos)?,
         ));
     }
-    let result = runtime.block_on(async {
+    let mut written = 0u64;
+    let ended = running.until_shutdown(async |_node| {
         let deadline = options.duration.map(|d| Instant::now() + d);
-        let mut written = 0u64;
         let mut last_time = 0u64;
         let mut finished = false;
-        let work = async {
-            loop {
-                let mut idle = true;
-                for (topic, subscription) in &subscriptions {
-                    loop {
-                        let message = match subscription.take(topic) {
-                            Ok(Some(message)) => message,
-                            Ok(None) => break,
-                            // A peer's malformed sample: not recorded, the reader goes on.
-                            Err(error) if error.is_undecodable() => {
-                                eprintln!(
-                                    "bag record: ignored: {}",
-                                    msgs::ros::error_chain(&error)
-                                );
-                                continue;
-                            }
-                            Err(error) => return Err(error.into()),
-                        };
-                        idle = false;
-                        if let Some(stamp) = stamp_of(&message) {
-                            last_time = u64::try_from(stamp.as_nanos()).unwrap_or(0);
+        loop {
+            let mut idle = true;
+            for (topic, subscription) in &subscriptions {
+                loop {
+                    let message = match subscription.take(topic) {
+                        Ok(Some(message)) => message,
+                        Ok(None) => break,
+                        // A peer's malformed sample: not recorded, the reader goes on.
+                        Err(error) if error.is_undecodable() => {
+                            eprintln!("bag record: ignored: {}", msgs::ros::error_chain(&error));
+                            continue;
                         }
-                        if let AnyMessage::EpisodeStatus(s) = &message {
-                            finished |= s.state != EpisodeStatus::STATE_RUNNING;
-                        }
-                        write_any(&mut bag, topic, last_time, &message).map_err(write_error)?;
-                        written += 1;
+                        Err(error) => return Err(error.into()),
+                    };
+                    idle = false;
+                    if let Some(stamp) = stamp_of(&message) {
+                        last_time = u64::try_from(stamp.as_nanos()).unwrap_or(0);
                     }
-                }
-                if (options.until_finished && finished)
-                    || deadline.is_some_and(|d| Instant::now() >= d)
-                {
-                    return Ok::<u64, BagToolError>(written);
-                }
-                if idle {
-                    tokio::time::sleep(Duration::from_millis(2)).await;
+                    if let AnyMessage::EpisodeStatus(s) = &message {
+                        finished |= s.state != EpisodeStatus::STATE_RUNNING;
+                    }
+                    write_any(&mut bag, topic, last_time, &message).map_err(write_error)?;
+                    written += 1;
                 }
             }
-        };
-        let stopped = tokio::select! {
-            r = work => Some(r),
-            _ = shutdown_signal() => None,
-        };
-        match stopped {
-            Some(r) => r,
-            None => Ok(written),
+            if (options.until_finished && finished) || deadline.is_some_and(|d| Instant::now() >= d)
+            {
+                return Ok::<u64, BagToolError>(written);
+            }
+            if idle {
+                tokio::time::sleep(Duration::from_millis(2)).await;
+            }
         }
     });
     drop(subscriptions);
-    drop(runtime);
-    drop(node);
-    let written = result?;
+    drop(running);
+    let written = match ended? {
+        Ended::Done(recorded) => recorded?,
+        // Stopped by SIGINT / SIGTERM: what was written is the recording.
+        Ended::Signalled(_) => written,
+    };
     bag.finish().map_err(write_error)?;
     Ok(written)
 }

@@ -91,7 +91,7 @@ pub enum DistributedError {
     /// The DDS node could not be set up or failed.
     #[error(transparent)]
     Dds(Arc<RosError>),
-    /// The evaluator's DDS thread or its async runtime could not be started.
+    /// The evaluator's DDS thread could not be started.
     #[error("cannot start {what}")]
     Start {
         /// What was being started.

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use msgs::foraging_msgs::EpisodeTask;
 use msgs::ros::ros2_client::ReadError;
-use msgs::ros::{LogLevel, RosArgs, RosError, RosNode};
+use msgs::ros::{LogLevel, RosArgs, RosError, RosNode, RunningNode, ticker};
 use msgs::topics;
 use sim_node::episode::EvolutionSetting;
 use tokio::sync::mpsc as async_mpsc;
@@ -189,36 +189,26 @@ fn dispatch_thread(
     incoming: async_mpsc::UnboundedReceiver<Job>,
     ready: mpsc::Sender<Result<(), DistributedError>>,
 ) {
-    let runtime = match tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-    {
-        Ok(runtime) => runtime,
-        Err(source) => {
-            let _ = ready.send(Err(DistributedError::Start {
-                what: "the DDS thread's async runtime",
-                source: Arc::new(source),
-            }));
-            return;
-        }
-    };
-    let node = match options.domain_id {
-        Some(domain) => RosNode::on_domain(domain, &options.node_name, "/", &RosArgs::default()),
-        None => RosNode::new(&options.node_name, "/", &RosArgs::default()),
-    };
-    let mut node = match node {
-        Ok(node) => node,
+    // The evolution node handles SIGINT / SIGTERM itself: this thread's node runs
+    // until the evaluators are gone, with no signal handling of its own.
+    let mut running = match RunningNode::start_on(
+        options.domain_id,
+        &options.node_name,
+        "/",
+        &RosArgs::default(),
+    ) {
+        Ok(running) => running,
         Err(e) => {
             let _ = ready.send(Err(e.into()));
             return;
         }
     };
     let endpoints = (|| {
-        runtime.spawn(node.spinner()?);
+        let node = running.node_mut();
         Ok::<_, msgs::ros::RosError>((
-            topics::BATCHES.publisher(&mut node)?,
-            topics::WORKERS.subscription(&mut node)?,
-            topics::RESULTS.subscription(&mut node)?,
+            topics::BATCHES.publisher(node)?,
+            topics::WORKERS.subscription(node)?,
+            topics::RESULTS.subscription(node)?,
         ))
     })();
     let (batches, statuses, results) = match endpoints {
@@ -230,13 +220,13 @@ fn dispatch_thread(
     };
     let _ = ready.send(Ok(()));
     let mut dispatcher = Dispatcher::new(options.dispatch, session_id());
-    runtime.block_on(async {
+    let node = running.node();
+    running.block_on(async {
         let mut incoming = incoming;
         let mut replies: std::collections::BTreeMap<JobId, Reply> = Default::default();
         let start = Instant::now();
         let mut unreadable = Unreadable::default();
-        let mut ticker = tokio::time::interval(POLL_PERIOD);
-        ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        let mut ticker = ticker(POLL_PERIOD);
         loop {
             tokio::select! {
                 job = incoming.recv() => match job {
@@ -248,7 +238,7 @@ fn dispatch_thread(
                 },
                 received = statuses.async_take() => match received {
                     Ok((status, _)) => dispatcher.on_status(&status, start.elapsed()),
-                    Err(e) => unreadable.note(&node, "heartbeat", &e),
+                    Err(e) => unreadable.note(node, "heartbeat", &e),
                 },
                 received = results.async_take() => match received {
                     Ok((done, _)) => match dispatcher.on_results(&done) {
@@ -262,7 +252,7 @@ fn dispatch_thread(
                             &format!("ignored: {rejection} ({} suspect results so far)", dispatcher.rejected().suspect()),
                         ),
                     },
-                    Err(e) => unreadable.note(&node, "results", &e),
+                    Err(e) => unreadable.note(node, "results", &e),
                 },
                 _ = ticker.tick() => {}
             }
@@ -285,7 +275,6 @@ fn dispatch_thread(
             }
         }
     });
-    drop(runtime);
     drop((batches, statuses, results));
-    drop(node);
+    drop(running);
 }

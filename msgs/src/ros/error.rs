@@ -17,6 +17,12 @@ pub enum RosError {
     /// An invalid node, namespace or topic name.
     #[error("invalid ROS name: {0}")]
     Name(String),
+    /// The node's async runtime could not be started.
+    #[error("cannot start the async runtime")]
+    Runtime(#[source] std::io::Error),
+    /// The SIGINT / SIGTERM handlers could not be installed.
+    #[error("cannot wait for signals")]
+    Signals(#[source] std::io::Error),
     /// The DDS participant could not be created.
     #[error("DDS: cannot join domain {domain_id}")]
     Participant {

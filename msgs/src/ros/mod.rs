@@ -5,40 +5,24 @@
 //! * [`RosNode`]: the ros2-client node on the `ROS_DOMAIN_ID` domain, with
 //!   rosout logging, typed topic helpers and its own spinner (ros2-client's
 //!   would put a second type on `/clock`);
-//! * [`shutdown_signal`]: SIGINT / SIGTERM, so a node drops its participant
-//!   and peers see it leave;
+//! * [`RunningNode`]: the main loop skeleton every node shares — the async
+//!   runtime and the spinner, the node's work raced against
+//!   [`shutdown_signal`] (SIGINT / SIGTERM, so a node drops its participant and
+//!   peers see it leave), the drop order; with [`ticker`], the wake policy of
+//!   periodic work, and [`exit_status`], a node binary's exit;
 //! * [`qos`]: the DDS profile of a [`crate::qos::Qos`], and the typed
 //!   publishers and subscriptions of the registry's [`crate::topics`];
 //! * [`security`]: DDS Security from an SROS2 keystore, as `ROS_SECURITY_*` and
 //!   `--enclave` ask (compiled in by the `security` feature).
 //!
-//! A node's `main` is, in outline:
-//!
-//! ```no_run
-//! # use msgs::ros::{RosArgs, RosNode, shutdown_signal};
-//! # async fn work(_: &RosNode) {}
-//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! let (own, ros) = RosArgs::split(std::env::args_os())?;
-//! // clap parses RosArgs::clap_args(own, &ros) ...
-//! let runtime = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
-//! let mut node = RosNode::new("my_node", "/", &ros)?;
-//! runtime.spawn(node.spinner()?);
-//! runtime.block_on(async {
-//!     tokio::select! {
-//!         _ = work(&node) => {}
-//!         _ = shutdown_signal() => {}
-//!     }
-//! });
-//! drop(runtime); // stops the spinner
-//! drop(node); // disposes of the participant: peers see the node leave
-//! # Ok(()) }
-//! ```
+//! A node's `main` is outlined at [`RunningNode`].
 
 mod args;
 mod error;
 mod graph;
 mod node;
 pub mod qos;
+mod running;
 pub mod security;
 mod shutdown;
 mod time;
@@ -46,6 +30,7 @@ mod time;
 pub use args::{LogLevel, ParamValue, RosArgs};
 pub use error::{RosError, error_chain};
 pub use node::{DOMAIN_ID_VARIABLE, MAX_DOMAIN_ID, RosNode, domain_id_from_env, parse_domain_id};
+pub use running::{Ended, RunningNode, exit_status, ticker};
 pub use shutdown::{Shutdown, shutdown_signal};
 pub use time::{stamp_of_tick, tick_of_stamp};
 

@@ -2,7 +2,8 @@
 //!
 //! Without a handler the process dies at the signal and its DDS participant
 //! vanishes silently; peers then believe it alive until its lease expires. A
-//! node instead awaits [`shutdown_signal`] next to its work (`tokio::select!`),
+//! node instead awaits [`shutdown_signal`] next to its work
+//! ([`RunningNode::until_shutdown`](super::RunningNode::until_shutdown)),
 //! returns from its async main, and drops its [`RosNode`](super::RosNode),
 //! which tells every peer it has left.
 
@@ -19,7 +20,7 @@ pub enum Shutdown {
 
 impl Shutdown {
     /// Exit status of a process stopped by this signal (128 + its number).
-    pub fn exit_code(self) -> i32 {
+    pub fn exit_code(self) -> u8 {
         match self {
             Shutdown::Interrupt => 130,
             Shutdown::Terminate => 143,

@@ -1,59 +1,51 @@
-//! The simulator node: one episode served over DDS to one controller per robot.
+//! The simulator node: one episode served over DDS to one controller per robot,
+//! or a simulation worker.
 //!
 //! `sim_node [--mode lockstep|free-run] [--robots S] [--seed N] ... [--ros-args -p name:=value ...]`
 //! prints the deliveries at the end (`--json`: one JSON line, with the counts of
 //! clamped and rejected commands); exits non-zero
-//! if the episode could not be completed (a controller missing or silent).
+//! if the episode could not be completed (a controller missing or silent), with
+//! 128 + the signal's number if SIGINT or SIGTERM stopped it.
+//!
+//! `sim_node --worker [--name N] [--threads T]` (or `--mode worker`) is a
+//! simulation worker of distributed evolution instead (see
+//! [`sim_node::command_line`]).
 
 use std::process::ExitCode;
 
-use anyhow::Context as _;
-use clap::Parser;
-use msgs::ros::{RosArgs, RosNode, shutdown_signal};
-use sim_node::node::{self, SimArgs, SimOutcome};
+use msgs::ros::{Ended, RosArgs, RunningNode, exit_status};
+use sim_node::command_line::{Role, SimNodeArgs};
+use sim_node::node::{self, SimConfig, SimOutcome};
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(code) => code,
-        Err(error) => {
-            eprintln!("sim_node: {error:#}");
-            ExitCode::FAILURE
-        }
-    }
+    exit_status("sim_node", run())
 }
 
 fn run() -> anyhow::Result<ExitCode> {
     let (own, ros) = RosArgs::split(std::env::args_os())?;
-    let own = RosArgs::clap_args(own, &ros);
-    if sim_node::worker::WorkerArgs::requested(&own) {
-        let options = sim_node::worker::WorkerArgs::parse_from(own).into_options(ros);
-        sim_node::worker::run_worker(options)?;
-        return Ok(ExitCode::SUCCESS);
-    }
-    let args = SimArgs::parse_from(own);
-    let config = args.validate()?;
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .context("starting the async runtime")?;
-    let mut ros_node = RosNode::new(node::NODE_NAME, "/", &ros)?;
-    runtime.spawn(ros_node.spinner()?);
-    let result = runtime.block_on(async {
-        tokio::select! {
-            result = node::run(&mut ros_node, &config) => Some(result),
-            _ = shutdown_signal() => None,
-        }
-    });
-    // The runtime first (it holds the spinner), then the node: peers see it leave.
-    drop(runtime);
-    drop(ros_node);
-    match result {
-        None => Ok(ExitCode::from(130)),
-        Some(Ok(outcome)) => {
-            print_outcome(&outcome, config.json);
+    let role =
+        SimNodeArgs::role_from(RosArgs::clap_args(own, &ros)).unwrap_or_else(|error| error.exit());
+    match role {
+        Role::Worker(flags) => {
+            sim_node::worker::run_worker(flags.into_options(ros))?;
             Ok(ExitCode::SUCCESS)
         }
-        Some(Err(error)) => Err(error.into()),
+        Role::Trial { mode, args } => trial(&args.validate(mode)?, &ros),
+    }
+}
+
+/// Serves one trial; a signal ends it unfinished, with the signal's exit status.
+fn trial(config: &SimConfig, ros: &RosArgs) -> anyhow::Result<ExitCode> {
+    let mut running = RunningNode::start(node::NODE_NAME, "/", ros)?;
+    let ended = running.until_shutdown(async |ros_node| node::run(ros_node, config).await)?;
+    // The runtime first (it holds the spinner), then the node: peers see it leave.
+    drop(running);
+    match ended {
+        Ended::Signalled(signal) => Ok(ExitCode::from(signal.exit_code())),
+        Ended::Done(outcome) => {
+            print_outcome(&outcome?, config.json);
+            Ok(ExitCode::SUCCESS)
+        }
     }
 }
 

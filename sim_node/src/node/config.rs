@@ -4,15 +4,16 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use clap::{Parser, ValueEnum};
+use clap::Args;
 
 use crate::episode::{
     EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, ScenarioError, SimulationSetting,
     TICKS_PER_SECOND, Task,
 };
 
-/// How the simulator paces the episode.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+/// How the simulator paces the episode (chosen by `--mode`, see
+/// [`crate::command_line::NodeMode`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     /// Each tick waits for every robot's command stamped with that tick's time:
     /// the result equals the in-process episode's, bit for bit.
@@ -23,18 +24,12 @@ pub enum Mode {
     FreeRun,
 }
 
-/// Command line of the simulator node. Every flag can also be given as a ROS
+/// Flags of the simulator node serving a trial (`--mode lockstep` or
+/// `free-run`), a part of `sim_node`'s command line
+/// ([`crate::command_line::SimNodeArgs`]). Every flag can also be given as a ROS
 /// parameter: `-p real_time_factor:=2.0` is `--real-time-factor=2.0`.
-#[derive(Debug, Clone, Parser)]
-#[command(
-    name = "sim_node",
-    version = msgs::SOFTWARE_VERSION,
-    about = "The foraging simulator as a ROS 2 node"
-)]
+#[derive(Debug, Clone, Args)]
 pub struct SimArgs {
-    /// Pacing of the episode.
-    #[arg(long, value_enum, default_value = "lockstep")]
-    pub mode: Mode,
     /// Task (scenario) to simulate.
     #[arg(long, value_enum, default_value = "full")]
     pub behaviour: Task,
@@ -115,14 +110,14 @@ pub struct SimConfig {
 }
 
 impl SimArgs {
-    /// Checks the flags and builds the settings.
-    pub fn validate(&self) -> Result<SimConfig, ConfigError> {
+    /// Checks the flags and builds the settings of a trial paced by `mode`.
+    pub fn validate(&self, mode: Mode) -> Result<SimConfig, ConfigError> {
         let behaviour = self.behaviour.behaviour();
         let setting = SimulationSetting::new(self.ticks_per_second, self.ticks, self.substeps);
         let scenario = Scenario::new(behaviour, self.robots, &setting);
         scenario.validate()?;
         Ok(SimConfig {
-            mode: self.mode,
+            mode,
             scenario,
             seed: self.seed,
             command_timeout: seconds("command_timeout", self.command_timeout)?,
@@ -148,14 +143,21 @@ mod tests {
     use super::*;
     use controller_node::Behaviour;
 
+    /// The trial flags of `line`, as `sim_node` parses them.
     fn args(line: &str) -> SimArgs {
-        SimArgs::try_parse_from(line.split_whitespace()).unwrap()
+        #[derive(clap::Parser)]
+        struct Line {
+            #[command(flatten)]
+            trial: SimArgs,
+        }
+        <Line as clap::Parser>::try_parse_from(line.split_whitespace())
+            .unwrap()
+            .trial
     }
 
     #[test]
-    fn defaults_are_a_full_task_minute_in_lockstep() {
-        let config = args("sim_node").validate().unwrap();
-        assert_eq!(config.mode, Mode::Lockstep);
+    fn defaults_are_a_full_task_minute() {
+        let config = args("sim_node").validate(Mode::Lockstep).unwrap();
         assert_eq!(config.scenario, Scenario::full_task(2));
         assert_eq!(config.scenario.setting.ticks, 600);
         assert_eq!(config.scenario.tick_seconds(), 0.1);
@@ -167,7 +169,7 @@ mod tests {
         let config = args(
             "sim_node --behaviour dropper --robots 4 --ticks 100 --substeps 5 --ticks-per-second 8",
         )
-        .validate()
+        .validate(Mode::Lockstep)
         .unwrap();
         let expected = Scenario::new(Behaviour::Dropper, 4, &SimulationSetting::new(8, 100, 5));
         assert_eq!(config.scenario, expected);
@@ -177,25 +179,25 @@ mod tests {
     #[test]
     fn impossible_settings_are_refused() {
         assert!(matches!(
-            args("sim_node --robots 0").validate(),
+            args("sim_node --robots 0").validate(Mode::Lockstep),
             Err(ConfigError::Scenario(ScenarioError::NoRobots))
         ));
         assert!(matches!(
-            args("sim_node --ticks-per-second 0").validate(),
+            args("sim_node --ticks-per-second 0").validate(Mode::Lockstep),
             Err(ConfigError::Scenario(ScenarioError::Setting(
                 crate::episode::SettingError::NoTickRate
             )))
         ));
         assert!(matches!(
-            args("sim_node --command-timeout 0").validate(),
+            args("sim_node --command-timeout 0").validate(Mode::Lockstep),
             Err(ConfigError::NotPositive {
                 name: "command_timeout",
                 ..
             })
         ));
         assert!(
-            args("sim_node --mode free-run --real-time-factor=-1")
-                .validate()
+            args("sim_node --real-time-factor=-1")
+                .validate(Mode::FreeRun)
                 .is_err()
         );
     }

@@ -12,9 +12,8 @@ use controller_node::drive::DifferentialDrive;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
 use msgs::geometry_msgs::Twist;
-use msgs::ros::RosError;
+use msgs::ros::{RosError, ticker};
 use msgs::std_msgs::Header;
-use tokio::time::{Instant, MissedTickBehavior};
 
 use super::base_link;
 use super::commands::TAKES_PER_WAKE;
@@ -28,8 +27,7 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
     let mut latest = vec![WheelVelocities::default(); robots];
     let tick_seconds = sim.episode.scenario().tick_seconds();
     let period = Duration::from_secs_f64(tick_seconds / real_time_factor);
-    let mut ticker = tokio::time::interval_at(Instant::now(), period);
-    ticker.set_missed_tick_behavior(MissedTickBehavior::Delay);
+    let mut ticker = ticker(period);
     sim.publish_state(true)?;
     ticker.tick().await; // The first tick of an interval completes at once.
     while !sim.episode.is_finished() {

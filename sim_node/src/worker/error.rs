@@ -10,7 +10,7 @@ pub enum WorkerError {
     /// The rayon pool of episode threads could not be built.
     #[error("cannot start the episode threads")]
     Threads(#[source] rayon::ThreadPoolBuildError),
-    /// A thread or the async runtime could not be started.
+    /// The batch thread could not be started.
     #[error("cannot start {what}")]
     Start {
         /// What was being started.
@@ -19,10 +19,8 @@ pub enum WorkerError {
         #[source]
         source: std::io::Error,
     },
-    /// The signal handlers could not be installed.
-    #[error("cannot wait for signals")]
-    Signals(#[source] std::io::Error),
-    /// DDS failed.
+    /// The node could not be started (its runtime, its signal handlers, DDS),
+    /// or DDS failed.
     #[error(transparent)]
     Ros(#[from] RosError),
     /// The test hook names a fault it does not know.

@@ -1,12 +1,13 @@
 //! The worker's ROS 2 node: heartbeats, batches in, results out, with the episodes
 //! computed on a thread of their own so the heartbeat never waits for them.
 
+use std::convert::Infallible;
 use std::sync::mpsc;
 use std::thread;
 
 use msgs::foraging_msgs::{EvaluationBatch, EvaluationResults, WorkerStatus};
-use msgs::ros::ros2_client::ReadError;
-use msgs::ros::{LogLevel, RosArgs, RosError, RosNode, shutdown_signal};
+use msgs::ros::ros2_client::{Publisher, ReadError, Subscription};
+use msgs::ros::{Ended, LogLevel, RosArgs, RosError, RosNode, RunningNode, ticker};
 use msgs::topics;
 use tokio::sync::mpsc as async_mpsc;
 
@@ -55,17 +56,9 @@ pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
         .thread_name(|i| format!("episodes-{i}"))
         .build()
         .map_err(WorkerError::Threads)?;
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .map_err(|source| WorkerError::Start {
-            what: "the async runtime",
-            source,
-        })?;
-    let mut node = RosNode::new(&options.name, "/", &options.ros_args)?;
-    runtime.spawn(node.spinner()?);
+    let mut running = RunningNode::start(&options.name, "/", &options.ros_args)?;
     if let Some(armed) = armed_fault {
-        node.log(
+        running.node().log(
             LogLevel::Warn,
             &format!("test hook {}: {armed:?}", fault::WORKER_FAULT_VARIABLE),
         );
@@ -73,7 +66,7 @@ pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
 
     // Episodes run on their own thread: batches go there, results come back.
     let (to_compute, batches) = mpsc::channel::<EvaluationBatch>();
-    let (computed, mut results) = async_mpsc::unbounded_channel::<EvaluationResults>();
+    let (computed, results) = async_mpsc::unbounded_channel::<EvaluationResults>();
     let name = options.name.clone();
     let compute = thread::Builder::new()
         .name("batches".into())
@@ -91,107 +84,135 @@ pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
             source,
         })?;
 
-    let outcome = runtime.block_on(serve(
-        &mut node,
+    let outcome = Worker::new(
+        running.node_mut(),
         &options.name,
         threads as u32,
-        &to_compute,
-        &mut results,
-    ));
-    drop(to_compute);
-    drop(runtime);
+        to_compute,
+        results,
+    )
+    .and_then(|mut worker| {
+        let ended = running.until_shutdown(async |node| worker.serve(node).await)?;
+        match ended {
+            Ended::Done(Err(error)) => Err(error),
+            Ended::Signalled(_) => worker.leave(running.node()),
+        }
+    });
+    drop(running);
     // An episode still running ends with the process; don't wait for it.
     drop(compute);
-    drop(node);
     outcome
 }
 
-/// The node loop: answers batches and heartbeats until a shutdown signal.
-async fn serve(
-    node: &mut RosNode,
-    name: &str,
+/// The worker's side of the protocol: its endpoints, its queue of batches and
+/// the channels to and from the batch thread.
+struct Worker<'a> {
+    name: &'a str,
     threads: u32,
-    to_compute: &mpsc::Sender<EvaluationBatch>,
-    results: &mut async_mpsc::UnboundedReceiver<EvaluationResults>,
-) -> Result<(), WorkerError> {
-    let heartbeats = topics::WORKERS.publisher(node)?;
-    let results_out = topics::RESULTS.publisher(node)?;
-    let batches_in = topics::BATCHES.subscription(node)?;
-    let mut queue = BatchQueue::new(name);
-    let mut undecodable = 0u64;
-    let mut ticker = tokio::time::interval(HEARTBEAT_PERIOD);
-    ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
-    let shutdown = shutdown_signal();
-    tokio::pin!(shutdown);
-    node.log(
-        LogLevel::Info,
-        &format!("worker {name} ready with {threads} threads"),
-    );
-    loop {
-        tokio::select! {
-            signal = &mut shutdown => {
-                signal.map_err(WorkerError::Signals)?;
-                break;
-            }
-            _ = ticker.tick() => {
-                publish(&heartbeats, queue.status(threads), "heartbeat")?;
-            }
-            received = batches_in.async_take() => {
-                let batch = match received {
-                    Ok((batch, _)) => batch,
-                    Err(ReadError::Deserialization { reason }) => {
-                        undecodable += 1;
-                        node.log(
-                            LogLevel::Warn,
-                            &format!("undecodable batch ignored ({undecodable} so far): {reason}"),
-                        );
-                        continue;
-                    }
-                    Err(e) => return Err(RosError::read("batches", e).into()),
-                };
-                let forged = fault::forged(&batch, name);
-                match queue.receive(batch) {
-                    Arrival::NotMine => {
-                        if let Some(forged) = forged {
-                            publish(&results_out, forged, "results")?;
+    heartbeats: Publisher<WorkerStatus>,
+    results_out: Publisher<EvaluationResults>,
+    batches_in: Subscription<EvaluationBatch>,
+    queue: BatchQueue,
+    to_compute: mpsc::Sender<EvaluationBatch>,
+    results: async_mpsc::UnboundedReceiver<EvaluationResults>,
+}
+
+impl<'a> Worker<'a> {
+    fn new(
+        node: &mut RosNode,
+        name: &'a str,
+        threads: u32,
+        to_compute: mpsc::Sender<EvaluationBatch>,
+        results: async_mpsc::UnboundedReceiver<EvaluationResults>,
+    ) -> Result<Worker<'a>, WorkerError> {
+        Ok(Worker {
+            name,
+            threads,
+            heartbeats: topics::WORKERS.publisher(node)?,
+            results_out: topics::RESULTS.publisher(node)?,
+            batches_in: topics::BATCHES.subscription(node)?,
+            queue: BatchQueue::new(name),
+            to_compute,
+            results,
+        })
+    }
+
+    /// The node loop: answers batches and heartbeats until DDS fails (or a
+    /// shutdown signal drops it).
+    async fn serve(&mut self, node: &RosNode) -> Result<Infallible, WorkerError> {
+        let (name, threads) = (self.name, self.threads);
+        let mut undecodable = 0u64;
+        let mut ticker = ticker(HEARTBEAT_PERIOD);
+        node.log(
+            LogLevel::Info,
+            &format!("worker {name} ready with {threads} threads"),
+        );
+        loop {
+            tokio::select! {
+                _ = ticker.tick() => {
+                    publish(&self.heartbeats, self.queue.status(threads), "heartbeat")?;
+                }
+                received = self.batches_in.async_take() => {
+                    let batch = match received {
+                        Ok((batch, _)) => batch,
+                        Err(ReadError::Deserialization { reason }) => {
+                            undecodable += 1;
+                            node.log(
+                                LogLevel::Warn,
+                                &format!("undecodable batch ignored ({undecodable} so far): {reason}"),
+                            );
+                            continue;
                         }
+                        Err(e) => return Err(RosError::read("batches", e).into()),
+                    };
+                    let forged = fault::forged(&batch, name);
+                    match self.queue.receive(batch) {
+                        Arrival::NotMine => {
+                            if let Some(forged) = forged {
+                                publish(&self.results_out, forged, "results")?;
+                            }
+                        }
+                        Arrival::AlreadyFinished(done) => publish(&self.results_out, done, "results")?,
+                        Arrival::Refused(refusal) => {
+                            node.log(LogLevel::Warn, &refusal.error);
+                            publish(&self.results_out, refusal, "results")?;
+                        }
+                        Arrival::Queued | Arrival::AlreadyHeld => {}
                     }
-                    Arrival::AlreadyFinished(done) => publish(&results_out, done, "results")?,
-                    Arrival::Refused(refusal) => {
-                        node.log(LogLevel::Warn, &refusal.error);
-                        publish(&results_out, refusal, "results")?;
+                }
+                Some(done) = self.results.recv() => {
+                    self.queue.finish(&done);
+                    if !done.error.is_empty() {
+                        node.log(LogLevel::Error, &format!("batch {}: {}", done.batch_id, done.error));
                     }
-                    Arrival::Queued | Arrival::AlreadyHeld => {}
+                    publish(&self.results_out, done, "results")?;
                 }
             }
-            Some(done) = results.recv() => {
-                queue.finish(&done);
-                if !done.error.is_empty() {
-                    node.log(LogLevel::Error, &format!("batch {}: {}", done.batch_id, done.error));
-                }
-                publish(&results_out, done, "results")?;
+            if let Some(batch) = self.queue.start_next() {
+                node.log(
+                    LogLevel::Debug,
+                    &format!("batch {}: {} episodes", batch.batch_id, batch.tasks.len()),
+                );
+                publish(&self.heartbeats, self.queue.status(threads), "heartbeat")?;
+                self.to_compute
+                    .send(batch)
+                    .map_err(|_| WorkerError::ComputeStopped)?;
             }
-        }
-        if let Some(batch) = queue.start_next() {
-            node.log(
-                LogLevel::Debug,
-                &format!("batch {}: {} episodes", batch.batch_id, batch.tasks.len()),
-            );
-            publish(&heartbeats, queue.status(threads), "heartbeat")?;
-            to_compute
-                .send(batch)
-                .map_err(|_| WorkerError::ComputeStopped)?;
         }
     }
-    let mut leaving = queue.status(threads);
-    leaving.state = WorkerStatus::STATE_LEAVING;
-    publish(&heartbeats, leaving, "heartbeat")?;
-    node.log(LogLevel::Info, &format!("worker {name} leaves"));
-    Ok(())
+
+    /// Announces that the worker leaves (after a shutdown signal).
+    fn leave(&self, node: &RosNode) -> Result<(), WorkerError> {
+        let mut leaving = self.queue.status(self.threads);
+        leaving.state = WorkerStatus::STATE_LEAVING;
+        publish(&self.heartbeats, leaving, "heartbeat")?;
+        node.log(LogLevel::Info, &format!("worker {} leaves", self.name));
+        Ok(())
+    }
 }
 
 fn publish<T: msgs::ros::ros2_client::Message + std::fmt::Debug>(
-    publisher: &msgs::ros::ros2_client::Publisher<T>,
+    publisher: &Publisher<T>,
     message: T,
     what: &str,
 ) -> Result<(), WorkerError> {
