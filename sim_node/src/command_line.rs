@@ -56,14 +56,14 @@ pub struct SimNodeArgs {
     pub worker_flags: WorkerArgs,
 }
 
-/// What `sim_node` does (`--mode`).
+/// What `sim_node` does (`--mode`): a trial paced as [`Mode`] says, or a worker.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum NodeMode {
     /// A trial; each tick waits for every robot's command stamped with that tick's
-    /// time: the in-process episode, bit for bit ([`Mode::Lockstep`]).
+    /// time: the in-process episode, bit for bit.
     Lockstep,
     /// A trial at --real-time-factor × real time with each robot's latest
-    /// command, as a robot's hardware would ([`Mode::FreeRun`]).
+    /// command, as a robot's hardware would.
     FreeRun,
     /// A simulation worker of distributed evolution.
     Worker,
