@@ -7,6 +7,8 @@
 
 pub mod arena;
 pub mod body;
+#[cfg(feature = "ros2")]
+pub mod command_line;
 pub mod episode;
 pub mod locomotion;
 #[cfg(feature = "ros2")]

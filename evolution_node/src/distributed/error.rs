@@ -93,7 +93,7 @@ pub enum DistributedError {
     #[cfg(feature = "ros2")]
     #[error(transparent)]
     Dds(Arc<RosError>),
-    /// The evaluator's DDS thread or its async runtime could not be started.
+    /// The evaluator's DDS thread could not be started.
     #[error("cannot start {what}")]
     Start {
         /// What was being started.
