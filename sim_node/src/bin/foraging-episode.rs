@@ -72,8 +72,8 @@ struct Args {
     /// Genome file driving every robot (a homogeneous team).
     #[arg(long, conflicts_with_all = ["dropper", "collector", "scene", "team"], required_unless_present_any = ["dropper", "collector", "scene", "team"])]
     genome: Option<PathBuf>,
-    /// A team directory of robot_<i>.genome files, i = 0..S-1, as `evolution_node
-    /// extract-team` writes it: robot i runs robot_<i>.genome (the full task by default).
+    /// A team directory of `robot_<i>.genome` files, i = 0..S-1, as `evolution_node
+    /// extract-team` writes it: robot i runs `robot_<i>.genome` (the full task by default).
     #[arg(long, value_name = "DIR", conflicts_with_all = ["dropper", "collector", "scene", "robots"])]
     team: Option<PathBuf>,
     /// Run this constructed scene file (TOML; docs/SCENES.md) instead of an episode:
@@ -297,7 +297,7 @@ fn load_team(args: &Args) -> Result<LoadedTeam> {
     }
 }
 
-/// robot_0.genome … robot_<S-1>.genome of a team directory, all present.
+/// `robot_0.genome` … `robot_<S-1>.genome` of a team directory, all present.
 fn team_files(dir: &Path) -> Result<Vec<PathBuf>> {
     let entries = std::fs::read_dir(dir)
         .with_context(|| format!("cannot read team directory {}", dir.display()))?;

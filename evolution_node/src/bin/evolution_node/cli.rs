@@ -43,7 +43,7 @@ enum Command {
     /// controller_node.
     ExtractGenome(ExtractArgs),
     /// Writes the genome file of every robot of one post-evaluation team (S robots
-    /// of a strategy, at a budget, from a run) as <DIR>/robot_<i>.genome, for
+    /// of a strategy, at a budget, from a run) as `<DIR>/robot_<i>.genome`, for
     /// launch_scripts/trial.sh, trial.launch.py or real robots.
     ExtractTeam(ExtractTeamArgs),
     /// Post-evaluates the evolved runs on disk, then writes statistics, figures and
@@ -271,7 +271,7 @@ struct ExtractTeamArgs {
     /// The evolutionary run the genomes come from, 0-based.
     #[arg(long, value_name = "R", default_value_t = 0)]
     run: u32,
-    /// The directory to write robot_0.genome … robot_<S-1>.genome into (created).
+    /// The directory to write `robot_0.genome` … `robot_<S-1>.genome` into (created).
     #[arg(short, long, value_name = "DIR")]
     output: PathBuf,
 }
