@@ -330,6 +330,10 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
         "bag record never reported a skipped sample on {skipped_by_recorder:?}"
     );
 
+    // The flood ends before the trial starts: under it, the recorder's keep-last
+    // status reader could lose the trial's last status among malformed samples
+    // and never see the episode end (DDS history semantics, seen once in CI).
+    assert!(peer_finished(peer) > 0);
     let sim = Node::start(
         &binary("sim_node"),
         &[
@@ -346,7 +350,6 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
     let (sim_status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
     assert!(sim_status.success(), "sim_node failed: {sim_status}");
     assert_eq!(count(stdout.trim(), "ticks"), u64::from(TICKS), "{stdout}");
-    assert!(peer_finished(peer) > 0);
     // The controller answered every tick of the trial after the bad scans, and
     // is still running: a clean shutdown exits 0.
     assert!(controller.terminate().success());
