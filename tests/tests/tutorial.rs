@@ -36,11 +36,11 @@ generations = 4
 
 [behaviours.dropper]
 team_sizes = [4]
-generations = 2
+generations = 15
 
 [behaviours.collector]
 team_sizes = [4]
-generations = 2
+generations = 15
 
 [post_evaluation]
 team_sizes = [8]
