@@ -183,3 +183,100 @@ fn bag_record_records_what_bag_play_publishes() {
         msgs::foraging_msgs::EpisodeStatus::STATE_FINISHED
     );
 }
+
+/// `bag record --until-finished` beside a lockstep trial of `sim_node` (which
+/// ends 100 ticks in well under a second): the recorder stops at the episode's
+/// end, and what it recorded of each topic is the simulator's own recording of
+/// it (`sim_node --bag`) from some message on to the last, with no gap. The
+/// recorder may join a topic late (the trial waits for the controller, not for
+/// observers), but it must get the end: before sim_node kept its writers
+/// through [`msgs::ros::LAST_SAMPLES_GRACE`], it dropped them right after the
+/// last publish, a lost sample of the last ticks was never repaired, and the
+/// recorder never saw the episode end (3 of 3 runs hung on this machine).
+#[test]
+fn bag_record_beside_a_lockstep_trial_records_its_end() {
+    if !dds_allowed("bag_record_beside_a_lockstep_trial_records_its_end") {
+        return;
+    }
+    let domain = 56;
+    let dir = tempfile::tempdir().unwrap();
+    let recorded = dir.path().join("recorded.mcap");
+    let own = dir.path().join("own.mcap");
+    let genome =
+        integration_tests::genome_file(dir.path(), controller_node::Behaviour::Generalist, 3);
+    let recorder = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "record",
+            "-o",
+            recorded.to_str().unwrap(),
+            "--robots",
+            "1",
+            "--until-finished",
+        ],
+        domain,
+    );
+    let mut controller = Node::start(
+        &binary("controller_node"),
+        &[
+            "--genome",
+            genome.to_str().unwrap(),
+            "--ros-args",
+            "-r",
+            "__ns:=/footbot_0",
+        ],
+        domain,
+    );
+    let sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "1",
+            "--ticks",
+            "100",
+            "--bag",
+            own.to_str().unwrap(),
+            "--discovery-timeout",
+            "90",
+        ],
+        domain,
+    );
+    let (status, _) = sim.wait(LIMIT).expect("sim_node finished in time");
+    assert!(status.success(), "sim_node failed: {status}");
+    let (status, stdout) = recorder
+        .wait(LIMIT)
+        .expect("bag record stopped at the end of the episode");
+    assert!(status.success(), "bag record failed: {stdout}");
+    controller.kill();
+    assert!(
+        stdout.contains("messages"),
+        "bag record's summary: {stdout}"
+    );
+
+    let recorded = BagReader::open(&recorded).unwrap();
+    let own = BagReader::open(&own).unwrap();
+    let names = sim_node::trial::TopicNames::new("/", 1);
+    let robot = &names.robots[0];
+    let topics = [
+        &names.markers,
+        &names.clock,
+        &names.tf,
+        &names.objects,
+        &names.status,
+        &robot.sensors,
+        &robot.scan,
+        &robot.commands,
+    ];
+    for topic in topics {
+        let got = messages(&recorded, &[topic.as_str()]);
+        let sent = messages(&own, &[topic.as_str()]);
+        assert!(!got.is_empty(), "{topic}: nothing recorded");
+        assert!(
+            got.len() <= sent.len() && got[..] == sent[sent.len() - got.len()..],
+            "{topic}: {} of {} messages recorded, not the trial's last ones",
+            got.len(),
+            sent.len()
+        );
+    }
+}

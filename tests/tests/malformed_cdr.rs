@@ -256,9 +256,6 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
 }
 
 #[test]
-#[ignore = "open bug (issue 14): after the merge of the one node main loop, `bag record \
-            --until-finished` skips every malformed sample but then does not stop when the \
-            episode ends; run with --ignored"]
 fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
     if !dds_allowed("malformed_scans_stop_neither_the_controller_nor_bag_record") {
         return;
@@ -333,9 +330,9 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
         "bag record never reported a skipped sample on {skipped_by_recorder:?}"
     );
 
-    // The flood ends before the trial starts: under it, the recorder's keep-last
-    // status reader could lose the trial's last status among malformed samples
-    // and never see the episode end (DDS history semantics, seen once in CI).
+    // The flood ends before the trial starts, so the trial's samples are the
+    // only ones in flight: what follows shows the nodes back at normal work after
+    // the malformed ones.
     assert!(peer_finished(peer) > 0);
     let sim = Node::start(
         &binary("sim_node"),

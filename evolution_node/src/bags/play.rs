@@ -169,8 +169,7 @@ async fn run(
             published += 1;
         }
         if !options.repeat {
-            // Let reliable samples reach their readers before the node leaves.
-            tokio::time::sleep(Duration::from_millis(500)).await;
+            msgs::ros::let_last_samples_arrive().await;
             return Ok(published);
         }
     }

@@ -32,7 +32,9 @@ pub use crate::builtin_interfaces::{stamp_of_tick, tick_of_stamp};
 pub use args::{LogLevel, ParamValue, RosArgs};
 pub use error::{RosError, error_chain};
 pub use node::{DOMAIN_ID_VARIABLE, MAX_DOMAIN_ID, RosNode, domain_id_from_env, parse_domain_id};
-pub use running::{Ended, RunningNode, exit_status, ticker};
+pub use running::{
+    Ended, LAST_SAMPLES_GRACE, RunningNode, exit_status, let_last_samples_arrive, ticker,
+};
 pub use shutdown::{Shutdown, shutdown_signal};
 
 /// The ros2-client crate at the version the stack uses.

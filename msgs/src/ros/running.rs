@@ -120,6 +120,23 @@ impl RunningNode {
     }
 }
 
+/// How long a node keeps its writers after publishing its last samples.
+///
+/// A reliable sample lost on the way (a full socket buffer on a busy host) is
+/// sent again only while its writer lives: RustDDS heartbeats a reader that is
+/// behind every 100 ms, and the reader asks for what it misses. A writer
+/// dropped at once takes its unrepaired samples with it, so a recorder waiting
+/// for the episode's end would wait forever. ros2-client's publishers do not
+/// offer DDS's wait for acknowledgements, so the node waits this long instead,
+/// with its publishers alive: five rounds of repair.
+pub const LAST_SAMPLES_GRACE: Duration = Duration::from_millis(500);
+
+/// Waits [`LAST_SAMPLES_GRACE`], inside the node's runtime (its spinner and the
+/// DDS threads keep serving repairs meanwhile).
+pub async fn let_last_samples_arrive() {
+    tokio::time::sleep(LAST_SAMPLES_GRACE).await;
+}
+
 /// The timer of a node loop's periodic work (heartbeats, polls, free-running
 /// ticks): it fires at once, then every `period`; a tick missed while the node
 /// was busy is delayed, not made up in a burst. Use it inside the node's runtime.

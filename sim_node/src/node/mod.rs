@@ -44,7 +44,9 @@ pub const NODE_NAME: &str = "sim_node";
 
 /// Serves one episode of `config` on `node` (whose spinner must be running) and
 /// returns its outcome. A failed episode is still closed properly: status
-/// `ABORTED` with the reason is published and recorded, the bag finished.
+/// `ABORTED` with the reason is published and recorded, the bag finished. The
+/// node then stays for [`msgs::ros::LAST_SAMPLES_GRACE`], so that observers
+/// (`bag record --until-finished`, RViz) get the episode's last samples.
 pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, SimNodeError> {
     let start = Instant::now();
     let mut sim = simulation::Simulation::new(node, config)?;
@@ -97,12 +99,16 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
                     outcome.deliveries
                 ),
             );
-            sim.finish(config, None)?;
+            let topics = sim.finish(config, None)?;
+            msgs::ros::let_last_samples_arrive().await;
+            drop(topics);
             Ok(outcome)
         }
         Err(error) => {
             node.log(LogLevel::Error, &msgs::ros::error_chain(&error));
-            sim.finish(config, Some(&error))?;
+            let topics = sim.finish(config, Some(&error))?;
+            msgs::ros::let_last_samples_arrive().await;
+            drop(topics);
             Err(error)
         }
     }

@@ -143,12 +143,14 @@ impl Simulation {
 
     /// Publishes the final state and status, writes the bag (with the
     /// [`CommandCounts`] if a command was clamped or rejected for a reason no
-    /// well-behaved controller gives) and trace.
+    /// well-behaved controller gives) and trace. Returns the topics: their
+    /// writers must outlive the last samples' delivery (dropping a writer drops
+    /// what it has not yet repaired), see [`msgs::ros::LAST_SAMPLES_GRACE`].
     pub fn finish(
         mut self,
         config: &SimConfig,
         error: Option<&SimNodeError>,
-    ) -> Result<(), SimNodeError> {
+    ) -> Result<SimTopics, SimNodeError> {
         let (state, message) = match error {
             None => {
                 self.publish_state(false)?;
@@ -186,7 +188,7 @@ impl Simulation {
             let file = std::io::BufWriter::new(std::fs::File::create(path)?);
             trace.write_csv(self.episode.scenario().tick_seconds(), file)?;
         }
-        Ok(())
+        Ok(self.topics)
     }
 
     /// The state and the commands computed from it, as the in-process runner
