@@ -268,9 +268,14 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
         &robot.scan,
         &robot.commands,
     ];
+    // The CDR bytes (which hold the stamps): a latched marker array arriving
+    // late takes the last stamp seen as its log time.
+    let payloads = |bag: &BagReader, topic: &str| -> Vec<Vec<u8>> {
+        messages(bag, &[topic]).into_iter().map(|m| m.2).collect()
+    };
     for topic in topics {
-        let got = messages(&recorded, &[topic.as_str()]);
-        let sent = messages(&own, &[topic.as_str()]);
+        let got = payloads(&recorded, topic);
+        let sent = payloads(&own, topic);
         assert!(!got.is_empty(), "{topic}: nothing recorded");
         assert!(
             got.len() <= sent.len() && got[..] == sent[sent.len() - got.len()..],
@@ -279,4 +284,105 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
             sent.len()
         );
     }
+}
+
+/// `bag record --until-finished` whose simulator is stopped (SIGTERM) in the
+/// middle of a free-running trial, so that no status ever says the episode
+/// ended: the recorder stops once the status's publisher has left, says why,
+/// and keeps what it recorded. Without `/episode/status` among the topics,
+/// `--until-finished` is refused.
+#[test]
+fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
+    if !dds_allowed("bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end") {
+        return;
+    }
+    let domain = 57;
+    let dir = tempfile::tempdir().unwrap();
+    let recorded = dir.path().join("recorded.mcap");
+    let refused = Command::new(binary("evolution_node"))
+        .args(["bag", "record", "-o"])
+        .arg(dir.path().join("refused.mcap"))
+        .args(["--topics", "/clock", "--until-finished", "--domain"])
+        .arg(domain.to_string())
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    let message = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        message.contains("--until-finished") && message.contains("/episode/status"),
+        "{message}"
+    );
+    assert!(!dir.path().join("refused.mcap").exists());
+
+    let genome =
+        integration_tests::genome_file(dir.path(), controller_node::Behaviour::Generalist, 4);
+    let mut recorder = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "record",
+            "-o",
+            recorded.to_str().unwrap(),
+            "--robots",
+            "1",
+            "--until-finished",
+        ],
+        domain,
+    );
+    let recorder_lines = recorder.stderr_lines();
+    let mut controller = Node::start(
+        &binary("controller_node"),
+        &[
+            "--genome",
+            genome.to_str().unwrap(),
+            "--ros-args",
+            "-r",
+            "__ns:=/footbot_0",
+        ],
+        domain,
+    );
+    // 600 simulated seconds at real time: it is stopped long before its end.
+    let mut sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "1",
+            "--mode",
+            "free-run",
+            "--ticks",
+            "6000",
+            "--discovery-timeout",
+            "90",
+        ],
+        domain,
+    );
+    let sim_lines = sim.stderr_lines();
+    assert!(
+        std::iter::from_fn(|| sim_lines.recv_timeout(LIMIT).ok())
+            .any(|line| line.contains("controllers connected")),
+        "the trial never started"
+    );
+    std::thread::sleep(Duration::from_secs(3));
+    assert_eq!(sim.terminate().code(), Some(143), "sim_node on SIGTERM");
+    let (status, _) = recorder
+        .wait(LIMIT)
+        .expect("bag record stopped once the simulator had left");
+    assert!(status.success(), "bag record failed: {status}");
+    controller.kill();
+    assert!(
+        std::iter::from_fn(|| recorder_lines.recv_timeout(Duration::from_secs(1)).ok())
+            .any(|line| line.contains("left before the episode's end was received")),
+        "bag record did not say why it stopped"
+    );
+    let statuses: Vec<(u64, msgs::foraging_msgs::EpisodeStatus)> = BagReader::open(&recorded)
+        .unwrap()
+        .read_topic("/episode/status")
+        .unwrap();
+    assert!(!statuses.is_empty(), "no status recorded");
+    assert!(
+        statuses
+            .iter()
+            .all(|(_, s)| s.state == msgs::foraging_msgs::EpisodeStatus::STATE_RUNNING),
+        "a status said the episode ended"
+    );
 }

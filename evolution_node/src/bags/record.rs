@@ -29,7 +29,9 @@ pub struct RecordOptions {
     pub robots: usize,
     /// Stops after this long (else at Ctrl-C / SIGTERM, or see `until_finished`).
     pub duration: Option<Duration>,
-    /// Stops once an `/episode/status` says the episode finished or aborted.
+    /// Stops once an `/episode/status` says the episode finished or aborted, or
+    /// once every publisher of the status it had has left without saying so (a
+    /// simulator stopped by a signal or killed): nothing more can come.
     pub until_finished: bool,
     /// DDS domain (default: `ROS_DOMAIN_ID`).
     pub domain: Option<u16>,
@@ -64,6 +66,12 @@ macro_rules! subscriptions {
                     }
                 )*
                 Err(BagToolError::Usage(format!("{topic}: type {type_name} unknown")))
+            }
+
+            fn publisher_count(&self, node: &RosNode) -> usize {
+                match self {
+                    $(AnySubscription::$variant(s) => node.publisher_count(s),)*
+                }
             }
 
             fn take(&self, topic: &str) -> Result<Option<AnyMessage>, msgs::ros::RosError> {
@@ -124,6 +132,12 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     } else {
         options.topics.clone()
     };
+    let status_topic = TopicNames::new("/", 0).status;
+    if options.until_finished && !topics.contains(&status_topic) {
+        return Err(BagToolError::Usage(format!(
+            "--until-finished stops at the episode's end, which {status_topic} says: record it too"
+        )));
+    }
     let mut running = super::start_node("bag_record", options.domain)?;
     let write_error = |source| BagToolError::Write {
         path: options.output.clone(),
@@ -150,12 +164,20 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
         ));
     }
     let mut written = 0u64;
-    let ended = running.until_shutdown(async |_node| {
+    let status = subscriptions
+        .iter()
+        .position(|(topic, _)| *topic == status_topic);
+    let ended = running.until_shutdown(async |node| {
         let deadline = options.duration.map(|d| Instant::now() + d);
         let mut undecodable = 0u64;
         let mut last_time = 0u64;
         let mut finished = false;
+        let mut status_publishers = StatusPublishers::default();
+        let mut status_received = false;
         loop {
+            // Counted before the samples are taken, so that a publisher seen gone
+            // has nothing left unread.
+            let publishers = status.map(|i| subscriptions[i].1.publisher_count(node));
             let mut idle = true;
             for (topic, subscription) in &subscriptions {
                 loop {
@@ -180,12 +202,23 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
                     }
                     if let AnyMessage::EpisodeStatus(s) = &message {
                         finished |= s.state != EpisodeStatus::STATE_RUNNING;
+                        status_received = true;
                     }
                     write_any(&mut bag, topic, last_time, &message).map_err(write_error)?;
                     written += 1;
                 }
             }
-            if (options.until_finished && finished) || deadline.is_some_and(|d| Instant::now() >= d)
+            let left =
+                publishers.is_some_and(|count| status_publishers.all_left(count, status_received));
+            if options.until_finished && left && !finished {
+                eprintln!(
+                    "bag record: every publisher of {status_topic} left before the episode's \
+                     end was received; stopping (the recording ends at {:.3} s)",
+                    last_time as f64 * 1e-9
+                );
+            }
+            if (options.until_finished && (finished || left))
+                || deadline.is_some_and(|d| Instant::now() >= d)
             {
                 return Ok::<u64, BagToolError>(written);
             }
@@ -203,6 +236,24 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     };
     bag.finish().map_err(write_error)?;
     Ok(written)
+}
+
+/// Whether the publishers of the episode's status have all left: a status was
+/// received while there was at least one, and now there are none. (A stranger
+/// that published only undecodable statuses and left does not count.)
+#[derive(Debug, Default)]
+struct StatusPublishers {
+    seen: bool,
+}
+
+impl StatusPublishers {
+    /// Takes the current count of publishers and whether a status has been
+    /// received; true once the count is 0 after a status came while it was
+    /// positive.
+    fn all_left(&mut self, count: usize, status_received: bool) -> bool {
+        self.seen |= count > 0 && status_received;
+        self.seen && count == 0
+    }
 }
 
 fn declare(
@@ -234,6 +285,21 @@ fn declare(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_status_publishers_have_left_only_after_one_was_there() {
+        let mut publishers = StatusPublishers::default();
+        // A recorder started before the simulator: not yet anyone to wait for.
+        assert!(!publishers.all_left(0, false));
+        // A publisher that sent nothing readable, and left.
+        assert!(!publishers.all_left(1, false));
+        assert!(!publishers.all_left(0, false));
+        // The simulator: its statuses come, then it leaves.
+        assert!(!publishers.all_left(1, true));
+        assert!(!publishers.all_left(2, true));
+        assert!(!publishers.all_left(1, true));
+        assert!(publishers.all_left(0, true));
+    }
 
     #[test]
     fn recordable_topics_are_the_registrys_of_known_types() {

@@ -80,7 +80,9 @@ pub struct RecordArgs {
     /// Stops after this many seconds (default: at Ctrl-C or SIGTERM).
     #[arg(long, value_name = "SECONDS")]
     duration: Option<f64>,
-    /// Stops once /episode/status says the episode finished or aborted.
+    /// Stops once /episode/status says the episode finished or aborted, or once
+    /// every publisher of it has left without saying so (needs /episode/status
+    /// among the topics).
     #[arg(long)]
     until_finished: bool,
     /// DDS domain (default: ROS_DOMAIN_ID, else 0).
