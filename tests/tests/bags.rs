@@ -431,3 +431,27 @@ fn an_evolution_killed_mid_run_leaves_a_complete_log() {
     assert!(report.contains("metadata:  experiment, run"), "{report}");
     assert!(report.contains("software:  foraging "), "{report}");
 }
+
+/// `evolution_node bag info BAG | head -3`: output into a pipe closed by its
+/// reader ends the program quietly with success, as `cat` does, where it used to
+/// panic ("failed printing to stdout: Broken pipe", exit 101).
+#[test]
+fn output_into_a_closed_pipe_is_not_a_panic() {
+    let mut child = Command::new(binary("evolution_node"))
+        .args(["bag", "info"])
+        .arg(reference_bag())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The reader leaves before reading a byte.
+    drop(child.stdout.take());
+    let output = child.wait_with_output().unwrap();
+    assert!(
+        output.status.success(),
+        "{}: {}",
+        output.status,
+        text(&output.stderr)
+    );
+    assert!(!text(&output.stderr).contains("panicked"));
+}

@@ -144,7 +144,7 @@ pub struct Differs;
 pub fn execute(command: BagCommand) -> Result<()> {
     match command {
         BagCommand::Info { bag } => {
-            print!("{}", bags::info(&bag)?);
+            out!("{}", bags::info(&bag)?);
             Ok(())
         }
         BagCommand::Play(args) => play(args),
@@ -155,7 +155,7 @@ pub fn execute(command: BagCommand) -> Result<()> {
                 substeps: args.substeps,
             };
             let outcome = bags::resim(&args.bag, &options)?;
-            println!("{outcome}");
+            outln!("{outcome}");
             match outcome {
                 ResimOutcome::Identical { .. } => Ok(()),
                 ResimOutcome::Different(_) => Err(Differs.into()),
@@ -171,7 +171,7 @@ pub fn execute(command: BagCommand) -> Result<()> {
             options.strip_frames = args.strip_frames;
             options.scale = args.scale;
             let out = bags::render(&args.bag, &options)?;
-            println!(
+            outln!(
                 "{} ({} frames)\n{}",
                 out.gif.display(),
                 out.frames,
@@ -195,7 +195,7 @@ fn play(args: PlayArgs) -> Result<()> {
     };
     let published =
         bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
-    println!("published {published} messages");
+    outln!("published {published} messages");
     Ok(())
 }
 
@@ -214,7 +214,7 @@ fn record(args: RecordArgs) -> Result<()> {
         domain: args.domain,
     };
     let written = bags::record(&options)?;
-    println!("{}: {written} messages", args.output.display());
+    outln!("{}: {written} messages", args.output.display());
     Ok(())
 }
 

@@ -370,7 +370,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             let experiment = load_experiment(&args)?;
             let status = ExperimentStatus::read(&experiment)
                 .with_context(|| format!("status of {}", experiment.name()))?;
-            print!("{status}");
+            out!("{status}");
             Ok(())
         }
         Command::Slurm(args) => slurm(&args),
@@ -432,7 +432,7 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
         bar.inc(rows.len() as u64 * u64::from(args.episodes));
     }
     bar.finish_and_clear();
-    println!(
+    outln!(
         "{}: {} runs re-evaluated ({episodes} episodes); `evolution_node report {}` draws them",
         experiment.name(),
         runs.len(),
@@ -457,7 +457,7 @@ fn slurm(args: &SlurmArgs) -> Result<()> {
     let status = ExperimentStatus::read(&experiment)
         .with_context(|| format!("status of {}", experiment.name()))?;
     if status.complete() {
-        println!(
+        outln!(
             "{}: nothing to do, every run, the trial table and the report are there",
             experiment.name()
         );
@@ -471,14 +471,14 @@ fn slurm(args: &SlurmArgs) -> Result<()> {
     let scripts =
         write_batch_scripts(&experiment, &options).context("writing the batch scripts")?;
     let cpus = options.cpus_per_task;
-    println!(
+    outln!(
         "{}: batch scripts in {} (≈ {:.1} core-hours, estimated from BENCHMARKS.md)",
         experiment.name(),
         scripts.dir.display(),
         scripts.core_hours
     );
     if let Some(evolve) = &scripts.evolve {
-        println!(
+        outln!(
             "  evolution:       {} array tasks ({} CPUs, --time {} each): {}",
             evolve.tasks.len(),
             cpus,
@@ -487,7 +487,7 @@ fn slurm(args: &SlurmArgs) -> Result<()> {
         );
     }
     if let Some(post) = &scripts.post_evaluate {
-        println!(
+        outln!(
             "  post-evaluation: {} array tasks ({} CPUs, --time {} each): {}",
             post.tasks.len(),
             cpus,
@@ -495,9 +495,9 @@ fn slurm(args: &SlurmArgs) -> Result<()> {
             post.path.display()
         );
     }
-    println!("  report:          {}", scripts.report.path.display());
+    outln!("  report:          {}", scripts.report.path.display());
     if !args.submit {
-        println!(
+        outln!(
             "submit them (chained) with `{}`, or pass --submit",
             scripts.submit.display()
         );
@@ -505,20 +505,20 @@ fn slurm(args: &SlurmArgs) -> Result<()> {
     }
     let jobs = submit(&scripts).context("submitting to Slurm")?;
     if let Some(id) = &jobs.evolve {
-        println!("submitted evolution job array {id}");
+        outln!("submitted evolution job array {id}");
     }
     if let Some(id) = &jobs.post_evaluate {
-        println!("submitted post-evaluation job array {id} (after the evolution)");
+        outln!("submitted post-evaluation job array {id} (after the evolution)");
     }
-    println!("submitted report job {}", jobs.report);
-    println!(
+    outln!("submitted report job {}", jobs.report);
+    outln!(
         "watch: squeue -j {} ; {} status {}   (in {})",
         jobs.ids().join(","),
         options.binary.display(),
         args.experiment.experiment.display(),
         options.workdir.display()
     );
-    println!("logs:  {}", scripts.dir.join("logs").display());
+    outln!("logs:  {}", scripts.dir.join("logs").display());
     Ok(())
 }
 
@@ -600,7 +600,7 @@ fn extract_genome(args: &ExtractArgs) -> Result<()> {
     }
     .with_context(|| format!("reading run {}", args.run_dir.display()))?;
     file.save(&args.output)?;
-    println!("{}", written(&args.output, &file));
+    outln!("{}", written(&args.output, &file));
     Ok(())
 }
 
@@ -634,7 +634,7 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
             .with_context(|| format!("reading run {}", display(&run)))?;
         let path = args.output.join(format!("robot_{robot}.genome"));
         file.save(&path)?;
-        println!("{}", written(&path, &file));
+        outln!("{}", written(&path, &file));
     }
     Ok(())
 }

@@ -1,6 +1,24 @@
 //! `evolution_node`: the experiment command line (evolve, run, extract genomes) and
 //! the `bag` command line.
 
+/// `println!` that returns the error instead of panicking, so that output into
+/// a closed pipe (`evolution_node bag info BAG | head -3`) ends the program
+/// quietly (see `main`).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
+/// `print!` that returns the error instead of panicking (see [`outln!`]).
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
 mod bag_cli;
 mod cli;
 mod progress;
