@@ -246,6 +246,48 @@ impl Drop for Node {
     }
 }
 
+/// Starts robot `robot`'s `controller_node` on `domain` with `genome`, placed in
+/// `/footbot_<robot>` by a ROS namespace remap (as a launch file does), with
+/// `flags` before the ROS arguments.
+pub fn controller(genome: &Path, robot: usize, flags: &[&str], domain: u16) -> Node {
+    let namespace = format!("__ns:=/footbot_{robot}");
+    let mut args = vec!["--genome", genome.to_str().expect("a UTF-8 path")];
+    args.extend(flags);
+    args.extend(["--ros-args", "-r", &namespace]);
+    Node::start(&binary("controller_node"), &args, domain)
+}
+
+/// Starts `evolution_node bag record -o output` with `flags` on `domain`.
+pub fn bag_record(output: &Path, flags: &[&str], domain: u16) -> Node {
+    let mut args = vec![
+        "bag",
+        "record",
+        "-o",
+        output.to_str().expect("a UTF-8 path"),
+    ];
+    args.extend(flags);
+    Node::start(&binary("evolution_node"), &args, domain)
+}
+
+/// Whether a line containing `what` comes on `lines`, each within `limit` of
+/// the one before.
+pub fn says(lines: &Receiver<String>, what: &str, limit: Duration) -> bool {
+    std::iter::from_fn(|| lines.recv_timeout(limit).ok()).any(|line| line.contains(what))
+}
+
+/// The count `key` of a node's JSON line (`sim_node --json`), at any depth.
+pub fn json_count(json: &str, key: &str) -> u64 {
+    let at = json
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("no {key} in {json}"));
+    json[at + key.len() + 3..]
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect::<String>()
+        .parse()
+        .unwrap_or_else(|_| panic!("{key} in {json} is not a count"))
+}
+
 /// Whether DDS tests may run here: inside a loopback-only network namespace
 /// (`../shared/netns`, whose only interface is `lo`), or anywhere when
 /// `FORAGING_DDS_TESTS=1` (a user's own machine). Otherwise a DDS test returns

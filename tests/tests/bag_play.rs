@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, binary, dds_allowed, test_python};
+use integration_tests::{Node, bag_record, binary, controller, dds_allowed, test_python};
 use msgs::bag::BagReader;
 
 const LIMIT: Duration = Duration::from_secs(120);
@@ -128,17 +128,9 @@ fn bag_record_records_what_bag_play_publishes() {
         "/episode/status",
         "/arena/markers",
     ];
-    let recorder = Node::start(
-        &binary("evolution_node"),
-        &[
-            "bag",
-            "record",
-            "-o",
-            output.to_str().unwrap(),
-            "--topics",
-            &topics.join(","),
-            "--until-finished",
-        ],
+    let recorder = bag_record(
+        &output,
+        &["--topics", &topics.join(","), "--until-finished"],
         domain,
     );
     let player = Node::start(
@@ -204,30 +196,8 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
     let own = dir.path().join("own.mcap");
     let genome =
         integration_tests::genome_file(dir.path(), controller_node::Behaviour::Generalist, 3);
-    let recorder = Node::start(
-        &binary("evolution_node"),
-        &[
-            "bag",
-            "record",
-            "-o",
-            recorded.to_str().unwrap(),
-            "--robots",
-            "1",
-            "--until-finished",
-        ],
-        domain,
-    );
-    let mut controller = Node::start(
-        &binary("controller_node"),
-        &[
-            "--genome",
-            genome.to_str().unwrap(),
-            "--ros-args",
-            "-r",
-            "__ns:=/footbot_0",
-        ],
-        domain,
-    );
+    let recorder = bag_record(&recorded, &["--robots", "1", "--until-finished"], domain);
+    let mut controller = controller(&genome, 0, &[], domain);
     let sim = Node::start(
         &binary("sim_node"),
         &[
@@ -316,31 +286,9 @@ fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
 
     let genome =
         integration_tests::genome_file(dir.path(), controller_node::Behaviour::Generalist, 4);
-    let mut recorder = Node::start(
-        &binary("evolution_node"),
-        &[
-            "bag",
-            "record",
-            "-o",
-            recorded.to_str().unwrap(),
-            "--robots",
-            "1",
-            "--until-finished",
-        ],
-        domain,
-    );
+    let mut recorder = bag_record(&recorded, &["--robots", "1", "--until-finished"], domain);
     let recorder_lines = recorder.stderr_lines();
-    let mut controller = Node::start(
-        &binary("controller_node"),
-        &[
-            "--genome",
-            genome.to_str().unwrap(),
-            "--ros-args",
-            "-r",
-            "__ns:=/footbot_0",
-        ],
-        domain,
-    );
+    let mut controller = controller(&genome, 0, &[], domain);
     // 600 simulated seconds at real time: it is stopped long before its end.
     let mut sim = Node::start(
         &binary("sim_node"),

@@ -8,7 +8,9 @@ use std::path::Path;
 use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
-use integration_tests::{Node, assert_python_reads_bag, binary, dds_allowed, genome_file};
+use integration_tests::{
+    Node, assert_python_reads_bag, binary, controller, dds_allowed, genome_file,
+};
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
 use sim_node::episode::{Scenario, SimulationSetting, run_episode_traced};
@@ -38,20 +40,7 @@ fn dds_trial_with(
     let controllers: Vec<Node> = genomes
         .iter()
         .enumerate()
-        .map(|(i, genome)| {
-            let ns = format!("__ns:=/footbot_{i}");
-            Node::start(
-                &binary("controller_node"),
-                &[
-                    "--genome",
-                    genome.to_str().unwrap(),
-                    "--ros-args",
-                    "-r",
-                    &ns,
-                ],
-                domain,
-            )
-        })
+        .map(|(i, genome)| controller(genome, i, &[], domain))
         .collect();
     // Flags and ROS parameters mixed, as a launch file would pass them.
     let mut args = vec![

@@ -15,7 +15,9 @@ use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
 use controller_node::Behaviour;
-use integration_tests::{Node, binary, dds_allowed, genome_file, test_python};
+use integration_tests::{
+    Node, bag_record, binary, controller, dds_allowed, genome_file, json_count, test_python,
+};
 use msgs::RosMessage;
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
@@ -68,20 +70,7 @@ fn peer_finished(mut peer: Child) -> u64 {
 
 /// Whether a line saying `what` comes within the limit.
 fn says(lines: &Receiver<String>, what: &str) -> bool {
-    std::iter::from_fn(|| lines.recv_timeout(LIMIT).ok()).any(|line| line.contains(what))
-}
-
-/// The count `key` of sim_node's JSON line.
-fn count(json: &str, key: &str) -> u64 {
-    let at = json
-        .find(&format!("\"{key}\":"))
-        .unwrap_or_else(|| panic!("no {key} in {json}"));
-    json[at + key.len() + 3..]
-        .chars()
-        .take_while(char::is_ascii_digit)
-        .collect::<String>()
-        .parse()
-        .unwrap()
+    integration_tests::says(lines, what, LIMIT)
 }
 
 #[test]
@@ -116,17 +105,7 @@ fn malformed_commands_and_readings_are_skipped_and_counted() {
         says(&commands_lines, "all writers matched"),
         "the peer never matched the simulator's reader"
     );
-    let mut controller = Node::start(
-        &binary("controller_node"),
-        &[
-            "--genome",
-            genome.to_str().unwrap(),
-            "--ros-args",
-            "-r",
-            "__ns:=/footbot_0",
-        ],
-        DOMAIN,
-    );
+    let mut controller = controller(&genome, 0, &[], DOMAIN);
     let controller_lines = controller.stderr_lines();
     let (readings_peer, _) = hostile_peer(
         DOMAIN,
@@ -137,8 +116,8 @@ fn malformed_commands_and_readings_are_skipped_and_counted() {
     let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
     assert!(status.success(), "sim_node failed: {status}");
     let json = stdout.trim();
-    assert_eq!(count(json, "ticks"), u64::from(TICKS), "{json}");
-    assert!(count(json, "undecodable") > 0, "{json}");
+    assert_eq!(json_count(json, "ticks"), u64::from(TICKS), "{json}");
+    assert!(json_count(json, "undecodable") > 0, "{json}");
     assert!(peer_finished(commands_peer) > 0);
     assert!(peer_finished(readings_peer) > 0);
     // The controller skipped the malformed readings and is still running: a
@@ -276,32 +255,13 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
         commands.resolve("/"),
         status.resolve("/"),
     ];
-    let mut recorder = Node::start(
-        &binary("evolution_node"),
-        &[
-            "bag",
-            "record",
-            "-o",
-            bag.to_str().unwrap(),
-            "--topics",
-            &recorded.join(","),
-            "--until-finished",
-        ],
+    let mut recorder = bag_record(
+        &bag,
+        &["--topics", &recorded.join(","), "--until-finished"],
         DOMAIN,
     );
     let recorder_lines = recorder.stderr_lines();
-    let mut controller = Node::start(
-        &binary("controller_node"),
-        &[
-            "--genome",
-            genome.to_str().unwrap(),
-            "--lidar-from-scan",
-            "--ros-args",
-            "-r",
-            "__ns:=/footbot_0",
-        ],
-        DOMAIN,
-    );
+    let mut controller = controller(&genome, 0, &["--lidar-from-scan"], DOMAIN);
     let controller_lines = controller.stderr_lines();
     // Malformed scans (to the controller and the recorder) and episode statuses
     // (to the recorder) before the trial starts: both must have skipped some
@@ -349,7 +309,11 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
     );
     let (sim_status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
     assert!(sim_status.success(), "sim_node failed: {sim_status}");
-    assert_eq!(count(stdout.trim(), "ticks"), u64::from(TICKS), "{stdout}");
+    assert_eq!(
+        json_count(stdout.trim(), "ticks"),
+        u64::from(TICKS),
+        "{stdout}"
+    );
     // The controller answered every tick of the trial after the bad scans, and
     // is still running: a clean shutdown exits 0.
     assert!(controller.terminate().success());

@@ -23,7 +23,7 @@ use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
 use integration_tests::{
-    Node, binary, dds_allowed, genome_file, make_keystore, secured, test_python,
+    Node, bag_record, binary, dds_allowed, genome_file, make_keystore, secured, test_python,
 };
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::WheelVelocities;
@@ -376,18 +376,7 @@ fn with_strangers<T>(
     during: impl FnOnce() -> T,
 ) -> (Encounter, T) {
     let recording: PathBuf = dir.join(format!("{tag}-stranger.mcap"));
-    let recorder = Node::start(
-        &binary("evolution_node"),
-        &[
-            "bag",
-            "record",
-            "-o",
-            recording.to_str().unwrap(),
-            "--robots",
-            "2",
-        ],
-        domain,
-    );
+    let recorder = bag_record(&recording, &["--robots", "2"], domain);
     let cyclone = cyclone_stranger(domain);
     let stop = Arc::new(AtomicBool::new(false));
     let ours = {

@@ -13,7 +13,7 @@ use std::thread;
 use std::time::Duration;
 
 use controller_node::Behaviour;
-use integration_tests::{Node, binary, dds_allowed, genome_file};
+use integration_tests::{Node, binary, controller, dds_allowed, genome_file, json_count};
 use msgs::bag::BagReader;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
@@ -56,19 +56,6 @@ fn resident_kb(pid: u32) -> u64 {
         .and_then(|rest| rest.split_whitespace().next())
         .and_then(|kb| kb.parse().ok())
         .unwrap_or(0)
-}
-
-/// The count `key` of the JSON line's `commands` object.
-fn count(json: &str, key: &str) -> u64 {
-    let at = json
-        .find(&format!("\"{key}\":"))
-        .unwrap_or_else(|| panic!("no {key} in {json}"));
-    json[at + key.len() + 3..]
-        .chars()
-        .take_while(char::is_ascii_digit)
-        .collect::<String>()
-        .parse()
-        .unwrap()
 }
 
 /// Robot 1's bad controller: answers every reading (resent ones too) with a stale
@@ -141,17 +128,7 @@ fn bad_and_flooding_commands_are_clamped_or_rejected_and_counted() {
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 6);
     let bag = dir.path().join("trial.mcap");
-    let controller = Node::start(
-        &binary("controller_node"),
-        &[
-            "--genome",
-            genome.to_str().unwrap(),
-            "--ros-args",
-            "-r",
-            "__ns:=/footbot_0",
-        ],
-        DOMAIN,
-    );
+    let controller = controller(&genome, 0, &[], DOMAIN);
     let sim = Node::start(
         &binary("sim_node"),
         &[
@@ -190,16 +167,16 @@ fn bad_and_flooding_commands_are_clamped_or_rejected_and_counted() {
     // Robot 1's acted-on command was clamped at every tick; the flood and the
     // bad controller's other commands were rejected, each for its reason.
     let json = stdout.trim();
-    assert_eq!(count(json, "ticks"), u64::from(TICKS));
-    assert_eq!(count(json, "clamped"), u64::from(TICKS));
+    assert_eq!(json_count(json, "ticks"), u64::from(TICKS));
+    assert_eq!(json_count(json, "clamped"), u64::from(TICKS));
     // Under the flood, robot 1's command reader (keep last 16) may drop any writer's
     // samples before they are read, so not every stale or foreign command the bad
     // controller sent is seen (one run counted 38 stale of 39 sent); each reason is
     // counted, and none of them was acted on (`clamped` is one per tick).
-    assert!(count(json, "stale") > 0, "{json}");
-    assert!(count(json, "early") >= u64::from(TICKS), "{json}");
-    assert!(count(json, "foreign_frame") > 0, "{json}");
-    assert_eq!(count(json, "undecodable"), 0);
+    assert!(json_count(json, "stale") > 0, "{json}");
+    assert!(json_count(json, "early") >= u64::from(TICKS), "{json}");
+    assert!(json_count(json, "foreign_frame") > 0, "{json}");
+    assert_eq!(json_count(json, "undecodable"), 0);
 
     // The bag records what the physics acted on, and the counts.
     let reader = BagReader::open(&bag).unwrap();
@@ -226,7 +203,11 @@ fn bad_and_flooding_commands_are_clamped_or_rejected_and_counted() {
         .find(|m| m.name == COMMAND_CHECKS_METADATA)
         .expect("the bag records the command counts");
     for key in ["clamped", "stale", "early", "foreign_frame", "undecodable"] {
-        assert_eq!(checks.entries[key], count(json, key).to_string(), "{key}");
+        assert_eq!(
+            checks.entries[key],
+            json_count(json, key).to_string(),
+            "{key}"
+        );
     }
 
     let [start, peak] = [0, 1].map(|i| memory[i].load(Ordering::Relaxed));
