@@ -9,45 +9,14 @@ the SENSORS messages arrived. Driven by tests/tests/bag_play.rs.
 """
 import sys
 import time
-from dataclasses import dataclass
 
 from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import DomainParticipant
-from cyclonedds.idl import IdlStruct
-from cyclonedds.idl.types import array, float64, int32, uint32
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 from cyclonedds.util import duration
 
-
-@dataclass
-class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
-    sec: int32
-    nanosec: uint32
-
-
-@dataclass
-class Header(IdlStruct, typename="std_msgs::msg::dds_::Header_"):
-    stamp: Time
-    frame_id: str
-
-
-@dataclass
-class Clock(IdlStruct, typename="rosgraph_msgs::msg::dds_::Clock_"):
-    clock: Time
-
-
-@dataclass
-class FootBotSensors(IdlStruct, typename="foraging_msgs::msg::dds_::FootBotSensors_"):
-    header: Header
-    light: array[float64, 24]
-    proximity: array[float64, 24]
-    ground: array[float64, 4]
-    lidar: array[float64, 8]
-
-
-def nanos(t: Time) -> int:
-    return t.sec * 1_000_000_000 + t.nanosec
+from foraging_idl import Clock, FootBotSensors, nanos
 
 
 def main() -> int:

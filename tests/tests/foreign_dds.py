@@ -9,51 +9,16 @@ tests/tests/foreign_dds.rs.
 """
 import sys
 import time
-from dataclasses import dataclass
 
 from cyclonedds.builtin import BuiltinDataReader, BuiltinTopicDcpsPublication
 from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import DomainParticipant
-from cyclonedds.idl import IdlStruct
-from cyclonedds.idl.types import array, float64, int32, uint32
 from cyclonedds.pub import DataWriter
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 from cyclonedds.util import duration
 
-
-# The IDL types rosidl generates for our .msg files, by hand.
-@dataclass
-class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
-    sec: int32
-    nanosec: uint32
-
-
-@dataclass
-class Header(IdlStruct, typename="std_msgs::msg::dds_::Header_"):
-    stamp: Time
-    frame_id: str
-
-
-@dataclass
-class Clock(IdlStruct, typename="rosgraph_msgs::msg::dds_::Clock_"):
-    clock: Time
-
-
-@dataclass
-class FootBotSensors(IdlStruct, typename="foraging_msgs::msg::dds_::FootBotSensors_"):
-    header: Header
-    light: array[float64, 24]
-    proximity: array[float64, 24]
-    ground: array[float64, 4]
-    lidar: array[float64, 8]
-
-
-@dataclass
-class WheelVelocities(IdlStruct, typename="foraging_msgs::msg::dds_::WheelVelocities_"):
-    header: Header
-    left: float64
-    right: float64
+from foraging_idl import Clock, FootBotSensors, WheelVelocities
 
 
 def main() -> int:
