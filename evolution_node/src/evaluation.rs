@@ -12,6 +12,8 @@ use crate::distributed::{WorkerPool, WorkerPoolOptions};
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator, RunIdentity};
 use crate::experiment::{Experiment, Simulation};
 use crate::features::WithoutRos2;
+#[cfg(not(feature = "ros2"))]
+use crate::features::without_ros2;
 
 /// The setting of every episode of the run `identity`: its behaviour (which fixes the
 /// areas, MODEL.md §7) and S*, in the experiment's simulation setting
@@ -172,7 +174,7 @@ fn dds_evaluator(
     _: &RunIdentity,
     _: DispatchConfig,
 ) -> Result<Box<dyn Evaluator + Send + Sync>, EvaluatorSetupError> {
-    Err(WithoutRos2("--workers dds").into())
+    Err(without_ros2("--workers dds").into())
 }
 
 #[cfg(test)]
@@ -301,7 +303,7 @@ mod tests {
             .expect("no DDS in this build");
         assert!(matches!(
             error,
-            EvaluatorSetupError::WithoutRos2(WithoutRos2("--workers dds"))
+            EvaluatorSetupError::WithoutRos2(without_ros2("--workers dds"))
         ));
         assert!(
             error.to_string().contains("built without the ros2 feature"),

@@ -1,14 +1,13 @@
 //! What this build can do: the work that needs DDS is compiled in by the `ros2`
 //! feature (on by default); a build without it says so instead of trying.
 
-use thiserror::Error;
+pub use msgs::WithoutRos2;
 
-/// Work that needs DDS, asked of a build without the `ros2` feature.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
-#[error(
-    "{0} needs DDS, but this evolution_node was built without the ros2 feature: build it with its default features"
-)]
-pub struct WithoutRos2(
-    /// The work asked for, as the command line names it (`--workers dds`).
-    pub &'static str,
-);
+/// `work` (as the command line names it: `--workers dds`, `bag play`) asked of
+/// this evolution_node, built without the `ros2` feature.
+pub fn without_ros2(work: &'static str) -> WithoutRos2 {
+    WithoutRos2 {
+        program: "evolution_node",
+        work,
+    }
+}

@@ -18,8 +18,5 @@ fn main() -> std::process::ExitCode {
 /// Built without DDS: the node cannot run, and says why.
 #[cfg(not(feature = "ros2"))]
 fn main() -> std::process::ExitCode {
-    eprintln!(
-        "controller_node: built without the ros2 feature, which a ROS 2 node needs: build it with the default features"
-    );
-    std::process::ExitCode::FAILURE
+    msgs::WithoutRos2::node("controller_node").exit()
 }

@@ -23,8 +23,5 @@ fn main() -> std::process::ExitCode {
 /// Built without DDS: the node cannot run, and says why.
 #[cfg(not(feature = "ros2"))]
 fn main() -> std::process::ExitCode {
-    eprintln!(
-        "sim_node: built without the ros2 feature, which a ROS 2 node needs: build it with the default features"
-    );
-    std::process::ExitCode::FAILURE
+    msgs::WithoutRos2::node("sim_node").exit()
 }

@@ -12,7 +12,7 @@ use evolution_node::bags::{self, RenderOptions, ResimOptions, ResimOutcome};
 #[cfg(feature = "ros2")]
 use evolution_node::bags::{PlayOptions, RecordOptions};
 #[cfg(not(feature = "ros2"))]
-use evolution_node::features::WithoutRos2;
+use evolution_node::features::without_ros2;
 
 /// Look into, replay, re-simulate and draw MCAP recordings.
 #[derive(Debug, Subcommand)]
@@ -221,11 +221,11 @@ fn record(args: RecordArgs) -> Result<()> {
 /// `bag play` in a build without DDS.
 #[cfg(not(feature = "ros2"))]
 fn play(_: PlayArgs) -> Result<()> {
-    Err(WithoutRos2("bag play").into())
+    Err(without_ros2("bag play").into())
 }
 
 /// `bag record` in a build without DDS.
 #[cfg(not(feature = "ros2"))]
 fn record(_: RecordArgs) -> Result<()> {
-    Err(WithoutRos2("bag record").into())
+    Err(without_ros2("bag record").into())
 }
