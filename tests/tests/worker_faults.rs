@@ -169,7 +169,9 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
     let reference = in_process(dir.path(), &experiment);
-    let mut stopped = worker("sim_stopped", DOMAIN, None);
+    // Its first batch starts 3 s late: stopped when it logs that batch, it surely
+    // still holds it (a batch of this experiment can be done in milliseconds).
+    let mut stopped = worker("sim_stopped", DOMAIN, Some("slow-first"));
     let stopped_lines = stopped.stderr_lines();
     let pid = stopped.id();
     let _survivor = worker("sim_survivor", DOMAIN, None);

@@ -4,6 +4,8 @@
 //!
 //! `FORAGING_WORKER_FAULT=<fault>` arms it; the faults are
 //! * `hang`: the first batch is never finished, while the heartbeats go on (busy);
+//! * `slow-first`: the first batch starts [`SLOW_FIRST_DELAY`] late, so that a test
+//!   can stop the process (SIGSTOP) while it surely holds that batch;
 //! * `nan-fitness`: every batch's results carry NaN as their first fitness;
 //! * `short-fitness`: every batch's results carry one fitness fewer than indices;
 //! * `foreign-results`: batches addressed to other workers are answered too, with
@@ -26,6 +28,8 @@ pub const WORKER_FAULT_VARIABLE: &str = "FORAGING_WORKER_FAULT";
 pub enum Fault {
     /// The first batch never finishes.
     Hang,
+    /// The first batch starts late.
+    SlowFirst,
     /// A NaN fitness in every result.
     NanFitness,
     /// One fitness fewer than indices.
@@ -41,6 +45,7 @@ impl Fault {
     pub fn named(name: &str) -> Option<Fault> {
         Some(match name {
             "hang" => Fault::Hang,
+            "slow-first" => Fault::SlowFirst,
             "nan-fitness" => Fault::NanFitness,
             "short-fitness" => Fault::ShortFitness,
             "foreign-results" => Fault::ForeignResults,
@@ -69,13 +74,20 @@ pub fn check() -> Result<Option<Fault>, String> {
     armed().clone()
 }
 
+/// How late `slow-first` starts the first batch.
+pub const SLOW_FIRST_DELAY: std::time::Duration = std::time::Duration::from_secs(3);
+
 /// Called before a batch is evaluated: with `hang`, the first batch blocks its
-/// thread for good.
+/// thread for good; with `slow-first`, it waits [`SLOW_FIRST_DELAY`] first.
 pub fn before_batch() {
-    if fault() == Some(Fault::Hang) {
-        loop {
+    static STARTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+    let first = !STARTED.swap(true, std::sync::atomic::Ordering::Relaxed);
+    match fault() {
+        Some(Fault::Hang) => loop {
             std::thread::park();
-        }
+        },
+        Some(Fault::SlowFirst) if first => std::thread::sleep(SLOW_FIRST_DELAY),
+        _ => {}
     }
 }
 
@@ -117,6 +129,7 @@ mod tests {
     fn every_fault_has_its_name() {
         for (name, fault) in [
             ("hang", Fault::Hang),
+            ("slow-first", Fault::SlowFirst),
             ("nan-fitness", Fault::NanFitness),
             ("short-fitness", Fault::ShortFitness),
             ("foreign-results", Fault::ForeignResults),
