@@ -15,6 +15,6 @@ pub mod pipeline;
 pub mod postevaluation;
 pub mod reevaluation;
 pub mod report;
-pub mod runlog;
+pub mod run_dir;
 pub mod runner;
 pub mod statistics;

@@ -17,7 +17,7 @@ use thiserror::Error;
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator};
 use crate::evaluation::{InProcessEvaluator, evolution_setting};
 use crate::experiment::{EvolutionRun, Experiment};
-use crate::runlog::{self, RunLogError};
+use crate::run_dir::{self, RunDirError};
 use crate::statistics;
 
 /// The file of a run's re-evaluation, in its run directory.
@@ -90,7 +90,7 @@ pub enum ReevaluationError {
         dir: PathBuf,
         /// What went wrong.
         #[source]
-        source: Box<RunLogError>,
+        source: Box<RunDirError>,
     },
     /// The run has not logged all its generations yet.
     #[error("{} has {logged} of its {generations} generations logged: finish it first (`evolve --resume`)", dir.display())]
@@ -150,8 +150,8 @@ pub fn reevaluate_run(
     sampling: Sampling,
 ) -> Result<Vec<ReevaluatedGeneration>, ReevaluationError> {
     let identity = &run.identity;
-    let dir = runlog::run_dir(experiment, identity.key);
-    let records = runlog::read_generations(&dir).map_err(|source| ReevaluationError::Log {
+    let dir = run_dir::path(experiment, identity.key);
+    let records = run_dir::read_generations(&dir).map_err(|source| ReevaluationError::Log {
         dir: dir.clone(),
         source: Box::new(source),
     })?;

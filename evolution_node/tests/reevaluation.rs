@@ -10,7 +10,7 @@ use evolution_node::ea::{RunIdentity, RunKey};
 use evolution_node::evaluation::evolution_setting;
 use evolution_node::experiment::Experiment;
 use evolution_node::reevaluation::{self, REEVALUATION_FILE};
-use evolution_node::runlog::read_generations;
+use evolution_node::run_dir::read_generations;
 
 const EXPERIMENT: &str = r#"
 name = "reevaluated"

@@ -17,7 +17,7 @@ use super::status::ExperimentStatus;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
 
-use crate::runner::{RunError, RunState};
+use crate::run_dir::{RunDirError, RunState};
 
 /// The exit code with which `evolution_node evolve` says "stopped by a signal at a
 /// generation boundary, resumable" (`EX_TEMPFAIL` of sysexits.h); the evolution
@@ -84,7 +84,7 @@ pub enum ScriptError {
     },
     /// Reading the state of the runs failed.
     #[error("cannot read the state of the runs")]
-    Status(#[source] RunError),
+    Status(#[source] RunDirError),
     /// Writing a file failed.
     #[error("cannot write {}", path.display())]
     Write {

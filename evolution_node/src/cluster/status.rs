@@ -9,8 +9,7 @@ use std::path::PathBuf;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
 use crate::report::OutputPaths;
-use crate::runlog::run_dir;
-use crate::runner::{RunError, RunState, run_state};
+use crate::run_dir::{self, RunDirError, RunState, run_state};
 
 /// One evolutionary run and its state.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -52,19 +51,19 @@ pub struct ExperimentStatus {
 impl ExperimentStatus {
     /// Reads the state of `experiment`'s outputs from its output directory. Fails only
     /// on a checkpoint that cannot be read.
-    pub fn read(experiment: &Experiment) -> Result<Self, RunError> {
+    pub fn read(experiment: &Experiment) -> Result<Self, RunDirError> {
         let runs = experiment
             .evolution_runs()
             .map(|run| {
                 let id = run.identity;
-                let dir = run_dir(experiment, id.key);
+                let dir = run_dir::path(experiment, id.key);
                 Ok(RunStatus {
                     name: id.key.dir_name(),
                     generations: run.generations,
                     state: run_state(&dir)?,
                 })
             })
-            .collect::<Result<Vec<_>, RunError>>()?;
+            .collect::<Result<Vec<_>, RunDirError>>()?;
         let parts = parts(experiment)
             .into_iter()
             .map(|part| PartStatus {

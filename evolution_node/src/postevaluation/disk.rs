@@ -1,4 +1,4 @@
-//! The runs on disk, as the evolution runner leaves them (see [`crate::runlog`]).
+//! The runs on disk, as the evolution runner leaves them (see [`crate::run_dir`]).
 
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
@@ -10,7 +10,7 @@ use super::archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 use super::selection::BestGenome;
 use super::strategy::Strategy;
 use crate::experiment::Experiment;
-use crate::runlog::{self, RunLogError};
+use crate::run_dir::{self, RunDirError};
 
 /// What is kept of one run: its best fitness per generation and the best genomes of
 /// the generations the post-evaluation needs (a whole log of the paper's 5000
@@ -58,7 +58,7 @@ impl DiskArchive {
     }
 
     fn dir(&self, run: &RunKey) -> PathBuf {
-        runlog::run_dir(&self.experiment, *run)
+        run_dir::path(&self.experiment, *run)
     }
 
     fn read(&self, run: &RunKey) -> Result<RunSummary, ArchiveError> {
@@ -66,11 +66,11 @@ impl DiskArchive {
         if !dir.is_dir() {
             return Err(ArchiveError::MissingRun { run: *run, dir });
         }
-        let unreadable = |source: RunLogError| ArchiveError::Unreadable {
+        let unreadable = |source: RunDirError| ArchiveError::Unreadable {
             run: *run,
             source: Box::new(source),
         };
-        let records = runlog::read_generations(&dir).map_err(unreadable)?;
+        let records = run_dir::read_generations(&dir).map_err(unreadable)?;
         let best_fitness: Vec<f64> = records.iter().map(|r| r.best).collect();
         // The generations whose best genomes stand for the budgets' generations.
         let needed: BTreeSet<u32> = self
@@ -84,8 +84,8 @@ impl DiskArchive {
         for record in &records {
             if needed.contains(&record.generation) {
                 let genome = Genome::from_genes(&record.best_genome).map_err(|source| {
-                    unreadable(RunLogError::Genome {
-                        path: dir.join(runlog::LOG_FILE),
+                    unreadable(RunDirError::Genome {
+                        path: dir.join(run_dir::LOG_FILE),
                         generation: record.generation,
                         source,
                     })
@@ -127,7 +127,7 @@ impl RunArchive for DiskArchive {
         })?;
         match cached {
             Some(found) => Ok(found),
-            None => runlog::best_genome(&self.dir(&genome.run), genome.generation)
+            None => run_dir::best_genome(&self.dir(&genome.run), genome.generation)
                 .map(|file| file.genome)
                 .map_err(|source| ArchiveError::Unreadable {
                     run: genome.run,

@@ -257,8 +257,8 @@ fn disk_archive_reads_what_the_runner_wrote() {
             team_size: id.key.team_size,
             run: id.key.run,
         };
-        let run_dir = crate::runlog::run_dir(&experiment, id.key);
-        let logged = crate::runlog::read_generations(&run_dir).unwrap();
+        let run_dir = crate::run_dir::path(&experiment, id.key);
+        let logged = crate::run_dir::read_generations(&run_dir).unwrap();
         let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
         assert_eq!(archive.best_fitness(&key).unwrap(), best);
         // Every generation: those the budgets need come from the cache, the
@@ -309,7 +309,7 @@ fn disk_archive_reads_what_the_runner_wrote() {
 fn a_run_directory_that_is_gone_is_named_with_its_path() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = evolved_on_disk(dir.path());
-    let gone = crate::runlog::run_dir(
+    let gone = crate::run_dir::path(
         &experiment,
         RunKey {
             behaviour: Behaviour::Dropper,
@@ -419,8 +419,8 @@ fn disk_archive_serves_the_best_so_far_genomes_from_its_cache_and_the_log() {
             )
             .unwrap();
             for (member, network) in team.members.iter().zip(&team.networks) {
-                let run_dir = crate::runlog::run_dir(&so_far, member.run);
-                let logged = crate::runlog::read_generations(&run_dir).unwrap();
+                let run_dir = crate::run_dir::path(&so_far, member.run);
+                let logged = crate::run_dir::read_generations(&run_dir).unwrap();
                 let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
                 let nominal = budget / strategy.subtasks();
                 let picked = BestGenome::SoFar.generation(nominal, &best);

@@ -1,37 +1,16 @@
 //! Why an evolutionary run could not be carried out.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use thiserror::Error;
 
 use crate::ea::EvolutionError;
 use crate::evaluation::EvaluatorSetupError;
-use crate::runlog::RunLogError;
+use crate::run_dir::RunDirError;
 
 /// A failure of one evolutionary run. Every variant names the file or run at fault.
 #[derive(Debug, Error)]
 pub enum RunError {
-    /// A file of the run directory could not be read or written.
-    #[error("{}", path.display())]
-    Io {
-        /// The file or directory.
-        path: PathBuf,
-        /// The system's error.
-        #[source]
-        source: std::io::Error,
-    },
-    /// Another process holds the run directory's lock (it is evolving that run).
-    #[error(
-        "{} is in use by another process (it holds {}): two evolution processes on the same runs would interleave their generations; wait for it to end, or choose another output_dir",
-        dir.display(),
-        lock.display()
-    )]
-    Locked {
-        /// The run directory.
-        dir: PathBuf,
-        /// Its lock file.
-        lock: PathBuf,
-    },
     /// The run directory holds a run started, not finished, and `--resume` was not given.
     #[error("{} holds an unfinished run; pass --resume to continue it", dir.display())]
     NotResumed {
@@ -47,37 +26,6 @@ pub enum RunError {
         /// The run directory.
         dir: PathBuf,
     },
-    /// `checkpoint.json` is not a checkpoint of this run.
-    #[error("checkpoint {}: {reason}", path.display())]
-    Checkpoint {
-        /// The file.
-        path: PathBuf,
-        /// What is wrong with it.
-        reason: String,
-    },
-    /// The journal holds fewer generations than its checkpoint has gone past.
-    #[error(
-        "journal {} holds {journalled} generations, but the checkpoint is at generation {checkpoint}",
-        path.display()
-    )]
-    JournalBehind {
-        /// The journal.
-        path: PathBuf,
-        /// Complete generations found, from 1.
-        journalled: u32,
-        /// The checkpoint's next generation.
-        checkpoint: u32,
-    },
-    /// A line of the journal is not the generation it should be.
-    #[error("journal {} line {line}: {reason}", path.display())]
-    JournalLine {
-        /// The journal.
-        path: PathBuf,
-        /// The line, 1-based.
-        line: usize,
-        /// What is wrong with it.
-        reason: String,
-    },
     /// The experiment could not be written as TOML.
     #[error("cannot write the experiment as TOML")]
     Config(#[from] toml::ser::Error),
@@ -87,9 +35,9 @@ pub enum RunError {
     /// The EA failed (an episode failed, or the checkpoint does not fit).
     #[error(transparent)]
     Evolution(#[from] EvolutionError),
-    /// The log could not be written.
+    /// A file of the run directory could not be read, written or locked.
     #[error(transparent)]
-    Log(#[from] RunLogError),
+    RunDir(#[from] RunDirError),
     /// One run of an experiment failed.
     #[error("run {name} failed")]
     Run {
@@ -99,13 +47,4 @@ pub enum RunError {
         #[source]
         source: Box<RunError>,
     },
-}
-
-impl RunError {
-    pub(crate) fn io(path: &Path, source: std::io::Error) -> Self {
-        Self::Io {
-            path: path.to_owned(),
-            source,
-        }
-    }
 }

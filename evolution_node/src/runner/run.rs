@@ -7,16 +7,14 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use msgs::atomic_file::{remove_temporaries, write_atomically};
 use rayon::prelude::*;
 
-use super::checkpoint::RunCheckpoint;
 use super::error::RunError;
-use super::journal::{Journal, read_journal};
-use super::lock::lock_all;
 use crate::ea::{Evaluator, Evolution, GenerationStats};
 use crate::evaluation::{WorkerSetup, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
-use crate::runlog::{
-    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, SNAPSHOT_EVERY, STATS_FILE,
-    config_file_text, config_of_file_text, run_dir, write_log,
+use crate::run_dir::{
+    self, CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, Journal, LOG_FILE, RunCheckpoint,
+    RunDirError, SNAPSHOT_EVERY, STATS_FILE, config_file_text, config_of_file_text, lock_all,
+    read_journal, write_log,
 };
 
 /// How a run ended.
@@ -97,19 +95,19 @@ fn open(
     // What a kill in the middle of an atomic write left (the directory is locked).
     for file in [CONFIG_FILE, CHECKPOINT_FILE, LOG_FILE, STATS_FILE] {
         let path = files.dir.join(file);
-        remove_temporaries(&path).map_err(|e| RunError::io(&path, e))?;
+        remove_temporaries(&path).map_err(|e| RunDirError::io(&path, e))?;
     }
     if !files.checkpoint.exists() {
-        std::fs::create_dir_all(&files.dir).map_err(|e| RunError::io(&files.dir, e))?;
+        std::fs::create_dir_all(&files.dir).map_err(|e| RunDirError::io(&files.dir, e))?;
         write_atomically(&files.config, config_file_text(config).as_bytes())
-            .map_err(|e| RunError::io(&files.config, e))?;
+            .map_err(|e| RunDirError::io(&files.config, e))?;
         let journal = Journal::create(&files.journal)?;
         let evolution = Evolution::new(*experiment.ea(), run.identity)?;
         RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
         return Ok(Opening::Going { evolution, journal });
     }
     let stored =
-        std::fs::read_to_string(&files.config).map_err(|e| RunError::io(&files.config, e))?;
+        std::fs::read_to_string(&files.config).map_err(|e| RunDirError::io(&files.config, e))?;
     // The software line says which build started the run; any build may resume it.
     if config_of_file_text(&stored) != config {
         return Err(RunError::ConfigMismatch {
@@ -120,10 +118,11 @@ fn open(
     if checkpoint.evolution.identity != run.identity
         || checkpoint.evolution.params != *experiment.ea()
     {
-        return Err(RunError::Checkpoint {
+        return Err(RunDirError::Checkpoint {
             path: files.checkpoint.clone(),
             reason: "it belongs to another run or other EA parameters".to_owned(),
-        });
+        }
+        .into());
     }
     if checkpoint.finished {
         return Ok(Opening::Finished);
@@ -197,7 +196,7 @@ pub fn evolve_run(
     resume: bool,
     progress: &dyn Progress,
 ) -> Result<RunOutcome, RunError> {
-    let dir = run_dir(experiment, run.identity.key);
+    let dir = run_dir::path(experiment, run.identity.key);
     let _lock = lock_all([dir.clone()])?;
     evolve_in(
         dir,
@@ -250,7 +249,7 @@ pub fn evolve_until(
     // Every run's directory is locked before any run starts, and until all are done.
     let _locks = lock_all(runs.iter().map(|run| {
         let id = &run.identity;
-        run_dir(experiment, id.key)
+        run_dir::path(experiment, id.key)
     }))?;
     let results: Vec<Result<RunOutcome, RunError>> = runs
         .par_iter()
@@ -260,7 +259,7 @@ pub fn evolve_until(
             let result = evaluator_for(workers, experiment, id)
                 .map_err(RunError::from)
                 .and_then(|evaluator| {
-                    let dir = run_dir(experiment, id.key);
+                    let dir = run_dir::path(experiment, id.key);
                     evolve_in(dir, experiment, run, &*evaluator, resume, progress, stop)
                 });
             if result.is_err() {
@@ -280,7 +279,7 @@ mod tests {
     use super::*;
     use crate::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator};
     use crate::evaluation::Workers;
-    use crate::runlog::read_generations;
+    use crate::run_dir::read_generations;
     use std::convert::Infallible;
     use std::path::Path;
 
@@ -314,7 +313,7 @@ mod tests {
 
     fn dir_of(experiment: &Experiment) -> PathBuf {
         let id = first_run(experiment).identity;
-        run_dir(experiment, id.key)
+        run_dir::path(experiment, id.key)
     }
 
     #[test]
@@ -333,7 +332,7 @@ mod tests {
         );
         assert_eq!(
             std::fs::read_to_string(dir.join(CONFIG_FILE)).unwrap(),
-            crate::runlog::config_file_text(&experiment.to_toml_string().unwrap())
+            crate::run_dir::config_file_text(&experiment.to_toml_string().unwrap())
         );
         assert_eq!(
             std::fs::read_to_string(dir.join(STATS_FILE))

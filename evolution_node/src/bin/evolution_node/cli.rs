@@ -18,7 +18,7 @@ use evolution_node::postevaluation::{
     BestGenome, DiskArchive, Part, RecordPolicy, Strategy, Team, TeamKey,
 };
 use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
-use evolution_node::runlog::{best_genome, best_of_run, run_dir};
+use evolution_node::run_dir::{self, best_genome, best_of_run};
 use evolution_node::runner::{RunOutcome, evolve_until};
 
 use crate::progress::Bars;
@@ -427,7 +427,7 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
         let rows = pool
             .install(|| reevaluate_run(&experiment, run, sampling))
             .with_context(|| format!("re-evaluating {name}"))?;
-        let dir = run_dir(&experiment, identity.key);
+        let dir = run_dir::path(&experiment, identity.key);
         write_reevaluation(&dir, &rows)?;
         bar.inc(rows.len() as u64 * u64::from(args.episodes));
     }
@@ -629,7 +629,7 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
     std::fs::create_dir_all(&args.output)
         .with_context(|| format!("creating {}", display(&args.output)))?;
     for (robot, member) in members.iter().enumerate() {
-        let run = run_dir(&experiment, member.run);
+        let run = run_dir::path(&experiment, member.run);
         let file = best_genome(&run, member.generation)
             .with_context(|| format!("reading run {}", display(&run)))?;
         let path = args.output.join(format!("robot_{robot}.genome"));

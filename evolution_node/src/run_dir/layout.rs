@@ -15,10 +15,12 @@ pub const STATS_FILE: &str = "stats.csv";
 pub const JOURNAL_FILE: &str = "generations.jsonl";
 /// The EA's state after the last journalled generation.
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
+/// The lock file, held by the one process evolving the run.
+pub const LOCK_FILE: &str = "run.lock";
 
 /// The directory of `run`: `<output_dir>/evolution/<behaviour>-s<S*>-run<r>`
 /// ([`RunKey::dir_name`]).
-pub fn run_dir(experiment: &Experiment, run: RunKey) -> PathBuf {
+pub fn path(experiment: &Experiment, run: RunKey) -> PathBuf {
     experiment
         .output_dir()
         .join("evolution")
@@ -37,7 +39,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            run_dir(
+            path(
                 &experiment,
                 RunKey {
                     behaviour: controller_node::Behaviour::Collector,

@@ -13,7 +13,7 @@ use msgs::foraging_msgs::GenerationStats as GenerationMessage;
 use msgs::std_msgs::Header;
 use msgs::topics::GENERATION;
 
-use super::error::RunLogError;
+use super::error::RunDirError;
 use super::layout::{LOG_FILE, STATS_FILE};
 use super::stats_csv::stats_csv;
 use crate::ea::{GenerationStats, RunIdentity, best_index};
@@ -92,27 +92,27 @@ pub fn write_log(
     identity: &RunIdentity,
     config: &str,
     generations: &[GenerationStats],
-) -> Result<(), RunLogError> {
+) -> Result<(), RunDirError> {
     let log = run_dir.join(LOG_FILE);
-    let bytes = log_bytes(identity, config, generations).map_err(|source| RunLogError::Bag {
+    let bytes = log_bytes(identity, config, generations).map_err(|source| RunDirError::Bag {
         path: log.clone(),
         source,
     })?;
-    write_atomically(&log, &bytes).map_err(|source| RunLogError::Write { path: log, source })?;
+    write_atomically(&log, &bytes).map_err(|source| RunDirError::Write { path: log, source })?;
     let csv = run_dir.join(STATS_FILE);
     write_atomically(&csv, stats_csv(generations).as_bytes())
-        .map_err(|source| RunLogError::Write { path: csv, source })
+        .map_err(|source| RunDirError::Write { path: csv, source })
 }
 
 /// Every message of the log in `run_dir`, by the evolution log's one reading rule
 /// ([`controller_node::evolution_log::read_generations`]).
-fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunLogError> {
+fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunDirError> {
     Ok(evolution_log::read_generations(&run_dir.join(LOG_FILE))?)
 }
 
 /// The generations logged in `run_dir`'s `log.mcap`, 1, 2, 3, … in order. For a run
 /// still going, that is the last snapshot (every `SNAPSHOT_EVERY` generations).
-pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationStats>, RunLogError> {
+pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationStats>, RunDirError> {
     Ok(read_messages(run_dir)?
         .into_iter()
         .map(generation_stats)
@@ -136,13 +136,13 @@ fn generation_stats(message: GenerationMessage) -> GenerationStats {
 }
 
 /// The best genome of `generation` (1-based) as a genome file for `controller_node`.
-pub fn best_genome(run_dir: &Path, generation: u32) -> Result<GenomeFile, RunLogError> {
+pub fn best_genome(run_dir: &Path, generation: u32) -> Result<GenomeFile, RunDirError> {
     let messages = read_messages(run_dir)?;
     let last = messages.len() as u32;
     let message = generation
         .checked_sub(1)
         .and_then(|i| messages.into_iter().nth(i as usize))
-        .ok_or_else(|| RunLogError::NoSuchGeneration {
+        .ok_or_else(|| RunDirError::NoSuchGeneration {
             path: run_dir.join(LOG_FILE),
             generation,
             last,
@@ -152,11 +152,11 @@ pub fn best_genome(run_dir: &Path, generation: u32) -> Result<GenomeFile, RunLog
 
 /// The best genome of the whole run: the highest best fitness of any generation,
 /// ties going to the earliest generation.
-pub fn best_of_run(run_dir: &Path) -> Result<GenomeFile, RunLogError> {
+pub fn best_of_run(run_dir: &Path) -> Result<GenomeFile, RunDirError> {
     let best = read_messages(run_dir)?
         .into_iter()
         .reduce(|best, m| if m.best > best.best { m } else { best })
-        .ok_or_else(|| RunLogError::NoSuchGeneration {
+        .ok_or_else(|| RunDirError::NoSuchGeneration {
             path: run_dir.join(LOG_FILE),
             generation: 1,
             last: 0,
@@ -164,20 +164,20 @@ pub fn best_of_run(run_dir: &Path) -> Result<GenomeFile, RunLogError> {
     genome_file(run_dir, best)
 }
 
-fn genome_file(run_dir: &Path, message: GenerationMessage) -> Result<GenomeFile, RunLogError> {
+fn genome_file(run_dir: &Path, message: GenerationMessage) -> Result<GenomeFile, RunDirError> {
     let path = run_dir.join(LOG_FILE);
     let generation = message.generation;
     let behaviour: Behaviour =
         message
             .behaviour
             .parse()
-            .map_err(|source| RunLogError::Behaviour {
+            .map_err(|source| RunDirError::Behaviour {
                 path: path.clone(),
                 generation,
                 source,
             })?;
     let genome =
-        Genome::from_genes(&message.best_genome).map_err(|source| RunLogError::Genome {
+        Genome::from_genes(&message.best_genome).map_err(|source| RunDirError::Genome {
             path,
             generation,
             source,
@@ -309,7 +309,7 @@ mod tests {
         assert_eq!(file.genome.genes()[505], 0.002);
         assert!(matches!(
             best_genome(dir.path(), 4),
-            Err(RunLogError::NoSuchGeneration {
+            Err(RunDirError::NoSuchGeneration {
                 generation: 4,
                 last: 3,
                 ..

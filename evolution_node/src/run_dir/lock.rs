@@ -13,10 +13,8 @@
 use std::fs::{File, OpenOptions, TryLockError};
 use std::path::{Path, PathBuf};
 
-use super::error::RunError;
-
-/// The lock file's name in a run directory.
-pub const LOCK_FILE: &str = "run.lock";
+use super::error::RunDirError;
+use super::layout::LOCK_FILE;
 
 /// A held lock on a run directory; released when dropped.
 #[derive(Debug)]
@@ -26,30 +24,32 @@ pub(crate) struct RunLock {
 
 impl RunLock {
     /// Takes the lock of run directory `dir`, creating the directory if need be;
-    /// [`RunError::Locked`] if another process holds it.
-    pub(crate) fn acquire(dir: &Path) -> Result<Self, RunError> {
-        std::fs::create_dir_all(dir).map_err(|source| RunError::io(dir, source))?;
+    /// [`RunDirError::Locked`] if another process holds it.
+    pub(crate) fn acquire(dir: &Path) -> Result<Self, RunDirError> {
+        std::fs::create_dir_all(dir).map_err(|source| RunDirError::io(dir, source))?;
         let path = dir.join(LOCK_FILE);
         let file = OpenOptions::new()
             .create(true)
             .truncate(false)
             .write(true)
             .open(&path)
-            .map_err(|source| RunError::io(&path, source))?;
+            .map_err(|source| RunDirError::io(&path, source))?;
         match file.try_lock() {
             Ok(()) => Ok(Self { _file: file }),
-            Err(TryLockError::WouldBlock) => Err(RunError::Locked {
+            Err(TryLockError::WouldBlock) => Err(RunDirError::Locked {
                 dir: dir.to_owned(),
                 lock: path,
             }),
-            Err(TryLockError::Error(source)) => Err(RunError::io(&path, source)),
+            Err(TryLockError::Error(source)) => Err(RunDirError::io(&path, source)),
         }
     }
 }
 
 /// The locks of every directory in `dirs`, taken in order; the first held by another
 /// process is the error (and the locks already taken are released).
-pub(crate) fn lock_all(dirs: impl IntoIterator<Item = PathBuf>) -> Result<Vec<RunLock>, RunError> {
+pub(crate) fn lock_all(
+    dirs: impl IntoIterator<Item = PathBuf>,
+) -> Result<Vec<RunLock>, RunDirError> {
     dirs.into_iter().map(|dir| RunLock::acquire(&dir)).collect()
 }
 
@@ -64,7 +64,7 @@ mod tests {
         let first = RunLock::acquire(&dir).unwrap();
         // A second open file description (as another process would have) is refused.
         let error = RunLock::acquire(&dir).unwrap_err();
-        assert!(matches!(error, RunError::Locked { .. }), "{error}");
+        assert!(matches!(error, RunDirError::Locked { .. }), "{error}");
         let message = error.to_string();
         assert!(message.contains("dropper-s1-run0"), "{message}");
         assert!(message.contains("another process"), "{message}");

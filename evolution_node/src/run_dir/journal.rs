@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use msgs::kill_point;
 
-use super::error::RunError;
+use super::error::RunDirError;
 use crate::ea::GenerationStats;
 
 /// The journal of a run, open for appending.
@@ -20,10 +20,10 @@ pub(crate) struct Journal {
 
 impl Journal {
     /// Creates an empty journal at `path`, replacing any.
-    pub(crate) fn create(path: &Path) -> Result<Self, RunError> {
-        let file = File::create(path).map_err(|source| RunError::io(path, source))?;
+    pub(crate) fn create(path: &Path) -> Result<Self, RunDirError> {
+        let file = File::create(path).map_err(|source| RunDirError::io(path, source))?;
         file.sync_all()
-            .map_err(|source| RunError::io(path, source))?;
+            .map_err(|source| RunDirError::io(path, source))?;
         Ok(Self {
             path: path.to_owned(),
             file,
@@ -38,12 +38,12 @@ impl Journal {
     pub(crate) fn resume(
         path: &Path,
         generation: u32,
-    ) -> Result<(Self, Vec<GenerationStats>), RunError> {
-        let bytes = std::fs::read(path).map_err(|source| RunError::io(path, source))?;
+    ) -> Result<(Self, Vec<GenerationStats>), RunDirError> {
+        let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
         let mut lines = parse(path, &bytes)?;
         let wanted = generation as usize - 1;
         if lines.len() < wanted {
-            return Err(RunError::JournalBehind {
+            return Err(RunDirError::JournalBehind {
                 path: path.to_owned(),
                 journalled: lines.len() as u32,
                 checkpoint: generation,
@@ -59,13 +59,13 @@ impl Journal {
                 file.sync_all()?;
                 Ok(file)
             })
-            .map_err(|source| RunError::io(path, source))?;
+            .map_err(|source| RunDirError::io(path, source))?;
         let mut journal = Self {
             path: path.to_owned(),
             file,
         };
         io::Seek::seek(&mut journal.file, io::SeekFrom::End(0))
-            .map_err(|source| RunError::io(path, source))?;
+            .map_err(|source| RunDirError::io(path, source))?;
         Ok((journal, lines.into_iter().map(|line| line.stats).collect()))
     }
 
@@ -73,7 +73,7 @@ impl Journal {
     ///
     /// Write points of the test hook [`msgs::kill_point`]: `line-half@<file>` (half
     /// the line written and synced) and `after-line@<file>` (the line synced).
-    pub(crate) fn append(&mut self, stats: &GenerationStats) -> Result<(), RunError> {
+    pub(crate) fn append(&mut self, stats: &GenerationStats) -> Result<(), RunDirError> {
         let mut line = serde_json::to_vec(stats).expect("statistics of finite numbers serialise");
         line.push(b'\n');
         let name = self.path.file_name().unwrap_or_default();
@@ -87,7 +87,7 @@ impl Journal {
         self.file
             .write_all(&line)
             .and_then(|()| self.file.sync_data())
-            .map_err(|source| RunError::io(&self.path, source))?;
+            .map_err(|source| RunDirError::io(&self.path, source))?;
         kill_point::reached("after-line", name);
         Ok(())
     }
@@ -106,13 +106,13 @@ struct Line {
 /// a kill or a full disk: no final newline, or not parsing): it is ignored, as if never
 /// written, and cut off on resume. Anything wrong anywhere else is corruption: an
 /// error naming the file and the line.
-fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunError> {
+fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunDirError> {
     let mut lines = Vec::new();
     let mut end = 0;
     let mut rest = bytes;
     while !rest.is_empty() {
         let number = lines.len() + 1;
-        let bad = |reason: String| RunError::JournalLine {
+        let bad = |reason: String| RunDirError::JournalLine {
             path: path.to_owned(),
             line: number,
             reason,
@@ -142,8 +142,8 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunError> {
 
 /// Every generation in the journal at `path`, 1, 2, 3, … (by the rule of [`parse`]:
 /// a torn last line is left out, corruption before it is an error).
-pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationStats>, RunError> {
-    let bytes = std::fs::read(path).map_err(|source| RunError::io(path, source))?;
+pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationStats>, RunDirError> {
+    let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
     Ok(parse(path, &bytes)?
         .into_iter()
         .map(|line| line.stats)
@@ -209,7 +209,7 @@ mod tests {
         journal.append(&generation(1)).unwrap();
         assert!(matches!(
             Journal::resume(&path, 4),
-            Err(RunError::JournalBehind {
+            Err(RunDirError::JournalBehind {
                 journalled: 1,
                 checkpoint: 4,
                 ..
@@ -277,7 +277,7 @@ mod tests {
                 Journal::resume(&path, 3).unwrap_err(),
             ] {
                 assert!(
-                    matches!(error, RunError::JournalLine { line: 2, .. }),
+                    matches!(error, RunDirError::JournalLine { line: 2, .. }),
                     "{error}"
                 );
                 let message = error.to_string();

@@ -3,8 +3,8 @@
 use std::path::Path;
 
 use super::checkpoint::RunCheckpoint;
-use super::error::RunError;
-use crate::runlog::CHECKPOINT_FILE;
+use super::error::RunDirError;
+use super::layout::CHECKPOINT_FILE;
 
 /// The state of one run directory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -23,7 +23,7 @@ pub enum RunState {
 }
 
 /// The state of the run directory `dir` (which need not exist), from its checkpoint.
-pub fn run_state(dir: &Path) -> Result<RunState, RunError> {
+pub fn run_state(dir: &Path) -> Result<RunState, RunDirError> {
     let path = dir.join(CHECKPOINT_FILE);
     if !path.exists() {
         return Ok(RunState::NotStarted);

@@ -6,7 +6,7 @@ use std::path::Path;
 use msgs::atomic_file::write_atomically;
 use serde::{Deserialize, Serialize};
 
-use super::error::RunError;
+use super::error::RunDirError;
 use crate::ea::Checkpoint;
 
 /// The `format` tag of a run checkpoint file.
@@ -38,21 +38,21 @@ impl RunCheckpoint {
     }
 
     /// Replaces the checkpoint at `path` atomically.
-    pub(crate) fn save(&self, path: &Path) -> Result<(), RunError> {
+    pub(crate) fn save(&self, path: &Path) -> Result<(), RunDirError> {
         let bytes = serde_json::to_vec(self).expect("a checkpoint of finite genes serialises");
-        write_atomically(path, &bytes).map_err(|source| RunError::io(path, source))
+        write_atomically(path, &bytes).map_err(|source| RunDirError::io(path, source))
     }
 
     /// Reads the checkpoint at `path`.
-    pub(crate) fn load(path: &Path) -> Result<Self, RunError> {
-        let bytes = std::fs::read(path).map_err(|source| RunError::io(path, source))?;
+    pub(crate) fn load(path: &Path) -> Result<Self, RunDirError> {
+        let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
         let checkpoint: Self =
-            serde_json::from_slice(&bytes).map_err(|source| RunError::Checkpoint {
+            serde_json::from_slice(&bytes).map_err(|source| RunDirError::Checkpoint {
                 path: path.to_owned(),
                 reason: source.to_string(),
             })?;
         if checkpoint.format != FORMAT || checkpoint.version != VERSION {
-            return Err(RunError::Checkpoint {
+            return Err(RunDirError::Checkpoint {
                 path: path.to_owned(),
                 reason: format!(
                     "format {:?} version {}, expected {FORMAT:?} version {VERSION}",
@@ -94,7 +94,7 @@ mod tests {
         std::fs::write(&path, b"{\"format\":\"x\"").unwrap();
         assert!(matches!(
             RunCheckpoint::load(&path),
-            Err(RunError::Checkpoint { .. })
+            Err(RunDirError::Checkpoint { .. })
         ));
     }
 
@@ -124,7 +124,7 @@ mod tests {
             std::fs::write(&path, &whole[..cut]).unwrap();
             let error = RunCheckpoint::load(&path).unwrap_err();
             assert!(
-                matches!(error, RunError::Checkpoint { .. }),
+                matches!(error, RunDirError::Checkpoint { .. }),
                 "cut at {cut}: {error}"
             );
             assert!(error.to_string().contains("checkpoint.json"), "{error}");

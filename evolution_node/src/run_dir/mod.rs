@@ -1,4 +1,6 @@
-//! The run directory of one evolutionary run, and its recordings.
+//! The run directory of one evolutionary run: where it is ([`path`]), every file in
+//! it, and how each is written and read. The loop that drives a run through them is
+//! [`runner`](crate::runner).
 //!
 //! `<output_dir>/evolution/<behaviour>-s<S*>-run<r>/` (run `r` counted from 0) holds
 //!
@@ -9,27 +11,39 @@
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
 //! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
-//! | `run.lock` | empty; locked by the process evolving the run ([`crate::runner::LOCK_FILE`]) |
+//! | `run.lock` | empty; locked by the process evolving the run ([`LOCK_FILE`]: one process per run directory) |
 //!
 //! `log.mcap` and `stats.csv` are written from the journal alone, atomically, every
 //! [`SNAPSHOT_EVERY`] generations and at the end of the run; so a run killed at any
 //! moment and resumed writes the same bytes as one never interrupted. A journal's
 //! torn last line (a kill in the middle of an append) is ignored and cut off on
 //! resume; anything else wrong in it is an error naming the file and line.
+//!
+//! How far a run is, [`run_state`], is read from its checkpoint alone.
 
+mod checkpoint;
 mod config_file;
 mod error;
+mod journal;
 mod layout;
+mod lock;
 mod log;
+mod state;
 mod stats_csv;
 
+pub(crate) use checkpoint::RunCheckpoint;
 pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_text};
-pub use error::RunLogError;
-pub use layout::{CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOG_FILE, STATS_FILE, run_dir};
+pub use error::RunDirError;
+pub(crate) use journal::{Journal, read_journal};
+pub use layout::{
+    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOCK_FILE, LOG_FILE, STATS_FILE, path,
+};
+pub(crate) use lock::lock_all;
 pub use log::{
     EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
     read_generations, write_log,
 };
+pub use state::{RunState, run_state};
 pub use stats_csv::stats_csv;
 
 /// Generations between two rewrites of `log.mcap` and `stats.csv` during a run.
