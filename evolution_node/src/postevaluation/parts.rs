@@ -163,17 +163,6 @@ pub fn write_part(
     Ok(path)
 }
 
-fn trial_of(record: &TrialRecord) -> Trial {
-    Trial {
-        team_size: record.team_size,
-        strategy: record.strategy,
-        budget: record.budget,
-        run: record.run,
-        trial: record.trial,
-        seed: record.seed,
-    }
-}
-
 fn read_part(
     experiment: &Experiment,
     part: Part,
@@ -205,7 +194,7 @@ fn read_part(
         .iter()
         .zip(&expected)
         .enumerate()
-        .find(|(_, (record, trial))| trial_of(record) != **trial)
+        .find(|(_, (record, trial))| record.trial != **trial)
     {
         return Err(mismatch(format!("row {} is another trial", row + 1)).into());
     }
@@ -221,7 +210,7 @@ pub fn merge_parts(experiment: &Experiment) -> Result<Vec<TrialRecord>, PostEval
     for part in parts(experiment) {
         let path = part.table(experiment);
         for record in read_part(experiment, part, &path)? {
-            outcomes.insert(trial_of(&record), record.c_target);
+            outcomes.insert(record.trial, record.c_target);
         }
     }
     Ok(trial_plan(experiment)

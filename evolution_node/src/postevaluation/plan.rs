@@ -9,7 +9,8 @@ use crate::experiment::Experiment;
 /// One trial to run: which team, which budget, which run, which trial, which seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct Trial {
-    /// S, robots in the team.
+    /// S, robots in the team (`S` in `trials.csv`).
+    #[serde(rename = "S")]
     pub team_size: u32,
     /// Generalists or specialists.
     pub strategy: Strategy,

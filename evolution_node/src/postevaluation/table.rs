@@ -37,3 +37,69 @@ pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>, PostEvaluationError>
         .collect::<Result<Vec<TrialRecord>, _>>()
         .map_err(table_error)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::postevaluation::{Strategy, Trial};
+
+    #[test]
+    fn a_table_is_flat_csv_and_reads_back_equal() {
+        let records = [
+            TrialRecord::new(
+                &Trial {
+                    team_size: 4,
+                    strategy: Strategy::Generalist,
+                    budget: 10,
+                    run: 1,
+                    trial: 2,
+                    seed: u64::MAX,
+                },
+                7,
+            ),
+            TrialRecord::new(
+                &Trial {
+                    team_size: 2,
+                    strategy: Strategy::Specialist,
+                    budget: 30,
+                    run: 0,
+                    trial: 0,
+                    seed: 5,
+                },
+                0,
+            ),
+        ];
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("trials.csv");
+        write_trials(&path, &records).unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "S,strategy,budget,run,trial,seed,c_target\n\
+             4,generalist,10,1,2,18446744073709551615,7\n\
+             2,specialist,30,0,0,5,0\n"
+        );
+        assert_eq!(read_trials(&path).unwrap(), records);
+    }
+
+    #[test]
+    fn an_empty_table_is_an_empty_file_and_reads_back_empty() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("trials.csv");
+        write_trials(&path, &[]).unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"");
+        assert_eq!(read_trials(&path).unwrap(), []);
+    }
+
+    #[test]
+    fn a_row_that_is_not_a_trial_is_an_error_naming_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("trials.csv");
+        std::fs::write(
+            &path,
+            "S,strategy,budget,run,trial,seed,c_target\n4,nobody,10,1,2,3,7\n",
+        )
+        .unwrap();
+        let error = read_trials(&path).unwrap_err();
+        assert!(error.to_string().contains("trials.csv"), "{error}");
+    }
+}

@@ -58,15 +58,8 @@ fn records_follow_the_plan_order() {
         &ProgressBar::hidden(),
     )
     .unwrap();
-    let keys: Vec<(u32, Strategy, u32, u32, u32, u64)> = records
-        .iter()
-        .map(|r| (r.team_size, r.strategy, r.budget, r.run, r.trial, r.seed))
-        .collect();
-    let planned: Vec<_> = plan
-        .iter()
-        .map(|t| (t.team_size, t.strategy, t.budget, t.run, t.trial, t.seed))
-        .collect();
-    assert_eq!(keys, planned);
+    let trials: Vec<Trial> = records.iter().map(|r| r.trial).collect();
+    assert_eq!(trials, plan);
 }
 
 #[test]

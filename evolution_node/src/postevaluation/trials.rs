@@ -6,7 +6,8 @@ use std::collections::btree_map::Entry;
 use controller_node::Behaviour;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
+use serde::ser::SerializeStruct;
+use serde::{Deserialize, Serialize, Serializer};
 use sim_node::episode::{Scenario, Trace, run_episode_traced};
 
 use super::archive::RunArchive;
@@ -14,26 +15,18 @@ use super::error::PostEvaluationError;
 use super::plan::{TeamKey, Trial, trial_plan};
 use super::recording::{TrialBags, run_trial};
 use super::selection::BestGenome;
-use super::strategy::Strategy;
 use super::team::Team;
 use crate::experiment::Experiment;
 
 /// One row of the trial table: a trial and what the team delivered.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+///
+/// In `trials.csv` the trial's fields come first, flat, then `c_target`:
+/// `S,strategy,budget,run,trial,seed,c_target`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 pub struct TrialRecord {
-    /// S, robots in the team.
-    #[serde(rename = "S")]
-    pub team_size: u32,
-    /// Generalists or specialists.
-    pub strategy: Strategy,
-    /// The evaluation budget Ẽ.
-    pub budget: u32,
-    /// The evolutionary run the genomes come from.
-    pub run: u32,
-    /// The trial's number, 0-based.
-    pub trial: u32,
-    /// The episode's seed.
-    pub seed: u64,
+    /// The trial.
+    #[serde(flatten)]
+    pub trial: Trial,
     /// C_target: objects delivered to the target in the trial.
     pub c_target: u32,
 }
@@ -42,14 +35,33 @@ impl TrialRecord {
     /// The record of `trial` with its outcome.
     pub fn new(trial: &Trial, c_target: u32) -> Self {
         Self {
-            team_size: trial.team_size,
-            strategy: trial.strategy,
-            budget: trial.budget,
-            run: trial.run,
-            trial: trial.trial,
-            seed: trial.seed,
+            trial: *trial,
             c_target,
         }
+    }
+}
+
+/// Written flat, as [`Trial`]'s fields then `c_target` (the CSV writer has no
+/// `#[serde(flatten)]`: it writes no maps).
+impl Serialize for TrialRecord {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let Trial {
+            team_size,
+            strategy,
+            budget,
+            run,
+            trial,
+            seed,
+        } = self.trial;
+        let mut row = serializer.serialize_struct("TrialRecord", 7)?;
+        row.serialize_field("S", &team_size)?;
+        row.serialize_field("strategy", &strategy)?;
+        row.serialize_field("budget", &budget)?;
+        row.serialize_field("run", &run)?;
+        row.serialize_field("trial", &trial)?;
+        row.serialize_field("seed", &seed)?;
+        row.serialize_field("c_target", &self.c_target)?;
+        row.end()
     }
 }
 

@@ -72,7 +72,11 @@ pub fn analyse(
     let mut samples: BTreeMap<(u32, Strategy, u32), Vec<f64>> = BTreeMap::new();
     for record in records {
         samples
-            .entry((record.team_size, record.strategy, record.budget))
+            .entry((
+                record.trial.team_size,
+                record.trial.strategy,
+                record.trial.budget,
+            ))
             .or_default()
             .push(f64::from(record.c_target));
     }

@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 use super::analysis::TeamSizeAnalysis;
 use super::evolution::EvolvedFitness;
 use super::paper::{paper_break_even, paper_final_fitness};
-use super::plots::TracedTrial;
 use crate::experiment::Experiment;
+use crate::postevaluation::TrialRecord;
 use crate::statistics::{SIGNIFICANCE_LEVEL, Summary};
 
 /// Paths of the figures, relative to the report, without extension.
@@ -28,7 +28,7 @@ pub struct Report<'a> {
     /// The post-evaluation's statistics, per S.
     pub analyses: &'a [TeamSizeAnalysis],
     /// The trials of the trajectory figure.
-    pub traced: &'a [TracedTrial],
+    pub traced: &'a [TrialRecord],
 }
 
 impl Report<'_> {

@@ -20,8 +20,7 @@ pub use evolution::{EvolvedFitness, evolved_fitness};
 pub use markdown::{BUDGET_FIGURE, FITNESS_FIGURE, Report, SIGNIFICANCE_FIGURE, TRAJECTORY_FIGURE};
 pub use paper::{PAPER_BREAK_EVEN, PAPER_FINAL_FITNESS, paper_break_even, paper_final_fitness};
 pub use plots::{
-    TRAJECTORY_TEAM_SIZE, TracedTrial, draw_budgets, draw_fitness, draw_significance,
-    draw_trajectories,
+    TRAJECTORY_TEAM_SIZE, draw_budgets, draw_fitness, draw_significance, draw_trajectories,
 };
 pub use summary_table::{SUMMARY_HEADER, summary_csv, write_summary};
 

@@ -11,7 +11,8 @@ use crate::figures::{
     trajectories,
 };
 use crate::postevaluation::{
-    RunArchive, Strategy, Team, TeamKey, Trial, full_task_scenario, trace_trial, trial_seed,
+    RunArchive, Strategy, Team, TeamKey, Trial, TrialRecord, full_task_scenario, trace_trial,
+    trial_seed,
 };
 
 /// Team size of the trajectory figure (the paper's appendix A), when post-evaluated.
@@ -52,24 +53,15 @@ pub fn draw_significance(stem: &Path, analyses: &[TeamSizeAnalysis]) -> Result<(
     Ok(significance_grid(stem, &team_sizes, &budgets, &p)?)
 }
 
-/// One trial of the trajectory figure and what it delivered.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TracedTrial {
-    /// The trial.
-    pub trial: Trial,
-    /// Its C_target.
-    pub c_target: u32,
-}
-
 /// The y coordinate over time of every robot, coloured by role (appendix A): one
 /// generalist and one specialist trial (the same seed) of run 0 at the largest
 /// budget, trial 0, with S = [`TRAJECTORY_TEAM_SIZE`] if post-evaluated, else the
-/// smallest S. Returns the two trials drawn.
+/// smallest S. Returns the two trials drawn, with what each delivered.
 pub fn draw_trajectories(
     stem: &Path,
     experiment: &Experiment,
     archive: &dyn RunArchive,
-) -> Result<Vec<TracedTrial>, ReportError> {
+) -> Result<Vec<TrialRecord>, ReportError> {
     let Some(post) = experiment.post_evaluation() else {
         return Ok(Vec::new());
     };
@@ -125,7 +117,7 @@ pub fn draw_trajectories(
             title: format!("{strategy}s, S = {team_size}, Ẽ = {budget}: C_target = {c_target}"),
             robots,
         });
-        traced.push(TracedTrial { trial, c_target });
+        traced.push(TrialRecord::new(&trial, c_target));
     }
     trajectories(stem, &panels)?;
     Ok(traced)

@@ -6,7 +6,7 @@ use indicatif::ProgressBar;
 use super::*;
 use crate::pipeline::{post_evaluate_and_report, report_from_trial_table};
 use crate::postevaluation::fixtures::{full_archive, tiny_experiment};
-use crate::postevaluation::{ArchiveError, RunKey, Strategy, TrialRecord, trial_seed};
+use crate::postevaluation::{ArchiveError, RunKey, Strategy, Trial, TrialRecord, trial_seed};
 use crate::statistics::Summary;
 
 /// S = 2, one run of 3 trials, budgets 10, 20, 30.
@@ -41,12 +41,14 @@ fn records(cells: &[(Strategy, u32, [u32; 3])]) -> Vec<TrialRecord> {
                 .into_iter()
                 .enumerate()
                 .map(move |(trial, c_target)| TrialRecord {
-                    team_size: 2,
-                    strategy,
-                    budget,
-                    run: 0,
-                    trial: trial as u32,
-                    seed: trial_seed(1, 2, 0, trial as u32),
+                    trial: Trial {
+                        team_size: 2,
+                        strategy,
+                        budget,
+                        run: 0,
+                        trial: trial as u32,
+                        seed: trial_seed(1, 2, 0, trial as u32),
+                    },
                     c_target,
                 })
         })
@@ -118,7 +120,10 @@ fn statistics_of_a_hand_made_table() {
 #[test]
 fn a_missing_trial_is_an_error_naming_the_cell() {
     let mut table = hand_made_records();
-    table.retain(|r| !(r.strategy == Strategy::Specialist && r.budget == 20 && r.trial == 2));
+    table.retain(|r| {
+        let t = r.trial;
+        !(t.strategy == Strategy::Specialist && t.budget == 20 && t.trial == 2)
+    });
     match analyse(&three_budget_experiment(), &table) {
         Err(ReportError::Samples {
             team_size: 2,
