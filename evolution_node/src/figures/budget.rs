@@ -1,5 +1,6 @@
 //! C_target against the evaluation budget, one panel per team size (Fig. 3).
 
+use super::chart::{LEGEND_LINE, draw_axes, draw_legend, legend_line, panel_chart};
 use super::output::{self, DrawResult, Panel, PanelRow};
 use super::{FigureError, palette};
 use crate::statistics::Summary;
@@ -96,22 +97,9 @@ fn draw_panel<DB: DrawingBackend>(
         .into_iter()
         .filter(|t| (first..=last).contains(t))
         .collect();
-    let mut chart = ChartBuilder::on(area)
-        .caption(format!("S = {}", panel.team_size), palette::title(20.0))
-        .margin(12)
-        .x_label_area_size(42)
-        .y_label_area_size(48)
+    let mut chart = panel_chart(area, &format!("S = {}", panel.team_size), 48)
         .build_cartesian_2d((first..last).log_scale().with_key_points(ticks), 0.0..top)?;
-    chart
-        .configure_mesh()
-        .x_desc("evaluation budget Ẽ")
-        .y_desc("C_target")
-        .label_style(palette::text(13.0))
-        .axis_desc_style(palette::text(15.0))
-        .y_label_formatter(&|v| palette::axis_number(*v))
-        .x_label_formatter(&|b| format!("{b:.0}"))
-        .light_line_style(WHITE)
-        .draw()?;
+    draw_axes(&mut chart, "evaluation budget Ẽ", "C_target")?;
     let budgets: Vec<f64> = panel.budgets.iter().map(|&b| f64::from(b)).collect();
     for (name, colour, summaries) in [
         ("generalist", palette::GENERALIST, &panel.generalist),
@@ -128,7 +116,7 @@ fn draw_panel<DB: DrawingBackend>(
         chart
             .draw_series(LineSeries::new(medians, colour.stroke_width(2)))?
             .label(name)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 22, y)], colour.stroke_width(2)));
+            .legend(legend_line(colour, LEGEND_LINE));
     }
     if let Some(budget) = panel.break_even {
         let x = f64::from(budget);
@@ -140,13 +128,7 @@ fn draw_panel<DB: DrawingBackend>(
                 BLACK.stroke_width(2),
             ))?
             .label(format!("break-even Ẽ = {budget}"))
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 22, y)], BLACK.stroke_width(2)));
+            .legend(legend_line(BLACK, LEGEND_LINE));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .label_font(palette::text(14.0))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
 }

@@ -1,5 +1,6 @@
 //! Best fitness over generations, mean ± std over runs (the paper's Fig. 2).
 
+use super::chart::{LEGEND_LINE, draw_axes, draw_legend, legend_line, panel_chart};
 use super::output::{self, DrawResult, Panel, PanelRow};
 use super::{FigureError, palette};
 use plotters::coord::Shift;
@@ -120,25 +121,11 @@ fn draw_panel<DB: DrawingBackend>(
                 .chain(reevaluated)
         })
         .fold(1.0_f64, f64::max);
-    let mut chart = ChartBuilder::on(area)
-        .caption(behaviour, palette::title(20.0))
-        .margin(12)
-        .x_label_area_size(42)
-        .y_label_area_size(52)
-        .build_cartesian_2d(
-            f64::from(first)..f64::from(last.max(first + 1)),
-            0.0..top * 1.05,
-        )?;
-    chart
-        .configure_mesh()
-        .x_desc("generation")
-        .y_desc("best fitness")
-        .label_style(palette::text(13.0))
-        .axis_desc_style(palette::text(15.0))
-        .y_label_formatter(&|v| palette::axis_number(*v))
-        .x_label_formatter(&|g| format!("{g:.0}"))
-        .light_line_style(WHITE)
-        .draw()?;
+    let mut chart = panel_chart(area, behaviour, 52).build_cartesian_2d(
+        f64::from(first)..f64::from(last.max(first + 1)),
+        0.0..top * 1.05,
+    )?;
+    draw_axes(&mut chart, "generation", "best fitness")?;
     for (i, s) in members.iter().enumerate() {
         let colour = palette::SERIES[i % palette::SERIES.len()];
         let generations = s.generations.iter().map(|&g| f64::from(g));
@@ -163,7 +150,7 @@ fn draw_panel<DB: DrawingBackend>(
                 colour.stroke_width(2),
             ))?
             .label(format!("S* = {}", s.team_size))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 22, y)], colour.stroke_width(2)));
+            .legend(legend_line(colour, LEGEND_LINE));
         if !s.reevaluated.is_empty() {
             chart
                 .draw_series(DashedLineSeries::new(
@@ -173,16 +160,8 @@ fn draw_panel<DB: DrawingBackend>(
                     colour.stroke_width(2),
                 ))?
                 .label(format!("S* = {}, re-evaluated", s.team_size))
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 8, y)], colour.stroke_width(2))
-                });
+                .legend(legend_line(colour, 8));
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .label_font(palette::text(14.0))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
 }

@@ -13,6 +13,7 @@
 //! viewer pick the face.
 
 mod budget;
+mod chart;
 mod error;
 mod fitness;
 pub(crate) mod font;

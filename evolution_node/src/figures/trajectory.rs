@@ -1,5 +1,6 @@
 //! The y coordinate over time of every robot of single trials (appendix A).
 
+use super::chart::{LEGEND_LINE, draw_legend, legend_line, panel_chart};
 use super::output::{self, DrawResult, Panel, PanelRow};
 use super::{FigureError, palette};
 use plotters::coord::Shift;
@@ -89,12 +90,8 @@ fn draw_panel<DB: DrawingBackend>(
         .iter()
         .map(|r| r.times[0])
         .fold(0.0_f64, f64::min);
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, palette::title(20.0))
-        .margin(12)
+    let mut chart = panel_chart(area, &panel.title, 48)
         .margin_right(AREA_NAME_WIDTH)
-        .x_label_area_size(42)
-        .y_label_area_size(48)
         .build_cartesian_2d(t_start..t_end, 0.0..ARENA_LENGTH)?;
     chart.draw_series(Area::ALL.map(|a| {
         let (low, high) = a.y_range();
@@ -122,9 +119,7 @@ fn draw_panel<DB: DrawingBackend>(
         if roles.first_of_role(i) {
             series
                 .label(robot.role_label.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 22, y)], colour.stroke_width(2))
-                });
+                .legend(legend_line(colour, LEGEND_LINE));
         }
     }
     // Area names right of the plot, level with each area's middle.
@@ -139,13 +134,7 @@ fn draw_panel<DB: DrawingBackend>(
             name_style.clone(),
         ))?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(palette::text(14.0))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight)
 }
 
 /// Each robot's colour: its role's base colour, varied in lightness between
