@@ -4,7 +4,7 @@ Works with the `launch` of ROS 2 Humble and Jazzy alike (only ExecuteProcess,
 OpaqueFunction and OnProcessExit -> Shutdown, which both have; the XML attribute
 `on_exit="shutdown"` exists only from Jazzy on):
 
-    ros2 launch launch_scripts/trial.launch.py team:=team/ seed:=3
+    ros2 launch launch_scripts/trial.launch.py team:=team/ episode_seed:=3
     ros2 launch launch_scripts/trial.launch.py genome:=g.genome robots:=4
     ros2 launch sim_node trial.launch.py team:=team/   # colcon-installed
 
@@ -84,7 +84,7 @@ def nodes(context):
     sim = ExecuteProcess(
         name='sim',
         cmd=[
-            executable('sim_node'), '--robots', str(robots), '--seed', arg('seed'),
+            executable('sim_node'), '--robots', str(robots), '--episode-seed', arg('episode_seed'),
             '--ticks', arg('ticks'), '--mode', arg('mode'), '--bag', arg('bag'),
         ],
         output='screen',
@@ -102,7 +102,7 @@ def generate_launch_description():
         DeclareLaunchArgument('team', default_value='', description='directory of robot_<i>.genome files (evolution_node extract-team)'),
         DeclareLaunchArgument('genome', default_value='', description='one genome file for a homogeneous team (with robots)'),
         DeclareLaunchArgument('robots', default_value='2', description='team size S with genome'),
-        DeclareLaunchArgument('seed', default_value='0', description='episode seed of the trial'),
+        DeclareLaunchArgument('episode_seed', default_value='0', description='episode seed of the trial'),
         DeclareLaunchArgument('ticks', default_value='600', description='control ticks (10 per second)'),
         DeclareLaunchArgument('mode', default_value='lockstep', description='lockstep or free-run'),
         DeclareLaunchArgument('bag', default_value='trial.mcap', description='recording of the trial'),

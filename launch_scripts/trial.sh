@@ -2,13 +2,13 @@
 # A post-evaluation trial as 1 + S processes over DDS, in lockstep:
 # sim_node plus one controller_node per robot.
 #
-#   launch_scripts/trial.sh [--seed N] TEAM_DIR
-#   launch_scripts/trial.sh --robots S [--seed N] GENOME
+#   launch_scripts/trial.sh [--episode-seed N] TEAM_DIR
+#   launch_scripts/trial.sh --robots S [--episode-seed N] GENOME
 #
 # TEAM_DIR holds robot_<i>.genome for i = 0..S-1, as `evolution_node extract-team`
 # writes it (which robots are droppers and which collectors is decided there, once);
 # robot i runs robot_<i>.genome. One GENOME file: a homogeneous team of S robots.
-# N is the episode seed. Prints the deliveries. Extra sim_node flags go after `--`
+# N is the episode seed (--seed is an alias). Prints the deliveries. Extra sim_node flags go after `--`
 # (e.g. `-- --bag trial.mcap --ticks 100`). Binaries: $BIN_DIR (default
 # target/release, built with `cargo build --release -p sim_node -p controller_node`).
 # Set ROS_DOMAIN_ID to keep trials apart; on this project's machines run it inside
@@ -23,7 +23,7 @@ usage() { echo "trial.sh: $1 (see trial.sh --help)" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
-    --seed) seed="$2"; shift 2 ;;
+    --episode-seed|--seed) seed="$2"; shift 2 ;;
     --) shift; sim_extra=("$@"); break ;;
     -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) usage "unknown option $1" ;;
@@ -63,4 +63,4 @@ for ((i = 0; i < robots; i++)); do
   children+=($!)
 done
 
-"$bin/sim_node" --robots "$robots" --seed "$seed" "${sim_extra[@]}"
+"$bin/sim_node" --robots "$robots" --episode-seed "$seed" "${sim_extra[@]}"

@@ -97,3 +97,31 @@ fn a_specialist_team_needs_an_even_team_size() {
             .contains("even number of robots")
     );
 }
+
+/// `--episode-seed` names the episode seed (so that "seed" alone is the
+/// experiment seed, as in experiment and genome files); `--seed` is its alias:
+/// the same trace, and another seed gives another one.
+#[test]
+fn the_episode_seed_is_episode_seed_or_its_alias_seed() {
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist);
+    let trace = |flag: &str, seed: &str| {
+        let path = dir.path().join(format!("{flag}-{seed}.csv"));
+        let output = Command::new(env!("CARGO_BIN_EXE_foraging-episode"))
+            .arg("--genome")
+            .arg(&genome)
+            .args(["--seconds", "2", flag, seed, "--trace"])
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        std::fs::read(path).unwrap()
+    };
+    let named = trace("--episode-seed", "5");
+    assert_eq!(named, trace("--seed", "5"));
+    assert_ne!(named, trace("--episode-seed", "6"));
+}

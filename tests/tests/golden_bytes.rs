@@ -187,7 +187,7 @@ fn a_tiny_experiment_its_genome_and_a_trace_keep_their_bytes() {
             "out/generalist.genome",
             "--robots",
             "4",
-            "--seed",
+            "--episode-seed",
             "3",
             "--trace",
             "out/trace.csv",

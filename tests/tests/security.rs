@@ -93,7 +93,7 @@ fn trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str, keystore: Option
         &robots,
         "--ticks",
         &ticks,
-        "--seed",
+        "--episode-seed",
         &seed,
         "--discovery-timeout",
         "90",

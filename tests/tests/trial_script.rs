@@ -72,7 +72,7 @@ fn episode_trace(dir: &Path, team: &[&str], name: &str) -> Vec<u8> {
     let output = Command::new(binary("foraging-episode"))
         .current_dir(dir)
         .args(team)
-        .args(["--seconds", "4", "--seed", SEED, "--trace", name])
+        .args(["--seconds", "4", "--episode-seed", SEED, "--trace", name])
         .output()
         .unwrap();
     assert!(
@@ -131,7 +131,14 @@ fn an_extracted_specialist_team_runs_over_dds_as_in_process() {
     let trial = trial_sh(
         dir,
         &[
-            "--seed", SEED, "team", "--", "--ticks", "40", "--trace", "dds.csv",
+            "--episode-seed",
+            SEED,
+            "team",
+            "--",
+            "--ticks",
+            "40",
+            "--trace",
+            "dds.csv",
         ],
     );
     assert!(

@@ -1,7 +1,7 @@
 //! `foraging-episode`: run one episode from genome files and print what it achieved.
 //!
 //! ```text
-//! foraging-episode --genome best.json --robots 4 --seed 7 --trace trace.csv
+//! foraging-episode --genome best.json --robots 4 --episode-seed 7 --trace trace.csv
 //! foraging-episode --dropper d.json --collector c.json --robots 4
 //! foraging-episode --genome best.json --robots 2 --seconds 3 --bag trial.mcap
 //! foraging-episode --scene wall45.toml --trace wall45.csv --trace-format argos
@@ -92,8 +92,9 @@ struct Args {
     /// Number of robots S; by default the genome file's team size (twice it for a team).
     #[arg(long)]
     robots: Option<usize>,
-    /// Episode seed: fixes initial poses, object positions and respawns.
-    #[arg(long, default_value_t = 1)]
+    /// Episode seed: fixes initial poses, object positions and respawns (not the
+    /// experiment seed of experiment and genome files; --seed is an alias).
+    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = 1)]
     seed: u64,
     /// Physics sub-steps per control tick (a scene file's own value wins).
     #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]

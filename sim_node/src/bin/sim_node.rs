@@ -1,7 +1,7 @@
 //! The simulator node: one episode served over DDS to one controller per robot,
 //! or a simulation worker.
 //!
-//! `sim_node [--mode lockstep|free-run] [--robots S] [--seed N] ... [--ros-args -p name:=value ...]`
+//! `sim_node [--mode lockstep|free-run] [--robots S] [--episode-seed N] ... [--ros-args -p name:=value ...]`
 //! prints the deliveries at the end (`--json`: one JSON line, with the counts of
 //! clamped and rejected commands); exits non-zero
 //! if the episode could not be completed (a controller missing or silent), with

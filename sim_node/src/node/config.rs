@@ -36,8 +36,9 @@ pub struct SimArgs {
     /// Number of robots S (one controller_node each, in /footbot_0, /footbot_1, …).
     #[arg(long, default_value_t = 2)]
     pub robots: usize,
-    /// Seed of the episode (initial layout and respawns).
-    #[arg(long, default_value_t = 0)]
+    /// Episode seed: fixes the initial layout and the respawns (not the
+    /// experiment seed of experiment and genome files; --seed is an alias).
+    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = 0)]
     pub seed: u64,
     /// Physics sub-steps per control tick.
     #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
