@@ -12,7 +12,8 @@ packages, else PATH. Workers on other machines join by running `sim_node
 shuts down, stopping the workers.
 """
 
-import shutil
+import os
+import sys
 
 from launch import LaunchDescription
 from launch.actions import (
@@ -26,19 +27,8 @@ from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
 from launch.substitutions import LaunchConfiguration
 
-
-def executable(package):
-    """The package's executable: colcon's install if ament indexes it, else PATH's."""
-    try:
-        from ament_index_python.packages import PackageNotFoundError, get_package_prefix
-
-        try:
-            return f'{get_package_prefix(package)}/lib/{package}/{package}'
-        except (PackageNotFoundError, OSError):  # OSError: AMENT_PREFIX_PATH unset
-            pass
-    except ImportError:
-        pass
-    return shutil.which(package) or package
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from foraging_launch import executable  # noqa: E402  (beside this file)
 
 
 def processes(context):

@@ -20,7 +20,7 @@ of the episode, the launch shuts down, stopping the controllers.
 
 import os
 import re
-import shutil
+import sys
 
 from launch import LaunchDescription
 from launch.actions import (
@@ -34,19 +34,8 @@ from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
 from launch.substitutions import LaunchConfiguration
 
-
-def executable(package):
-    """The package's executable: colcon's install if ament indexes it, else PATH's."""
-    try:
-        from ament_index_python.packages import PackageNotFoundError, get_package_prefix
-
-        try:
-            return f'{get_package_prefix(package)}/lib/{package}/{package}'
-        except (PackageNotFoundError, OSError):  # OSError: AMENT_PREFIX_PATH unset
-            pass
-    except ImportError:
-        pass
-    return shutil.which(package) or package
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from foraging_launch import executable  # noqa: E402  (beside this file)
 
 
 def team_genomes(team, genome, robots):

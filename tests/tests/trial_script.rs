@@ -188,3 +188,23 @@ fn bad_teams_are_refused_with_the_reason() {
     assert!(!odd.status.success());
     assert!(String::from_utf8_lossy(&odd.stderr).contains("divisible by 2"));
 }
+
+/// The launch files (`trial.launch.py`, `distributed_evolution.launch.py`) start the
+/// processes `trial.sh` and `distributed_evolution.sh` start: checked by
+/// `launch_files.py` with a stand-in for ROS 2's `launch` package, which is not
+/// installable here (robots from a team directory, the episode seed, a gap in the
+/// team and no team refused, the worker pool).
+#[test]
+fn the_launch_files_start_the_trials_and_the_workers_processes() {
+    let tests = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    let output = Command::new(integration_tests::test_python("json"))
+        .arg(tests.join("launch_files.py"))
+        .arg(tests.join("../../launch_scripts"))
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "launch_files.py: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}

@@ -3,6 +3,7 @@
 
 mod behaviour;
 mod file;
+pub mod team_dir;
 
 pub use behaviour::{Behaviour, ParseBehaviourError};
 pub use file::{GenomeFile, GenomeFileError};

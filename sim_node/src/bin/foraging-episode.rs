@@ -284,7 +284,7 @@ fn load_team(args: &Args) -> Result<LoadedTeam> {
             })
         }
         (None, None, None, Some(dir)) => {
-            let files = team_files(dir)?;
+            let files = controller_node::genome::team_dir::genome_files(dir)?;
             let loaded = files.iter().map(|f| load(f)).collect::<Result<Vec<_>>>()?;
             Ok(LoadedTeam {
                 networks: loaded.iter().map(|f| Network::new(&f.genome)).collect(),
@@ -296,43 +296,6 @@ fn load_team(args: &Args) -> Result<LoadedTeam> {
         }
         _ => bail!("give --genome, --dropper and --collector, or --team"),
     }
-}
-
-/// `robot_0.genome` … `robot_<S-1>.genome` of a team directory, all present.
-fn team_files(dir: &Path) -> Result<Vec<PathBuf>> {
-    let entries = std::fs::read_dir(dir)
-        .with_context(|| format!("cannot read team directory {}", dir.display()))?;
-    let mut count = 0;
-    for entry in entries {
-        let name = entry?.file_name();
-        let name = name.to_string_lossy();
-        if name
-            .strip_prefix("robot_")
-            .and_then(|rest| rest.strip_suffix(".genome"))
-            .is_some_and(|i| i.parse::<usize>().is_ok())
-        {
-            count += 1;
-        }
-    }
-    if count == 0 {
-        bail!(
-            "{} holds no robot_<i>.genome (write it with evolution_node extract-team)",
-            dir.display()
-        );
-    }
-    (0..count)
-        .map(|i| {
-            let path = dir.join(format!("robot_{i}.genome"));
-            if path.is_file() {
-                Ok(path)
-            } else {
-                bail!(
-                    "{} has {count} genome files but no robot_{i}.genome",
-                    dir.display()
-                )
-            }
-        })
-        .collect()
 }
 
 fn run(args: Args) -> Result<()> {
@@ -350,18 +313,23 @@ fn run(args: Args) -> Result<()> {
     let default_task = team.task;
     let behaviour = args.task.unwrap_or(default_task).behaviour();
     let scenario = Scenario::new(behaviour, robots, &args.setting());
-    // One network per role of a specialist team, else one per robot or one for all.
-    let member = |i: usize| match (team.specialists, networks.len()) {
-        (true, _) => {
-            usize::from(Behaviour::specialist_team(robots).nth(i) == Some(Behaviour::Collector))
-        }
-        (false, 1) => 0,
-        (false, _) => i,
+    // Each robot's network: one per role of a specialist team, else one per robot
+    // (a team directory) or one for all.
+    let members: Vec<usize> = if team.specialists {
+        Behaviour::specialist_team(robots)
+            .map(|role| usize::from(role == Behaviour::Collector))
+            .collect()
+    } else if networks.len() == 1 {
+        vec![0; robots]
+    } else {
+        // A team directory: its size is the robot count (clap refuses --robots).
+        (0..robots).collect()
     };
-    let controllers: Vec<&Network> = (0..robots).map(|i| &networks[member(i)]).collect();
+    let controllers: Vec<&Network> = members.iter().map(|&m| &networks[m]).collect();
     let recorded = if let Some(path) = &args.bag {
-        let team: Vec<_> = (0..robots)
-            .map(|i| (networks[member(i)].genes(), roles[member(i)]))
+        let team: Vec<_> = members
+            .iter()
+            .map(|&m| (networks[m].genes(), roles[m]))
             .collect();
         let metadata = TrialMetadata::new(&scenario, args.seed)
             .with_team(&team)

@@ -632,7 +632,9 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
         let run = run_dir::path(&experiment, member.run);
         let file = best_genome(&run, member.generation)
             .with_context(|| format!("reading run {}", display(&run)))?;
-        let path = args.output.join(format!("robot_{robot}.genome"));
+        let path = args
+            .output
+            .join(controller_node::genome::team_dir::file_name(robot));
         file.save(&path)?;
         outln!("{}", written(&path, &file));
     }
