@@ -16,19 +16,11 @@ import os
 import sys
 
 from launch import LaunchDescription
-from launch.actions import (
-    DeclareLaunchArgument,
-    EmitEvent,
-    ExecuteProcess,
-    OpaqueFunction,
-    RegisterEventHandler,
-)
-from launch.event_handlers import OnProcessExit
-from launch.events import Shutdown
+from launch.actions import DeclareLaunchArgument, ExecuteProcess, OpaqueFunction
 from launch.substitutions import LaunchConfiguration
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from foraging_launch import executable  # noqa: E402  (beside this file)
+from foraging_launch import executable, shutdown_after  # noqa: E402  (beside this file)
 
 
 def processes(context):
@@ -51,10 +43,7 @@ def processes(context):
         cmd=[executable('evolution_node'), 'evolve', arg('experiment'), '--workers', 'dds'],
         output='screen',
     )
-    shutdown = RegisterEventHandler(OnProcessExit(
-        target_action=evolution,
-        on_exit=[EmitEvent(event=Shutdown(reason='evolution is over'))],
-    ))
+    shutdown = shutdown_after(evolution, 'evolution is over')
     return [*pool, evolution, shutdown]
 
 

@@ -23,19 +23,11 @@ import re
 import sys
 
 from launch import LaunchDescription
-from launch.actions import (
-    DeclareLaunchArgument,
-    EmitEvent,
-    ExecuteProcess,
-    OpaqueFunction,
-    RegisterEventHandler,
-)
-from launch.event_handlers import OnProcessExit
-from launch.events import Shutdown
+from launch.actions import DeclareLaunchArgument, ExecuteProcess, OpaqueFunction
 from launch.substitutions import LaunchConfiguration
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from foraging_launch import executable  # noqa: E402  (beside this file)
+from foraging_launch import executable, shutdown_after  # noqa: E402  (beside this file)
 
 
 def team_genomes(team, genome, robots):
@@ -78,10 +70,7 @@ def nodes(context):
         ],
         output='screen',
     )
-    shutdown = RegisterEventHandler(OnProcessExit(
-        target_action=sim,
-        on_exit=[EmitEvent(event=Shutdown(reason='the episode is over'))],
-    ))
+    shutdown = shutdown_after(sim, 'the episode is over')
     return [*controllers, sim, shutdown]
 
 

@@ -66,10 +66,18 @@ def processes(path, **given):
     context.update(given)
     (opaque,) = [e for e in entities if type(e).__name__ == 'OpaqueFunction']
     actions = opaque.kwargs['function'](context)
-    return {
+    started = {
         a.kwargs['name']: [os.path.basename(a.kwargs['cmd'][0]), *a.kwargs['cmd'][1:]]
         for a in actions if type(a).__name__ == 'ExecuteProcess'
     }
+    # The launch ends when its main process does.
+    (handler,) = [a for a in actions if type(a).__name__ == 'RegisterEventHandler']
+    (on_exit,) = handler.args
+    assert type(on_exit).__name__ == 'OnProcessExit', on_exit
+    (event,) = on_exit.kwargs['on_exit']
+    assert type(event.kwargs['event']).__name__ == 'Shutdown', event.kwargs
+    started['shutdown after'] = on_exit.kwargs['target_action'].kwargs['name']
+    return started
 
 
 def fails(message, call):
@@ -89,6 +97,7 @@ def main() -> int:
         for i in (0, 2, 1):
             open(os.path.join(team, f'robot_{i}.genome'), 'w').close()
         started = processes(trial, team=team, episode_seed='7')
+        assert started['shutdown after'] == 'sim', started
         assert started['sim'] == [
             'sim_node', '--robots', '3', '--episode-seed', '7', '--ticks', '600',
             '--mode', 'lockstep', '--bag', 'trial.mcap',
@@ -114,6 +123,7 @@ def main() -> int:
         'sim_worker_0': ['sim_node', '--worker', '--name', 'sim_worker_0', '--threads', '1'],
         'sim_worker_1': ['sim_node', '--worker', '--name', 'sim_worker_1', '--threads', '1'],
         'evolution_node': ['evolution_node', 'evolve', 'e.toml', '--workers', 'dds'],
+        'shutdown after': 'evolution_node',
     }, started
     fails('workers must be at least 1', lambda: processes(evolution, experiment='e.toml', workers='0'))
     print('launch files: every check passed', file=sys.stderr)
