@@ -5,11 +5,11 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::evaluate::{EvaluationError, EvaluationRequest, Evaluator};
+use super::generation_record::GenerationRecord;
 use super::operators::breed;
 use super::params::{EaParams, InvalidParameter};
 use super::random::Stream;
 use super::seed::RunIdentity;
-use super::stats::GenerationStats;
 
 /// Why the run could not go on.
 #[derive(Debug, Error)]
@@ -147,7 +147,7 @@ impl Evolution {
     pub fn step(
         &mut self,
         evaluator: &(impl Evaluator + ?Sized),
-    ) -> Result<GenerationStats, EvolutionError> {
+    ) -> Result<GenerationRecord, EvolutionError> {
         let fitness =
             evaluator
                 .evaluate(&self.requests())
@@ -161,7 +161,7 @@ impl Evolution {
     /// Records the current generation's fitness (by index, as [`requests`](Self::requests)
     /// ordered them), then breeds the next generation, which becomes current. Returns
     /// the evaluated generation's statistics. On error the run is unchanged.
-    pub fn advance(&mut self, fitness: Vec<f64>) -> Result<GenerationStats, EvolutionError> {
+    pub fn advance(&mut self, fitness: Vec<f64>) -> Result<GenerationRecord, EvolutionError> {
         if fitness.len() != self.population.len() {
             return Err(EvolutionError::FitnessCount {
                 expected: self.population.len(),
@@ -173,7 +173,7 @@ impl Evolution {
         }
         let mut stream = Stream::new(self.identity.variation_seed(self.generation));
         let offspring = breed(&self.population, &fitness, &self.params, &mut stream);
-        let stats = GenerationStats::new(self.generation, fitness, &self.population);
+        let stats = GenerationRecord::new(self.generation, fitness, &self.population);
         self.population = offspring;
         self.generation += 1;
         Ok(stats)

@@ -7,19 +7,19 @@
 
 mod evaluate;
 mod evolution;
+mod generation_record;
 mod operators;
 mod params;
 mod random;
 mod run_key;
 mod seed;
-mod stats;
 
 pub use evaluate::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator};
 pub use evolution::{Checkpoint, Evolution, EvolutionError};
+pub use generation_record::{GenerationRecord, best_index};
 pub use params::{
     CROSSOVER_PROBABILITY, EaParams, GENOME_LENGTH, INIT_HIGH, INIT_LOW, InvalidParameter,
     MUTATION_PROBABILITY, MUTATION_SIGMA, POPULATION, TOURNAMENT_SIZE,
 };
 pub use run_key::RunKey;
 pub use seed::{RunIdentity, episode_seed, splitmix64, trial_seed};
-pub use stats::{GenerationStats, best_index};

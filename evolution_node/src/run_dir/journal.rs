@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use msgs::kill_point;
 
 use super::error::RunDirError;
-use crate::ea::GenerationStats;
+use crate::ea::GenerationRecord;
 
 /// The journal of a run, open for appending.
 #[derive(Debug)]
@@ -38,7 +38,7 @@ impl Journal {
     pub(crate) fn resume(
         path: &Path,
         generation: u32,
-    ) -> Result<(Self, Vec<GenerationStats>), RunDirError> {
+    ) -> Result<(Self, Vec<GenerationRecord>), RunDirError> {
         let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
         let mut lines = parse(path, &bytes)?;
         let wanted = generation as usize - 1;
@@ -73,7 +73,7 @@ impl Journal {
     ///
     /// Write points of the test hook [`msgs::kill_point`]: `line-half@<file>` (half
     /// the line written and synced) and `after-line@<file>` (the line synced).
-    pub(crate) fn append(&mut self, stats: &GenerationStats) -> Result<(), RunDirError> {
+    pub(crate) fn append(&mut self, stats: &GenerationRecord) -> Result<(), RunDirError> {
         let mut line = serde_json::to_vec(stats).expect("statistics of finite numbers serialise");
         line.push(b'\n');
         let name = self.path.file_name().unwrap_or_default();
@@ -95,7 +95,7 @@ impl Journal {
 
 /// One whole line of the journal: its generation and where the line ends.
 struct Line {
-    stats: GenerationStats,
+    stats: GenerationRecord,
     /// The offset just past the line's newline.
     end: usize,
 }
@@ -122,7 +122,7 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunDirError> {
             // No final newline: a torn write, only possible as the last line.
             None => break,
         };
-        let stats: GenerationStats = match serde_json::from_slice(line) {
+        let stats: GenerationRecord = match serde_json::from_slice(line) {
             Ok(stats) => stats,
             Err(_) if after.is_empty() => break,
             Err(error) => return Err(bad(format!("not a generation ({error})"))),
@@ -142,7 +142,7 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunDirError> {
 
 /// Every generation in the journal at `path`, 1, 2, 3, … (by the rule of [`parse`]:
 /// a torn last line is left out, corruption before it is an error).
-pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationStats>, RunDirError> {
+pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationRecord>, RunDirError> {
     let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
     Ok(parse(path, &bytes)?
         .into_iter()
@@ -154,8 +154,8 @@ pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationStats>, RunDirEr
 mod tests {
     use super::*;
 
-    fn generation(g: u32) -> GenerationStats {
-        GenerationStats {
+    fn generation(g: u32) -> GenerationRecord {
+        GenerationRecord {
             generation: g,
             best: f64::from(g),
             mean: 0.1 * f64::from(g),

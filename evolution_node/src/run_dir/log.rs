@@ -9,14 +9,14 @@ use controller_node::{Behaviour, Genome, GenomeFile};
 use msgs::atomic_file::write_atomically;
 use msgs::bag::{BagOptions, BagWriter};
 use msgs::builtin_interfaces::Time;
-use msgs::foraging_msgs::GenerationStats as GenerationMessage;
+use msgs::foraging_msgs::GenerationStats;
 use msgs::std_msgs::Header;
 use msgs::topics::GENERATION;
 
 use super::error::RunDirError;
 use super::layout::{LOG_FILE, STATS_FILE};
 use super::stats_csv::stats_csv;
-use crate::ea::{GenerationStats, RunIdentity, best_index};
+use crate::ea::{GenerationRecord, RunIdentity, best_index};
 
 /// The MCAP metadata record holding the resolved experiment, under key `config`.
 pub const EXPERIMENT_METADATA: &str = "experiment";
@@ -28,8 +28,8 @@ pub const RUN_METADATA: &str = "run";
 const NANOS_PER_GENERATION: u64 = 1_000_000_000;
 
 /// The message of generation `stats` of the run `identity`, stamped `generation` s.
-pub fn generation_message(identity: &RunIdentity, stats: &GenerationStats) -> GenerationMessage {
-    GenerationMessage {
+pub fn generation_message(identity: &RunIdentity, stats: &GenerationRecord) -> GenerationStats {
+    GenerationStats {
         header: Header::new(
             Time {
                 sec: i32::try_from(stats.generation).unwrap_or(i32::MAX),
@@ -56,7 +56,7 @@ pub fn generation_message(identity: &RunIdentity, stats: &GenerationStats) -> Ge
 fn log_bytes(
     identity: &RunIdentity,
     config: &str,
-    generations: &[GenerationStats],
+    generations: &[GenerationRecord],
 ) -> Result<Vec<u8>, msgs::bag::BagError> {
     let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default())?;
     bag.declare(GENERATION.name(), &GENERATION)?;
@@ -91,7 +91,7 @@ pub fn write_log(
     run_dir: &Path,
     identity: &RunIdentity,
     config: &str,
-    generations: &[GenerationStats],
+    generations: &[GenerationRecord],
 ) -> Result<(), RunDirError> {
     let log = run_dir.join(LOG_FILE);
     let bytes = log_bytes(identity, config, generations).map_err(|source| RunDirError::Bag {
@@ -106,13 +106,13 @@ pub fn write_log(
 
 /// Every message of the log in `run_dir`, by the evolution log's one reading rule
 /// ([`controller_node::evolution_log::read_generations`]).
-fn read_messages(run_dir: &Path) -> Result<Vec<GenerationMessage>, RunDirError> {
+fn read_messages(run_dir: &Path) -> Result<Vec<GenerationStats>, RunDirError> {
     Ok(evolution_log::read_generations(&run_dir.join(LOG_FILE))?)
 }
 
 /// The generations logged in `run_dir`'s `log.mcap`, 1, 2, 3, … in order. For a run
 /// still going, that is the last snapshot (every `SNAPSHOT_EVERY` generations).
-pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationStats>, RunDirError> {
+pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationRecord>, RunDirError> {
     Ok(read_messages(run_dir)?
         .into_iter()
         .map(generation_stats)
@@ -122,8 +122,8 @@ pub fn read_generations(run_dir: &Path) -> Result<Vec<GenerationStats>, RunDirEr
 /// The statistics a generation's message carries (the inverse of
 /// [`generation_message`]; the best index, which the message leaves out, is
 /// found again from the fitness by the same rule).
-fn generation_stats(message: GenerationMessage) -> GenerationStats {
-    GenerationStats {
+fn generation_stats(message: GenerationStats) -> GenerationRecord {
+    GenerationRecord {
         generation: message.generation,
         best: message.best,
         mean: message.mean,
@@ -164,7 +164,7 @@ pub fn best_of_run(run_dir: &Path) -> Result<GenomeFile, RunDirError> {
     genome_file(run_dir, best)
 }
 
-fn genome_file(run_dir: &Path, message: GenerationMessage) -> Result<GenomeFile, RunDirError> {
+fn genome_file(run_dir: &Path, message: GenerationStats) -> Result<GenomeFile, RunDirError> {
     let path = run_dir.join(LOG_FILE);
     let generation = message.generation;
     let behaviour: Behaviour =
@@ -211,9 +211,9 @@ mod tests {
 
     /// Generation g: fitness [g, 2g, 0], so best 2g at index 1, mean g, median g,
     /// std √((0 + g² + g²)/3) = g·√(2/3); best genome all genes g/1000.
-    fn generation(g: u32) -> GenerationStats {
+    fn generation(g: u32) -> GenerationRecord {
         let f = f64::from(g);
-        GenerationStats {
+        GenerationRecord {
             generation: g,
             best: 2.0 * f,
             mean: f,
@@ -235,7 +235,7 @@ mod tests {
     #[test]
     fn the_log_reads_back_as_written() {
         let dir = written(3);
-        let expected: Vec<GenerationStats> = (1..=3).map(generation).collect();
+        let expected: Vec<GenerationRecord> = (1..=3).map(generation).collect();
         assert_eq!(read_generations(dir.path()).unwrap(), expected);
     }
 
@@ -261,7 +261,7 @@ mod tests {
         assert_eq!(metadata[1].entries["config"], "name = \"x\"\n");
         assert_eq!(metadata[2].entries["behaviour"], "dropper");
         let times: Vec<u64> = bag
-            .read_topic::<GenerationMessage>(GENERATION.name())
+            .read_topic::<GenerationStats>(GENERATION.name())
             .unwrap()
             .into_iter()
             .map(|(t, m)| {

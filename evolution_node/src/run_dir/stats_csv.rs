@@ -2,11 +2,11 @@
 
 use std::fmt::Write;
 
-use crate::ea::GenerationStats;
+use crate::ea::GenerationRecord;
 
 /// The CSV text: a header `generation,best,mean,median,std,best_index`, then one row
 /// per generation; numbers in Rust's shortest form that reads back to the same value.
-pub fn stats_csv(generations: &[GenerationStats]) -> String {
+pub fn stats_csv(generations: &[GenerationRecord]) -> String {
     let mut text = String::from("generation,best,mean,median,std,best_index\n");
     for g in generations {
         writeln!(

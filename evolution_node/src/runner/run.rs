@@ -8,7 +8,7 @@ use msgs::atomic_file::{remove_temporaries, write_atomically};
 use rayon::prelude::*;
 
 use super::error::RunError;
-use crate::ea::{Evaluator, Evolution, GenerationStats};
+use crate::ea::{Evaluator, Evolution, GenerationRecord};
 use crate::evaluation::{WorkerSetup, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::run_dir::{
@@ -39,7 +39,7 @@ pub trait Progress: Sync {
     /// The run begins with `evaluated` of its generations already done.
     fn started(&self, run: &EvolutionRun, evaluated: u32);
     /// Generation `stats.generation` of the run was evaluated and recorded.
-    fn generation(&self, run: &EvolutionRun, stats: &GenerationStats);
+    fn generation(&self, run: &EvolutionRun, stats: &GenerationRecord);
     /// The run is over.
     fn finished(&self, run: &EvolutionRun, outcome: RunOutcome);
 }
@@ -50,7 +50,7 @@ pub struct SilentProgress;
 
 impl Progress for SilentProgress {
     fn started(&self, _: &EvolutionRun, _: u32) {}
-    fn generation(&self, _: &EvolutionRun, _: &GenerationStats) {}
+    fn generation(&self, _: &EvolutionRun, _: &GenerationRecord) {}
     fn finished(&self, _: &EvolutionRun, _: RunOutcome) {}
 }
 

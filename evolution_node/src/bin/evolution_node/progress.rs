@@ -4,7 +4,7 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 use std::time::Instant;
 
-use evolution_node::ea::GenerationStats;
+use evolution_node::ea::GenerationRecord;
 use evolution_node::experiment::EvolutionRun;
 use evolution_node::runner::{Progress, RunOutcome};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
@@ -83,7 +83,7 @@ impl Progress for Bars {
         }
     }
 
-    fn generation(&self, run: &EvolutionRun, stats: &GenerationStats) {
+    fn generation(&self, run: &EvolutionRun, stats: &GenerationRecord) {
         let bar = &self.bars[&key(run)];
         let position = u64::from(stats.generation);
         let rate = bar

@@ -8,7 +8,7 @@ use crate::statistics;
 
 /// One evaluated generation: its fitness statistics and its best genome.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct GenerationStats {
+pub struct GenerationRecord {
     /// The generation, 1-based (generation 1 is the initial population).
     pub generation: u32,
     /// Highest fitness.
@@ -27,7 +27,7 @@ pub struct GenerationStats {
     pub best_genome: Vec<f64>,
 }
 
-impl GenerationStats {
+impl GenerationRecord {
     /// The statistics of `generation` from its individuals' fitness (non-empty,
     /// finite) and its population, by index.
     pub(crate) fn new(generation: u32, fitness: Vec<f64>, population: &[Vec<f64>]) -> Self {
@@ -72,7 +72,7 @@ mod tests {
         // fitness 2, 4, 4, 4, 5, 5, 7, 9 (shuffled): mean 40/8 = 5; squared deviations
         // 9+1+1+1+0+0+4+16 = 32, /8 = 4, std 2; median (4 + 5)/2 = 4.5; best 9 at index 3.
         let fitness = vec![4.0, 2.0, 5.0, 9.0, 4.0, 7.0, 5.0, 4.0];
-        let stats = GenerationStats::new(12, fitness.clone(), &population(8));
+        let stats = GenerationRecord::new(12, fitness.clone(), &population(8));
         assert_eq!(stats.generation, 12);
         assert_eq!((stats.best, stats.best_index), (9.0, 3));
         assert_eq!((stats.mean, stats.median, stats.std), (5.0, 4.5, 2.0));
@@ -83,7 +83,7 @@ mod tests {
     #[test]
     fn odd_count_median_is_the_middle_value() {
         // sorted 1, 3, 8: median 3; mean 4; deviations 9+1+16 = 26, std √(26/3).
-        let stats = GenerationStats::new(1, vec![8.0, 1.0, 3.0], &population(3));
+        let stats = GenerationRecord::new(1, vec![8.0, 1.0, 3.0], &population(3));
         assert_eq!(stats.median, 3.0);
         assert_eq!(stats.mean, 4.0);
         assert_eq!(stats.std, (26.0f64 / 3.0).sqrt());
@@ -91,7 +91,7 @@ mod tests {
 
     #[test]
     fn best_ties_go_to_the_lowest_index() {
-        let stats = GenerationStats::new(1, vec![1.0, 6.0, 2.0, 6.0], &population(4));
+        let stats = GenerationRecord::new(1, vec![1.0, 6.0, 2.0, 6.0], &population(4));
         assert_eq!(
             (stats.best_index, stats.best_genome.clone()),
             (1, vec![1.0])
