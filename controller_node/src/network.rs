@@ -42,6 +42,25 @@ const _: () = assert!(
     "the input groups must tile 0..INPUTS"
 );
 
+/// The network's input vector from the four sensor kinds, in the order of
+/// MODEL.md §6 ([`LIGHT`], [`PROXIMITY`], [`GROUND`], [`LIDAR`]): the one layout
+/// of the inputs, which the simulator's readings and a reading received over DDS
+/// both go through.
+#[inline]
+pub fn input_vector(
+    light: &[f64; 24],
+    proximity: &[f64; 24],
+    ground: &[f64; 4],
+    lidar: &[f64; 8],
+) -> [f64; INPUTS] {
+    let mut inputs = [0.0; INPUTS];
+    inputs[LIGHT].copy_from_slice(light);
+    inputs[PROXIMITY].copy_from_slice(proximity);
+    inputs[GROUND].copy_from_slice(ground);
+    inputs[LIDAR].copy_from_slice(lidar);
+    inputs
+}
+
 /// Genes of the hidden weights: 8 rows of 60, row-major; gene
 /// `HIDDEN_WEIGHTS.start + j·60 + i` weighs input `i` into hidden unit `j` (MODEL.md §6).
 pub const HIDDEN_WEIGHTS: Range<usize> = 0..HIDDEN * INPUTS;

@@ -17,7 +17,7 @@ use crate::drive::DifferentialDrive;
 use crate::lidar::LidarFolding;
 #[cfg(feature = "ros2")]
 use crate::network::WheelSpeeds;
-use crate::network::{GROUND, INPUTS, LIDAR, LIGHT, Network, PROXIMITY};
+use crate::network::{INPUTS, Network, input_vector};
 
 /// What the controller publishes, and where its LiDAR inputs come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,15 +47,14 @@ impl Default for ControlOptions {
     }
 }
 
-/// The network's input vector of one reading, in the order of MODEL.md §6 (and of
-/// the simulator's `SensorReadings::to_inputs`): light, proximity, ground, LiDAR.
+/// The network's input vector of one reading ([`input_vector`]).
 pub fn inputs(sensors: &FootBotSensors) -> [f64; INPUTS] {
-    let mut inputs = [0.0; INPUTS];
-    inputs[LIGHT].copy_from_slice(&sensors.light);
-    inputs[PROXIMITY].copy_from_slice(&sensors.proximity);
-    inputs[GROUND].copy_from_slice(&sensors.ground);
-    inputs[LIDAR].copy_from_slice(&sensors.lidar);
-    inputs
+    input_vector(
+        &sensors.light,
+        &sensors.proximity,
+        &sensors.ground,
+        &sensors.lidar,
+    )
 }
 
 /// The command answering `sensors`: the network's wheel speeds, stamped and

@@ -57,18 +57,15 @@ pub struct SensorReadings {
 }
 
 impl SensorReadings {
-    /// The controller's inputs in MODEL.md §6 order: `light[24]`, `proximity[24]`,
-    /// `ground[4]`, `lidar[8]`.
+    /// The controller's inputs in MODEL.md §6 order
+    /// ([`controller_node::network::input_vector`]).
     pub fn to_inputs(&self) -> [f64; INPUT_COUNT] {
-        let mut inputs = [0.0; INPUT_COUNT];
-        let (light, rest) = inputs.split_at_mut(RING_SIZE);
-        let (proximity, rest) = rest.split_at_mut(RING_SIZE);
-        let (ground, lidar) = rest.split_at_mut(GROUND_SENSORS);
-        light.copy_from_slice(&self.light);
-        proximity.copy_from_slice(&self.proximity);
-        ground.copy_from_slice(&self.ground);
-        lidar.copy_from_slice(&self.lidar);
-        inputs
+        controller_node::network::input_vector(
+            &self.light,
+            &self.proximity,
+            &self.ground,
+            &self.lidar,
+        )
     }
 }
 
