@@ -174,7 +174,6 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
     let mut stopped = worker("sim_stopped", DOMAIN, Some("slow-first"));
     let stopped_lines = stopped.stderr_lines();
     let pid = stopped.id();
-    let _survivor = worker("sim_survivor", DOMAIN, None);
     let (evolution, lines) =
         Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
     // Stopped as it starts a batch: it stays in DDS discovery, but is silent.
@@ -183,6 +182,9 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
         "sim_stopped never started a batch"
     );
     signal(pid, "STOP");
+    // The survivor joins only now: started together, it could take every batch
+    // before sim_stopped got one.
+    let _survivor = worker("sim_survivor", DOMAIN, None);
     // Once the evolution node has given its batches to another worker, it goes
     // on: its late results must not be counted twice.
     let watcher = std::thread::spawn(move || {
@@ -222,7 +224,6 @@ fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout
     let reference = in_process(dir.path(), &experiment);
     let mut hung = worker("sim_hung", DOMAIN, Some("hang"));
     let hung_lines = hung.stderr_lines();
-    let _survivor = worker("sim_survivor", DOMAIN, None);
     let (evolution, lines) = Evolution::start(
         &dir.path().join("dds"),
         &experiment,
@@ -230,6 +231,13 @@ fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout
         DOMAIN,
         &["--batch-timeout", "5"],
     );
+    // The survivor joins only once the hung worker holds a batch: started
+    // together, the survivor could take every batch first (seen once in CI).
+    assert!(
+        wait_for(&hung_lines, " episodes"),
+        "the hung worker never took a batch"
+    );
+    let _survivor = worker("sim_survivor", DOMAIN, None);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert!(status.success(), "evolve failed: {status}");
@@ -244,10 +252,6 @@ fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout
         "the DDS run's log differs from the in-process one"
     );
     drop(hung);
-    assert!(
-        all(hung_lines).iter().any(|l| l.contains(" episodes")),
-        "the hung worker never took a batch"
-    );
 }
 
 #[test]
