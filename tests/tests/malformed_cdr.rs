@@ -59,6 +59,25 @@ fn target<T: RosMessage>(topic: &Topic<T>) -> String {
     format!("rt{}={}", topic.resolve("/"), T::dds_type_name())
 }
 
+/// A one-robot lockstep `sim_node` of [`TICKS`] ticks on `domain`, printing its
+/// result as JSON.
+fn lockstep_trial(domain: u16) -> Node {
+    let ticks = TICKS.to_string();
+    Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "1",
+            "--ticks",
+            &ticks,
+            "--json",
+            "--discovery-timeout",
+            "90",
+        ],
+        domain,
+    )
+}
+
 /// Waits for the peer to end; fails unless every one of its writers matched.
 fn peer_finished(mut peer: Child) -> u64 {
     let status = peer.wait().expect("waiting for the peer");
@@ -81,19 +100,7 @@ fn malformed_commands_and_readings_are_skipped_and_counted() {
     const DOMAIN: u16 = 85;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 7);
-    let sim = Node::start(
-        &binary("sim_node"),
-        &[
-            "--robots",
-            "1",
-            "--ticks",
-            &TICKS.to_string(),
-            "--json",
-            "--discovery-timeout",
-            "90",
-        ],
-        DOMAIN,
-    );
+    let sim = lockstep_trial(DOMAIN);
     // Malformed commands first, before the trial starts (the controller is not
     // there yet): they wait in the simulator's reader and keep coming during it.
     let (commands_peer, commands_lines) = hostile_peer(
@@ -294,19 +301,7 @@ fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
     // only ones in flight: what follows shows the nodes back at normal work after
     // the malformed ones.
     assert!(peer_finished(peer) > 0);
-    let sim = Node::start(
-        &binary("sim_node"),
-        &[
-            "--robots",
-            "1",
-            "--ticks",
-            &TICKS.to_string(),
-            "--json",
-            "--discovery-timeout",
-            "90",
-        ],
-        DOMAIN,
-    );
+    let sim = lockstep_trial(DOMAIN);
     let (sim_status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
     assert!(sim_status.success(), "sim_node failed: {sim_status}");
     assert_eq!(

@@ -132,7 +132,7 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     } else {
         options.topics.clone()
     };
-    let status_topic = TopicNames::new("/", 0).status;
+    let status_topic = topics::EPISODE_STATUS.resolve("/");
     if options.until_finished && !topics.contains(&status_topic) {
         return Err(BagToolError::Usage(format!(
             "--until-finished stops at the episode's end, which {status_topic} says: record it too"

@@ -86,7 +86,7 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
         LogLevel::Info
     };
     node.log(level, &counts.to_string());
-    match result {
+    let result = match result {
         Ok((discovery, tick_loop)) => {
             let outcome = outcome(discovery, tick_loop);
             node.log(
@@ -99,17 +99,15 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
                     outcome.deliveries
                 ),
             );
-            let topics = sim.finish(config, None)?;
-            msgs::ros::let_last_samples_arrive().await;
-            drop(topics);
             Ok(outcome)
         }
         Err(error) => {
             node.log(LogLevel::Error, &msgs::ros::error_chain(&error));
-            let topics = sim.finish(config, Some(&error))?;
-            msgs::ros::let_last_samples_arrive().await;
-            drop(topics);
             Err(error)
         }
-    }
+    };
+    let topics = sim.finish(config, result.as_ref().err())?;
+    msgs::ros::let_last_samples_arrive().await;
+    drop(topics);
+    result
 }

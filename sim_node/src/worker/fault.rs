@@ -81,12 +81,13 @@ pub const SLOW_FIRST_DELAY: std::time::Duration = std::time::Duration::from_secs
 /// thread for good; with `slow-first`, it waits [`SLOW_FIRST_DELAY`] first.
 pub fn before_batch() {
     static STARTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-    let first = !STARTED.swap(true, std::sync::atomic::Ordering::Relaxed);
     match fault() {
         Some(Fault::Hang) => loop {
             std::thread::park();
         },
-        Some(Fault::SlowFirst) if first => std::thread::sleep(SLOW_FIRST_DELAY),
+        Some(Fault::SlowFirst) if !STARTED.swap(true, std::sync::atomic::Ordering::Relaxed) => {
+            std::thread::sleep(SLOW_FIRST_DELAY);
+        }
         _ => {}
     }
 }
