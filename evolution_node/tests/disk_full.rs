@@ -234,7 +234,10 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
     );
     assert_stopped_by_the_full_disk(code, &stderr, &[".mcap"]);
 
-    // Every bag written reads: whole ones whole, the one cut off up to its last chunk.
+    // Every bag written reads: whole ones whole, the one cut off up to its last chunk
+    // (or, cut off before its first bytes, as an empty one). With one thread the
+    // trials run one after another, so exactly one bag is cut off: `run` post-evaluates
+    // in the threads `--threads` asks for, not in one per core.
     let saved = full.path().join("saved-bags");
     let written = bags_under(&saved);
     assert!(
@@ -259,7 +262,7 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
             cut_off += 1;
         }
     }
-    assert!(cut_off >= 1, "no bag was cut off: {written:?}");
+    assert_eq!(cut_off, 1, "bags cut off, of {written:?}");
 
     // With space again the same command finishes with the reference's bags.
     std::fs::remove_dir_all(full.path().join(bags)).unwrap();

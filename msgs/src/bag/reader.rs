@@ -8,9 +8,11 @@ use super::bounded;
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 use crate::{RosMessage, decode_cdr};
 
-/// An MCAP file starts with the magic bytes.
+/// An MCAP file starts with the magic bytes. A file cut off within them (empty,
+/// say: its writer met a full disk before its first bytes reached it) is an MCAP
+/// file cut off before its first record, holding nothing.
 pub(super) fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
-    if bytes.starts_with(mcap::MAGIC) {
+    if bytes.starts_with(mcap::MAGIC) || mcap::MAGIC.starts_with(bytes) {
         Ok(())
     } else {
         Err(BagError::Mcap(mcap::McapError::BadMagic))

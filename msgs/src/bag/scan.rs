@@ -100,6 +100,13 @@ impl BagReader {
             let t = message.log_time();
             time_range = Some(time_range.map_or((t, t), |(a, b)| (a.min(t), b.max(t))));
         }
+        if bytes.len() < mcap::MAGIC.len() {
+            problem = Some(format!(
+                "the file ends within its leading magic ({} of {} bytes): its writer stopped before the first record",
+                bytes.len(),
+                mcap::MAGIC.len()
+            ));
+        }
         let whole = problem.is_none()
             && data_end
             && bytes.ends_with(mcap::MAGIC)
@@ -190,7 +197,7 @@ mod tests {
     fn a_bag_cut_anywhere_is_read_up_to_its_last_complete_chunk() {
         let bytes = three_chunks();
         let mut seen = Vec::new();
-        for len in mcap::MAGIC.len()..bytes.len() {
+        for len in 0..bytes.len() {
             let scan = BagReader::from_bytes(bytes[..len].to_vec()).scan().unwrap();
             assert!(
                 !scan.complete,
@@ -212,6 +219,25 @@ mod tests {
         // Every chunk is recovered once the file holds it, before the summary.
         assert_eq!(seen.last(), Some(&12));
         assert!(seen.contains(&4) && seen.contains(&8));
+    }
+
+    #[test]
+    fn a_file_cut_off_within_its_magic_is_an_empty_incomplete_bag() {
+        for len in 0..mcap::MAGIC.len() {
+            let reader = BagReader::from_bytes(mcap::MAGIC[..len].to_vec());
+            let scan = reader.scan().unwrap();
+            assert!(!scan.complete);
+            assert_eq!(scan.message_count, 0);
+            assert!(
+                scan.problem
+                    .as_ref()
+                    .unwrap()
+                    .contains("within its leading magic"),
+                "{:?}",
+                scan.problem
+            );
+            assert!(reader.recover_messages().unwrap().0.is_empty());
+        }
     }
 
     #[test]

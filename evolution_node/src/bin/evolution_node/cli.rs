@@ -340,16 +340,19 @@ impl Selection {
 pub fn execute(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Evolve(args) => {
-            evolve_experiment(&args)?;
+            evolve_experiment(&args, &worker_pool(args.threads)?)?;
             Ok(())
         }
         Command::Run(args) => {
-            let experiment = evolve_experiment(&args.evolve)?;
-            evolution_node::pipeline::after_evolution(
-                &experiment,
-                args.record.record,
-                &mut std::io::stdout().lock(),
-            )
+            let pool = worker_pool(args.evolve.threads)?;
+            let experiment = evolve_experiment(&args.evolve, &pool)?;
+            pool.install(|| {
+                evolution_node::pipeline::after_evolution(
+                    &experiment,
+                    args.record.record,
+                    &mut std::io::stdout().lock(),
+                )
+            })
             .context("after evolution")
         }
         Command::ExtractGenome(args) => extract_genome(&args),
@@ -380,10 +383,7 @@ pub fn execute(cli: Cli) -> Result<()> {
 
 fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
     let experiment = load_experiment(&args.experiment)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.map_or(0, |n| n as usize))
-        .build()
-        .context("cannot start the worker threads")?;
+    let pool = worker_pool(args.threads)?;
     pool.install(|| {
         let out = &mut std::io::stdout();
         match args.part {
@@ -402,10 +402,7 @@ fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
 fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     let experiment = load_experiment(&args.experiment)?;
     let runs = selected_runs(&experiment, &args.only)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.map_or(0, |n| n as usize))
-        .build()
-        .context("cannot start the worker threads")?;
+    let pool = worker_pool(args.threads)?;
     let sampling = Sampling {
         every: args.every,
         episodes: args.episodes,
@@ -545,7 +542,17 @@ fn selected_runs(experiment: &Experiment, only: &[Selection]) -> Result<Vec<Evol
         .collect())
 }
 
-fn evolve_experiment(args: &EvolveArgs) -> Result<Experiment> {
+/// The threads `--threads` asks for (`None`: RAYON_NUM_THREADS, else one per core);
+/// a command's parallel work runs in them, never in rayon's global pool.
+fn worker_pool(threads: Option<u32>) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.map_or(0, |n| n as usize))
+        .build()
+        .context("cannot start the worker threads")
+}
+
+/// Evolves the runs `args` selects on `pool`'s threads.
+fn evolve_experiment(args: &EvolveArgs, pool: &rayon::ThreadPool) -> Result<Experiment> {
     let experiment = Experiment::load(&args.experiment, &args.set)
         .with_context(|| format!("experiment {}", args.experiment.display()))?;
     let runs = selected_runs(&experiment, &args.only)?;
@@ -556,10 +563,6 @@ fn evolve_experiment(args: &EvolveArgs) -> Result<Experiment> {
             ..DispatchConfig::default()
         },
     };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.map_or(0, |n| n as usize))
-        .build()
-        .context("cannot start the worker threads")?;
     let bars = Bars::new(&runs, experiment.ea().population);
     bars.note(&format!(
         "{}: {} runs on {} threads, output in {}",
