@@ -264,14 +264,22 @@ fn garbage_results_are_refused_logged_and_their_batches_run_elsewhere() {
     // 16 individuals: 4 batches of 4 a generation, one for each worker heard.
     let experiment = experiment(dir.path(), 16);
     let reference = in_process(dir.path(), &experiment);
-    let _workers = [
-        worker("sim_nan", DOMAIN, Some("nan-fitness")),
-        worker("sim_short", DOMAIN, Some("short-fitness")),
-        worker("sim_forger", DOMAIN, Some("foreign-results")),
-        worker("sim_honest", DOMAIN, None),
+    let mut nan = worker("sim_nan", DOMAIN, Some("nan-fitness"));
+    let mut short = worker("sim_short", DOMAIN, Some("short-fitness"));
+    let liars_lines = [
+        ("sim_nan", nan.stderr_lines()),
+        ("sim_short", short.stderr_lines()),
     ];
     let (evolution, lines) =
         Evolution::start(&dir.path().join("dds"), &experiment, "dds", DOMAIN, &[]);
+    // The forger and the honest worker join only once the two liars hold a batch:
+    // started together, the honest one could take every batch first. The forger
+    // then answers the honest worker's batches.
+    for (liar, lines) in &liars_lines {
+        assert!(wait_for(lines, " episodes"), "{liar} never started a batch");
+    }
+    let _forger = worker("sim_forger", DOMAIN, Some("foreign-results"));
+    let _honest = worker("sim_honest", DOMAIN, None);
     let (status, log) = evolution.finish();
     let seen = all(lines);
     assert!(status.success(), "evolve failed: {status}");
