@@ -11,6 +11,7 @@ pub mod evaluation;
 pub mod experiment;
 pub mod features;
 pub mod figures;
+mod file_lock;
 pub mod pipeline;
 pub mod postevaluation;
 pub mod reevaluation;

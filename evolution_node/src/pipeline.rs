@@ -8,8 +8,9 @@ use thiserror::Error;
 
 use crate::experiment::Experiment;
 use crate::postevaluation::{
-    DiskArchive, Part, PostEvaluationError, RecordPolicy, RunArchive, TrialBags, evaluate_trials,
-    merge_parts, post_evaluate_recorded, read_trials, write_part, write_trials,
+    DiskArchive, Part, PostEvaluationError, PostEvaluationLock, RecordPolicy, RunArchive,
+    TrialBags, evaluate_trials, merge_parts, post_evaluate_recorded, read_trials, write_part,
+    write_trials,
 };
 use crate::report::{OutputPaths, ReportError, write_report};
 
@@ -33,6 +34,7 @@ pub fn after_evolution(
     record: RecordPolicy,
     out: &mut dyn Write,
 ) -> Result<(), PipelineError> {
+    let _lock = PostEvaluationLock::whole(experiment).map_err(ReportError::from)?;
     let archive = DiskArchive::new(experiment);
     let progress = trial_progress_bar();
     let bags = TrialBags::of(experiment, record);
@@ -47,6 +49,7 @@ pub fn after_evolution(
 /// `evolution_node report`: the statistics, figures and report again from the trial
 /// table and runs on disk, without re-running the trials; prints where they are.
 pub fn report_again(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
+    let _lock = PostEvaluationLock::whole(experiment).map_err(ReportError::from)?;
     let archive = DiskArchive::new(experiment);
     let paths = report_from_trial_table(experiment, &archive)?;
     print_paths(experiment, &paths, out).map_err(PipelineError::Print)
@@ -66,6 +69,7 @@ pub fn post_evaluate_part(
     let part = part
         .check(experiment)
         .map_err(|e| ReportError::from(PostEvaluationError::from(e)))?;
+    let _lock = PostEvaluationLock::part(experiment, part).map_err(ReportError::from)?;
     let archive = DiskArchive::new(experiment);
     let progress = trial_progress_bar();
     let bags = TrialBags::of(experiment, record);
@@ -93,6 +97,7 @@ pub fn post_evaluate_part(
 /// post-evaluation's), then writes statistics, figures and report as
 /// [`after_evolution`] does; prints where they are.
 pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
+    let _lock = PostEvaluationLock::whole(experiment).map_err(ReportError::from)?;
     let archive = DiskArchive::new(experiment);
     let paths = OutputPaths::of(experiment);
     let records = if experiment.post_evaluation().is_some() {

@@ -1,16 +1,11 @@
 //! The command line's manners: help, bad configurations, genome extraction.
 
+mod support;
+
 use std::process::Command;
 
 use controller_node::{Behaviour, GenomeFile};
-
-fn evolution_node(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_evolution_node"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap()
-}
+use support::evolution_node;
 
 const TINY: &str = r#"
 name = "tiny"

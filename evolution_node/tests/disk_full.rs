@@ -11,9 +11,9 @@
 mod support;
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Command;
 
-use support::{assert_same_run_dirs, run_to_end, workspace};
+use support::{WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, run_to_end, workspace};
 
 const BIN: &str = env!("CARGO_BIN_EXE_evolution_node");
 
@@ -87,14 +87,6 @@ fn assert_stopped_by_the_full_disk(code: i32, stderr: &str, files: &[&str]) {
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
 
-fn evolution_node(dir: &Path, args: &[&str]) -> Output {
-    Command::new(BIN)
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap()
-}
-
 #[test]
 fn a_full_disk_stops_the_evolution_with_the_reason_and_the_runs_resume_where_there_is_space() {
     if !mount_namespaces_allowed() {
@@ -140,50 +132,6 @@ fn a_full_disk_stops_the_evolution_with_the_reason_and_the_runs_resume_where_the
     // On a disk with space the runs resume to the uninterrupted bytes.
     run_to_end(full.path(), &["--threads", "2", "--resume"]);
     assert_same_run_dirs(reference.path(), full.path());
-}
-
-/// Two trials of each of the 4 (strategy, budget) cells of S = 2, recorded to bags.
-const WITH_BAGS: &str = r#"
-name = "bags"
-seed = 3
-output_dir = "out"
-runs = 1
-[ea]
-population = 4
-[simulation]
-episode_seconds = 3
-substeps_per_tick = 2
-[behaviours.generalist]
-team_sizes = [2]
-generations = 4
-[behaviours.dropper]
-team_sizes = [1]
-generations = 2
-[behaviours.collector]
-team_sizes = [1]
-generations = 2
-[post_evaluation]
-team_sizes = [2]
-budgets = [2, 4]
-trials = 2
-"#;
-
-/// Every `.mcap` under `dir`, relative to it, sorted.
-fn bags_under(dir: &Path) -> Vec<std::path::PathBuf> {
-    let mut found = Vec::new();
-    let mut pending = vec![dir.to_owned()];
-    while let Some(next) = pending.pop() {
-        for entry in std::fs::read_dir(&next).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                pending.push(path);
-            } else if path.extension().is_some_and(|e| e == "mcap") {
-                found.push(path.strip_prefix(dir).unwrap().to_owned());
-            }
-        }
-    }
-    found.sort();
-    found
 }
 
 #[test]

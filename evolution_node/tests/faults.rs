@@ -1,8 +1,9 @@
 //! On-disk faults, done for real with the binary (docs/RELIABILITY.md): the evolution
 //! node killed with SIGKILL inside its checkpoint, journal and log writes, again and
 //! again, then resumed, writes the bytes of an uninterrupted run and never takes a torn
-//! checkpoint or journal line for a good one; and a second evolution node on the same
-//! output directory refuses to start while the first goes on undisturbed.
+//! checkpoint or journal line for a good one; and a second evolution node (or a
+//! re-evaluation) on the same runs, and a second post-evaluation or report on the same
+//! output directory, refuse to start while the first goes on undisturbed.
 //!
 //! The kills use the test hook `FORAGING_KILL_AT=<point>:<n>` (`msgs::kill_point`):
 //! the process SIGKILLs itself at the n-th arrival at a named write point, so every
@@ -14,7 +15,10 @@ use std::os::unix::process::ExitStatusExt;
 use std::path::Path;
 use std::process::Command;
 
-use support::{RUNS, assert_same_run_dirs, evolve, journalled, listing, run_to_end, workspace};
+use support::{
+    RUNS, WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, evolve, journalled, listing,
+    run_to_end, signal, spawn_evolution_node, workspace,
+};
 
 /// Write points and arrivals, in the order the killed processes meet them; each
 /// process resumes what the one before left. The arrivals count within one process.
@@ -140,25 +144,23 @@ fn a_second_evolution_node_on_the_same_output_refuses_to_start() {
         );
         std::thread::sleep(std::time::Duration::from_millis(5));
     }
-    let signal = |name: &str| {
-        let sent = Command::new("kill")
-            .args([name, &first.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(sent.success());
-    };
-    signal("-STOP");
+    signal(&first, "-STOP");
     let second = evolve(shared.path(), &["--threads", "2", "--resume"])
         .output()
         .unwrap();
-    signal("-CONT");
-    let stderr = String::from_utf8_lossy(&second.stderr);
-    assert_eq!(second.status.code(), Some(1), "{stderr}");
-    assert!(
-        stderr.contains("is in use by another process") && stderr.contains("run.lock"),
-        "{stderr}"
-    );
-    assert!(!stderr.contains("panicked"), "{stderr}");
+    // Nor may the runs be re-evaluated meanwhile (refused for the lock, not for the
+    // runs being unfinished).
+    let reevaluation = evolution_node(shared.path(), &["reevaluate", "tiny.toml"]);
+    signal(&first, "-CONT");
+    for (what, output) in [("evolve", &second), ("reevaluate", &reevaluation)] {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{what}: {stderr}");
+        assert!(
+            stderr.contains("is in use by another process") && stderr.contains("run.lock"),
+            "{what}: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{what}: {stderr}");
+    }
 
     let first = first.wait_with_output().unwrap();
     assert!(
@@ -167,4 +169,78 @@ fn a_second_evolution_node_on_the_same_output_refuses_to_start() {
         String::from_utf8_lossy(&first.stderr)
     );
     assert_same_run_dirs(solo.path(), shared.path());
+}
+
+#[test]
+fn a_second_post_evaluation_or_report_on_the_same_output_refuses_to_start() {
+    let dir = tempfile::Builder::new()
+        .prefix("lock-post")
+        .tempdir()
+        .unwrap();
+    std::fs::write(dir.path().join("bags.toml"), WITH_BAGS).unwrap();
+    let evolved = evolution_node(dir.path(), &["evolve", "bags.toml", "--threads", "2"]);
+    assert!(
+        evolved.status.success(),
+        "{}",
+        String::from_utf8_lossy(&evolved.stderr)
+    );
+    let mut first = spawn_evolution_node(
+        dir.path(),
+        &[
+            "post-evaluate",
+            "bags.toml",
+            "--threads",
+            "1",
+            "--record",
+            "all",
+        ],
+    );
+    // Once it has started a trial's bag it holds the results' lock; stopped (SIGSTOP),
+    // it cannot finish while the others try.
+    let bags = dir.path().join("out/post_evaluation/bags");
+    while !bags.is_dir() || bags_under(&bags).is_empty() {
+        assert!(
+            first.try_wait().unwrap().is_none(),
+            "the first post-evaluation ended early"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    signal(&first, "-STOP");
+    let others = [
+        vec!["post-evaluate", "bags.toml"],
+        vec!["post-evaluate", "bags.toml", "--part", "s2-b2"],
+        vec!["report", "bags.toml"],
+        vec!["report", "bags.toml", "--merge-parts"],
+        vec!["run", "bags.toml"],
+    ]
+    .map(|args| (args.join(" "), evolution_node(dir.path(), &args)));
+    signal(&first, "-CONT");
+    for (what, output) in &others {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{what}: {stderr}");
+        assert!(
+            stderr.contains("results.lock is held by another process"),
+            "{what}: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{what}: {stderr}");
+    }
+    let first = first.wait_with_output().unwrap();
+    assert!(
+        first.status.success(),
+        "the first post-evaluation failed: {}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    assert_eq!(bags_under(&bags).len(), 8);
+    // Parts run side by side (a part twice at once is refused: the lock's unit tests).
+    let parts = ["s2-b2", "s2-b4"].map(|part| {
+        spawn_evolution_node(dir.path(), &["post-evaluate", "bags.toml", "--part", part])
+    });
+    for part in parts {
+        let output = part.wait_with_output().unwrap();
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
 }

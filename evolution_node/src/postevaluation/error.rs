@@ -67,6 +67,26 @@ pub enum PostEvaluationError {
         #[source]
         source: std::io::Error,
     },
+    /// Another process holds a lock on what this one would write.
+    #[error(
+        "{} is held by another process ({holder}): two processes writing the same trial tables, bags or report would overwrite each other's; wait for it to end, or choose another output_dir",
+        lock.display()
+    )]
+    Locked {
+        /// The lock file.
+        lock: PathBuf,
+        /// What the holder is doing.
+        holder: String,
+    },
+    /// A lock file could not be created or locked.
+    #[error("cannot lock {}", path.display())]
+    Lock {
+        /// The lock file.
+        path: PathBuf,
+        /// The system's error.
+        #[source]
+        source: std::io::Error,
+    },
     /// A trial's bag could not be written.
     #[error("cannot record trial bag {}", path.display())]
     Bag {

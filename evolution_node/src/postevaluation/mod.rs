@@ -11,11 +11,13 @@
 //!   jobs), whose tables [`merge_parts`] joins into the same `trials.csv`;
 //! - [`BestGenome`]: which genome of a run a budget buys;
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
-//!   directories on disk.
+//!   directories on disk;
+//! - [`PostEvaluationLock`]: one process writing each of its files at a time.
 
 mod archive;
 mod disk;
 mod error;
+mod lock;
 mod parts;
 mod plan;
 mod recording;
@@ -29,6 +31,7 @@ pub use crate::ea::trial_seed;
 pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
+pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock, RESULTS_LOCK};
 pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
@@ -40,6 +43,12 @@ pub use trials::{
     TrialRecord, evaluate_trials, full_task_scenario, post_evaluate, post_evaluate_recorded,
     trace_trial,
 };
+
+/// `<output_dir>/post_evaluation`: the trial table, its parts, the trials' bags and
+/// the summary.
+pub fn post_evaluation_dir(experiment: &crate::experiment::Experiment) -> std::path::PathBuf {
+    experiment.output_dir().join("post_evaluation")
+}
 
 #[cfg(test)]
 pub(crate) mod fixtures;

@@ -140,10 +140,7 @@ pub fn parts(experiment: &Experiment) -> Vec<Part> {
 
 /// `<output_dir>/post_evaluation/parts`, where the parts' tables go.
 pub fn parts_dir(experiment: &Experiment) -> PathBuf {
-    experiment
-        .output_dir()
-        .join("post_evaluation")
-        .join("parts")
+    super::post_evaluation_dir(experiment).join("parts")
 }
 
 /// Writes `records` (the part's, from [`evaluate_trials`](super::evaluate_trials)) as

@@ -48,10 +48,7 @@ impl TrialBags {
     /// The experiment's `<output_dir>/post_evaluation/bags/` with `policy`.
     pub fn of(experiment: &Experiment, policy: RecordPolicy) -> TrialBags {
         TrialBags {
-            dir: experiment
-                .output_dir()
-                .join("post_evaluation")
-                .join(BAGS_DIR),
+            dir: super::post_evaluation_dir(experiment).join(BAGS_DIR),
             policy,
         }
     }

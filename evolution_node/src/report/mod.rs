@@ -25,7 +25,7 @@ pub use plots::{
 pub use summary_table::{SUMMARY_HEADER, summary_csv, write_summary};
 
 use crate::experiment::Experiment;
-use crate::postevaluation::{RunArchive, TrialRecord};
+use crate::postevaluation::{RunArchive, TrialRecord, post_evaluation_dir};
 
 /// The file names of an experiment's results, all under its output directory.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -44,9 +44,10 @@ impl OutputPaths {
     /// The paths of `experiment`'s results.
     pub fn of(experiment: &Experiment) -> Self {
         let root = experiment.output_dir();
+        let post_evaluation = post_evaluation_dir(experiment);
         Self {
-            trials: root.join("post_evaluation").join("trials.csv"),
-            summary: root.join("post_evaluation").join("summary.csv"),
+            trials: post_evaluation.join("trials.csv"),
+            summary: post_evaluation.join("summary.csv"),
             figures: root.join("figures"),
             report: root.join("report.md"),
         }

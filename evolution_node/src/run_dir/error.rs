@@ -17,9 +17,10 @@ pub enum RunDirError {
         #[source]
         source: std::io::Error,
     },
-    /// Another process holds the run directory's lock (it is evolving that run).
+    /// Another process holds the run directory's lock (it is evolving or
+    /// re-evaluating that run).
     #[error(
-        "{} is in use by another process (it holds {}): two evolution processes on the same runs would interleave their generations; wait for it to end, or choose another output_dir",
+        "{} is in use by another process (it holds {}): two processes evolving or re-evaluating the same runs would interleave their writes; wait for it to end, or choose another output_dir",
         dir.display(),
         lock.display()
     )]

@@ -1,55 +1,45 @@
-//! `run.lock`: one evolution process per run directory.
+//! `run.lock`: one process writing a run directory at a time.
 //!
-//! Before it touches any run, a process takes an advisory, exclusive lock (`flock`
-//! on Unix, through [`std::fs::File::try_lock`]) on `run.lock` in the directory of
-//! every run it is to carry out, and holds the locks until it is done with them all.
-//! A second process given one of those runs (e.g. the same experiment started twice
-//! on the same `output_dir`) refuses to start, before writing anything, instead of
-//! interleaving generations with the first. Processes given disjoint runs of one
-//! output directory (a Slurm job array's `--only` tasks) do not conflict. The lock
-//! file is empty and stays; the kernel releases the lock when its process ends,
-//! however it ends (`kill -9` included), so a stale lock cannot block a resume.
+//! Before it touches any run, a process that evolves runs, or re-evaluates them
+//! (`reevaluation.csv`), takes an exclusive lock ([`FileLock`]) on `run.lock` in the
+//! directory of every run it is to carry out, and holds the locks until it is done
+//! with them all. A second process given one of those runs (e.g. the same experiment
+//! started twice on the same `output_dir`) refuses to start, before writing
+//! anything, instead of interleaving generations with the first. Processes given
+//! disjoint runs of one output directory (a Slurm job array's `--only` tasks) do not
+//! conflict.
 
-use std::fs::{File, OpenOptions, TryLockError};
 use std::path::{Path, PathBuf};
 
 use super::error::RunDirError;
 use super::layout::LOCK_FILE;
+use crate::file_lock::{Access, FileLock};
 
 /// A held lock on a run directory; released when dropped.
 #[derive(Debug)]
-pub(crate) struct RunLock {
-    _file: File,
+pub struct RunLock {
+    _lock: FileLock,
 }
 
 impl RunLock {
     /// Takes the lock of run directory `dir`, creating the directory if need be;
     /// [`RunDirError::Locked`] if another process holds it.
     pub(crate) fn acquire(dir: &Path) -> Result<Self, RunDirError> {
-        std::fs::create_dir_all(dir).map_err(|source| RunDirError::io(dir, source))?;
         let path = dir.join(LOCK_FILE);
-        let file = OpenOptions::new()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .open(&path)
-            .map_err(|source| RunDirError::io(&path, source))?;
-        match file.try_lock() {
-            Ok(()) => Ok(Self { _file: file }),
-            Err(TryLockError::WouldBlock) => Err(RunDirError::Locked {
+        match FileLock::try_take(&path, Access::Exclusive) {
+            Ok(Some(lock)) => Ok(Self { _lock: lock }),
+            Ok(None) => Err(RunDirError::Locked {
                 dir: dir.to_owned(),
                 lock: path,
             }),
-            Err(TryLockError::Error(source)) => Err(RunDirError::io(&path, source)),
+            Err(source) => Err(RunDirError::io(&path, source)),
         }
     }
 }
 
 /// The locks of every directory in `dirs`, taken in order; the first held by another
 /// process is the error (and the locks already taken are released).
-pub(crate) fn lock_all(
-    dirs: impl IntoIterator<Item = PathBuf>,
-) -> Result<Vec<RunLock>, RunDirError> {
+pub fn lock_all(dirs: impl IntoIterator<Item = PathBuf>) -> Result<Vec<RunLock>, RunDirError> {
     dirs.into_iter().map(|dir| RunLock::acquire(&dir)).collect()
 }
 

@@ -38,7 +38,7 @@ pub(crate) use journal::{Journal, read_journal};
 pub use layout::{
     CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOCK_FILE, LOG_FILE, STATS_FILE, path,
 };
-pub(crate) use lock::lock_all;
+pub use lock::{RunLock, lock_all};
 pub use log::{
     EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
     read_generations, write_log,

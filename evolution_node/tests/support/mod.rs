@@ -40,11 +40,84 @@ pub const FILES: [&str; 5] = [
     "checkpoint.json",
 ];
 
+/// Two trials of each of the 4 (strategy, budget) cells of S = 2, recorded to bags.
+pub const WITH_BAGS: &str = r#"
+name = "bags"
+seed = 3
+output_dir = "out"
+runs = 1
+[ea]
+population = 4
+[simulation]
+episode_seconds = 3
+substeps_per_tick = 2
+[behaviours.generalist]
+team_sizes = [2]
+generations = 4
+[behaviours.dropper]
+team_sizes = [1]
+generations = 2
+[behaviours.collector]
+team_sizes = [1]
+generations = 2
+[post_evaluation]
+team_sizes = [2]
+budgets = [2, 4]
+trials = 2
+"#;
+
+/// Every `.mcap` under `dir`, relative to it, sorted.
+pub fn bags_under(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    let mut pending = vec![dir.to_owned()];
+    while let Some(next) = pending.pop() {
+        for entry in std::fs::read_dir(&next).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                pending.push(path);
+            } else if path.extension().is_some_and(|e| e == "mcap") {
+                found.push(path.strip_prefix(dir).unwrap().to_owned());
+            }
+        }
+    }
+    found.sort();
+    found
+}
+
 pub fn workspace(name: &str) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::Builder::new().prefix(name).tempdir().unwrap();
     let file = dir.path().join("tiny.toml");
     std::fs::write(&file, EXPERIMENT).unwrap();
     (dir, file)
+}
+
+/// `evolution_node <args>` in `dir`, run to its end.
+pub fn evolution_node(dir: &Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_evolution_node"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// `evolution_node <args>` started in `dir`, its stderr piped.
+pub fn spawn_evolution_node(dir: &Path, args: &[&str]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_evolution_node"))
+        .current_dir(dir)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Sends `signal` (e.g. "-STOP") to `child`.
+pub fn signal(child: &std::process::Child, signal: &str) {
+    let sent = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success(), "kill {signal} failed");
 }
 
 pub fn evolve(dir: &Path, extra: &[&str]) -> Command {

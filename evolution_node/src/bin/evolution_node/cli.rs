@@ -402,6 +402,13 @@ fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
 fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     let experiment = load_experiment(&args.experiment)?;
     let runs = selected_runs(&experiment, &args.only)?;
+    // Held until every run's re-evaluation is written: a second `reevaluate`, or an
+    // `evolve`, on one of these runs refuses to start.
+    let _locks = run_dir::lock_all(
+        runs.iter()
+            .map(|run| run_dir::path(&experiment, run.identity.key)),
+    )
+    .with_context(|| format!("re-evaluating {}", experiment.name()))?;
     let pool = worker_pool(args.threads)?;
     let sampling = Sampling {
         every: args.every,

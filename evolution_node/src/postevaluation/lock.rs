@@ -1,0 +1,124 @@
+//! The post-evaluation's locks: one process writing each of its files at a time.
+//!
+//! A process that writes the whole trial table, the bags of any trial or the report
+//! (`run` once evolution is over, `post-evaluate`, `report`) holds
+//! [`RESULTS_LOCK`] exclusively. One that post-evaluates a part
+//! (`post-evaluate --part`, a cluster's array task) holds it shared, and the part's
+//! own lock exclusively: parts run side by side, but not beside a whole
+//! post-evaluation or a report, and no part twice at once. A process that cannot
+//! take its locks refuses to start, before writing anything.
+
+use std::path::Path;
+
+use super::error::PostEvaluationError;
+use super::parts::{Part, parts_dir};
+use crate::experiment::Experiment;
+use crate::file_lock::{Access, FileLock};
+
+/// `<output_dir>/results.lock`, the lock on what follows evolution: the trial table,
+/// the trials' bags, the statistics, figures and report.
+pub const RESULTS_LOCK: &str = "results.lock";
+
+/// A part's lock is `<output_dir>/post_evaluation/parts/<part><suffix>`, e.g.
+/// `parts/s2-b10.lock`.
+pub const PART_LOCK_SUFFIX: &str = ".lock";
+
+/// The locks a post-evaluation holds; released when dropped.
+#[derive(Debug)]
+pub struct PostEvaluationLock {
+    _locks: Vec<FileLock>,
+}
+
+impl PostEvaluationLock {
+    /// For writing the whole trial table, any trial's bag and the report.
+    ///
+    /// # Errors
+    /// [`PostEvaluationError::Locked`] if another process post-evaluates or reports
+    /// in this output directory; [`PostEvaluationError::Lock`] on a system error.
+    pub fn whole(experiment: &Experiment) -> Result<Self, PostEvaluationError> {
+        let lock = take(
+            &experiment.output_dir().join(RESULTS_LOCK),
+            Access::Exclusive,
+            "post-evaluating or reporting in this output_dir",
+        )?;
+        Ok(Self { _locks: vec![lock] })
+    }
+
+    /// For post-evaluating `part` alone (its table and its trials' bags).
+    ///
+    /// # Errors
+    /// [`PostEvaluationError::Locked`] if another process post-evaluates the whole
+    /// plan, reports, or post-evaluates `part`; [`PostEvaluationError::Lock`] on a
+    /// system error.
+    pub fn part(experiment: &Experiment, part: Part) -> Result<Self, PostEvaluationError> {
+        let common = take(
+            &experiment.output_dir().join(RESULTS_LOCK),
+            Access::Shared,
+            "post-evaluating the whole plan or reporting in this output_dir",
+        )?;
+        let own = take(
+            &parts_dir(experiment).join(format!("{part}{PART_LOCK_SUFFIX}")),
+            Access::Exclusive,
+            &format!("post-evaluating part {part}"),
+        )?;
+        Ok(Self {
+            _locks: vec![common, own],
+        })
+    }
+}
+
+fn take(path: &Path, access: Access, holder: &str) -> Result<FileLock, PostEvaluationError> {
+    match FileLock::try_take(path, access) {
+        Ok(Some(lock)) => Ok(lock),
+        Ok(None) => Err(PostEvaluationError::Locked {
+            lock: path.to_owned(),
+            holder: holder.to_owned(),
+        }),
+        Err(source) => Err(PostEvaluationError::Lock {
+            path: path.to_owned(),
+            source,
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::postevaluation::fixtures;
+
+    #[test]
+    fn parts_run_side_by_side_but_not_beside_the_whole_nor_twice() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = fixtures::tiny_experiment(tmp.path());
+        let parts = crate::postevaluation::parts(&experiment);
+        let [a, b, ..] = parts[..] else {
+            panic!("the fixture has fewer than two parts: {parts:?}")
+        };
+        let part_a = PostEvaluationLock::part(&experiment, a).unwrap();
+        let part_b = PostEvaluationLock::part(&experiment, b).unwrap();
+        let again = PostEvaluationLock::part(&experiment, a).unwrap_err();
+        assert!(
+            again
+                .to_string()
+                .contains(&format!("post-evaluating part {a})")),
+            "{again}"
+        );
+        let whole = PostEvaluationLock::whole(&experiment).unwrap_err();
+        assert!(
+            matches!(whole, PostEvaluationError::Locked { .. }),
+            "{whole}"
+        );
+        assert!(whole.to_string().contains(RESULTS_LOCK), "{whole}");
+        drop((part_a, part_b));
+        let whole = PostEvaluationLock::whole(&experiment).unwrap();
+        let part = PostEvaluationLock::part(&experiment, b).unwrap_err();
+        assert!(
+            part.to_string()
+                .contains("post-evaluating the whole plan or reporting"),
+            "{part}"
+        );
+        assert!(PostEvaluationLock::whole(&experiment).is_err());
+        drop(whole);
+        PostEvaluationLock::part(&experiment, b).unwrap();
+    }
+}
