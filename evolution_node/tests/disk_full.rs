@@ -1,9 +1,10 @@
 //! A full disk, for real: a small tmpfs mounted by the test in a private mount
-//! namespace (`unshare -m`). The evolution node and the post-evaluation's bag writer
-//! stop with the system's reason (`No space left on device`) naming the file, exit 1
-//! without a panic, and what they wrote before stays readable: the runs resume on a
-//! disk with space to the bytes of an uninterrupted run, and a cut-off bag reads up to
-//! its last whole chunk.
+//! namespace (`unshare -m`). The evolution node, the post-evaluation's bag writer, the
+//! post-evaluation's trial table and the report stop with the system's reason (`No
+//! space left on device`) naming the file, exit 1 without a panic, and what they wrote
+//! before stays readable: the runs resume on a disk with space to the bytes of an
+//! uninterrupted run, a cut-off bag reads up to its last whole chunk, and results
+//! rewritten on a full disk stay as they were, byte for byte.
 //!
 //! Skipped, saying why, where mount namespaces are not permitted (not root, or a
 //! container without CAP_SYS_ADMIN).
@@ -41,23 +42,42 @@ fn mount_namespaces_allowed() -> bool {
     }
 }
 
+/// The tmpfs a command meets.
+enum Disk<'a> {
+    /// Empty, of this size (e.g. `192k`).
+    Empty(&'a str),
+    /// Holding what the directory held, and full to the last page.
+    FullOfWhatWasThere,
+}
+
 /// Runs `evolution_node <args>` in `dir` inside a private mount namespace with a tmpfs
-/// of `size` mounted on `dir/<mount>` (which must exist); before the namespace ends,
-/// copies the tmpfs's content to `dir/<saved>` on the real disk. Returns the exit code
-/// and standard error of `evolution_node`.
+/// (as `disk` says) mounted on `dir/<mount>` (which must exist); before the namespace
+/// ends, copies the tmpfs's content to `dir/<saved>` on the real disk. Returns the exit
+/// code and standard error of `evolution_node`.
 fn run_on_a_full_disk(
     dir: &Path,
     mount: &str,
-    size: &str,
+    disk: Disk,
     saved: &str,
     args: &str,
 ) -> (i32, String) {
+    let setup = match disk {
+        Disk::Empty(size) => format!("mount -t tmpfs -o size={size} tmpfs {mount}\n"),
+        Disk::FullOfWhatWasThere => format!(
+            "rm -rf .before\n\
+             cp -a {mount} .before\n\
+             mount -t tmpfs -o size=16m tmpfs {mount}\n\
+             cp -a .before/. {mount}/\n\
+             dd if=/dev/zero of={mount}/.filler bs=4k 2>/dev/null || true\n"
+        ),
+    };
     let script = format!(
         "set -e\n\
-         mount -t tmpfs -o size={size} tmpfs {mount}\n\
+         {setup}\
          set +e\n\
          \"$BIN\" {args} 2>stderr.txt >/dev/null\n\
          echo $? >status.txt\n\
+         rm -f {mount}/.filler\n\
          cp -a {mount} {saved}\n"
     );
     let namespace = Command::new("unshare")
@@ -101,7 +121,7 @@ fn a_full_disk_stops_the_evolution_with_the_reason_and_the_runs_resume_where_the
     let (code, stderr) = run_on_a_full_disk(
         full.path(),
         "out",
-        "192k",
+        Disk::Empty("192k"),
         "saved",
         "evolve tiny.toml --threads 2",
     );
@@ -176,7 +196,7 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
     let (code, stderr) = run_on_a_full_disk(
         full.path(),
         bags,
-        &format!("{}k", size.div_ceil(4096) * 4),
+        Disk::Empty(&format!("{}k", size.div_ceil(4096) * 4)),
         "saved-bags",
         "run bags.toml --threads 1 --record all",
     );
@@ -234,4 +254,81 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
             bag.display()
         );
     }
+}
+
+/// Every file under `dir`, relative to it, with its bytes, sorted.
+fn tree(dir: &Path) -> Vec<(std::path::PathBuf, Vec<u8>)> {
+    let mut found = Vec::new();
+    let mut pending = vec![dir.to_owned()];
+    while let Some(next) = pending.pop() {
+        for entry in std::fs::read_dir(&next).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                pending.push(path);
+            } else {
+                let bytes = std::fs::read(&path).unwrap();
+                found.push((path.strip_prefix(dir).unwrap().to_owned(), bytes));
+            }
+        }
+    }
+    found.sort();
+    found
+}
+
+#[test]
+fn a_full_disk_stops_post_evaluation_and_report_with_the_reason_and_the_old_results_stay_whole() {
+    if !mount_namespaces_allowed() {
+        return;
+    }
+    let dir = tempfile::Builder::new()
+        .prefix("results-full")
+        .tempdir()
+        .unwrap();
+    std::fs::write(dir.path().join("bags.toml"), WITH_BAGS).unwrap();
+    let output = evolution_node(
+        dir.path(),
+        &["run", "bags.toml", "--threads", "2", "--record", "none"],
+    );
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let results = tree(&dir.path().join("out"));
+    // Each command rewrites the results on a disk that holds them and nothing more: it
+    // stops at its first write, naming the file, and leaves every file as it was (no
+    // torn table, figure or report, no temporary file).
+    for (command, files) in [
+        ("post-evaluate bags.toml --record none", &["trials.csv"][..]),
+        (
+            "report bags.toml",
+            &[".svg", ".png", "summary.csv", "report.md"][..],
+        ),
+    ] {
+        let saved = format!("saved-{}", command.split(' ').next().unwrap());
+        let (code, stderr) =
+            run_on_a_full_disk(dir.path(), "out", Disk::FullOfWhatWasThere, &saved, command);
+        assert_stopped_by_the_full_disk(code, &stderr, files);
+        let after = tree(&dir.path().join(&saved));
+        let names = |t: &[(std::path::PathBuf, Vec<u8>)]| -> Vec<_> {
+            t.iter().map(|(path, _)| path.clone()).collect()
+        };
+        assert_eq!(names(&after), names(&results), "{command}");
+        for ((path, bytes), (_, before)) in after.iter().zip(&results) {
+            assert!(bytes == before, "{command}: {} changed", path.display());
+        }
+    }
+    // With space, both write the same results again.
+    for command in [
+        &["post-evaluate", "bags.toml", "--record", "none"][..],
+        &["report", "bags.toml"][..],
+    ] {
+        let output = evolution_node(dir.path(), command);
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
+    assert!(tree(&dir.path().join("out")) == results);
 }

@@ -9,8 +9,9 @@
 //! files and reports; its commit is replaced by a fixed token before hashing, so the
 //! digests do not move with every commit (the crate version still counts). Bags are
 //! compared by what a reader sees in them (`bag_content`), not by their file bytes. Raster figures are left out: their text is drawn with the machine's
-//! fonts. Run directories' lock files (`run.lock`, empty) are not outputs and are
-//! only checked to be empty.
+//! fonts. Lock files (a run directory's `run.lock`, the output directory's
+//! `results.lock`, a part's `<part>.lock`: empty) are not outputs and are only checked
+//! to be empty.
 //!
 //! With `FORAGING_GOLDEN_BIN_DIR=DIR` the binaries are taken from DIR instead of this
 //! build: `scripts/check-cross-build` runs the test against a static musl build (another
@@ -54,8 +55,8 @@ fn files(dir: &Path, root: &Path, out: &mut Vec<PathBuf>) {
         let path = entry.unwrap().path();
         if path.is_dir() {
             files(&path, root, out);
-        } else if path.file_name().is_some_and(|n| n == "run.lock") {
-            // A run directory's lock (evolution_node's runner): empty, not an output.
+        } else if path.extension().is_some_and(|e| e == "lock") {
+            // A lock (evolution_node's run directories and results): empty, not an output.
             assert_eq!(
                 std::fs::metadata(&path).unwrap().len(),
                 0,

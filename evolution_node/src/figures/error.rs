@@ -13,7 +13,7 @@ pub enum FigureError {
     #[error("invalid figure data: {0}")]
     Data(String),
     /// A figure file could not be written.
-    #[error("writing {path}: {source}")]
+    #[error("cannot write {path}")]
     Io {
         /// The file being written.
         path: PathBuf,

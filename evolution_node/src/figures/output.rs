@@ -1,4 +1,7 @@
-//! Writing one figure as SVG, and as PNG rasterised from that SVG.
+//! Writing one figure as SVG, and as PNG rasterised from that SVG, each atomically (a
+//! kill or a full disk leaves the old file whole).
+
+use msgs::atomic_file::write_atomically;
 
 use super::FigureError;
 use super::font::{self, Font};
@@ -66,7 +69,7 @@ pub(super) fn write(stem: &Path, figure: &impl Figure) -> Result<(), FigureError
                 message: e.to_string(),
             })?;
     }
-    std::fs::write(&svg_path, &svg).map_err(|source| FigureError::Io {
+    write_atomically(&svg_path, svg.as_bytes()).map_err(|source| FigureError::Io {
         path: svg_path,
         source,
     })?;
@@ -75,7 +78,7 @@ pub(super) fn write(stem: &Path, figure: &impl Figure) -> Result<(), FigureError
         path: png_path.clone(),
         message,
     })?;
-    std::fs::write(&png_path, png).map_err(|source| FigureError::Io {
+    write_atomically(&png_path, &png).map_err(|source| FigureError::Io {
         path: png_path,
         source,
     })

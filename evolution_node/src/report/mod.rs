@@ -62,6 +62,7 @@ impl OutputPaths {
 /// Writes the statistics, figures and report of `experiment` from its runs in
 /// `archive` and its trial table `records` (the post-evaluation's, in any order);
 /// returns where they are. Without post-evaluation, the report covers evolution only.
+/// Each file is replaced atomically: a kill or a full disk leaves it old or new.
 pub fn write_report(
     experiment: &Experiment,
     archive: &dyn RunArchive,
@@ -92,10 +93,12 @@ pub fn write_report(
         analyses: &analyses,
         traced: &traced,
     };
-    std::fs::write(&paths.report, report.to_markdown()).map_err(|source| ReportError::Write {
-        path: paths.report.clone(),
-        source,
-    })?;
+    msgs::atomic_file::write_atomically(&paths.report, report.to_markdown().as_bytes()).map_err(
+        |source| ReportError::Write {
+            path: paths.report.clone(),
+            source,
+        },
+    )?;
     Ok(paths)
 }
 

@@ -37,10 +37,13 @@ pub fn summary_csv(analyses: &[TeamSizeAnalysis]) -> String {
     text
 }
 
-/// Writes [`summary_csv`] to `path`.
+/// Writes [`summary_csv`] to `path`, atomically (a kill or a full disk leaves the old
+/// table whole).
 pub fn write_summary(path: &Path, analyses: &[TeamSizeAnalysis]) -> Result<(), ReportError> {
-    std::fs::write(path, summary_csv(analyses)).map_err(|source| ReportError::Write {
-        path: path.to_owned(),
-        source,
+    msgs::atomic_file::write_atomically(path, summary_csv(analyses).as_bytes()).map_err(|source| {
+        ReportError::Write {
+            path: path.to_owned(),
+            source,
+        }
     })
 }
