@@ -93,7 +93,11 @@ fn colcon_sees_three_ament_cargo_packages_and_the_interface_package() {
 
 #[test]
 fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
-    // Build directory under target/: later runs are incremental.
+    // Build directory under target/: later runs are incremental. Cargo's
+    // intermediate artifacts go to the workspace's own build directory (cargo's
+    // `build.build-dir`), where the test build has just compiled the same
+    // dependencies: on a clean clone this build then takes seconds, not minutes
+    // (231 s measured). Only the installed binary is colcon's.
     let build = root().join("target/colcon");
     std::fs::create_dir_all(&build).unwrap();
     let install = tempfile::tempdir().unwrap();
@@ -109,6 +113,7 @@ fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
         .arg("--install-base")
         .arg(install.path())
         .arg("--cargo-args=--offline")
+        .env("CARGO_BUILD_BUILD_DIR", root().join("target"))
         .status()
         .expect("running colcon build");
     assert!(status.success(), "colcon build failed");

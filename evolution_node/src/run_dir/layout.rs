@@ -15,7 +15,7 @@ pub const STATS_FILE: &str = "stats.csv";
 pub const JOURNAL_FILE: &str = "generations.jsonl";
 /// The EA's state after the last journalled generation.
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
-/// The lock file, held by the one process evolving the run.
+/// The lock file, held by the one process evolving or re-evaluating the run.
 pub const LOCK_FILE: &str = "run.lock";
 
 /// The directory of `run`: `<output_dir>/evolution/<behaviour>-s<S*>-run<r>`

@@ -11,7 +11,8 @@
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
 //! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
-//! | `run.lock` | empty; locked by the process evolving the run ([`LOCK_FILE`]: one process per run directory) |
+//! | `run.lock` | empty; locked by the process evolving or re-evaluating the run ([`LOCK_FILE`]: one process per run directory) |
+//! | `reevaluation.csv` | only after `reevaluate`: fresh episodes of sampled generations' best genomes ([`crate::reevaluation`]), replaced atomically |
 //!
 //! `log.mcap` and `stats.csv` are written from the journal alone, atomically, every
 //! [`SNAPSHOT_EVERY`] generations and at the end of the run; so a run killed at any
