@@ -96,8 +96,9 @@ fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
     // Build directory under target/: later runs are incremental. Cargo's
     // intermediate artifacts go to the workspace's own build directory (cargo's
     // `build.build-dir`), where the test build has just compiled the same
-    // dependencies: on a clean clone this build then takes seconds, not minutes
-    // (231 s measured). Only the installed binary is colcon's.
+    // dependencies: on a clean clone this test took 83 s instead of 231 s (what
+    // single-package feature unification changes is still compiled again). Only
+    // the installed binary is colcon's.
     let build = root().join("target/colcon");
     std::fs::create_dir_all(&build).unwrap();
     let install = tempfile::tempdir().unwrap();
