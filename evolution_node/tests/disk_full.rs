@@ -14,7 +14,9 @@ mod support;
 use std::path::Path;
 use std::process::Command;
 
-use support::{WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, run_to_end, workspace};
+use support::{
+    WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, files_under, run_to_end, workspace,
+};
 
 const BIN: &str = env!("CARGO_BIN_EXE_evolution_node");
 
@@ -258,21 +260,13 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
 
 /// Every file under `dir`, relative to it, with its bytes, sorted.
 fn tree(dir: &Path) -> Vec<(std::path::PathBuf, Vec<u8>)> {
-    let mut found = Vec::new();
-    let mut pending = vec![dir.to_owned()];
-    while let Some(next) = pending.pop() {
-        for entry in std::fs::read_dir(&next).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                pending.push(path);
-            } else {
-                let bytes = std::fs::read(&path).unwrap();
-                found.push((path.strip_prefix(dir).unwrap().to_owned(), bytes));
-            }
-        }
-    }
-    found.sort();
-    found
+    files_under(dir)
+        .into_iter()
+        .map(|path| {
+            let bytes = std::fs::read(dir.join(&path)).unwrap();
+            (path, bytes)
+        })
+        .collect()
 }
 
 #[test]

@@ -66,8 +66,8 @@ budgets = [2, 4]
 trials = 2
 "#;
 
-/// Every `.mcap` under `dir`, relative to it, sorted.
-pub fn bags_under(dir: &Path) -> Vec<std::path::PathBuf> {
+/// Every file under `dir`, relative to it, sorted.
+pub fn files_under(dir: &Path) -> Vec<PathBuf> {
     let mut found = Vec::new();
     let mut pending = vec![dir.to_owned()];
     while let Some(next) = pending.pop() {
@@ -75,13 +75,21 @@ pub fn bags_under(dir: &Path) -> Vec<std::path::PathBuf> {
             let path = entry.unwrap().path();
             if path.is_dir() {
                 pending.push(path);
-            } else if path.extension().is_some_and(|e| e == "mcap") {
+            } else {
                 found.push(path.strip_prefix(dir).unwrap().to_owned());
             }
         }
     }
     found.sort();
     found
+}
+
+/// Every `.mcap` under `dir`, relative to it, sorted.
+pub fn bags_under(dir: &Path) -> Vec<PathBuf> {
+    files_under(dir)
+        .into_iter()
+        .filter(|path| path.extension().is_some_and(|e| e == "mcap"))
+        .collect()
 }
 
 pub fn workspace(name: &str) -> (tempfile::TempDir, PathBuf) {
