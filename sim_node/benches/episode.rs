@@ -18,11 +18,11 @@ fn random_network(salt: u64) -> Network {
 
 use controller_node::Network;
 use sim_node::arena::Floor;
-use sim_node::body::Point;
+use sim_node::body::{Point, Pose};
 use sim_node::episode::{Scenario, SimulationSetting, Trace, run_episode, run_episode_traced};
 use sim_node::locomotion::drive_target;
 use sim_node::physics::{ArenaPhysics, PhysicsParams};
-use sim_node::sensors::{Scene, SensorReadings, sense};
+use sim_node::sensors::{Scene, SensorReadings, gripper_centres, sense};
 use sim_node::slope::SlopeSpeedRule;
 
 const REPETITIONS: usize = 5;
@@ -95,20 +95,26 @@ fn physics_floor_ms(trace: &Trace, substeps: u32, repetitions: usize) -> f64 {
 
 /// Sensing every robot at every recorded tick.
 fn sensors_ms(trace: &Trace, repetitions: usize) -> f64 {
-    let scenes: Vec<(Vec<_>, Vec<Point>)> = trace
+    let scenes: Vec<(Vec<Point>, Vec<Pose>, Vec<Point>)> = trace
         .ticks
         .iter()
         .map(|t| {
+            let robots: Vec<Pose> = t.robots.iter().map(|r| r.pose).collect();
             (
-                t.robots.iter().map(|r| r.pose).collect(),
+                gripper_centres(&robots),
+                robots,
                 t.objects.iter().flatten().copied().collect(),
             )
         })
         .collect();
     let mut out = SensorReadings::default();
     time_ms(repetitions, |_| {
-        for (robots, objects) in &scenes {
-            let scene = Scene { robots, objects };
+        for (grippers, robots, objects) in &scenes {
+            let scene = Scene {
+                robots,
+                grippers,
+                objects,
+            };
             for me in 0..robots.len() {
                 sense(&scene, me, &mut out, None);
                 black_box(&out);
@@ -124,10 +130,12 @@ fn ann_ms(trace: &Trace, net: &Network, repetitions: usize) -> f64 {
     for t in &trace.ticks {
         let robots: Vec<_> = t.robots.iter().map(|r| r.pose).collect();
         let objects: Vec<Point> = t.objects.iter().flatten().copied().collect();
+        let grippers = gripper_centres(&robots);
         for me in 0..robots.len() {
             sense(
                 &Scene {
                     robots: &robots,
+                    grippers: &grippers,
                     objects: &objects,
                 },
                 me,

@@ -5,7 +5,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use sim_node::body::{Point, Pose};
-use sim_node::sensors::{LIDAR_RAYS, Scene, SensorReadings, sense};
+use sim_node::sensors::{LIDAR_RAYS, Scene, SensorReadings, gripper_centres, sense};
 
 /// 8 robots spread over the arena, a few close together (near the lights, in contact),
 /// so that every prefilter has something to let through.
@@ -47,8 +47,10 @@ fn objects() -> Vec<Point> {
 fn bench_sense(c: &mut Criterion) {
     let robots = robots();
     let objects = objects();
+    let grippers = gripper_centres(&robots);
     let scene = Scene {
         robots: &robots,
+        grippers: &grippers,
         objects: &objects,
     };
     let mut out = SensorReadings::default();

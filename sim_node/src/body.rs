@@ -8,6 +8,16 @@ pub const ROBOT_HEIGHT: f64 = 0.146899733;
 pub const ROBOT_MASS: f64 = 1.6;
 /// Distance between the two wheels, metres (ARGoS: 0.14).
 pub const WHEEL_DISTANCE: f64 = 0.14;
+/// Radius of the foot-bot's gripper disc, metres (ARGoS dynamics2d foot-bot: a circle of
+/// `0.01f` on the gripper body, `dynamics2d_footbot_model.cpp`; the single-precision
+/// literal's value, as ARGoS computes with it). It is a sensor shape, so contacts ignore
+/// it, but every ray query sees it (MODEL.md §4).
+pub const GRIPPER_RADIUS: f64 = 0.01_f32 as f64;
+/// Distance of the gripper disc's centre ahead of the robot's centre, metres (ARGoS: the
+/// shape's offset `cpv(FOOTBOT_RADIUS, 0)` on the gripper body, `FOOTBOT_RADIUS` being
+/// the single-precision `0.085036758f`; the body turns with the turret, which the task
+/// never turns, so the disc stays on the heading).
+pub const GRIPPER_OFFSET: f64 = ROBOT_RADIUS as f32 as f64;
 /// Highest wheel speed a command may ask for, m/s (paper: speed 0..1 m/s).
 pub const MAX_WHEEL_SPEED: f64 = 1.0;
 
@@ -30,6 +40,17 @@ pub struct Pose {
     pub y: f64,
     /// Heading, radians, counter-clockwise from +x.
     pub heading: f64,
+}
+
+impl Pose {
+    /// Centre of the robot's gripper disc: [`GRIPPER_OFFSET`] ahead along the heading.
+    pub fn gripper_centre(&self) -> Point {
+        let (sin, cos) = libm::sincos(self.heading);
+        Point {
+            x: self.x + GRIPPER_OFFSET * cos,
+            y: self.y + GRIPPER_OFFSET * sin,
+        }
+    }
 }
 
 /// A point on the floor, metres (an object's centre).

@@ -27,9 +27,11 @@ use thiserror::Error;
 use crate::arena::Floor;
 use crate::body::{Point, Pose};
 use crate::episode::{
-    Episode, EpisodeError, Layout, Scenario, SimulationSetting, TickRecord, Trace,
+    Episode, EpisodeError, EpisodeResult, Layout, Scenario, SimulationSetting, TickRecord, Trace,
 };
 use crate::physics::PhysicsParams;
+use crate::trial::{TrialError, TrialSink, record_episode};
+use msgs::foraging_msgs::WheelVelocities;
 
 /// A scene that cannot be read or run.
 #[derive(Debug, Error)]
@@ -194,6 +196,39 @@ impl Scene {
         }
         trace.ticks.push(TickRecord::of(&episode, &commands));
         Ok(trace)
+    }
+}
+
+impl Scene {
+    /// Runs the scene with `physics` and sends its every message to `sink` as the
+    /// lockstep simulator node publishes them (sensors, scans, poses, commands, status),
+    /// each robot answering its sensors with its constant command: the scene as a trial,
+    /// for a bag. Respawns (areas only) draw from `seed`.
+    pub fn record<S>(
+        &self,
+        physics: PhysicsParams,
+        seed: u64,
+        sink: &mut S,
+    ) -> Result<EpisodeResult, TrialError>
+    where
+        S: TrialSink,
+        S::Error: std::fmt::Display,
+    {
+        let scenario = self.scenario(physics);
+        let episode = Episode::with_layout(&scenario, seed, &self.layout())?;
+        let commands = self.commands();
+        record_episode(episode, sink, |sensors, out| {
+            out.extend(
+                sensors
+                    .iter()
+                    .zip(&commands)
+                    .map(|(sensors, command)| WheelVelocities {
+                        header: sensors.header.clone(),
+                        left: command.left,
+                        right: command.right,
+                    }),
+            );
+        })
     }
 }
 

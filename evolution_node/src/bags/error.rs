@@ -38,6 +38,18 @@ pub enum BagToolError {
         /// What is wrong with it.
         source: MetadataError,
     },
+    /// The bag records a constructed scene, whose initial poses its metadata does not
+    /// hold.
+    #[error(
+        "{} records the scene {scene}, whose bodies start where the scene puts them: re-run it with `foraging-episode --scene {scene} --bag …` and compare those bags",
+        path.display()
+    )]
+    SceneBag {
+        /// The file.
+        path: PathBuf,
+        /// The scene file it was recorded from.
+        scene: String,
+    },
     /// The bag does not carry the genomes needed to re-run the trial.
     #[error(
         "{} does not carry its team's genomes (recorded over DDS?): pass --genome FILE (one for the whole team, or one per robot)",

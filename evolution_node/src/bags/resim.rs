@@ -8,7 +8,7 @@ use controller_node::{GenomeFile, Network};
 use msgs::RosMessage;
 use msgs::bag::BagMessage;
 use sim_node::trial::{
-    TRIAL_METADATA, TopicNames, TrialMessage, TrialMetadata, TrialSink, record_trial,
+    SCENE_LABEL, TRIAL_METADATA, TopicNames, TrialMessage, TrialMetadata, TrialSink, record_trial,
 };
 
 use super::decode::{AnyMessage, first_difference};
@@ -100,6 +100,12 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
             path: path.to_owned(),
             source,
         })?;
+    if let Some(scene) = metadata.labels.get(SCENE_LABEL) {
+        return Err(BagToolError::SceneBag {
+            path: path.to_owned(),
+            scene: scene.clone(),
+        });
+    }
     if let Some(substeps) = options.substeps {
         metadata.scenario.setting.physics.substeps = substeps;
     }

@@ -5,6 +5,7 @@
 //! foraging-episode --dropper d.json --collector c.json --robots 4
 //! foraging-episode --genome best.json --robots 2 --seconds 3 --bag trial.mcap
 //! foraging-episode --scene wall45.toml --trace wall45.csv --trace-format argos
+//! foraging-episode --scene pressed.toml --bag pressed.mcap
 //! ```
 
 use std::fs::File;
@@ -23,7 +24,9 @@ use sim_node::episode::{
 use sim_node::physics::{Engine, PhysicsParams};
 use sim_node::scene::Scene;
 use sim_node::slope::{SlideRest, SlopeSpeedRule};
-use sim_node::trial::{TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial};
+use sim_node::trial::{
+    SCENE_LABEL, TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial,
+};
 
 /// Which physics engine computes the contacts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -77,8 +80,9 @@ struct Args {
     #[arg(long, value_name = "DIR", conflicts_with_all = ["dropper", "collector", "scene", "robots"])]
     team: Option<PathBuf>,
     /// Run this constructed scene file (TOML; docs/SCENES.md) instead of an episode:
-    /// no controllers, constant wheel commands; its ticks and sub-steps apply.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["dropper", "collector", "task", "robots", "seconds", "team"])]
+    /// no controllers, constant wheel commands; its ticks and sub-steps apply. With
+    /// --bag its trial is recorded (every robot's sensors at every tick, from tick 0).
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["dropper", "collector", "task", "robots", "seconds", "team", "slide_rest", "slope_speed_rule"])]
     scene: Option<PathBuf>,
     /// Dropper genome of a specialist team: robots 0 .. S/2 (needs --collector).
     #[arg(long, requires = "collector")]
@@ -186,6 +190,26 @@ impl Args {
         }
     }
 
+    /// A trial bag at `path` for `robots` robots, with `metadata` and --compression.
+    fn recorder(
+        &self,
+        path: &Path,
+        robots: usize,
+        metadata: &TrialMetadata,
+    ) -> Result<TrialRecorder> {
+        let options = BagOptions {
+            compression: match self.compression {
+                Compression::Lz4 => BagCompression::Lz4,
+                Compression::Zstd => BagCompression::Zstd,
+                Compression::None => BagCompression::None,
+            },
+            ..TRIAL_BAG_OPTIONS
+        };
+        let names = TopicNames::new("/", robots);
+        TrialRecorder::create_with(path, names, Some(metadata), options)
+            .with_context(|| format!("cannot create bag {}", path.display()))
+    }
+
     fn write_trace(&self, trace: &Trace, tick_seconds: f64) -> Result<()> {
         let Some(path) = &self.trace else {
             return Ok(());
@@ -203,10 +227,22 @@ impl Args {
 
 fn run_scene(args: &Args, path: &std::path::Path) -> Result<()> {
     let scene = Scene::read(path)?;
-    let trace = scene
-        .run(args.physics(), args.seed)
-        .with_context(|| format!("scene {} cannot be simulated", path.display()))?;
-    args.write_trace(&trace, scene.scenario(args.physics()).tick_seconds())?;
+    let cannot = || format!("scene {} cannot be simulated", path.display());
+    let trace = scene.run(args.physics(), args.seed).with_context(cannot)?;
+    let scenario = scene.scenario(args.physics());
+    args.write_trace(&trace, scenario.tick_seconds())?;
+    if let Some(bag) = &args.bag {
+        let metadata = TrialMetadata::new(&scenario, args.seed)
+            .label("recorded_by", "foraging-episode")
+            .label(SCENE_LABEL, path.display());
+        let mut recorder = args.recorder(bag, scenario.robots, &metadata)?;
+        scene
+            .record(args.physics(), args.seed, &mut recorder)
+            .with_context(cannot)?;
+        recorder
+            .finish()
+            .with_context(|| format!("cannot write bag {}", bag.display()))?;
+    }
     let last = trace.ticks.last().expect("a trace holds tick 0");
     println!(
         "scene {}: {} robots, {} objects, {} ticks",
@@ -334,17 +370,7 @@ fn run(args: Args) -> Result<()> {
         let metadata = TrialMetadata::new(&scenario, args.seed)
             .with_team(&team)
             .label("recorded_by", "foraging-episode");
-        let options = BagOptions {
-            compression: match args.compression {
-                Compression::Lz4 => BagCompression::Lz4,
-                Compression::Zstd => BagCompression::Zstd,
-                Compression::None => BagCompression::None,
-            },
-            ..TRIAL_BAG_OPTIONS
-        };
-        let names = TopicNames::new("/", robots);
-        let mut recorder = TrialRecorder::create_with(path, names, Some(&metadata), options)
-            .with_context(|| format!("cannot create bag {}", path.display()))?;
+        let mut recorder = args.recorder(path, robots, &metadata)?;
         let result = record_trial(&scenario, args.seed, &controllers, &mut recorder)?;
         recorder
             .finish()

@@ -114,7 +114,10 @@ impl Layout {
         }))
     }
 
-    /// Checks counts, containment in the arena and that no two bodies overlap.
+    /// Checks counts, that every centre lies inside the arena, and that no centre lies
+    /// inside another body. Bodies may overlap each other and the walls by less than
+    /// that, as bodies in contact do (2–16 mm in ARGoS): ARGoS accepts such poses and
+    /// its contact model leaves overlaps below its collision slop alone (MODEL.md §3).
     pub fn check(&self, scenario: &Scenario) -> Result<(), EpisodeError> {
         if self.robots.len() != scenario.robots || self.objects.len() != scenario.objects {
             return Err(EpisodeError::BadLayout(format!(
@@ -127,18 +130,18 @@ impl Layout {
         }
         let discs: Vec<Disc> = self.discs().collect();
         for (i, a) in discs.iter().enumerate() {
-            if !Region::whole_arena(a.radius).contains(a.centre) {
+            if !Region::whole_arena(0.0).contains(a.centre) {
                 return Err(EpisodeError::BadLayout(format!(
-                    "body {i} at {:?} is not inside the arena",
+                    "body {i} at {:?} has its centre outside the arena's walls",
                     a.centre
                 )));
             }
-            for b in &discs[i + 1..] {
-                if libm::hypot(a.centre.x - b.centre.x, a.centre.y - b.centre.y)
-                    < a.radius + b.radius
-                {
+            for (j, b) in discs.iter().enumerate().skip(i + 1) {
+                let apart = libm::hypot(a.centre.x - b.centre.x, a.centre.y - b.centre.y);
+                if apart < a.radius.max(b.radius) {
                     return Err(EpisodeError::BadLayout(format!(
-                        "bodies at {:?} and {:?} overlap",
+                        "bodies {i} at {:?} and {j} at {:?} are {apart:.4} m apart: a centre \
+                         lies inside the other body",
                         a.centre, b.centre
                     )));
                 }
@@ -172,6 +175,8 @@ pub struct Episode {
     poses: Vec<Pose>,
     /// Centres of the objects now in the arena (parked ones excluded), for the sensors.
     object_centres: Vec<Point>,
+    /// Every robot's gripper-disc centre, refreshed with the poses.
+    gripper_centres: Vec<Point>,
     readings: Vec<SensorReadings>,
     /// Scratch space for placement, reused every tick.
     occupied: Vec<Disc>,
@@ -192,7 +197,7 @@ impl Episode {
 
     /// A new episode of `scenario` from a constructed `layout` (for tests and demos);
     /// `seed` drives only the respawns. The layout must fit the scenario's robot and
-    /// object counts, lie inside the arena and have no overlapping bodies.
+    /// object counts ([`Layout::check`] says what else it must do).
     pub fn with_layout(
         scenario: &Scenario,
         seed: u64,
@@ -229,6 +234,7 @@ impl Episode {
             deliveries: 0,
             poses: Vec::with_capacity(scenario.robots),
             object_centres: Vec::with_capacity(scenario.objects),
+            gripper_centres: Vec::with_capacity(scenario.robots),
             readings: vec![SensorReadings::default(); scenario.robots],
             occupied: Vec::with_capacity(scenario.robots + scenario.objects),
             on_slope: vec![false; scenario.objects],
@@ -298,6 +304,7 @@ impl Episode {
         let mut readings = SensorReadings::default();
         let scene = Scene {
             robots: &self.poses,
+            grippers: &self.gripper_centres,
             objects: &self.object_centres,
         };
         sense(&scene, robot, &mut readings, Some(&mut scan));
@@ -350,6 +357,9 @@ impl Episode {
         self.poses.clear();
         self.poses
             .extend((0..self.physics.robot_count()).map(|r| self.physics.robot_pose(r)));
+        self.gripper_centres.clear();
+        self.gripper_centres
+            .extend(self.poses.iter().map(Pose::gripper_centre));
     }
 
     /// Counts objects in the goal area and moves them (and any still waiting) to free
@@ -428,6 +438,7 @@ impl Episode {
         }
         let scene = Scene {
             robots: &self.poses,
+            grippers: &self.gripper_centres,
             objects: &self.object_centres,
         };
         for (robot, readings) in self.readings.iter_mut().enumerate() {

@@ -1,11 +1,16 @@
 //! The few pieces of plane geometry the sensors need: a robot's body frame, rays against
-//! discs and against the inside of the arena's box, and a segment against a disc.
+//! discs and against the arena's walls, and a segment against a disc.
 //!
-//! Every entity is a disc in the floor plane (robots and objects) and the arena is the
-//! box `[0, width] × [0, length]`. All sensor rays of a foot-bot are radial: a ray that
-//! leaves the body surface at angle θ lies on the line from the centre at angle θ. So a
-//! ray is handled as starting at the centre, and `start` (the body radius) is where it
-//! really begins.
+//! Every entity is a disc in the floor plane (robots, their gripper discs and objects)
+//! and the arena is the box `[0, width] × [0, length]`. All sensor rays of a foot-bot are
+//! radial: a ray that leaves the body surface at angle θ lies on the line from the centre
+//! at angle θ. So a ray is handled as starting at the centre, and `start` (the body
+//! radius) is where it really begins.
+//!
+//! Every query answers as Chipmunk's segment queries do, through which ARGoS casts every
+//! ray (MODEL.md §4, "ray queries"): a shape is hit only where the segment *enters* it at
+//! or after its start, so a body that already contains the start is not hit, and the
+//! ray goes on to whatever lies beyond.
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -102,9 +107,10 @@ impl BodyFrame {
 }
 
 /// Distance from `start` to where the ray `t ↦ t·dir` (t ≥ `start`, `dir` a unit vector)
-/// first meets the disc of `radius` centred at `centre` (relative to the ray's origin);
-/// 0 if the point at `start` is already inside the disc, `None` if the ray misses it or
-/// the disc lies wholly behind `start`. A grazing (tangent) ray counts as a hit.
+/// enters the disc of `radius` centred at `centre` (relative to the ray's origin);
+/// `None` if the ray misses it, if the disc lies behind `start`, or if the point at
+/// `start` is already inside the disc (Chipmunk's circle query keeps only an entry at or
+/// after the segment's start). A grazing (tangent) ray counts as a hit.
 #[inline]
 pub(crate) fn ray_disc(centre: Vec2, dir: Vec2, radius: f64, start: f64) -> Option<f64> {
     let along = centre.dot(dir);
@@ -113,21 +119,30 @@ pub(crate) fn ray_disc(centre: Vec2, dir: Vec2, radius: f64, start: f64) -> Opti
     if half_chord_sq < 0.0 {
         return None;
     }
-    let half_chord = half_chord_sq.sqrt();
-    if along + half_chord < start {
+    let entry = along - half_chord_sq.sqrt();
+    if entry < start {
         return None;
     }
-    Some((along - half_chord - start).max(0.0))
+    Some(entry - start)
 }
 
-/// Distance from the point `origin` along the unit vector `dir` to the boundary of the
-/// box `[0, width] × [0, length]` seen from inside. For an origin outside the box the
-/// result may be negative (the wall is already reached).
+/// Distance from `start` along the ray `t ↦ origin + t·dir` (`dir` a unit vector) to the
+/// first inner face of the walls of the box `[0, width] × [0, length]` that it meets;
+/// infinite if none. A wall whose face lies before `start` (the ray starts inside that
+/// wall, as a robot pressed into it does) is not hit: Chipmunk's box query ignores a face
+/// whose outside the segment does not start on.
 #[inline]
-pub(crate) fn ray_box_exit(origin: Vec2, dir: Vec2, width: f64, length: f64) -> f64 {
+pub(crate) fn ray_walls(origin: Vec2, dir: Vec2, start: f64, width: f64, length: f64) -> f64 {
+    let face = |exit: f64| {
+        if exit < start {
+            f64::INFINITY
+        } else {
+            exit - start
+        }
+    };
     nearer(
-        axis_exit(origin.x, dir.x, width),
-        axis_exit(origin.y, dir.y, length),
+        face(axis_exit(origin.x, dir.x, width)),
+        face(axis_exit(origin.y, dir.y, length)),
     )
 }
 
@@ -170,14 +185,26 @@ impl Segment {
         }
     }
 
-    /// Whether the segment passes through the open disc of `radius` centred at `centre`
-    /// (touching its rim does not count).
+    /// Whether the segment enters the disc of `radius` centred at `centre`: its line meets
+    /// the rim at a parameter t ∈ [0, 1] where it goes in (Chipmunk's circle query). A
+    /// segment that starts inside the disc does not enter it; a tangent one does.
     #[inline]
-    pub fn crosses_disc(&self, centre: Vec2, radius: f64) -> bool {
+    pub fn enters_disc(&self, centre: Vec2, radius: f64) -> bool {
+        if self.inv_len_sq == 0.0 {
+            // A point enters nothing (Chipmunk's quadratic has no root then).
+            return false;
+        }
         let to_centre = centre.sub(self.start);
-        let t = (to_centre.dot(self.along) * self.inv_len_sq).clamp(0.0, 1.0);
-        let nearest = self.start.add_scaled(self.along, t);
-        centre.sub(nearest).norm_squared() < radius * radius
+        // Along the segment (in units of its length) to the point nearest the centre,
+        // and the squared distance left between that point and the centre.
+        let nearest_t = to_centre.dot(self.along) * self.inv_len_sq;
+        let miss_sq = to_centre.norm_squared() - nearest_t * to_centre.dot(self.along);
+        let half_chord_sq = (radius * radius - miss_sq) * self.inv_len_sq;
+        if half_chord_sq < 0.0 {
+            return false;
+        }
+        let entry = nearest_t - half_chord_sq.sqrt();
+        (0.0..=1.0).contains(&entry)
     }
 }
 
@@ -248,43 +275,71 @@ mod tests {
     }
 
     #[test]
-    fn a_ray_starting_inside_a_disc_hits_at_once() {
-        // Disc of radius 1 at 0.5 ahead: the start point 0.2 lies inside it.
+    fn a_ray_starting_inside_a_disc_does_not_hit_it() {
+        // Disc of radius 1 at 0.5 ahead: the start point 0.2 lies inside it, and Chipmunk
+        // keeps only an entry at or after the start.
         assert_eq!(
             ray_disc(Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.0), 1.0, 0.2),
+            None
+        );
+        // A start exactly on the rim enters at once.
+        assert_eq!(
+            ray_disc(Vec2::new(1.25, 0.0), Vec2::new(1.0, 0.0), 1.0, 0.25),
             Some(0.0)
         );
     }
 
     #[test]
-    fn rays_leave_the_box_through_the_nearest_wall() {
+    fn rays_meet_the_nearest_wall_face_ahead() {
         // From (0.5, 1) in the 2 × 6 box: +x reaches x = 2 after 1.5, −y reaches y = 0
-        // after 1, +y reaches y = 6 after 5.
+        // after 1, +y reaches y = 6 after 5; measured from a start 0.1 along the ray.
         let o = Vec2::new(0.5, 1.0);
-        assert_eq!(ray_box_exit(o, Vec2::new(1.0, 0.0), 2.0, 6.0), 1.5);
-        assert_eq!(ray_box_exit(o, Vec2::new(0.0, -1.0), 2.0, 6.0), 1.0);
-        assert_eq!(ray_box_exit(o, Vec2::new(0.0, 1.0), 2.0, 6.0), 5.0);
+        assert_eq!(ray_walls(o, Vec2::new(1.0, 0.0), 0.0, 2.0, 6.0), 1.5);
+        assert_eq!(ray_walls(o, Vec2::new(0.0, -1.0), 0.0, 2.0, 6.0), 1.0);
+        assert_eq!(ray_walls(o, Vec2::new(0.0, 1.0), 0.1, 2.0, 6.0), 4.9);
         // Diagonal (0.6, 0.8): x = 2 at 1.5 / 0.6 = 2.5, y = 6 at 5 / 0.8 = 6.25 → 2.5.
-        assert!((ray_box_exit(o, Vec2::new(0.6, 0.8), 2.0, 6.0) - 2.5).abs() < 1e-12);
+        assert!((ray_walls(o, Vec2::new(0.6, 0.8), 0.0, 2.0, 6.0) - 2.5).abs() < 1e-12);
     }
 
     #[test]
-    fn a_segment_crosses_a_disc_only_if_it_comes_closer_than_the_radius() {
+    fn a_ray_starting_inside_a_wall_passes_it_by() {
+        // Centre 0.08 from the wall x = 0 and a start 0.085 out along −x: the start is
+        // 5 mm inside the wall, which is therefore not hit; nothing else lies that way.
+        let o = Vec2::new(0.08, 3.0);
+        assert_eq!(
+            ray_walls(o, Vec2::new(-1.0, 0.0), 0.085, 2.0, 6.0),
+            f64::INFINITY
+        );
+        // Pointing out and a little down near the corner (0.08, 0.1): the ray starts
+        // inside the wall x = 0 (it would meet it after 0.08 / 0.96 < 0.085) but still
+        // meets the wall y = 0 ahead, after 0.1 / 0.28 from the centre.
+        let dir = Vec2::new(-0.96, -0.28);
+        let hit = ray_walls(Vec2::new(0.08, 0.1), dir, 0.085, 2.0, 6.0);
+        assert!((hit - (0.1 / 0.28 - 0.085)).abs() < 1e-12, "{hit}");
+        // The same ray from a centre clear of x = 0 meets x = 0 first.
+        let clear = ray_walls(Vec2::new(0.2, 0.1), dir, 0.085, 2.0, 6.0);
+        assert!((clear - (0.2 / 0.96 - 0.085)).abs() < 1e-12, "{clear}");
+    }
+
+    #[test]
+    fn a_segment_enters_a_disc_only_where_its_line_goes_in() {
         let seg = Segment::new(Vec2::new(0.0, 0.0), Vec2::new(10.0, 0.0));
-        // Centre 0.5 off the segment's middle, radius 1: crosses.
-        assert!(seg.crosses_disc(Vec2::new(5.0, 0.5), 1.0));
+        // Centre 0.5 off the segment's middle, radius 1: enters.
+        assert!(seg.enters_disc(Vec2::new(5.0, 0.5), 1.0));
         // Centre 1.5 off: misses.
-        assert!(!seg.crosses_disc(Vec2::new(5.0, 1.5), 1.0));
-        // Centre beyond the end (10, 0): nearest point is the end, 1.5 away > 1: misses;
-        // 0.5 away: crosses.
-        assert!(!seg.crosses_disc(Vec2::new(11.5, 0.0), 1.0));
-        assert!(seg.crosses_disc(Vec2::new(10.5, 0.0), 1.0));
-        // Exactly tangent (distance 1 = radius): does not count.
-        assert!(!seg.crosses_disc(Vec2::new(5.0, 1.0), 1.0));
-        // A segment of length 0 is a point.
+        assert!(!seg.enters_disc(Vec2::new(5.0, 1.5), 1.0));
+        // A disc beyond the end (10, 0), entered at 10.5 or 10.1: not within the segment.
+        assert!(!seg.enters_disc(Vec2::new(11.5, 0.0), 1.0));
+        assert!(!seg.enters_disc(Vec2::new(11.5, 0.0), 1.4));
+        // Entered at 9.5, before the end: enters, though the segment ends inside it.
+        assert!(seg.enters_disc(Vec2::new(10.5, 0.0), 1.0));
+        // Exactly tangent (distance 1 = radius): Chipmunk's root is real, so it counts.
+        assert!(seg.enters_disc(Vec2::new(5.0, 1.0), 1.0));
+        // A segment that starts inside the disc never enters it.
+        assert!(!seg.enters_disc(Vec2::new(0.5, 0.0), 1.0));
+        // A segment of length 0 enters nothing.
         let point = Segment::new(Vec2::new(1.0, 1.0), Vec2::new(1.0, 1.0));
-        assert!(point.crosses_disc(Vec2::new(1.5, 1.0), 0.6));
-        assert!(!point.crosses_disc(Vec2::new(1.5, 1.0), 0.4));
+        assert!(!point.enters_disc(Vec2::new(1.5, 1.0), 0.6));
     }
 
     #[test]

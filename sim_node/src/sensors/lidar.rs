@@ -1,15 +1,16 @@
 //! LiDAR (MODEL.md §4, **[decision]**): 72 rays in the plane above the objects, leaving the
-//! body surface every 5° and seeing robots and walls; folded into 8 sectors of 45°.
+//! body surface every 5° and seeing other robots (bodies and gripper discs) and walls, as
+//! ARGoS's ray queries see them; folded into 8 sectors of 45°.
 
 use std::f64::consts::PI;
 use std::sync::LazyLock;
 
 use super::geometry::{
-    BodyFrame, PSEUDO_ATAN2_ERROR, Vec2, nearer, pseudo_atan2, ray_box_exit, ray_disc,
+    BodyFrame, PSEUDO_ATAN2_ERROR, Vec2, nearer, pseudo_atan2, ray_disc, ray_walls,
 };
 use super::{LIDAR_RAYS, LIDAR_SECTORS, Scene};
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
-use crate::body::ROBOT_RADIUS;
+use crate::body::{GRIPPER_OFFSET, GRIPPER_RADIUS, ROBOT_RADIUS};
 
 /// LiDAR range from the body surface, metres **[SPEC decision]**.
 pub const LIDAR_RANGE: f64 = 4.0;
@@ -39,28 +40,43 @@ pub(super) fn sense(
     scan: Option<&mut [f64; LIDAR_RAYS]>,
 ) {
     let rays = &*RAY_DIRECTIONS;
-    let robot_hits = robot_hits(scene, me, frame, rays);
+    let robots = robot_hits(scene, me, frame, rays);
     let walls = WallView::new(frame);
+    // A robot pressed into a wall has rays that start inside it and pass it by: then the
+    // sectors' analytic wall distance does not hold, and every ray is cast.
+    let overlapped = walls.overlapped();
+    let mut hits = robots;
+    if overlapped || scan.is_some() {
+        for (hit, &ray) in hits.iter_mut().zip(rays) {
+            let dir = frame.dir_to_world(ray);
+            let wall = ray_walls(frame.centre, dir, ROBOT_RADIUS, ARENA_WIDTH, ARENA_LENGTH);
+            *hit = nearer(*hit, wall);
+        }
+    }
     for (k, value) in sectors.iter_mut().enumerate() {
         let first = k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH;
-        let nearest_robot = (first..first + RAYS_PER_SECTOR)
-            .map(|m| robot_hits[m % LIDAR_RAYS])
-            .fold(LIDAR_RANGE, nearer);
-        let nearest = nearer(nearest_robot, walls.nearest_in_sector(k, frame, rays));
+        let nearest_in = |per_ray: &[f64; LIDAR_RAYS]| {
+            (first..first + RAYS_PER_SECTOR)
+                .map(|m| per_ray[m % LIDAR_RAYS])
+                .fold(LIDAR_RANGE, nearer)
+        };
+        let nearest = if overlapped {
+            nearest_in(&hits)
+        } else {
+            nearer(nearest_in(&robots), walls.nearest_in_sector(k, frame, rays))
+        };
         *value = 1.0 - nearest / LIDAR_RANGE;
     }
     if let Some(scan) = scan {
-        let c = frame.centre;
-        for ((out, &robot), &ray) in scan.iter_mut().zip(&robot_hits).zip(rays) {
-            let wall = ray_box_exit(c, frame.dir_to_world(ray), ARENA_WIDTH, ARENA_LENGTH);
-            let d = nearer((wall - ROBOT_RADIUS).max(0.0), robot);
+        for (out, &d) in scan.iter_mut().zip(&hits) {
             *out = if d <= LIDAR_RANGE { d } else { f64::INFINITY };
         }
     }
 }
 
-/// Nearest hit of each ray on another robot, metres from the body surface (infinite if
-/// none within range). Only the rays within a robot's angular interval are tested.
+/// Nearest hit of each ray on another robot's body or gripper disc, metres from the body
+/// surface (infinite if none). Only the rays within a robot's angular interval (wide
+/// enough for its gripper disc) are tested.
 fn robot_hits(
     scene: &Scene,
     me: usize,
@@ -68,13 +84,14 @@ fn robot_hits(
     rays: &[Vec2; LIDAR_RAYS],
 ) -> [f64; LIDAR_RAYS] {
     let mut hits = [f64::INFINITY; LIDAR_RAYS];
-    let far = LIDAR_RANGE + 2.0 * ROBOT_RADIUS;
-    for (j, other) in scene.robots.iter().enumerate() {
+    let far = LIDAR_RANGE + ROBOT_RADIUS + ROBOT_REACH;
+    for (j, (other, &gripper)) in scene.robots.iter().zip(scene.grippers).enumerate() {
         let rel = Vec2::new(other.x, other.y).sub(frame.centre);
         let dist_sq = rel.norm_squared();
         if j == me || dist_sq > far * far {
             continue;
         }
+        let gripper = Vec2::from(gripper).sub(frame.centre);
         let (first, count) = rays_towards(frame.dir_to_body(rel), dist_sq);
         for k in first..first + count {
             let m = k.rem_euclid(LIDAR_RAYS as isize) as usize;
@@ -82,10 +99,16 @@ fn robot_hits(
             if let Some(hit) = ray_disc(rel, dir, ROBOT_RADIUS, ROBOT_RADIUS) {
                 hits[m] = nearer(hits[m], hit);
             }
+            if let Some(hit) = ray_disc(gripper, dir, GRIPPER_RADIUS, ROBOT_RADIUS) {
+                hits[m] = nearer(hits[m], hit);
+            }
         }
     }
     hits
 }
+
+/// How far from a robot's centre its body or gripper disc reaches, metres.
+const ROBOT_REACH: f64 = GRIPPER_OFFSET + GRIPPER_RADIUS;
 
 /// The four walls seen from a robot's centre, for the sectors: the nearest wall hit of
 /// a sector's rays is found analytically, not ray by ray. Along a ray at angle θ to a
@@ -102,6 +125,11 @@ struct WallView {
 }
 
 impl WallView {
+    /// Whether the robot's body overlaps a wall, so that some rays start inside it.
+    fn overlapped(&self) -> bool {
+        self.distance.iter().any(|&d| d < ROBOT_RADIUS)
+    }
+
     fn new(frame: &BodyFrame) -> Self {
         let c = frame.centre;
         let rays = LIDAR_RAYS as f64;
@@ -153,10 +181,10 @@ impl WallView {
 
 /// The rays (as a first, possibly negative, index and a count) that may meet a robot
 /// whose centre is at `local` in the body frame, `dist_sq` away: those within the
-/// angular interval it subtends, widened to cover rounding and the error of the
+/// angular interval its reach ([`ROBOT_REACH`]) subtends, widened to cover rounding and the error of the
 /// bearing. Every ray if the centres are so close that the interval is wide.
 fn rays_towards(local: Vec2, dist_sq: f64) -> (isize, isize) {
-    let sin_sq = ROBOT_RADIUS * ROBOT_RADIUS / dist_sq;
+    let sin_sq = ROBOT_REACH * ROBOT_REACH / dist_sq;
     // The half-width is asin √s; tan(asin √s) = √(s / (1 − s)) bounds it from above.
     // Only bother when the other robot subtends less than ±45° (s < 1/2).
     if sin_sq >= 0.5 {
@@ -185,7 +213,12 @@ mod tests {
     use crate::body::{Point, Pose};
 
     fn lidar_of(robots: &[Pose], objects: &[Point]) -> ([f64; LIDAR_SECTORS], [f64; LIDAR_RAYS]) {
-        let scene = Scene { robots, objects };
+        let grippers = super::super::gripper_centres(robots);
+        let scene = Scene {
+            robots,
+            grippers: &grippers,
+            objects,
+        };
         let mut sectors = [f64::NAN; LIDAR_SECTORS];
         let mut scan = [f64::NAN; LIDAR_RAYS];
         sense(
@@ -271,11 +304,12 @@ mod tests {
         // Other robot 1 m to the right: half-angle asin(R / 1) = 4.878°, so rays at
         // −5° and −10° miss it, ray 54 (−90°) hits at 1 − 2R. Rays 53 and 55 are
         // 5° off: across distance sin 5° = 0.0872 > R → miss, they read the wall y = 0
-        // at 3 / cos 5° − R.
+        // at 3 / cos 5° − R. (The other robot faces away: its gripper disc hides behind
+        // its body.)
         let other = Pose {
             x: 1.0,
             y: 2.0,
-            heading: 0.0,
+            heading: -PI / 2.0,
         };
         let (_, scan) = lidar_of(&[MIDDLE, other], &[]);
         assert!((scan[54] - (1.0 - 2.0 * ROBOT_RADIUS)).abs() < 1e-12);

@@ -11,7 +11,7 @@ use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, TAU};
 use super::geometry::{BodyFrame, Segment, Vec2};
 use super::{RING_SIZE, RING_SPACING, Scene, ring_angle};
 use crate::arena::Light;
-use crate::body::{OBJECT_HEIGHT, OBJECT_RADIUS, ROBOT_HEIGHT, ROBOT_RADIUS};
+use crate::body::{GRIPPER_RADIUS, OBJECT_HEIGHT, OBJECT_RADIUS, ROBOT_HEIGHT, ROBOT_RADIUS};
 
 /// Scaled distance (3-D distance / intensity) beyond which a light is not seen
 /// (ARGoS `footbot_light_rotzonly`: 2.5).
@@ -62,10 +62,12 @@ fn add_light(out: &mut [f64; RING_SIZE], frame: &BodyFrame, to_light: Vec2, r: f
     }
 }
 
-/// Whether the line from the robot's centre on the floor to the light crosses another
-/// robot's or an object's footprint while still below that entity's height. The line
+/// Whether the line from the robot's centre on the floor to the light enters another
+/// robot's body or gripper disc, or an object, while still below that entity's height
+/// (ARGoS keeps a hit only where the line's height lies within the entity's). The line
 /// rises linearly from height 0 to the light's height, so an entity of height h can
-/// only block its first h / light height part.
+/// only block its first h / light height part. The robot's own body and gripper never
+/// block it (ARGoS skips the sensing entity).
 fn occluded(scene: &Scene, me: usize, from: Vec2, light: &Light) -> bool {
     let to_light = Vec2::new(light.x, light.y).sub(from);
     let low_part = |height: f64| {
@@ -75,9 +77,17 @@ fn occluded(scene: &Scene, me: usize, from: Vec2, light: &Light) -> bool {
         )
     };
     let below_robots = low_part(ROBOT_HEIGHT);
-    let robots_block = scene.robots.iter().enumerate().any(|(j, other)| {
-        j != me && below_robots.crosses_disc(Vec2::new(other.x, other.y), ROBOT_RADIUS)
-    });
+    let robots_block =
+        scene
+            .robots
+            .iter()
+            .zip(scene.grippers)
+            .enumerate()
+            .any(|(j, (other, &gripper))| {
+                j != me
+                    && (below_robots.enters_disc(Vec2::new(other.x, other.y), ROBOT_RADIUS)
+                        || below_robots.enters_disc(gripper.into(), GRIPPER_RADIUS))
+            });
     if robots_block {
         return true;
     }
@@ -85,7 +95,7 @@ fn occluded(scene: &Scene, me: usize, from: Vec2, light: &Light) -> bool {
     scene
         .objects
         .iter()
-        .any(|&object| below_objects.crosses_disc(object.into(), OBJECT_RADIUS))
+        .any(|&object| below_objects.enters_disc(object.into(), OBJECT_RADIUS))
 }
 
 #[cfg(test)]
@@ -117,7 +127,12 @@ mod tests {
     }
 
     fn light_of(robots: &[Pose], objects: &[Point], lights: &[Light]) -> [f64; RING_SIZE] {
-        let scene = Scene { robots, objects };
+        let grippers = super::super::gripper_centres(robots);
+        let scene = Scene {
+            robots,
+            grippers: &grippers,
+            objects,
+        };
         let mut out = [f64::NAN; RING_SIZE];
         sense(&scene, 0, &BodyFrame::new(robots[0]), lights, &mut out);
         out
@@ -205,6 +220,39 @@ mod tests {
             heading: 0.0,
         };
         assert_eq!(light_of(&[VIEWER, other], &[], &[MIDDLE]), [0.0; RING_SIZE]);
+    }
+
+    #[test]
+    fn another_robots_gripper_disc_blocks_a_line_that_misses_its_body() {
+        // A robot 0.20 m towards the light and 0.09 m to the side of the line, facing
+        // the line: its body (r 0.085) misses the line by 5 mm, but its gripper disc,
+        // centred R ahead of it on the line's side (0.09 − 0.085 = 5 mm off the line,
+        // r 0.01), is entered where the line is 0.5 · 0.2 / 1.2 = 0.083 m high, below
+        // the robot's height: blocked (ARGoS's foot-bot gripper shape).
+        let facing = Pose {
+            x: 1.09,
+            y: 1.7 - 0.20,
+            heading: PI,
+        };
+        assert_eq!(
+            light_of(&[VIEWER, facing], &[], &[MIDDLE]),
+            [0.0; RING_SIZE]
+        );
+        // Facing away, its gripper disc is 0.175 m off the line: the light is seen.
+        let away = Pose {
+            heading: 0.0,
+            ..facing
+        };
+        assert_close(
+            &light_of(&[VIEWER, away], &[], &[MIDDLE]),
+            &unobstructed_profile(),
+        );
+        // The sensing robot's own gripper disc never blocks its light.
+        let facing_the_light = Pose {
+            heading: -PI / 2.0,
+            ..VIEWER
+        };
+        assert!(light_of(&[facing_the_light], &[], &[MIDDLE])[0] > 0.0);
     }
 
     #[test]

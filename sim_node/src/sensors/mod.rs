@@ -69,14 +69,22 @@ impl SensorReadings {
     }
 }
 
-/// The scene as the sensors see it: every robot's pose and the centres of the objects
-/// currently in the arena.
+/// The scene as the sensors see it: every robot's pose and gripper disc, and the centres
+/// of the objects currently in the arena.
 #[derive(Clone, Copy, Debug)]
 pub struct Scene<'a> {
     /// Every robot's pose, the sensing one included.
     pub robots: &'a [Pose],
+    /// Every robot's gripper-disc centre ([`Pose::gripper_centre`]), in robot order: the
+    /// rays of the other robots see it (MODEL.md §4).
+    pub grippers: &'a [Point],
     /// Centres of the objects in the arena.
     pub objects: &'a [Point],
+}
+
+/// The gripper-disc centres of `robots`, in order, for [`Scene::grippers`].
+pub fn gripper_centres(robots: &[Pose]) -> Vec<Point> {
+    robots.iter().map(Pose::gripper_centre).collect()
 }
 
 /// Sense for robot `me` (an index into `scene.robots`); writes every value of `out`.
@@ -85,7 +93,7 @@ pub struct Scene<'a> {
 /// `f64::INFINITY` when nothing is within [`LIDAR_RANGE`].
 ///
 /// # Panics
-/// If `me` is not an index of `scene.robots`.
+/// If `me` is not an index of `scene.robots`, or `scene.grippers` is shorter.
 pub fn sense(
     scene: &Scene,
     me: usize,

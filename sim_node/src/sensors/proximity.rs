@@ -1,12 +1,13 @@
 //! Proximity sensors (MODEL.md §4): 24 short rays on a ring, leaving the body surface and
-//! hitting walls, robots and objects, with ARGoS's `footbot_proximity_default` reading.
+//! hitting walls, other robots' bodies and gripper discs, and objects, with ARGoS's
+//! `footbot_proximity_default` reading. A body the ray starts inside is not hit.
 
 use std::sync::LazyLock;
 
-use super::geometry::{BodyFrame, Vec2, nearer, ray_box_exit, ray_disc};
+use super::geometry::{BodyFrame, Vec2, nearer, ray_disc, ray_walls};
 use super::{RING_SIZE, Scene, ring_angle};
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
-use crate::body::{OBJECT_RADIUS, ROBOT_RADIUS};
+use crate::body::{GRIPPER_RADIUS, OBJECT_RADIUS, ROBOT_RADIUS};
 
 /// Length of a proximity ray from the body surface, metres (ARGoS foot-bot: 0.1).
 pub const PROXIMITY_RANGE: f64 = 0.1;
@@ -47,9 +48,15 @@ pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64;
     let others = scene
         .robots
         .iter()
+        .zip(scene.grippers)
         .enumerate()
         .filter(|&(j, _)| j != me)
-        .map(|(_, p)| (Vec2::new(p.x, p.y), ROBOT_RADIUS));
+        .flat_map(|(_, (p, &gripper))| {
+            [
+                (Vec2::new(p.x, p.y), ROBOT_RADIUS),
+                (Vec2::from(gripper), GRIPPER_RADIUS),
+            ]
+        });
     let objects = scene
         .objects
         .iter()
@@ -70,7 +77,7 @@ pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64;
     let mut nearest = [f64::INFINITY; RING_SIZE];
     if near_wall {
         for (d, dir) in nearest.iter_mut().zip(&dirs) {
-            *d = (ray_box_exit(c, *dir, ARENA_WIDTH, ARENA_LENGTH) - ROBOT_RADIUS).max(0.0);
+            *d = ray_walls(c, *dir, ROBOT_RADIUS, ARENA_WIDTH, ARENA_LENGTH);
         }
     }
     for (centre, radius) in first.into_iter().chain(within_reach) {
@@ -89,14 +96,19 @@ pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::body::{Point, Pose};
+    use crate::body::{GRIPPER_OFFSET, Point, Pose};
     use std::f64::consts::PI;
 
     /// Heading −7.5° turns sensor 0 (at 7.5°) straight ahead along +x.
     const SENSOR0_AHEAD: f64 = -7.5 * PI / 180.0;
 
     fn proximity_of(robots: &[Pose], objects: &[Point]) -> [f64; RING_SIZE] {
-        let scene = Scene { robots, objects };
+        let grippers = super::super::gripper_centres(robots);
+        let scene = Scene {
+            robots,
+            grippers: &grippers,
+            objects,
+        };
         let mut out = [f64::NAN; RING_SIZE];
         sense(&scene, 0, &BodyFrame::new(robots[0]), &mut out);
         out
@@ -153,19 +165,105 @@ mod tests {
     }
 
     #[test]
-    fn a_robot_in_contact_saturates_the_sensor() {
-        // Another robot touching the body (centres 2R apart) straight along sensor 0.
+    fn a_robot_just_short_of_contact_saturates_the_sensor() {
+        // Another robot 5 mm from the body straight along sensor 0: under the saturation
+        // distance.
         let me = Pose {
             x: 1.0,
             y: 3.0,
             heading: SENSOR0_AHEAD,
         };
         let other = Pose {
-            x: 1.0 + 2.0 * ROBOT_RADIUS,
+            x: 1.0 + 2.0 * ROBOT_RADIUS + 0.005,
             y: 3.0,
-            heading: 1.0,
+            heading: PI / 2.0,
         };
         assert_eq!(proximity_of(&[me, other], &[])[0], 1.0);
+    }
+
+    #[test]
+    fn a_robot_pressed_into_a_wall_reads_nothing_from_it() {
+        // Pressed 5 mm into the wall x = 2 with sensor 0 facing it: the ray starts inside
+        // the wall, which Chipmunk's query does not report, so the sensor reads 0 (ARGoS;
+        // MODEL.md §4). Sensor 1, 15° off the normal, starts 5 − R·(1 − cos 15°) = 2.1 mm
+        // inside it too, as does sensor 23 (−15°); sensors 2 and 22, 30° off, start
+        // outside and read the wall 7.4 mm away: saturated.
+        let me = Pose {
+            x: 2.0 - ROBOT_RADIUS + 0.005,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let out = proximity_of(&[me], &[]);
+        assert_eq!((out[0], out[1], out[23]), (0.0, 0.0, 0.0));
+        let cos30 = (30.0 * PI / 180.0).cos();
+        let d2 = (ROBOT_RADIUS - 0.005) / cos30 - ROBOT_RADIUS;
+        assert!(d2 > 0.0);
+        assert_eq!((out[2], out[22]), (1.0, 1.0));
+        assert_eq!(out[2], proximity_value(Some(d2)));
+    }
+
+    #[test]
+    fn a_ray_starting_inside_a_robot_reads_what_lies_beyond() {
+        // Pressed 8 mm into another robot along sensor 0, with an object 3 cm beyond the
+        // other robot's far side: the ray passes the robot it starts inside and reads the
+        // object (ARGoS). The other robot faces away, so its gripper disc is out of the way
+        // (it lies on the far side, 0.085 − 0.01 m short of the object).
+        let me = Pose {
+            x: 1.0,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let other_x = 1.0 + 2.0 * ROBOT_RADIUS - 0.008;
+        let other = Pose {
+            x: other_x,
+            y: 3.0,
+            heading: PI / 2.0,
+        };
+        let object = Point {
+            x: other_x + ROBOT_RADIUS + 0.03 + OBJECT_RADIUS,
+            y: 3.0,
+        };
+        let out = proximity_of(&[me, other], &[object]);
+        let d = object.x - OBJECT_RADIUS - (me.x + ROBOT_RADIUS);
+        assert!(
+            (out[0] - proximity_value(Some(d))).abs() < 1e-9,
+            "{} vs d {d}",
+            out[0]
+        );
+        // Without the object, nothing: the robot it starts inside is not seen.
+        assert_eq!(proximity_of(&[me, other], &[])[0], 0.0);
+    }
+
+    #[test]
+    fn another_robots_gripper_disc_is_seen_before_its_body() {
+        // Another robot 5 cm beyond sensor 0's surface point, facing back at us: its
+        // gripper disc (r 0.01 at R ahead of its centre) sticks out 0.01 m towards us, so
+        // the ray meets it at 0.05 − 0.01 = 0.04 m, not the body at 0.05 m.
+        let me = Pose {
+            x: 1.0,
+            y: 3.0,
+            heading: SENSOR0_AHEAD,
+        };
+        let other = Pose {
+            x: 1.0 + 2.0 * ROBOT_RADIUS + 0.05,
+            y: 3.0,
+            heading: PI,
+        };
+        let out = proximity_of(&[me, other], &[]);
+        let d = other.x - GRIPPER_OFFSET - GRIPPER_RADIUS - (me.x + ROBOT_RADIUS);
+        assert!((d - (0.05 - 0.01)).abs() < 1e-8);
+        assert!(
+            (out[0] - proximity_value(Some(d))).abs() < 1e-9,
+            "{}",
+            out[0]
+        );
+        // Facing away, its gripper is hidden: the body at 0.05 m.
+        let away = Pose {
+            heading: 0.0,
+            ..other
+        };
+        let out = proximity_of(&[me, away], &[]);
+        assert!((out[0] - proximity_value(Some(0.05))).abs() < 1e-9);
     }
 
     #[test]

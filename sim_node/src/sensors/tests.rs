@@ -1,16 +1,22 @@
 //! Properties of [`sense`] as a whole: ranges, independence of the order of the other
 //! entities, and agreement of the prefiltered ray casting with a brute-force one.
 
-use super::geometry::{Vec2, ray_box_exit, ray_disc};
+use super::geometry::{Vec2, ray_disc};
 use super::*;
 use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
-use crate::body::{OBJECT_RADIUS, ROBOT_RADIUS};
+use crate::body::{GRIPPER_RADIUS, OBJECT_RADIUS, ROBOT_RADIUS};
 use proptest::prelude::*;
 
 fn sensed(robots: &[Pose], objects: &[Point], me: usize) -> (SensorReadings, [f64; LIDAR_RAYS]) {
     let mut out = SensorReadings::default();
     let mut scan = [f64::NAN; LIDAR_RAYS];
-    sense(&Scene { robots, objects }, me, &mut out, Some(&mut scan));
+    let grippers = gripper_centres(robots);
+    let scene = Scene {
+        robots,
+        grippers: &grippers,
+        objects,
+    };
+    sense(&scene, me, &mut out, Some(&mut scan));
     (out, scan)
 }
 
@@ -58,6 +64,7 @@ fn sensing_without_a_scan_gives_the_same_readings() {
     sense(
         &Scene {
             robots: &robots,
+            grippers: &gripper_centres(&robots),
             objects: &objects,
         },
         0,
@@ -132,8 +139,10 @@ fn scene() -> impl Strategy<Value = (Vec<Pose>, Vec<Point>, usize)> {
         })
 }
 
-/// Nearest hit along a ray from the body surface, by testing every wall, robot and
-/// (if `with_objects`) object: what the prefiltered code must reproduce.
+/// Nearest hit along a ray from the body surface, by testing every wall, every other
+/// robot's body and gripper disc and (if `with_objects`) every object, each by the rule
+/// of Chipmunk's segment queries: a shape the ray starts inside is not hit. What the
+/// prefiltered code must reproduce.
 fn brute_force_hit(
     robots: &[Pose],
     objects: &[Point],
@@ -144,12 +153,29 @@ fn brute_force_hit(
     let p = robots[me];
     let dir = Vec2::unit(p.heading + angle);
     let origin = Vec2::new(p.x, p.y).add_scaled(dir, ROBOT_RADIUS);
-    let mut nearest = ray_box_exit(origin, dir, ARENA_WIDTH, ARENA_LENGTH).max(0.0);
+    // Each wall as its inner face: the start must lie on the arena's side of it.
+    let walls = [
+        (origin.x, -dir.x),
+        (ARENA_WIDTH - origin.x, dir.x),
+        (origin.y, -dir.y),
+        (ARENA_LENGTH - origin.y, dir.y),
+    ];
+    let mut nearest = f64::INFINITY;
+    for (room, towards) in walls {
+        if room >= 0.0 && towards > 0.0 {
+            nearest = nearest.min(room / towards);
+        }
+    }
     let discs = robots
         .iter()
         .enumerate()
         .filter(|&(j, _)| j != me)
-        .map(|(_, q)| (Point { x: q.x, y: q.y }, ROBOT_RADIUS))
+        .flat_map(|(_, q)| {
+            [
+                (Point { x: q.x, y: q.y }, ROBOT_RADIUS),
+                (q.gripper_centre(), GRIPPER_RADIUS),
+            ]
+        })
         .chain(
             objects
                 .iter()

@@ -44,6 +44,11 @@ const RESERVED: [&str; 20] = [
     "roles",
 ];
 
+/// The label of a bag recorded from a constructed scene (`foraging-episode --scene`),
+/// naming the scene file: its bodies start where the scene puts them, not where the
+/// seed would, so the metadata alone cannot re-run it.
+pub const SCENE_LABEL: &str = "scene";
+
 /// A trial's identity and everything needed to re-run it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrialMetadata {

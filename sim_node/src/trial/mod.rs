@@ -21,7 +21,8 @@ mod recorder;
 pub mod stream;
 
 pub use message::{TrialMessage, TrialSink};
-pub use metadata::{MetadataError, TRIAL_METADATA, TrialMetadata, software_version};
+pub use metadata::{MetadataError, SCENE_LABEL, TRIAL_METADATA, TrialMetadata, software_version};
 pub use names::{RobotTopicNames, TopicNames};
+pub(crate) use record::record_episode;
 pub use record::{TrialError, record_trial};
 pub use recorder::{FLUSH_EVERY_TICKS, TRIAL_BAG_OPTIONS, TrialRecorder};

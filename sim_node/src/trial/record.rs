@@ -67,24 +67,42 @@ where
         }
         .into());
     }
-    let sink_error = |e: S::Error| TrialError::Sink(e.to_string());
-    let mut episode = Episode::new(scenario, seed)?;
-    let mut capture = Capture {
-        inner: sink,
-        sensors: vec![FootBotSensors::default(); scenario.robots],
-    };
-    stream::start(&mut capture).map_err(sink_error)?;
-    let mut commands: Vec<WheelVelocities> = Vec::with_capacity(scenario.robots);
-    let mut speeds = Vec::with_capacity(scenario.robots);
-    while !episode.is_finished() {
-        stream::state(&episode, true, &mut capture).map_err(sink_error)?;
-        commands.clear();
+    let episode = Episode::new(scenario, seed)?;
+    record_episode(episode, sink, |sensors, commands| {
         commands.extend(
             controllers
                 .iter()
-                .zip(&capture.sensors)
+                .zip(sensors)
                 .map(|(network, sensors)| answer(network, sensors)),
         );
+    })
+}
+
+/// Runs the started `episode` to its end and sends its every message to `sink` as the
+/// lockstep simulator node would: at each tick `decide` appends one command per robot,
+/// in robot order, answering the robots' sensors messages of that tick.
+pub(crate) fn record_episode<S>(
+    mut episode: Episode,
+    sink: &mut S,
+    mut decide: impl FnMut(&[FootBotSensors], &mut Vec<WheelVelocities>),
+) -> Result<EpisodeResult, TrialError>
+where
+    S: TrialSink,
+    S::Error: std::fmt::Display,
+{
+    let robots = episode.scenario().robots;
+    let sink_error = |e: S::Error| TrialError::Sink(e.to_string());
+    let mut capture = Capture {
+        inner: sink,
+        sensors: vec![FootBotSensors::default(); robots],
+    };
+    stream::start(&mut capture).map_err(sink_error)?;
+    let mut commands: Vec<WheelVelocities> = Vec::with_capacity(robots);
+    let mut speeds = Vec::with_capacity(robots);
+    while !episode.is_finished() {
+        stream::state(&episode, true, &mut capture).map_err(sink_error)?;
+        commands.clear();
+        decide(&capture.sensors, &mut commands);
         stream::commands(&episode, &commands, &mut capture).map_err(sink_error)?;
         speeds.clear();
         speeds.extend(commands.iter().map(|c| controller_node::WheelSpeeds {
