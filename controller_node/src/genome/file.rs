@@ -238,10 +238,41 @@ impl GenomeFile {
 
     /// The document's text. The fitness must be finite (`save` checks it).
     fn to_json(&self) -> String {
+        self.document_text(Some(msgs::software()))
+    }
+
+    /// The document's text as [`save`](Self::save) writes it, but without the
+    /// optional `software` field: its bytes depend on the fields alone, whichever
+    /// build writes them (so that archived runs compare byte for byte). It reads
+    /// back with [`load`](Self::load) and [`from_bytes`](Self::from_bytes).
+    ///
+    /// # Errors
+    /// [`GenomeFileError::NonFiniteFitness`], naming `path` as the file meant.
+    pub fn to_json_without_software(&self, path: &Path) -> Result<String, GenomeFileError> {
+        if !self.fitness.is_finite() {
+            return Err(GenomeFileError::NonFiniteFitness {
+                path: path.to_owned(),
+                value: self.fitness,
+            });
+        }
+        Ok(self.document_text(None))
+    }
+
+    /// Parses and checks the bytes of a genome file as [`load`](Self::load) does;
+    /// `path` is where they were read from, named in errors only.
+    ///
+    /// # Errors
+    /// As [`load`](Self::load), except that nothing is read from disk.
+    pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Self, GenomeFileError> {
+        Self::from_json(bytes, path).map(|(file, _)| file)
+    }
+
+    /// The document's text with `software` (omitted when `None`).
+    fn document_text(&self, software: Option<String>) -> String {
         let document = Document {
             format: Self::FORMAT.to_owned(),
             version: Self::VERSION,
-            software: Some(msgs::software()),
+            software,
             behaviour: self.behaviour,
             team_size: self.team_size,
             run: self.run,
@@ -417,6 +448,38 @@ mod tests {
     /// A valid document of [`example`] as a JSON value, to break field by field.
     fn example_value() -> Value {
         serde_json::from_str(&example().to_json()).unwrap()
+    }
+
+    #[test]
+    fn a_document_without_software_depends_on_the_fields_alone_and_reads_back() {
+        let path = Path::new("g.json");
+        let text = example().to_json_without_software(path).unwrap();
+        assert!(!text.contains("software"), "{text}");
+        // The saved document with its software line taken out.
+        let stamped = example().to_json();
+        let line = stamped
+            .lines()
+            .find(|l| l.contains("\"software\""))
+            .unwrap();
+        assert_eq!(text, stamped.replace(&format!("{line}\n"), ""));
+        let read = GenomeFile::from_bytes(text.as_bytes(), path).unwrap();
+        assert_eq!(read, example());
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("g.json"), &text).unwrap();
+        assert_eq!(
+            GenomeFile::load(dir.path().join("g.json")).unwrap(),
+            example()
+        );
+        let mut infinite = example();
+        infinite.fitness = f64::INFINITY;
+        assert!(matches!(
+            infinite.to_json_without_software(path),
+            Err(GenomeFileError::NonFiniteFitness { .. })
+        ));
+        assert!(matches!(
+            GenomeFile::from_bytes(&text.as_bytes()[..text.len() / 2], path),
+            Err(GenomeFileError::Truncated { .. })
+        ));
     }
 
     /// Writes `contents` to `<temp dir>/<name>` and loads it.
