@@ -3,6 +3,7 @@
 //! With the feature `ros2` (on by default), a run can evaluate its generations on
 //! `sim_node` workers over DDS ([`distributed`]) and [`bags`] can play and record
 //! over DDS; without it everything else works in process ([`features`]).
+pub mod archive;
 pub mod bags;
 pub mod cluster;
 pub mod distributed;

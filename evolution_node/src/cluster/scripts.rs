@@ -17,7 +17,7 @@ use super::status::ExperimentStatus;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
 
-use crate::run_dir::{RunDirError, RunState};
+use crate::run_dir::RunDirError;
 
 /// The exit code with which `evolution_node evolve` says "stopped by a signal at a
 /// generation boundary, resumable" (`EX_TEMPFAIL` of sysexits.h); the evolution
@@ -262,7 +262,7 @@ pub fn write_batch_scripts(
     let runs: Vec<_> = experiment
         .evolution_runs()
         .zip(&status.runs)
-        .filter(|(_, s)| s.state != RunState::Finished)
+        .filter(|(_, s)| !s.state.is_finished())
         .map(|(run, _)| run)
         .collect();
     let evolve = if runs.is_empty() {

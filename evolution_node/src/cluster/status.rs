@@ -1,6 +1,7 @@
 //! `evolution_node status`: how far an experiment is, from its output directory alone
-//! (with or without a cluster): which runs are finished, which partial (to which
-//! generation), which not started; which parts of the post-evaluation are done; whether
+//! (with or without a cluster): which runs are finished (and which of them are
+//! restored archives, [`crate::archive`]), which partial (to which generation), which
+//! not started; which parts of the post-evaluation are done; whether
 //! the trial table and the report are written.
 
 use std::fmt;
@@ -90,7 +91,7 @@ impl ExperimentStatus {
 
     /// Whether every run is finished, the trial table (if any) and the report written.
     pub fn complete(&self) -> bool {
-        self.runs.iter().all(|r| r.state == RunState::Finished)
+        self.runs.iter().all(|r| r.state.is_finished())
             && self.trials.as_ref().is_none_or(|(_, done)| *done)
             && self.report.1
     }
@@ -101,7 +102,7 @@ impl ExperimentStatus {
         let mut missing: Vec<String> = self
             .runs
             .iter()
-            .filter(|r| r.state != RunState::Finished)
+            .filter(|r| !r.state.is_finished())
             .map(|r| format!("run {}", r.name))
             .collect();
         if let Some((path, false)) = &self.trials {
@@ -124,18 +125,25 @@ impl fmt::Display for ExperimentStatus {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let count =
             |wanted: fn(&RunState) -> bool| self.runs.iter().filter(|r| wanted(&r.state)).count();
+        let archived = count(|s| *s == RunState::Archived);
+        let finished = if archived == 0 {
+            String::new()
+        } else {
+            format!(" ({archived} of them archived)")
+        };
         writeln!(
             f,
-            "{}: {} evolutionary runs: {} finished, {} partial, {} not started",
+            "{}: {} evolutionary runs: {} finished{finished}, {} partial, {} not started",
             self.name,
             self.runs.len(),
-            count(|s| *s == RunState::Finished),
+            count(RunState::is_finished),
             count(|s| matches!(s, RunState::Partial { .. })),
             count(|s| *s == RunState::NotStarted),
         )?;
         for run in &self.runs {
             let (state, done) = match run.state {
                 RunState::Finished => ("finished", run.generations),
+                RunState::Archived => ("archived", run.generations),
                 RunState::Partial { generations } => ("partial", generations),
                 RunState::NotStarted => ("not started", 0),
             };

@@ -1,15 +1,17 @@
-//! The runs on disk, as the evolution runner leaves them (see [`crate::run_dir`]).
+//! The runs on disk, as the evolution runner leaves them (see [`crate::run_dir`]), or
+//! as `restore` puts their archives there ([`crate::archive`]).
 
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 
-use controller_node::{Behaviour, Genome};
+use controller_node::Genome;
 
 use super::archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
-use super::selection::BestGenome;
-use super::strategy::Strategy;
+use super::needed::NeededGenomes;
+use crate::archive::ArchivedRun;
 use crate::experiment::Experiment;
+use crate::reevaluation::ReevaluatedGeneration;
 use crate::run_dir::{self, RunDirError};
 
 /// What is kept of one run: its best fitness per generation and the best genomes of
@@ -19,40 +21,35 @@ use crate::run_dir::{self, RunDirError};
 struct RunSummary {
     best_fitness: Vec<f64>,
     genomes: BTreeMap<u32, Genome>,
+    /// For an archived run, its re-evaluation as archived (`None` for a run
+    /// directory, whose `reevaluation.csv` is read when asked for).
+    archived: Option<Archived>,
+}
+
+/// What an archived run holds beyond the summary.
+#[derive(Debug)]
+struct Archived {
+    reevaluation: Option<Vec<ReevaluatedGeneration>>,
 }
 
 /// The experiment's run directories `<output_dir>/evolution/<behaviour>-s<S*>-run<r>/`,
-/// each log read at most once.
+/// each log read at most once. A run directory that holds an archived run
+/// ([`crate::archive`]) is read from its archive, every file checked against its
+/// checksum and the archive against the experiment's configuration: the same best
+/// fitness and genomes, bit for bit, as its log.
 #[derive(Debug)]
 pub struct DiskArchive {
     experiment: Experiment,
-    needed: BTreeMap<Behaviour, BTreeSet<u32>>,
-    best: BestGenome,
+    needed: NeededGenomes,
     runs: RefCell<BTreeMap<RunKey, RunSummary>>,
 }
 
 impl DiskArchive {
     /// The runs of `experiment`, read lazily.
     pub fn new(experiment: &Experiment) -> Self {
-        let mut needed: BTreeMap<Behaviour, BTreeSet<u32>> = BTreeMap::new();
-        if let Some(post) = experiment.post_evaluation() {
-            for &budget in post.budgets() {
-                for strategy in Strategy::ALL {
-                    for member in strategy.members(2, budget, 0) {
-                        needed
-                            .entry(member.run.behaviour)
-                            .or_default()
-                            .insert(member.generation);
-                    }
-                }
-            }
-        }
         Self {
             experiment: experiment.clone(),
-            needed,
-            best: experiment
-                .post_evaluation()
-                .map_or(BestGenome::default(), |post| post.best_genome()),
+            needed: NeededGenomes::of(experiment),
             runs: RefCell::new(BTreeMap::new()),
         }
     }
@@ -66,6 +63,9 @@ impl DiskArchive {
         if !dir.is_dir() {
             return Err(ArchiveError::MissingRun { run: *run, dir });
         }
+        if run_dir::is_archived(&dir) {
+            return self.read_archived(run, dir);
+        }
         let unreadable = |source: RunDirError| ArchiveError::Unreadable {
             run: *run,
             source: Box::new(source),
@@ -73,13 +73,7 @@ impl DiskArchive {
         let records = run_dir::read_generations(&dir).map_err(unreadable)?;
         let best_fitness: Vec<f64> = records.iter().map(|r| r.best).collect();
         // The generations whose best genomes stand for the budgets' generations.
-        let needed: BTreeSet<u32> = self
-            .needed
-            .get(&run.behaviour)
-            .into_iter()
-            .flatten()
-            .map(|&g| self.best.generation(g, &best_fitness))
-            .collect();
+        let needed: BTreeSet<u32> = self.needed.generations(run.behaviour, &best_fitness);
         let mut genomes = BTreeMap::new();
         for record in &records {
             if needed.contains(&record.generation) {
@@ -96,6 +90,35 @@ impl DiskArchive {
         Ok(RunSummary {
             best_fitness,
             genomes,
+            archived: None,
+        })
+    }
+
+    fn read_archived(&self, run: &RunKey, dir: PathBuf) -> Result<RunSummary, ArchiveError> {
+        let Some(evolution_run) = self
+            .experiment
+            .evolution_runs()
+            .find(|r| r.identity.key == *run)
+        else {
+            return Err(ArchiveError::MissingRun { run: *run, dir });
+        };
+        let archived =
+            ArchivedRun::open(&dir, &self.experiment, &evolution_run).map_err(|source| {
+                ArchiveError::Unreadable {
+                    run: *run,
+                    source: Box::new(source),
+                }
+            })?;
+        Ok(RunSummary {
+            best_fitness: archived.best_fitness,
+            genomes: archived
+                .genomes
+                .into_iter()
+                .map(|(g, file)| (g, file.genome))
+                .collect(),
+            archived: Some(Archived {
+                reevaluation: archived.reevaluation,
+            }),
         })
     }
 
@@ -123,7 +146,17 @@ impl RunArchive for DiskArchive {
                     logged,
                 });
             }
-            Ok(summary.genomes.get(&genome.generation).cloned())
+            match summary.genomes.get(&genome.generation) {
+                Some(found) => Ok(Some(found.clone())),
+                None if summary.archived.is_some() => Err(ArchiveError::Unreadable {
+                    run: genome.run,
+                    source: Box::new(crate::archive::ArchivedRunError::NotArchived {
+                        dir: self.dir(&genome.run),
+                        generation: genome.generation,
+                    }),
+                }),
+                None => Ok(None),
+            }
         })?;
         match cached {
             Some(found) => Ok(found),
@@ -143,7 +176,15 @@ impl RunArchive for DiskArchive {
     fn reevaluation(
         &self,
         run: &RunKey,
-    ) -> Result<Option<Vec<crate::reevaluation::ReevaluatedGeneration>>, ArchiveError> {
+    ) -> Result<Option<Vec<ReevaluatedGeneration>>, ArchiveError> {
+        if run_dir::is_archived(&self.dir(run)) {
+            return self.with_run(run, |summary| {
+                Ok(summary
+                    .archived
+                    .as_ref()
+                    .and_then(|archived| archived.reevaluation.clone()))
+            });
+        }
         crate::reevaluation::read(&self.dir(run)).map_err(|source| ArchiveError::Unreadable {
             run: *run,
             source: Box::new(source),

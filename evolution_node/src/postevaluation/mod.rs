@@ -9,7 +9,8 @@
 //! - [`TrialBags`] and [`trial_bag_path`]: which trials are recorded to MCAP, and where;
 //! - [`Part`]: the post-evaluation split by (S, Ẽ) for separate processes (cluster
 //!   jobs), whose tables [`merge_parts`] joins into the same `trials.csv`;
-//! - [`BestGenome`]: which genome of a run a budget buys;
+//! - [`BestGenome`]: which genome of a run a budget buys; [`NeededGenomes`]: which
+//!   genomes of each run the budgets buy;
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
 //!   directories on disk;
 //! - [`PostEvaluationLock`]: one process writing each of its files at a time.
@@ -18,6 +19,7 @@ mod archive;
 mod disk;
 mod error;
 mod lock;
+mod needed;
 mod parts;
 mod plan;
 mod recording;
@@ -32,6 +34,7 @@ pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
 pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock, RESULTS_LOCK};
+pub use needed::NeededGenomes;
 pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};

@@ -17,6 +17,9 @@ pub const JOURNAL_FILE: &str = "generations.jsonl";
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
 /// The lock file, held by the one process evolving or re-evaluating the run.
 pub const LOCK_FILE: &str = "run.lock";
+/// The manifest of an archived run ([`crate::archive`]): a run directory holding it
+/// is the compact archive of a finished run, not a run being evolved.
+pub const ARCHIVE_MANIFEST: &str = "archive.json";
 
 /// The directory of `run`: `<output_dir>/evolution/<behaviour>-s<S*>-run<r>`
 /// ([`RunKey::dir_name`]).

@@ -14,6 +14,12 @@
 //! | `run.lock` | empty; locked by the process evolving or re-evaluating the run ([`LOCK_FILE`]: one process per run directory) |
 //! | `reevaluation.csv` | only after `reevaluate`: fresh episodes of sampled generations' best genomes ([`crate::reevaluation`]), replaced atomically |
 //!
+//! A run directory may instead hold the compact archive of a finished run
+//! (`evolution_node restore`; [`crate::archive`]): `archive.json`
+//! ([`ARCHIVE_MANIFEST`]), `config.toml`, `stats.csv`, the best genomes the
+//! post-evaluation needs, `reevaluation.csv` if any, and `SHA256SUMS`; no log, journal
+//! or checkpoint. [`run_state`] calls it [`RunState::Archived`].
+//!
 //! `log.mcap` and `stats.csv` are written from the journal alone, atomically, every
 //! [`SNAPSHOT_EVERY`] generations and at the end of the run; so a run killed at any
 //! moment and resumed writes the same bytes as one never interrupted. A journal's
@@ -37,15 +43,16 @@ pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_t
 pub use error::RunDirError;
 pub(crate) use journal::{Journal, read_journal};
 pub use layout::{
-    CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOCK_FILE, LOG_FILE, STATS_FILE, path,
+    ARCHIVE_MANIFEST, CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOCK_FILE, LOG_FILE, STATS_FILE,
+    path,
 };
 pub use lock::{RunLock, lock_all};
 pub use log::{
     EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
     read_generations, write_log,
 };
-pub use state::{RunState, run_state};
-pub use stats_csv::stats_csv;
+pub use state::{RunState, is_archived, run_state};
+pub use stats_csv::{STATS_HEADER, stats_csv};
 
 /// Generations between two rewrites of `log.mcap` and `stats.csv` during a run.
 pub const SNAPSHOT_EVERY: u32 = 50;

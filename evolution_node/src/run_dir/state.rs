@@ -4,7 +4,7 @@ use std::path::Path;
 
 use super::checkpoint::RunCheckpoint;
 use super::error::RunDirError;
-use super::layout::CHECKPOINT_FILE;
+use super::layout::{ARCHIVE_MANIFEST, CHECKPOINT_FILE};
 
 /// The state of one run directory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -20,10 +20,31 @@ pub enum RunState {
     },
     /// Every generation is evaluated and the log and CSV are written.
     Finished,
+    /// Finished, and held as the compact archive of the run ([`crate::archive`],
+    /// put there by `evolution_node restore`): no log or checkpoint, but what
+    /// post-evaluation and report read of it.
+    Archived,
 }
 
-/// The state of the run directory `dir` (which need not exist), from its checkpoint.
+impl RunState {
+    /// Whether every generation of the run is done: [`RunState::Finished`] or
+    /// [`RunState::Archived`].
+    pub fn is_finished(&self) -> bool {
+        matches!(self, RunState::Finished | RunState::Archived)
+    }
+}
+
+/// Whether the run directory `dir` holds an archived run (its [`ARCHIVE_MANIFEST`]).
+pub fn is_archived(dir: &Path) -> bool {
+    dir.join(ARCHIVE_MANIFEST).is_file()
+}
+
+/// The state of the run directory `dir` (which need not exist), from its checkpoint
+/// (or its archive manifest).
 pub fn run_state(dir: &Path) -> Result<RunState, RunDirError> {
+    if is_archived(dir) {
+        return Ok(RunState::Archived);
+    }
     let path = dir.join(CHECKPOINT_FILE);
     if !path.exists() {
         return Ok(RunState::NotStarted);

@@ -4,10 +4,13 @@ use std::fmt::Write;
 
 use crate::ea::GenerationRecord;
 
-/// The CSV text: a header `generation,best,mean,median,std,best_index`, then one row
-/// per generation; numbers in Rust's shortest form that reads back to the same value.
+/// The header line of `stats.csv`.
+pub const STATS_HEADER: &str = "generation,best,mean,median,std,best_index";
+
+/// The CSV text: a header [`STATS_HEADER`], then one row per generation; numbers in
+/// Rust's shortest form that reads back to the same value.
 pub fn stats_csv(generations: &[GenerationRecord]) -> String {
-    let mut text = String::from("generation,best,mean,median,std,best_index\n");
+    let mut text = format!("{STATS_HEADER}\n");
     for g in generations {
         writeln!(
             text,

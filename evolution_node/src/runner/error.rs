@@ -38,6 +38,9 @@ pub enum RunError {
     /// A file of the run directory could not be read, written or locked.
     #[error(transparent)]
     RunDir(#[from] RunDirError),
+    /// The run directory holds an archived run that cannot be read.
+    #[error(transparent)]
+    Archive(#[from] crate::archive::ArchivedRunError),
     /// One run of an experiment failed.
     #[error("run {name} failed")]
     Run {

@@ -8,6 +8,7 @@ use msgs::atomic_file::{remove_temporaries, write_atomically};
 use rayon::prelude::*;
 
 use super::error::RunError;
+use crate::archive::{ArchivedRun, ArchivedRunError};
 use crate::ea::{Evaluator, Evolution, GenerationRecord};
 use crate::evaluation::{WorkerSetup, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
@@ -97,6 +98,17 @@ fn open(
         let path = files.dir.join(file);
         remove_temporaries(&path).map_err(|e| RunDirError::io(&path, e))?;
     }
+    // A restored archive of the finished run: nothing to evolve, if it is of this
+    // configuration and intact.
+    if run_dir::is_archived(&files.dir) {
+        return match ArchivedRun::open(&files.dir, experiment, run) {
+            Ok(_) => Ok(Opening::Finished),
+            Err(ArchivedRunError::ConfigMismatch { .. }) => Err(RunError::ConfigMismatch {
+                dir: files.dir.clone(),
+            }),
+            Err(error) => Err(error.into()),
+        };
+    }
     if !files.checkpoint.exists() {
         std::fs::create_dir_all(&files.dir).map_err(|e| RunDirError::io(&files.dir, e))?;
         write_atomically(&files.config, config_file_text(config).as_bytes())
@@ -146,7 +158,7 @@ fn write_snapshot(files: &RunFiles, config: &str, run: &EvolutionRun) -> Result<
 
 /// Carries out `run` of `experiment` in `dir` with `evaluator`: from scratch if the
 /// directory has no checkpoint, from its checkpoint if `resume`, not at all if it is
-/// finished. Stops after a generation when `stop` is set.
+/// finished (or holds the run's archive, [`crate::archive`]). Stops after a generation when `stop` is set.
 fn evolve_in(
     dir: PathBuf,
     experiment: &Experiment,
