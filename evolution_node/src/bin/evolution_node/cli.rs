@@ -59,8 +59,34 @@ enum Command {
     /// draws it as a dashed second line in the fitness figure and tabulates how much
     /// the logged best overstates.
     Reevaluate(ReevaluateArgs),
-    /// Says, from the output directory alone, which runs are finished, partial (to
-    /// which generation) or not started, which post-evaluation parts are done, and
+    /// Writes every finished run of an experiment as a compact archive to commit, in
+    /// DIR/<behaviour>-s<S*>-run<r>/.
+    ///
+    /// An archive holds the run's config.toml, stats.csv, reevaluation.csv if any, the
+    /// best genomes the post-evaluation's budgets need (genome files best-g<g>.json),
+    /// archive.json and SHA256SUMS: a few hundred kB. Runs not finished are skipped, saying so. An archive already there with the same
+    /// bytes is left as it is; one that differs is an error, never overwritten.
+    /// `restore` puts the archives back into a fresh output directory (on any
+    /// machine), where `post-evaluate` and `report` read them and give the same bytes
+    /// as over the original runs. The best genomes of other generations are not
+    /// archived: run `reevaluate` before `archive`.
+    #[command(long_about)]
+    Archive(ArchiveArgs),
+    /// Restores the archived runs of an experiment (`archive`) into its output
+    /// directory, each archive checked first.
+    ///
+    /// Each goes to <output_dir>/evolution/<behaviour>-s<S*>-run<r>/, once checked
+    /// against its SHA256SUMS, its run and the experiment's configuration. A restored run is finished: `evolve --resume` and `run --resume` skip it and
+    /// evolve the runs not archived; `post-evaluate` and `report` read its genomes and
+    /// fitness from the archive, bit for bit those of the original run; `status` says
+    /// "archived". A run directory that already holds the same archive, or the same
+    /// run finished, is left as it is; one holding an unfinished run of its own is an
+    /// error (remove it, or `evolve --resume` it). `reevaluate` skips restored runs
+    /// (their re-evaluation, if any, came with the archive).
+    #[command(long_about)]
+    Restore(RestoreArgs),
+    /// Says, from the output directory alone, which runs are finished (and which of
+    /// them are restored archives), partial (to which generation) or not started, which post-evaluation parts are done, and
     /// what is missing.
     Status(ExperimentArgs),
     /// Writes Slurm batch scripts for what of the experiment is missing (a job array of
@@ -135,10 +161,35 @@ struct ReevaluateArgs {
     /// `evolve --only`); repeatable.
     #[arg(long, value_name = "BEHAVIOUR[:S*[:RUN]]")]
     only: Vec<Selection>,
+    /// Re-evaluates only the runs that have no reevaluation.csv yet (for a campaign
+    /// continued across sessions; it does not check that a table was made with the
+    /// same --every and --episodes).
+    #[arg(long)]
+    missing: bool,
     /// Worker threads (default: RAYON_NUM_THREADS, else one per core). The results
     /// do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+struct ArchiveArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// The archive directory (default: docs/reproduction/archives/<experiment name>/,
+    /// relative to the current directory, as output_dir is).
+    #[arg(long, value_name = "DIR")]
+    into: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+struct RestoreArgs {
+    #[command(flatten)]
+    experiment: ExperimentArgs,
+    /// The archive directory `archive` wrote (default:
+    /// docs/reproduction/archives/<experiment name>/).
+    #[arg(long, value_name = "DIR")]
+    from: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -369,6 +420,8 @@ pub fn execute(cli: Cli) -> Result<()> {
             .context("report")
         }
         Command::Reevaluate(args) => reevaluate(&args),
+        Command::Archive(args) => archive(&args),
+        Command::Restore(args) => restore(&args),
         Command::Status(args) => {
             let experiment = load_experiment(&args)?;
             let status = ExperimentStatus::read(&experiment)
@@ -399,9 +452,66 @@ fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
     .context("post-evaluation")
 }
 
+fn archive(args: &ArchiveArgs) -> Result<()> {
+    let experiment = load_experiment(&args.experiment)?;
+    let into = args
+        .into
+        .clone()
+        .unwrap_or_else(|| evolution_node::archive::default_archive_dir(&experiment));
+    let lines = evolution_node::archive::archive_experiment(&experiment, &into)
+        .with_context(|| format!("archiving {} into {}", experiment.name(), display(&into)))?;
+    outln!("{}: archives in {}", experiment.name(), display(&into));
+    for line in &lines {
+        outln!("{line}");
+    }
+    Ok(())
+}
+
+fn restore(args: &RestoreArgs) -> Result<()> {
+    let experiment = load_experiment(&args.experiment)?;
+    let from = args
+        .from
+        .clone()
+        .unwrap_or_else(|| evolution_node::archive::default_archive_dir(&experiment));
+    if !from.is_dir() {
+        bail!("no archive directory {}", display(&from));
+    }
+    let lines = evolution_node::archive::restore_experiment(&experiment, &from)
+        .with_context(|| format!("restoring {} from {}", experiment.name(), display(&from)))?;
+    outln!(
+        "{}: runs restored from {} into {}",
+        experiment.name(),
+        display(&from),
+        display(&experiment.output_dir().join("evolution"))
+    );
+    for line in &lines {
+        outln!("{line}");
+    }
+    Ok(())
+}
+
 fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     let experiment = load_experiment(&args.experiment)?;
-    let runs = selected_runs(&experiment, &args.only)?;
+    let mut runs = selected_runs(&experiment, &args.only)?;
+    // Restored archives hold no log to re-evaluate from; their re-evaluation, if
+    // any, came with them.
+    let (archived, selected): (Vec<EvolutionRun>, Vec<EvolutionRun>) = runs
+        .into_iter()
+        .partition(|run| run_dir::is_archived(&run_dir::path(&experiment, run.identity.key)));
+    for run in &archived {
+        outln!(
+            "{}: archived, not re-evaluated (its reevaluation.csv, if any, is the archive's)",
+            run.identity.key.dir_name()
+        );
+    }
+    runs = selected;
+    if args.missing {
+        runs.retain(|run| {
+            !run_dir::path(&experiment, run.identity.key)
+                .join(evolution_node::reevaluation::REEVALUATION_FILE)
+                .is_file()
+        });
+    }
     // Held until every run's re-evaluation is written: a second `reevaluate`, or an
     // `evolve`, on one of these runs refuses to start.
     let _locks = run_dir::lock_all(
@@ -640,7 +750,7 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
         .with_context(|| format!("creating {}", display(&args.output)))?;
     for (robot, member) in members.iter().enumerate() {
         let run = run_dir::path(&experiment, member.run);
-        let file = best_genome(&run, member.generation)
+        let file = member_genome(&experiment, &run, *member)
             .with_context(|| format!("reading run {}", display(&run)))?;
         let path = args
             .output
@@ -649,6 +759,24 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
         outln!("{}", written(&path, &file));
     }
     Ok(())
+}
+
+/// The genome file of team member `member` from its run directory `dir`: from the
+/// log, or from the archive a restored run holds.
+fn member_genome(
+    experiment: &Experiment,
+    dir: &Path,
+    member: evolution_node::postevaluation::GenomeRef,
+) -> Result<controller_node::GenomeFile> {
+    if !run_dir::is_archived(dir) {
+        return Ok(best_genome(dir, member.generation)?);
+    }
+    let run = experiment
+        .evolution_runs()
+        .find(|run| run.identity.key == member.run)
+        .with_context(|| format!("the experiment has no run {}", member.run))?;
+    let archived = evolution_node::archive::ArchivedRun::open(dir, experiment, &run)?;
+    Ok(archived.best_genome(member.generation)?.clone())
 }
 
 /// What `extract-genome` and `extract-team` print for a genome file they wrote.
