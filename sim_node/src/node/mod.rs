@@ -9,7 +9,9 @@
 //! Takes `footbot_<i>/cmd_wheels` (foraging_msgs/WheelVelocities) and, in
 //! free-run, `footbot_<i>/cmd_vel` (geometry_msgs/Twist, e.g. from teleop).
 //!
-//! Before tick 0 it waits (bounded) for every robot's controller. Then, in
+//! Before tick 0 it waits (bounded) for every robot's controller, saying so; a
+//! free-running one publishes the initial `clock`, `tf`, `objects` and scans
+//! meanwhile, for observers. Then, in
 //! [`Mode::Lockstep`], each tick waits for every robot's command stamped with
 //! the tick's time; in [`Mode::FreeRun`] it ticks at a real-time factor with
 //! the latest commands. The episode is stepped by the same
@@ -42,6 +44,15 @@ pub use simulation::SimOutcome;
 /// Default name of the simulator node.
 pub const NODE_NAME: &str = "sim_node";
 
+/// How often a free-running simulator publishes the initial state for observers
+/// while it waits for its controllers: once a tick (at the real-time factor).
+/// Lockstep publishes nothing but the latched markers before tick 0.
+fn observed_every(config: &SimConfig) -> Option<std::time::Duration> {
+    (config.mode == Mode::FreeRun).then(|| {
+        std::time::Duration::from_secs_f64(config.scenario.tick_seconds() / config.real_time_factor)
+    })
+}
+
 /// Serves one episode of `config` on `node` (whose spinner must be running) and
 /// returns its outcome. A failed episode is still closed properly: status
 /// `ABORTED` with the reason is published and recorded, the bag finished. The
@@ -53,7 +64,7 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
     let robots = config.scenario.robots;
     let result = async {
         let discovery = sim
-            .wait_for_controllers(node, config.discovery_timeout)
+            .wait_for_controllers(node, config.discovery_timeout, observed_every(config))
             .await?;
         node.log(
             LogLevel::Info,

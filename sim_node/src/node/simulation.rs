@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use controller_node::WheelSpeeds;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
-use msgs::ros::RosNode;
+use msgs::ros::{LogLevel, RosNode};
 
 use super::commands::{COMMAND_CHECKS_METADATA, CommandCounts};
 use super::config::SimConfig;
@@ -92,16 +92,32 @@ impl Simulation {
     }
 
     /// Waits until every robot's controller is connected, at most `timeout`.
+    /// With `observed_every` (free-run), it publishes meanwhile, unrecorded and
+    /// that often, what observers (RViz, Foxglove, a logger, `use_sim_time`
+    /// nodes) need of the initial state ([`Simulation::publish_observed_state`]):
+    /// a free-running simulator is live before its controllers come, as a
+    /// robot is before its driver's clients. The arena markers are latched from
+    /// the start in either mode.
     pub async fn wait_for_controllers(
         &self,
         node: &RosNode,
         timeout: Duration,
+        observed_every: Option<Duration>,
     ) -> Result<Duration, SimNodeError> {
         let start = Instant::now();
+        let mut observed = None::<Instant>;
+        let mut announced = false;
         loop {
             let missing = self.topics.unconnected(node);
             if missing.is_empty() {
                 return Ok(start.elapsed());
+            }
+            if !announced {
+                announced = true;
+                node.log(
+                    LogLevel::Info,
+                    &waiting_message(&missing, timeout, observed_every.is_some()),
+                );
             }
             if start.elapsed() >= timeout {
                 return Err(SimNodeError::ControllersMissing {
@@ -109,8 +125,27 @@ impl Simulation {
                     waited: timeout,
                 });
             }
+            if let Some(every) = observed_every
+                && observed.is_none_or(|at| at.elapsed() >= every)
+            {
+                self.publish_observed_state()?;
+                observed = Some(Instant::now());
+            }
             tokio::time::sleep(Duration::from_millis(5)).await;
         }
+    }
+
+    /// Publishes, unrecorded, what an observer sees of the current tick: `/clock`,
+    /// `/tf`, `/objects` and the scans (not the sensors, which are the
+    /// controllers', nor the status, which would say `RUNNING`).
+    pub fn publish_observed_state(&self) -> Result<(), SimNodeError> {
+        stream::state(
+            &self.episode,
+            false,
+            &mut Observed {
+                topics: &self.topics,
+            },
+        )
     }
 
     /// Publishes (and records) the current tick's state ([`stream::state`]).
@@ -213,5 +248,44 @@ impl TrialSink for Outgoing<'_> {
     fn send(&mut self, time_ns: u64, message: TrialMessage) -> Result<(), SimNodeError> {
         self.recorder.record(time_ns, &message)?;
         self.topics.publish(message)
+    }
+}
+
+/// What the simulator says while it waits for the controllers of `missing`.
+fn waiting_message(missing: &[usize], timeout: Duration, observed: bool) -> String {
+    let robots: Vec<String> = missing.iter().map(|&i| messages::robot_name(i)).collect();
+    let meanwhile = if observed {
+        "meanwhile publishing the initial state on /clock, /tf, /objects and the scans \
+         (simulated time stays 0 until the episode starts)"
+    } else {
+        "lockstep publishes /clock, /tf, /objects and the scans from tick 0 once every \
+         controller is there (free-run, --mode free-run, publishes them while waiting)"
+    };
+    format!(
+        "waiting up to {:.1} s (--discovery-timeout) for a controller of {}: one subscribed \
+         to footbot_<i>/sensors and publishing footbot_<i>/cmd_wheels, or (free-run) \
+         publishing footbot_<i>/cmd_vel; {meanwhile}; /arena/markers is latched",
+        timeout.as_secs_f64(),
+        robots.join(", ")
+    )
+}
+
+/// The observers' sink while the simulator waits: publishes the observed
+/// topics, records nothing.
+struct Observed<'a> {
+    topics: &'a SimTopics,
+}
+
+impl TrialSink for Observed<'_> {
+    type Error = SimNodeError;
+
+    fn send(&mut self, _time_ns: u64, message: TrialMessage) -> Result<(), SimNodeError> {
+        match message {
+            TrialMessage::Clock(_)
+            | TrialMessage::Tf(_)
+            | TrialMessage::Objects(_)
+            | TrialMessage::Scan(..) => self.topics.publish(message),
+            _ => Ok(()),
+        }
     }
 }
