@@ -280,9 +280,24 @@ fn bag_with_a_schema_name_claiming_3_gb() -> Vec<u8> {
     bytes
 }
 
+/// `bytes` with the footer's summary CRC set to 0 ("not computed"): a crafted
+/// file is not stopped by a CRC, so the length bounds must hold without one.
+fn without_summary_crc(bytes: &[u8]) -> Vec<u8> {
+    let mut bytes = bytes.to_vec();
+    let crc = bytes.len() - mcap::MAGIC.len() - 4;
+    bytes[crc..crc + 4].fill(0);
+    bytes
+}
+
 fn read_fuzzed_bags() {
-    let summary_string = include_bytes!("data/bag_reader-mcap-summary-string-length.mcap");
-    let inputs: [(&str, Vec<u8>); 3] = [
+    let summary_string = &without_summary_crc(include_bytes!(
+        "data/bag_reader-mcap-summary-string-length.mcap"
+    ));
+    let inputs: [(&str, Vec<u8>); 4] = [
+        (
+            "a summary schema's string claiming 3 GB, its CRC as fuzzed",
+            include_bytes!("data/bag_reader-mcap-summary-string-length.mcap").to_vec(),
+        ),
         (
             "an inner record claiming 33 TB",
             include_bytes!("data/bag_reader-mcap-inner-record-length.mcap").to_vec(),

@@ -18,8 +18,26 @@
 //! summary, metadata records, the scan of a damaged file), so none calls the
 //! crate's own readers (`MessageStream`, `Summary::read`, `read::metadata`,
 //! `read::LinearReader`), which apply neither bound.
+//!
+//! Every read also checks what the format offers against flipped bits (issue 24;
+//! Python's `mcap` with `validate_crcs=True` is the reference):
+//!
+//! - each chunk's uncompressed CRC, before any record of the chunk is yielded (the
+//!   crate's `prevalidate_chunk_crcs`: checked only after the chunk, a damaged
+//!   chunk would yield wrong records first), each chunk read on its own so that an
+//!   error names the chunk and its offset ([`BagError::CorruptChunk`]);
+//! - the data section's CRC at the data end record and the summary section's CRC
+//!   at the footer (the crate's `validate_data_section_crc` and
+//!   `validate_summary_section_crc`), in a read from the file's start;
+//! - by hand, what the crate does not check: an LZ4 chunk's frame through its end
+//!   mark and content checksum ([`check_lz4_frame`]), and the summary's CRC when the
+//!   summary is read on its own from the footer ([`summary`]).
+//!
+//! Zstandard frames carry no checksum (the crate's writer leaves zstd's checksum
+//! flag off), so the chunk CRC is all there is to check of them.
 
 use std::collections::BTreeSet;
+use std::io::Read;
 use std::sync::Arc;
 
 use mcap::read::ChannelAccumulator;
@@ -181,24 +199,51 @@ impl Fields<'_> {
 /// The records of an MCAP file (or of a section of one) in file order, parsed
 /// after [`check_lengths`], with records longer than [`record_length_limit`]
 /// refused. Nothing is yielded after the first error.
+///
+/// With chunks emitted whole (`emit_chunks`), every record is a record of the
+/// section itself, and [`Records::next_offset`] is where the next one starts in the
+/// file.
 pub(super) struct Records<'a> {
     bytes: &'a [u8],
     pos: usize,
     reader: LinearReader,
     done: bool,
+    next_offset: u64,
 }
 
 impl<'a> Records<'a> {
     /// Reads `bytes` with `options` (whose record length limit is replaced by the
     /// rule's, for a file of `file_length` bytes).
     pub(super) fn new(bytes: &'a [u8], file_length: usize, options: LinearReaderOptions) -> Self {
+        Self::at(bytes, 0, file_length, options)
+    }
+
+    /// As [`Records::new`], for `bytes` that start at byte `start` of the file.
+    pub(super) fn at(
+        bytes: &'a [u8],
+        start: u64,
+        file_length: usize,
+        options: LinearReaderOptions,
+    ) -> Self {
+        let magic = if options.skip_start_magic {
+            0
+        } else {
+            mcap::MAGIC.len() as u64
+        };
         let options = options.with_record_length_limit(record_length_limit(file_length));
         Self {
             bytes,
             pos: 0,
             reader: LinearReader::new_with_options(options),
             done: false,
+            next_offset: start + magic,
         }
+    }
+
+    /// The file offset at which the next record starts (after an error: the record
+    /// that failed). Meaningful with chunks emitted whole only.
+    pub(super) fn next_offset(&self) -> u64 {
+        self.next_offset
     }
 }
 
@@ -221,6 +266,8 @@ impl Iterator for Records<'_> {
                     self.pos += n;
                 }
                 Some(Ok(LinearReadEvent::Record { opcode, data })) => {
+                    // Opcode, length, body.
+                    self.next_offset += 1 + 8 + data.len() as u64;
                     break Some(parse(opcode, data));
                 }
             }
@@ -232,36 +279,178 @@ impl Iterator for Records<'_> {
     }
 }
 
+/// Checks an LZ4 chunk's frame (`data`, the chunk's compressed bytes) through its
+/// end: it decodes to `uncompressed_size` bytes, and its content checksum (which
+/// the `lz4` crate's encoder, and so mcap's writer, turns on) matches them.
+///
+/// By hand because the mcap crate does not: it decodes an LZ4 chunk only up to its
+/// last uncompressed byte and skips what is left of the frame (the end mark and
+/// the content checksum) as padding, so a flipped bit there reads as a good chunk
+/// (its chunk CRC covers the decoded bytes only). Python's `mcap` decodes the
+/// whole frame with `lz4.frame`, which checks the checksum. The frame is decoded
+/// a second time here, into nothing: a few milliseconds for a trial bag.
+///
+/// # Errors
+/// [`BagError::Lz4Frame`] saying what does not check out.
+pub(super) fn check_lz4_frame(data: &[u8], uncompressed_size: u64) -> Result<(), BagError> {
+    let frame_error = |e: std::io::Error| BagError::Lz4Frame(format!("does not decode: {e}"));
+    let mut decoder = lz4::Decoder::new(data).map_err(frame_error)?;
+    // One byte more than the chunk holds: reading for it takes the decoder through
+    // the end mark and the checksum, and shows a frame longer than the chunk says.
+    let decoded = std::io::copy(
+        &mut (&mut decoder).take(uncompressed_size.saturating_add(1)),
+        &mut std::io::sink(),
+    )
+    .map_err(frame_error)?;
+    if decoded != uncompressed_size {
+        return Err(BagError::Lz4Frame(format!(
+            "decodes to {decoded}{} bytes, not the chunk's {uncompressed_size}",
+            if decoded > uncompressed_size { "+" } else { "" }
+        )));
+    }
+    let (_, finished) = decoder.finish();
+    finished.map_err(|_| BagError::Lz4Frame("ends before its end mark".to_owned()))
+}
+
+/// What a read of the data section saw besides messages.
+#[derive(Default)]
+pub(super) struct Seen {
+    /// The metadata records, in file order.
+    pub(super) metadata: Vec<mcap::records::Metadata>,
+    /// Chunks read (each checked).
+    pub(super) chunks: u64,
+    /// Whether the data end record was read (and the data section's CRC checked).
+    pub(super) data_end: bool,
+}
+
+/// The chunk being read: its place in the file and its records.
+struct OpenChunk<'a> {
+    index: u64,
+    offset: u64,
+    records: Records<'a>,
+}
+
 /// The messages of an MCAP file in file order, each linked to its channel and
 /// schema (checked as mcap checks them), read to the end of the file or, with
 /// `skip_end_magic`, to its data end record. Nothing is yielded after the first
-/// error.
+/// error. Every CRC and checksum is checked as the module says; an error inside a
+/// chunk is a [`BagError::CorruptChunk`].
 ///
 /// A data end record inside a chunk (which a chunk may not hold) ends the data
 /// section like one outside.
 pub(super) struct Messages<'a> {
+    bytes: &'a [u8],
     records: Records<'a>,
+    chunk: Option<OpenChunk<'a>>,
     channels: ChannelAccumulator<'static>,
     skip_end_magic: bool,
     past_data_end: bool,
     done: bool,
+    seen: Seen,
 }
 
 impl<'a> Messages<'a> {
     /// Reads the messages of the MCAP file `bytes`.
     pub(super) fn new(bytes: &'a [u8], skip_end_magic: bool) -> Self {
-        let options = LinearReaderOptions::default().with_skip_end_magic(skip_end_magic);
+        let options = LinearReaderOptions::default()
+            .with_skip_end_magic(skip_end_magic)
+            .with_emit_chunks(true)
+            .with_validate_data_section_crc(true)
+            .with_validate_summary_section_crc(true);
         Self {
+            bytes,
             records: Records::new(bytes, bytes.len(), options),
+            chunk: None,
             channels: ChannelAccumulator::default(),
             skip_end_magic,
             past_data_end: false,
             done: false,
+            seen: Seen::default(),
+        }
+    }
+
+    /// What the read saw so far besides messages.
+    pub(super) fn seen(&self) -> &Seen {
+        &self.seen
+    }
+
+    /// The next record: of the open chunk, or of the file (a chunk is checked and
+    /// opened, and its first record read).
+    fn next_record(&mut self) -> Option<Result<Record<'static>, BagError>> {
+        loop {
+            if let Some(chunk) = &mut self.chunk {
+                match chunk.records.next() {
+                    None => self.chunk = None,
+                    Some(Ok(record)) => return Some(Ok(record)),
+                    Some(Err(error)) => {
+                        return Some(Err(BagError::CorruptChunk {
+                            index: chunk.index,
+                            offset: chunk.offset,
+                            source: Box::new(error),
+                        }));
+                    }
+                }
+                continue;
+            }
+            let offset = self.records.next_offset();
+            let record = match self.records.next()? {
+                Ok(record) => record,
+                Err(error) => return Some(Err(self.file_error(offset, error))),
+            };
+            let Record::Chunk { header, data } = &record else {
+                return Some(Ok(record));
+            };
+            if self.past_data_end {
+                continue;
+            }
+            let index = self.seen.chunks;
+            self.seen.chunks += 1;
+            let corrupt = |error| BagError::CorruptChunk {
+                index,
+                offset,
+                source: Box::new(error),
+            };
+            if header.compression == "lz4"
+                && let Err(error) = check_lz4_frame(data, header.uncompressed_size)
+            {
+                return Some(Err(corrupt(error)));
+            }
+            // The chunk record's own bytes, read as a file of one chunk: the crate
+            // decompresses it and checks its CRC before its first record.
+            let end = self.records.next_offset();
+            let Some(raw) = usize::try_from(offset)
+                .ok()
+                .zip(usize::try_from(end).ok())
+                .and_then(|(start, end)| self.bytes.get(start..end))
+            else {
+                return Some(Err(corrupt(mcap::McapError::UnexpectedEoc.into())));
+            };
+            let options = LinearReaderOptions::default()
+                .with_skip_start_magic(true)
+                .with_skip_end_magic(true)
+                .with_prevalidate_chunk_crcs(true);
+            self.chunk = Some(OpenChunk {
+                index,
+                offset,
+                records: Records::at(raw, offset, self.bytes.len(), options),
+            });
+        }
+    }
+
+    /// An error of the file's own records: one that runs past the end of a file
+    /// that yet ends with its closing magic (after more than the leading one) has
+    /// a damaged length, not a stopped writer.
+    fn file_error(&self, offset: u64, error: BagError) -> BagError {
+        let closed = self.bytes.len() >= 2 * mcap::MAGIC.len() && self.bytes.ends_with(mcap::MAGIC);
+        if error.is_cut_short() && closed {
+            BagError::DamagedLength { offset }
+        } else {
+            error
         }
     }
 
     fn next_message(&mut self) -> Option<Result<mcap::Message<'static>, BagError>> {
-        for record in self.records.by_ref() {
+        while let Some(record) = self.next_record() {
             let record = match record {
                 Ok(record) => record,
                 Err(error) => return Some(Err(error)),
@@ -272,9 +461,16 @@ impl<'a> Messages<'a> {
                 continue;
             }
             let linked = match record {
-                Record::DataEnd(_) if self.skip_end_magic => return None,
                 Record::DataEnd(_) => {
+                    self.seen.data_end = true;
+                    if self.skip_end_magic {
+                        return None;
+                    }
                     self.past_data_end = true;
+                    Ok(())
+                }
+                Record::Metadata(metadata) => {
+                    self.seen.metadata.push(metadata);
                     Ok(())
                 }
                 Record::Schema { header, data } => self.channels.add_schema(header, data),
@@ -318,6 +514,27 @@ impl Iterator for Messages<'_> {
         }
         item
     }
+}
+
+/// Checks the data section's CRC (and every record's bounds on the way) with a
+/// read of the file's own records from its start to the data end record, chunks
+/// not opened: for readers that take a record from the data section by an index
+/// ([`metadata`]) rather than by reading the section.
+///
+/// # Errors
+/// [`BagError::Mcap`] (`BadDataCrc`) on a mismatch, or the first record that does
+/// not read; `UnexpectedEof` if the file has no data end record.
+pub(super) fn check_data_section(bytes: &[u8]) -> Result<(), BagError> {
+    let options = LinearReaderOptions::default()
+        .with_emit_chunks(true)
+        .with_skip_end_magic(true)
+        .with_validate_data_section_crc(true);
+    for record in Records::new(bytes, bytes.len(), options) {
+        if let Record::DataEnd(_) = record? {
+            return Ok(());
+        }
+    }
+    Err(mcap::McapError::UnexpectedEof.into())
 }
 
 /// What a bag's summary section holds that the readers use.
@@ -366,6 +583,7 @@ pub(super) fn summary(bytes: &[u8]) -> Result<Option<Summary>, BagError> {
         .ok()
         .and_then(|start| bytes.get(start..))
         .ok_or(mcap::McapError::BadFooter)?;
+    check_summary_crc(section)?;
     let options = LinearReaderOptions::default().with_skip_start_magic(true);
     let mut channels = ChannelAccumulator::default();
     let mut channel_ids = BTreeSet::new();
@@ -387,6 +605,29 @@ pub(super) fn summary(bytes: &[u8]) -> Result<Option<Summary>, BagError> {
         .filter_map(|id| channels.get(id))
         .collect();
     Ok(Some(summary))
+}
+
+/// Checks the summary section's CRC: that of every byte from the summary's start
+/// up to the footer's CRC field (0 means none was written).
+///
+/// By hand because the mcap crate checks it only in a linear read from the file's
+/// start (it starts the CRC at the data end record), and [`summary`] reads the
+/// summary on its own, from where the footer says it starts.
+///
+/// # Errors
+/// [`BagError::Mcap`] (`BadSummaryCrc`) on a mismatch.
+fn check_summary_crc(section: &[u8]) -> Result<(), BagError> {
+    if section.len() < FOOTER_AND_MAGIC {
+        return Err(mcap::McapError::BadFooter.into());
+    }
+    // The footer's CRC field and the closing magic end the section.
+    let covered = section.len() - 4 - mcap::MAGIC.len();
+    let saved = u32::from_le_bytes(section[covered..covered + 4].try_into().expect("4 bytes"));
+    let calculated = crc32fast::hash(&section[..covered]);
+    if saved != 0 && saved != calculated {
+        return Err(mcap::McapError::BadSummaryCrc { saved, calculated }.into());
+    }
+    Ok(())
 }
 
 /// The metadata record an index in the summary points to.

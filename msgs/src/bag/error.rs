@@ -26,6 +26,34 @@ pub enum BagError {
         /// The bytes left in the record where the field starts.
         available: usize,
     },
+    /// A chunk whose bytes are all in the file does not check out: its CRC, its
+    /// LZ4 frame's content checksum or its compressed stream is wrong, or its
+    /// records do not fit in it. The file is damaged (a flipped bit, a bad disk),
+    /// not cut short by its writer (that is [`BagError::is_cut_short`]).
+    #[error("chunk {index} (at byte {offset} of the file) is corrupt")]
+    CorruptChunk {
+        /// The chunk's position among the file's chunks, from 0.
+        index: u64,
+        /// The file offset of the chunk record (its opcode byte).
+        offset: u64,
+        /// What does not check out.
+        #[source]
+        source: Box<BagError>,
+    },
+    /// An LZ4 frame does not decode to its chunk's uncompressed size, or its
+    /// content checksum does not match what it decodes to.
+    #[error("its LZ4 frame {0}")]
+    Lz4Frame(String),
+    /// A record declares a length that runs past the end of the file, and yet the
+    /// file ends with the closing magic: a length (or an opcode) is damaged (a
+    /// writer that stopped mid-record leaves no closing magic).
+    #[error(
+        "the record at byte {offset} runs past the end of the file, which yet ends with the closing magic: a length or opcode is damaged"
+    )]
+    DamagedLength {
+        /// The file offset of the record (its opcode byte).
+        offset: u64,
+    },
     /// A message could not be encoded or decoded.
     #[error("CDR: {0}")]
     Cdr(#[from] CdrError),
@@ -52,6 +80,16 @@ pub enum BagError {
         /// Schema name stored in the bag.
         found: String,
     },
+}
+
+impl BagError {
+    /// Whether the error says only that the file ends inside a record: what a
+    /// writer that was stopped (killed, out of disk) leaves, read up to its last
+    /// complete chunk. Every other error of a read says the bytes that are there
+    /// are wrong (a CRC, a checksum, a length, a record that does not parse).
+    pub fn is_cut_short(&self) -> bool {
+        matches!(self, BagError::Mcap(mcap::McapError::UnexpectedEof))
+    }
 }
 
 impl From<mcap::McapError> for BagError {

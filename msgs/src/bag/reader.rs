@@ -95,11 +95,16 @@ impl BagReader {
         &self.bytes
     }
 
-    /// The messages, in file order (log-time order for bags written in it).
+    /// The messages, in file order (log-time order for bags written in it), read to
+    /// the end of the file with every check the format offers (each chunk's CRC
+    /// before its first message, LZ4 frames' content checksums, the data and
+    /// summary sections' CRCs; `bounded`'s module documentation).
     ///
     /// # Errors
     /// [`BagError::Mcap`] if the file does not start like an MCAP file; each item
-    /// is an error if the data is malformed there.
+    /// is an error if the data is malformed or damaged there
+    /// ([`BagError::CorruptChunk`] naming the chunk and its offset, a section's
+    /// CRC), or if the file ends early ([`BagError::is_cut_short`]).
     pub fn messages(
         &self,
     ) -> Result<impl Iterator<Item = Result<BagMessage<'_>, BagError>>, BagError> {
@@ -126,7 +131,8 @@ impl BagReader {
     /// The topics listed in the summary, sorted by name.
     ///
     /// # Errors
-    /// [`BagError::Mcap`] if the summary is malformed; an empty list if there is none.
+    /// [`BagError::Mcap`] if the summary is malformed or its CRC does not match; an
+    /// empty list if there is none.
     pub fn topics(&self) -> Result<Vec<TopicInfo>, BagError> {
         let Some(summary) = bounded::summary(&self.bytes)? else {
             return Ok(Vec::new());
@@ -173,14 +179,17 @@ impl BagReader {
         }))
     }
 
-    /// The metadata records, in file order.
+    /// The metadata records, in file order, found by the summary's index (with
+    /// the summary's and the data section's CRCs checked).
     ///
     /// # Errors
-    /// [`BagError::Mcap`] if the summary or a metadata record is malformed.
+    /// [`BagError::Mcap`] if the summary or a metadata record is malformed, or a
+    /// section's CRC does not match.
     pub fn metadata(&self) -> Result<Vec<BagMetadata>, BagError> {
         let Some(summary) = bounded::summary(&self.bytes)? else {
             return Ok(Vec::new());
         };
+        bounded::check_data_section(&self.bytes)?;
         let mut indexes = summary.metadata_indexes;
         indexes.sort_by_key(|i| i.offset);
         indexes

@@ -1,34 +1,41 @@
 //! [`BagScan`]: what a bag holds, read record by record from the start, so that a
 //! file whose writer died (no summary, no footer, a chunk cut short) is still
-//! read up to its last complete chunk.
+//! read up to its last complete chunk, and a file whose bytes are damaged is told
+//! apart from it.
 
 use std::collections::BTreeMap;
 
-use mcap::records::Record;
-use mcap::sans_io::LinearReaderOptions;
-
-use super::bounded::{self, Records};
+use super::bounded;
 use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo, check_magic};
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
 
 /// A bag read from its first byte to its last readable record.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BagScan {
-    /// Whether the file is whole: every record readable, the summary, footer
-    /// and closing magic present (a writer that finished it).
+    /// Whether the file is whole: every record readable and every CRC and
+    /// checksum matching, the summary, footer and closing magic present (a writer
+    /// that finished it).
     pub complete: bool,
-    /// Why the file is not complete (where reading stopped), if it is not.
+    /// Whether reading stopped at bytes that are there but wrong (a chunk's CRC or
+    /// checksum, a section's CRC, a record that does not parse, a length past the
+    /// end of a file that ends with its closing magic): the file is damaged. `false` for a file that
+    /// merely ends early (its writer stopped), which is read up to its last
+    /// complete chunk.
+    pub corrupt: bool,
+    /// Why the file is not complete (where reading stopped, which chunk at which
+    /// offset is corrupt), if it is not.
     pub problem: Option<String>,
-    /// Metadata records, in file order.
+    /// Metadata records, in file order (up to where reading stopped).
     pub metadata: Vec<BagMetadata>,
     /// Topics seen in the readable part, sorted by name, with the messages read
     /// on each (not the summary's count, which an incomplete file lacks).
     pub topics: Vec<TopicInfo>,
-    /// Messages read (for an incomplete file: recovered).
+    /// Messages read (for an incomplete file: recovered; for a corrupt one: those
+    /// before the damage).
     pub message_count: u64,
     /// Earliest and latest log time of the messages read, ns.
     pub time_range: Option<(u64, u64)>,
-    /// Chunks read.
+    /// Chunks read whole and checked.
     pub chunk_count: u64,
 }
 
@@ -42,6 +49,18 @@ impl BagScan {
     }
 }
 
+/// An error and its causes, one after the other: the text of a scan's problem.
+fn describe(error: &BagError) -> String {
+    let mut text = error.to_string();
+    let mut cause = std::error::Error::source(error);
+    while let Some(error) = cause {
+        text.push_str(": ");
+        text.push_str(&error.to_string());
+        cause = error.source();
+    }
+    text
+}
+
 impl BagReader {
     /// Reads the whole file record by record (see [`BagScan`]).
     ///
@@ -51,32 +70,54 @@ impl BagReader {
     pub fn scan(&self) -> Result<BagScan, BagError> {
         let bytes = self.bytes();
         check_magic(bytes)?;
-        let mut metadata = Vec::new();
-        let mut chunk_count = 0;
-        let mut problem = None;
-        let mut data_end = false;
-        let options = LinearReaderOptions::default()
-            .with_skip_end_magic(true)
-            .with_emit_chunks(true);
-        for record in Records::new(bytes, bytes.len(), options) {
-            match record {
-                Ok(Record::Metadata(m)) => metadata.push(BagMetadata {
-                    name: m.name,
-                    entries: m.metadata,
-                }),
-                Ok(Record::Chunk { .. }) => chunk_count += 1,
-                Ok(Record::DataEnd(_)) => data_end = true,
-                Ok(_) => {}
+        // To the closing magic: the summary's CRC and every record's length up to
+        // the footer are checked too (a damaged data end record's length reads as
+        // a good data section).
+        let mut stream = bounded::Messages::new(bytes, false);
+        let mut messages = Vec::new();
+        let mut error = None;
+        for message in stream.by_ref() {
+            match message {
+                Ok(m) => messages.push(BagMessage::new(m)),
                 Err(e) => {
-                    problem = Some(cut_short(&e));
+                    error = Some(e);
                     break;
                 }
             }
         }
-        let (messages, error) = self.recover_messages()?;
-        if problem.is_none() {
-            problem = error.map(|e| cut_short(&e));
-        }
+        let seen = stream.seen();
+        let metadata = seen
+            .metadata
+            .iter()
+            .map(|m| BagMetadata {
+                name: m.name.clone(),
+                entries: m.metadata.clone(),
+            })
+            .collect();
+        let chunk_count = match &error {
+            Some(BagError::CorruptChunk { .. }) => seen.chunks - 1,
+            _ => seen.chunks,
+        };
+        let ends_early = |what: &str| Some(format!("the file ends {what}"));
+        let (problem, corrupt) = match error {
+            Some(error) if error.is_cut_short() && seen.data_end => (
+                ends_early("inside its summary (its writer stopped finishing it)"),
+                false,
+            ),
+            Some(error) if error.is_cut_short() => (
+                ends_early("inside a record (its writer stopped mid-chunk)"),
+                false,
+            ),
+            Some(error) => (Some(describe(&error)), true),
+            None => match bounded::summary_start(bytes) {
+                Err(_) => (ends_early("before its summary and footer"), false),
+                Ok(None) => (Some("the file has no summary".to_owned()), false),
+                Ok(Some(_)) => match bounded::summary(bytes) {
+                    Ok(_) => (None, false),
+                    Err(error) => (Some(format!("summary: {}", describe(&error))), true),
+                },
+            },
+        };
         let mut topics: BTreeMap<String, TopicInfo> = BTreeMap::new();
         let mut time_range: Option<(u64, u64)> = None;
         for message in &messages {
@@ -100,22 +141,18 @@ impl BagReader {
             let t = message.log_time();
             time_range = Some(time_range.map_or((t, t), |(a, b)| (a.min(t), b.max(t))));
         }
-        if bytes.len() < mcap::MAGIC.len() {
-            problem = Some(format!(
+        let problem = if bytes.len() < mcap::MAGIC.len() {
+            Some(format!(
                 "the file ends within its leading magic ({} of {} bytes): its writer stopped before the first record",
                 bytes.len(),
                 mcap::MAGIC.len()
-            ));
-        }
-        let whole = problem.is_none()
-            && data_end
-            && bytes.ends_with(mcap::MAGIC)
-            && matches!(bounded::summary(bytes), Ok(Some(_)));
-        if !whole && problem.is_none() {
-            problem = Some("the file ends before its summary and footer".to_owned());
-        }
+            ))
+        } else {
+            problem
+        };
         Ok(BagScan {
-            complete: whole,
+            complete: problem.is_none(),
+            corrupt,
             problem,
             metadata,
             topics: topics.into_values().collect(),
@@ -126,7 +163,11 @@ impl BagReader {
     }
 
     /// Every message up to the first damaged record, in file order, and what
-    /// stopped the reading (`None` if the file was read to its end).
+    /// stopped the reading (`None` if the file was read to its data end record).
+    /// Every chunk is checked before its messages are taken
+    /// ([`BagReader::messages`]), so a damaged chunk gives none of its messages;
+    /// [`BagError::is_cut_short`] tells a file that merely ends early from one
+    /// whose bytes are damaged.
     ///
     /// # Errors
     /// [`BagError::Mcap`] if the file is not an MCAP file at all.
@@ -141,15 +182,6 @@ impl BagReader {
             }
         }
         Ok((messages, None))
-    }
-}
-
-fn cut_short(error: &BagError) -> String {
-    match error {
-        BagError::Mcap(mcap::McapError::UnexpectedEof | mcap::McapError::UnexpectedEoc) => {
-            "the file ends inside a record (its writer stopped mid-chunk)".to_owned()
-        }
-        other => format!("damaged record: {other}"),
     }
 }
 
