@@ -26,11 +26,26 @@ const TEMPORARY_SUFFIX: &str = ".tmp";
 /// file), `before-rename` (the temporary file complete and synced), `after-rename`
 /// (renamed, the directory not yet synced).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let mut file = temporary_beside(path)?;
+    let name = path.file_name().unwrap_or_default();
+    if kill_point::arrived("temp-half", name) {
+        file.write_all(&bytes[..bytes.len() / 2])?;
+        file.as_file().sync_all()?;
+        kill_point::kill();
+    }
+    file.write_all(bytes)?;
+    persist(file, path)
+}
+
+/// A new, empty temporary file beside `path`, named as [`write_atomically`] names
+/// its own (`.<name>.<random>.tmp`, so [`remove_temporaries`] sweeps it), for
+/// content written piece by piece (a bag) and then put in place by [`persist`].
+/// Dropped, it is removed; left by a kill, it is swept.
+pub fn temporary_beside(path: &Path) -> io::Result<tempfile::NamedTempFile> {
     let directory = directory_of(path);
     let name = path
         .file_name()
         .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the path names no file"))?;
-
     let prefix = temporary_prefix(name);
     let mut builder = tempfile::Builder::new();
     builder.prefix(&prefix).suffix(TEMPORARY_SUFFIX);
@@ -40,19 +55,22 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
         // An ordinary file's permissions (less the umask), not a temporary file's 0600.
         builder.permissions(fs::Permissions::from_mode(0o644));
     }
-    // Dropped on any error below, the temporary file is removed.
-    let mut file = builder.tempfile_in(directory)?;
-    if kill_point::arrived("temp-half", name) {
-        file.write_all(&bytes[..bytes.len() / 2])?;
-        file.as_file().sync_all()?;
-        kill_point::kill();
-    }
-    file.write_all(bytes)?;
+    builder.tempfile_in(directory)
+}
+
+/// Syncs the whole temporary `file` (from [`temporary_beside`] of `path`), renames
+/// it over `path` and syncs the directory. On an error the temporary file is
+/// removed and `path` keeps its old content.
+///
+/// Write points of the test hook [`kill_point`]: `before-rename`, `after-rename`
+/// (see [`write_atomically`]).
+pub fn persist(file: tempfile::NamedTempFile, path: &Path) -> io::Result<()> {
+    let name = path.file_name().unwrap_or_default();
     file.as_file().sync_all()?;
     kill_point::reached("before-rename", name);
     file.persist(path).map_err(|error| error.error)?;
     kill_point::reached("after-rename", name);
-    File::open(directory)?.sync_all()
+    File::open(directory_of(path))?.sync_all()
 }
 
 /// Removes the temporary files that [`write_atomically`] of `path` left behind when
@@ -78,6 +96,38 @@ pub fn remove_temporaries(path: &Path) -> io::Result<()> {
         }
     }
     Ok(())
+}
+
+/// Removes, in `dir`, the temporary files that [`write_atomically`] or
+/// [`temporary_beside`] left of every file whose name `owned` accepts (and nothing
+/// else: only names `.<name>.<random>.tmp` are looked at); returns how many. For
+/// files whose names are not all known in advance (a post-evaluation's bags). A
+/// missing `dir` holds none. Only safe while no other process writes those files.
+pub fn remove_temporaries_in(dir: &Path, owned: impl Fn(&str) -> bool) -> io::Result<usize> {
+    let entries = match fs::read_dir(dir) {
+        Ok(entries) => entries,
+        Err(error) if error.kind() == io::ErrorKind::NotFound => return Ok(0),
+        Err(error) => return Err(error),
+    };
+    let mut removed = 0;
+    for entry in entries {
+        let entry = entry?;
+        let file_name = entry.file_name();
+        let target = file_name
+            .to_str()
+            .and_then(|n| n.strip_prefix('.'))
+            .and_then(|n| n.strip_suffix(TEMPORARY_SUFFIX))
+            .and_then(|n| n.rsplit_once('.'))
+            .filter(|(_, random)| {
+                !random.is_empty() && random.bytes().all(|b| b.is_ascii_alphanumeric())
+            })
+            .map(|(target, _)| target);
+        if target.is_some_and(&owned) && entry.file_type()?.is_file() {
+            fs::remove_file(entry.path())?;
+            removed += 1;
+        }
+    }
+    Ok(removed)
 }
 
 /// The directory holding `path`: its parent, or `.` for a bare file name.
@@ -215,5 +265,46 @@ mod tests {
             vec![OsString::from(".b.json.x.tmp"), OsString::from("a.json")]
         );
         remove_temporaries(&dir.path().join("gone/a.json")).unwrap();
+        assert_eq!(
+            remove_temporaries_in(&dir.path().join("gone"), |_| true).unwrap(),
+            0
+        );
+    }
+
+    #[test]
+    fn temporaries_of_owned_names_and_only_those_are_swept_from_a_directory() {
+        let dir = tempfile::tempdir().unwrap();
+        let names = [
+            ".run0-trial1.mcap.AbC123.tmp",
+            ".run2-trial0.mcap.zz.tmp",
+            ".run0-trial1.mcap.tmp",
+            ".run0-trial1.mcap.a-b.tmp",
+            "run0-trial1.mcap",
+            ".notes.txt.x1Y2z3.tmp",
+            "run0-trial1.mcap.x1Y2z3.tmp",
+        ];
+        for name in names {
+            fs::write(dir.path().join(name), b"x").unwrap();
+        }
+        let removed = remove_temporaries_in(dir.path(), |name| name.ends_with(".mcap")).unwrap();
+        assert_eq!(removed, 2);
+        let mut kept: Vec<OsString> = names[2..].iter().map(OsString::from).collect();
+        kept.sort();
+        assert_eq!(names(dir.path()), kept);
+    }
+
+    #[test]
+    fn a_temporary_persisted_replaces_its_target() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("b.mcap");
+        fs::write(&path, b"old").unwrap();
+        let mut file = temporary_beside(&path).unwrap();
+        file.write_all(b"new").unwrap();
+        assert_eq!(fs::read(&path).unwrap(), b"old");
+        persist(file, &path).unwrap();
+        assert_eq!(fs::read(&path).unwrap(), b"new");
+        assert_eq!(names(dir.path()), vec![OsString::from("b.mcap")]);
+        drop(temporary_beside(&path).unwrap());
+        assert_eq!(names(dir.path()), vec![OsString::from("b.mcap")]);
     }
 }
