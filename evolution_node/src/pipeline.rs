@@ -70,6 +70,7 @@ pub fn post_evaluate_part(
         .check(experiment)
         .map_err(|e| ReportError::from(PostEvaluationError::from(e)))?;
     let _lock = PostEvaluationLock::part(experiment, part).map_err(ReportError::from)?;
+    remove_table_temporaries(&part.table(experiment))?;
     let archive = DiskArchive::new(experiment);
     let progress = trial_progress_bar();
     let bags = TrialBags::of(experiment, record);
@@ -101,6 +102,7 @@ pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<
     let archive = DiskArchive::new(experiment);
     let paths = OutputPaths::of(experiment);
     let records = if experiment.post_evaluation().is_some() {
+        remove_table_temporaries(&paths.trials)?;
         let records = merge_parts(experiment).map_err(ReportError::from)?;
         if let Some(dir) = paths.trials.parent() {
             std::fs::create_dir_all(dir)
@@ -117,6 +119,17 @@ pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<
     };
     let paths = write_report(experiment, &archive, &records)?;
     print_paths(experiment, &paths, out).map_err(PipelineError::Print)
+}
+
+/// Removes the temporary files a kill in the middle of its atomic write left of
+/// the trial table `table` (the caller holds the lock that covers it).
+fn remove_table_temporaries(table: &std::path::Path) -> Result<(), ReportError> {
+    msgs::atomic_file::remove_temporaries(table).map_err(|source| {
+        ReportError::from(PostEvaluationError::Sweep {
+            path: table.parent().unwrap_or(table).to_owned(),
+            source,
+        })
+    })
 }
 
 /// A bar counting trials, drawn on stderr (hidden when stderr is not a terminal).
@@ -159,6 +172,7 @@ pub fn post_evaluate_and_report(
 ) -> Result<OutputPaths, ReportError> {
     let paths = OutputPaths::of(experiment);
     let records = if experiment.post_evaluation().is_some() {
+        remove_table_temporaries(&paths.trials)?;
         let records = post_evaluate_recorded(experiment, archive, progress, bags)?;
         if let Some(dir) = paths.trials.parent() {
             std::fs::create_dir_all(dir).map_err(|source| PostEvaluationError::Directory {

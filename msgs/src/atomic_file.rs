@@ -77,25 +77,10 @@ pub fn persist(file: tempfile::NamedTempFile, path: &Path) -> io::Result<()> {
 /// its process was killed mid-write. Only safe while no other process writes `path`
 /// (e.g. under the run directory's lock).
 pub fn remove_temporaries(path: &Path) -> io::Result<()> {
-    let Some(name) = path.file_name() else {
+    let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
         return Ok(());
     };
-    let prefix = temporary_prefix(name);
-    let prefix = prefix.as_encoded_bytes();
-    let entries = match fs::read_dir(directory_of(path)) {
-        Ok(entries) => entries,
-        Err(error) if error.kind() == io::ErrorKind::NotFound => return Ok(()),
-        Err(error) => return Err(error),
-    };
-    for entry in entries {
-        let entry = entry?;
-        let file_name = entry.file_name();
-        let bytes = file_name.as_encoded_bytes();
-        if bytes.starts_with(prefix) && bytes.ends_with(TEMPORARY_SUFFIX.as_bytes()) {
-            fs::remove_file(entry.path())?;
-        }
-    }
-    Ok(())
+    remove_temporaries_in(directory_of(path), |target| target == name).map(drop)
 }
 
 /// Removes, in `dir`, the temporary files that [`write_atomically`] or
@@ -274,7 +259,7 @@ mod tests {
     #[test]
     fn temporaries_of_owned_names_and_only_those_are_swept_from_a_directory() {
         let dir = tempfile::tempdir().unwrap();
-        let names = [
+        let files = [
             ".run0-trial1.mcap.AbC123.tmp",
             ".run2-trial0.mcap.zz.tmp",
             ".run0-trial1.mcap.tmp",
@@ -283,12 +268,12 @@ mod tests {
             ".notes.txt.x1Y2z3.tmp",
             "run0-trial1.mcap.x1Y2z3.tmp",
         ];
-        for name in names {
+        for name in files {
             fs::write(dir.path().join(name), b"x").unwrap();
         }
         let removed = remove_temporaries_in(dir.path(), |name| name.ends_with(".mcap")).unwrap();
         assert_eq!(removed, 2);
-        let mut kept: Vec<OsString> = names[2..].iter().map(OsString::from).collect();
+        let mut kept: Vec<OsString> = files[2..].iter().map(OsString::from).collect();
         kept.sort();
         assert_eq!(names(dir.path()), kept);
     }

@@ -24,6 +24,25 @@ pub enum BagToolError {
         /// What the reader said.
         source: BagError,
     },
+    /// The bag's bytes are damaged where they are there (a chunk's CRC or LZ4
+    /// checksum, a section's CRC, a record that does not parse): nothing is taken
+    /// from it. (A bag merely cut short by its writer is read up to its last
+    /// complete chunk instead.)
+    #[error("{} is corrupt: {problem}", path.display())]
+    Corrupt {
+        /// The file.
+        path: PathBuf,
+        /// Where and what (e.g. the chunk and its offset).
+        problem: String,
+    },
+    /// Not one message of the bag could be read: there is nothing to compare.
+    #[error("{}: no message could be read ({problem}): nothing to compare with", path.display())]
+    NoMessages {
+        /// The file.
+        path: PathBuf,
+        /// Why (where reading stopped), or that the bag holds none.
+        problem: String,
+    },
     /// The bag has no trial metadata (it is not a recording of one trial).
     #[error("{} holds no trial metadata record: it is not a trial recording (an evolution log?)", path.display())]
     NotATrial {

@@ -44,6 +44,23 @@ pub fn info(path: &Path) -> Result<BagInfo, BagToolError> {
     })
 }
 
+/// The scan of the bag `reader` (read from `path`) for a command that takes its
+/// messages: a damaged bag is refused, one cut short is read up to its last
+/// complete chunk.
+pub(super) fn scan_intact(path: &Path, reader: &BagReader) -> Result<BagScan, BagToolError> {
+    let scan = reader.scan().map_err(|source| BagToolError::NotABag {
+        path: path.to_owned(),
+        source,
+    })?;
+    if scan.corrupt {
+        return Err(BagToolError::Corrupt {
+            path: path.to_owned(),
+            problem: scan.problem.clone().unwrap_or_default(),
+        });
+    }
+    Ok(scan)
+}
+
 /// Reads the file at `path`.
 pub(super) fn open(path: &Path) -> Result<BagReader, BagToolError> {
     BagReader::open(path).map_err(|e| match e {
@@ -69,6 +86,13 @@ impl fmt::Display for BagInfo {
         )?;
         if scan.complete {
             writeln!(f, "state:     complete")?;
+        } else if scan.corrupt {
+            writeln!(
+                f,
+                "state:     CORRUPT: {}; {} messages read before it",
+                scan.problem.as_deref().unwrap_or("damaged"),
+                scan.message_count
+            )?;
         } else {
             writeln!(
                 f,

@@ -14,7 +14,7 @@ use tokio::time::Instant;
 
 use super::decode::AnyMessage;
 use super::error::BagToolError;
-use super::info::open;
+use super::info::{open, scan_intact};
 
 /// How to play.
 #[derive(Debug, Clone)]
@@ -96,6 +96,7 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
         path: path.to_owned(),
         source,
     };
+    scan_intact(path, &reader)?;
     let (recorded, _) = reader.recover_messages().map_err(not_a_bag)?;
     let mut messages: Vec<(String, u64, AnyMessage)> = Vec::with_capacity(recorded.len());
     let mut qos_of = std::collections::BTreeMap::new();

@@ -16,7 +16,7 @@ use sim_node::trial::{TRIAL_METADATA, TrialMetadata};
 
 use super::decode::AnyMessage;
 use super::error::BagToolError;
-use super::info::open;
+use super::info::{open, scan_intact};
 use crate::figures::font;
 
 /// How to draw.
@@ -85,7 +85,7 @@ pub fn render(path: &Path, options: &RenderOptions) -> Result<RenderOutput, BagT
         path: path.to_owned(),
         source,
     };
-    let scan = reader.scan().map_err(not_a_bag)?;
+    let scan = scan_intact(path, &reader)?;
     let roles: Vec<Behaviour> = scan
         .metadata_named(TRIAL_METADATA)
         .and_then(|e| TrialMetadata::from_entries(e).ok())

@@ -13,7 +13,7 @@ use sim_node::trial::{
 
 use super::decode::{AnyMessage, first_difference};
 use super::error::BagToolError;
-use super::info::open;
+use super::info::{open, scan_intact};
 
 /// How to re-run.
 #[derive(Debug, Clone, Default)]
@@ -89,7 +89,7 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
         path: path.to_owned(),
         source,
     };
-    let scan = reader.scan().map_err(not_a_bag)?;
+    let scan = scan_intact(path, &reader)?;
     let entries = scan
         .metadata_named(TRIAL_METADATA)
         .ok_or_else(|| BagToolError::NotATrial {
@@ -112,6 +112,15 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
     let networks = team(path, &metadata, &options.genomes)?;
     let controllers: Vec<&Network> = networks.iter().collect();
     let (recorded, _) = reader.recover_messages().map_err(not_a_bag)?;
+    if recorded.is_empty() {
+        return Err(BagToolError::NoMessages {
+            path: path.to_owned(),
+            problem: scan
+                .problem
+                .clone()
+                .unwrap_or_else(|| "the bag holds none".to_owned()),
+        });
+    }
     let namespace = recorded
         .iter()
         .find_map(|m| m.topic().strip_suffix("/clock").map(str::to_owned))

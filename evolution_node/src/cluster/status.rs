@@ -21,6 +21,9 @@ pub struct RunStatus {
     pub generations: u32,
     /// How far it is.
     pub state: RunState,
+    /// For a finished run, the files it wrote from its journal that are not there
+    /// (`log.mcap`, `stats.csv`; see [`run_dir::missing_results`]).
+    pub missing: Vec<&'static str>,
 }
 
 /// One part of the post-evaluation and whether its table is there.
@@ -58,10 +61,16 @@ impl ExperimentStatus {
             .map(|run| {
                 let id = run.identity;
                 let dir = run_dir::path(experiment, id.key);
+                let state = run_state(&dir)?;
                 Ok(RunStatus {
                     name: id.key.dir_name(),
                     generations: run.generations,
-                    state: run_state(&dir)?,
+                    missing: if state == RunState::Finished {
+                        run_dir::missing_results(&dir)
+                    } else {
+                        Vec::new()
+                    },
+                    state,
                 })
             })
             .collect::<Result<Vec<_>, RunDirError>>()?;
@@ -89,9 +98,12 @@ impl ExperimentStatus {
         })
     }
 
-    /// Whether every run is finished, the trial table (if any) and the report written.
+    /// Whether every run is finished with its files, the trial table (if any) and
+    /// the report written.
     pub fn complete(&self) -> bool {
-        self.runs.iter().all(|r| r.state.is_finished())
+        self.runs
+            .iter()
+            .all(|r| r.state.is_finished() && r.missing.is_empty())
             && self.trials.as_ref().is_none_or(|(_, done)| *done)
             && self.report.1
     }
@@ -102,8 +114,18 @@ impl ExperimentStatus {
         let mut missing: Vec<String> = self
             .runs
             .iter()
-            .filter(|r| !r.state.is_finished())
-            .map(|r| format!("run {}", r.name))
+            .filter(|r| !r.state.is_finished() || !r.missing.is_empty())
+            .map(|r| {
+                if r.missing.is_empty() {
+                    format!("run {}", r.name)
+                } else {
+                    format!(
+                        "run {}: its {} (evolve --resume writes it again from the run's journal)",
+                        r.name,
+                        r.missing.join(" and ")
+                    )
+                }
+            })
             .collect();
         if let Some((path, false)) = &self.trials {
             missing.extend(
@@ -147,11 +169,16 @@ impl fmt::Display for ExperimentStatus {
                 RunState::Partial { generations } => ("partial", generations),
                 RunState::NotStarted => ("not started", 0),
             };
-            writeln!(
+            write!(
                 f,
                 "  {state:<12} {} ({done}/{} generations)",
                 run.name, run.generations
             )?;
+            if run.missing.is_empty() {
+                writeln!(f)?;
+            } else {
+                writeln!(f, ", but its {} is missing", run.missing.join(" and "))?;
+            }
         }
         if let Some((path, done)) = &self.trials {
             if *done {

@@ -58,6 +58,16 @@ pub enum PostEvaluationError {
         #[source]
         source: csv::Error,
     },
+    /// The temporary files a killed writer left in a directory could not be
+    /// listed or removed.
+    #[error("cannot remove the temporary files left in {}", path.display())]
+    Sweep {
+        /// The directory.
+        path: PathBuf,
+        /// The system's error.
+        #[source]
+        source: std::io::Error,
+    },
     /// A directory could not be created.
     #[error("cannot create {}", path.display())]
     Directory {

@@ -1,6 +1,8 @@
 //! Post-evaluation bags: which trials are recorded, where each one's bag goes, and
 //! what its metadata says (see `docs/BAGS.md`).
 
+use std::collections::BTreeSet;
+use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use sim_node::episode::{Scenario, run_episode};
@@ -126,23 +128,85 @@ pub fn run_trial(
     }
     let metadata = trial_metadata(experiment, scenario, team, trial);
     let names = TopicNames::new("/", scenario.robots);
-    let mut recorder = TrialRecorder::create(&path, names, Some(&metadata))
+    let io_error = |e: std::io::Error| bag_error(TrialError::Bag(e.into()));
+    // Written under a temporary name beside the bag and renamed over it once whole,
+    // so a kill or an error during a re-run leaves the bag that was there; a
+    // temporary left by a kill is swept by the next post-evaluation
+    // ([`remove_temporary_bags`]).
+    let temporary = msgs::atomic_file::temporary_beside(&path).map_err(io_error)?;
+    let mut recorder = TrialRecorder::new(BufWriter::new(temporary), names, Some(&metadata))
         .map_err(|e| bag_error(TrialError::Bag(e)))?;
     let result = match record_trial(scenario, trial.seed, &controllers, &mut recorder) {
         Ok(result) => result,
         Err(TrialError::Episode(source)) => return Err(episode_error(source)),
         Err(other) => return Err(bag_error(other)),
     };
-    recorder
+    let temporary = recorder
         .finish()
-        .map_err(|e| bag_error(TrialError::Bag(e)))?;
+        .map_err(|e| bag_error(TrialError::Bag(e)))?
+        .into_inner()
+        .map_err(|e| io_error(e.into_error()))?;
+    msgs::atomic_file::persist(temporary, &path).map_err(io_error)?;
     Ok(result.deliveries)
+}
+
+/// Whether `name` is a trial bag's file name, `run<r>-trial<k>.mcap`.
+fn is_trial_bag_name(name: &str) -> bool {
+    let number = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    name.strip_prefix("run")
+        .and_then(|n| n.strip_suffix(".mcap"))
+        .and_then(|n| n.split_once("-trial"))
+        .is_some_and(|(run, trial)| number(run) && number(trial))
+}
+
+/// Removes the temporary bags (`.run<r>-trial<k>.mcap.<random>.tmp`) that a killed
+/// post-evaluation left in the folders of `plan`'s bags (and nothing else); returns
+/// how many. Called before the trials run, under the post-evaluation's lock (for a
+/// part, its own folders only: another part may be writing its bags).
+pub fn remove_temporary_bags(
+    bags_dir: &Path,
+    plan: &[Trial],
+) -> Result<usize, PostEvaluationError> {
+    if bags_dir.as_os_str().is_empty() {
+        return Ok(0);
+    }
+    let folders: BTreeSet<PathBuf> = plan
+        .iter()
+        .filter_map(|trial| trial_bag_path(bags_dir, trial).parent().map(Path::to_owned))
+        .collect();
+    let mut removed = 0;
+    for folder in folders {
+        removed += msgs::atomic_file::remove_temporaries_in(&folder, is_trial_bag_name).map_err(
+            |source| PostEvaluationError::Sweep {
+                path: folder.clone(),
+                source,
+            },
+        )?;
+    }
+    Ok(removed)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::postevaluation::Strategy;
+
+    #[test]
+    fn only_trial_bag_names_are_trial_bags() {
+        for name in ["run0-trial0.mcap", "run12-trial305.mcap"] {
+            assert!(is_trial_bag_name(name), "{name}");
+        }
+        for name in [
+            "run-trial0.mcap",
+            "run0-trial.mcap",
+            "run0-trial0.mcap.x",
+            "log.mcap",
+            "run0-trialx.mcap",
+            "srun0-trial0.mcap",
+        ] {
+            assert!(!is_trial_bag_name(name), "{name}");
+        }
+    }
 
     #[test]
     fn a_trial_bag_is_named_by_its_identity() {

@@ -13,7 +13,7 @@ use sim_node::episode::{Scenario, Trace, run_episode_traced};
 use super::archive::RunArchive;
 use super::error::PostEvaluationError;
 use super::plan::{TeamKey, Trial, trial_plan};
-use super::recording::{TrialBags, run_trial};
+use super::recording::{TrialBags, remove_temporary_bags, run_trial};
 use super::selection::BestGenome;
 use super::team::Team;
 use crate::experiment::Experiment;
@@ -107,7 +107,9 @@ pub fn post_evaluate_recorded(
 /// Runs `plan` (trials of [`trial_plan`]`(experiment)`, e.g. one
 /// [`Part`](super::Part) of it) as [`post_evaluate`] does and returns the records in
 /// `plan`'s order; each record is the same as in a run of the whole plan. Records
-/// the trials to bags as `bags` says.
+/// the trials to bags as `bags` says, each bag written under a temporary name and
+/// renamed once whole; first removes the temporary bags a killed post-evaluation
+/// left in `plan`'s bag folders (the caller holds the post-evaluation's lock).
 pub fn evaluate_trials(
     experiment: &Experiment,
     archive: &dyn RunArchive,
@@ -115,6 +117,7 @@ pub fn evaluate_trials(
     progress: &ProgressBar,
     bags: &TrialBags,
 ) -> Result<Vec<TrialRecord>, PostEvaluationError> {
+    remove_temporary_bags(&bags.dir, plan)?;
     let best = experiment
         .post_evaluation()
         .map_or(BestGenome::default(), |post| post.best_genome());

@@ -53,6 +53,34 @@ impl OutputPaths {
         }
     }
 
+    /// Removes the temporary files (`.<name>.<random>.tmp`) that a kill in the
+    /// middle of an atomic write left of the summary, the report and every
+    /// figure's SVG and PNG, and of nothing else.
+    ///
+    /// # Errors
+    /// [`ReportError::Write`] if a directory cannot be read or a file removed.
+    pub fn remove_temporaries(&self, experiment: &Experiment) -> Result<(), ReportError> {
+        let figures = [
+            FITNESS_FIGURE,
+            BUDGET_FIGURE,
+            SIGNIFICANCE_FIGURE,
+            TRAJECTORY_FIGURE,
+        ]
+        .into_iter()
+        .flat_map(|figure| {
+            let stem = self.figure(experiment, figure);
+            ["svg", "png"].map(|extension| stem.with_extension(extension))
+        });
+        for path in [self.summary.clone(), self.report.clone()]
+            .into_iter()
+            .chain(figures)
+        {
+            msgs::atomic_file::remove_temporaries(&path)
+                .map_err(|source| ReportError::Write { path, source })?;
+        }
+        Ok(())
+    }
+
     /// A figure's path stem (no extension) from its name relative to the report.
     fn figure(&self, experiment: &Experiment, relative: &str) -> PathBuf {
         experiment.output_dir().join(relative)
@@ -63,12 +91,15 @@ impl OutputPaths {
 /// `archive` and its trial table `records` (the post-evaluation's, in any order);
 /// returns where they are. Without post-evaluation, the report covers evolution only.
 /// Each file is replaced atomically: a kill or a full disk leaves it old or new.
+/// The temporary files such a kill left of them are removed first (the caller
+/// holds the post-evaluation's lock).
 pub fn write_report(
     experiment: &Experiment,
     archive: &dyn RunArchive,
     records: &[TrialRecord],
 ) -> Result<OutputPaths, ReportError> {
     let paths = OutputPaths::of(experiment);
+    paths.remove_temporaries(experiment)?;
     create_dir(&paths.figures)?;
     let evolved = evolved_fitness(experiment, archive)?;
     draw_fitness(&paths.figure(experiment, FITNESS_FIGURE), &evolved)?;

@@ -51,7 +51,7 @@ pub use log::{
     EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
     read_generations, write_log,
 };
-pub use state::{RunState, is_archived, run_state};
+pub use state::{RunState, is_archived, missing_results, run_state};
 pub use stats_csv::{STATS_HEADER, stats_csv};
 
 /// Generations between two rewrites of `log.mcap` and `stats.csv` during a run.

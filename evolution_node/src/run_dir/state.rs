@@ -4,7 +4,7 @@ use std::path::Path;
 
 use super::checkpoint::RunCheckpoint;
 use super::error::RunDirError;
-use super::layout::{ARCHIVE_MANIFEST, CHECKPOINT_FILE};
+use super::layout::{ARCHIVE_MANIFEST, CHECKPOINT_FILE, LOG_FILE, STATS_FILE};
 
 /// The state of one run directory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,4 +57,15 @@ pub fn run_state(dir: &Path) -> Result<RunState, RunDirError> {
             generations: checkpoint.evolution.generation - 1,
         }
     })
+}
+
+/// The files a finished run has written from its journal (`log.mcap`,
+/// `stats.csv`) that are not in `dir`, e.g. deleted since: what the rest of the
+/// experiment would miss. A run's journal keeps every generation, so `evolve
+/// --resume` writes them again, byte for byte.
+pub fn missing_results(dir: &Path) -> Vec<&'static str> {
+    [LOG_FILE, STATS_FILE]
+        .into_iter()
+        .filter(|file| !dir.join(file).is_file())
+        .collect()
 }

@@ -17,6 +17,34 @@ pub enum RunError {
         /// The run directory.
         dir: PathBuf,
     },
+    /// The run is finished but files it wrote from its journal are missing, and
+    /// `--resume` (which writes them again) was not given.
+    #[error(
+        "{} holds a finished run whose {missing} is missing; pass --resume to write it again from the run's journal",
+        dir.display()
+    )]
+    ResultsMissing {
+        /// The run directory.
+        dir: PathBuf,
+        /// The missing files, e.g. `log.mcap and stats.csv`.
+        missing: String,
+    },
+    /// The run is finished, files it wrote from its journal are missing, and the
+    /// journal does not hold every generation to write them again from.
+    #[error(
+        "{} holds a finished run whose {missing} is missing, and its journal holds {journalled} of its {generations} generations: it cannot be written again; evolve the run anew (move the directory away)",
+        dir.display()
+    )]
+    CannotRebuild {
+        /// The run directory.
+        dir: PathBuf,
+        /// The missing files.
+        missing: String,
+        /// Generations in the journal.
+        journalled: usize,
+        /// Generations of the run.
+        generations: u32,
+    },
     /// The run directory was started with another experiment configuration.
     #[error(
         "{} was started with another configuration (its config.toml differs from this experiment's); choose another output_dir or restore the configuration",

@@ -29,6 +29,10 @@ pub enum RunOutcome {
     },
     /// The directory already held the finished run; nothing was done.
     AlreadyFinished,
+    /// The directory held the finished run without some of the files it writes
+    /// from its journal at its end (`log.mcap`, `stats.csv`: deleted, say); they
+    /// were written again from the journal, byte for byte (with `--resume` only).
+    Rebuilt,
     /// Another run of the experiment failed, so this one stopped after a generation;
     /// its directory can be resumed.
     Stopped,
@@ -77,6 +81,7 @@ impl RunFiles {
 /// A run directory opened for evolution.
 enum Opening {
     Finished,
+    Rebuilt,
     Going {
         evolution: Evolution,
         journal: Journal,
@@ -137,7 +142,7 @@ fn open(
         .into());
     }
     if checkpoint.finished {
-        return Ok(Opening::Finished);
+        return finished(files, config, run, resume);
     }
     if !resume {
         return Err(RunError::NotResumed {
@@ -147,6 +152,45 @@ fn open(
     let (journal, _) = Journal::resume(&files.journal, checkpoint.evolution.generation)?;
     let evolution = Evolution::restore(checkpoint.evolution)?;
     Ok(Opening::Going { evolution, journal })
+}
+
+/// A finished run's directory: as it is if its log and CSV are there; else, with
+/// `resume`, those written again from the journal.
+///
+/// Rebuilding rather than refusing, because the journal is what the run's end
+/// wrote them from (`write_snapshot`), and they are a pure function of it, the
+/// configuration (checked equal before) and the run's identity: the same bytes,
+/// but for the `software` record if another build rebuilds them. The journal must
+/// hold every generation of the run, or the files cannot be made whole, and that
+/// is refused.
+fn finished(
+    files: &RunFiles,
+    config: &str,
+    run: &EvolutionRun,
+    resume: bool,
+) -> Result<Opening, RunError> {
+    let missing = run_dir::missing_results(&files.dir);
+    if missing.is_empty() {
+        return Ok(Opening::Finished);
+    }
+    let missing = missing.join(" and ");
+    if !resume {
+        return Err(RunError::ResultsMissing {
+            dir: files.dir.clone(),
+            missing,
+        });
+    }
+    let journalled = read_journal(&files.journal)?.len();
+    if journalled != run.generations as usize {
+        return Err(RunError::CannotRebuild {
+            dir: files.dir.clone(),
+            missing,
+            journalled,
+            generations: run.generations,
+        });
+    }
+    write_snapshot(files, config, run)?;
+    Ok(Opening::Rebuilt)
 }
 
 /// Rewrites `log.mcap` and `stats.csv` from the journal.
@@ -174,6 +218,10 @@ fn evolve_in(
         Opening::Finished => {
             progress.finished(run, RunOutcome::AlreadyFinished);
             return Ok(RunOutcome::AlreadyFinished);
+        }
+        Opening::Rebuilt => {
+            progress.finished(run, RunOutcome::Rebuilt);
+            return Ok(RunOutcome::Rebuilt);
         }
         Opening::Going { evolution, journal } => (evolution, journal),
     };

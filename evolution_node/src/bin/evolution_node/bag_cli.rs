@@ -140,11 +140,21 @@ fn seconds(name: &str, value: f64) -> Result<Duration> {
 #[error("the re-simulation differs from the recording")]
 pub struct Differs;
 
-/// Carries out a `bag` command; [`Differs`] when `resim` found a difference.
+/// `bag info` found the bag corrupt (already printed): exit status 1.
+#[derive(Debug, thiserror::Error)]
+#[error("the bag is corrupt (see its state above)")]
+pub struct Corrupt;
+
+/// Carries out a `bag` command; [`Differs`] when `resim` found a difference,
+/// [`Corrupt`] when `info` found the bag damaged.
 pub fn execute(command: BagCommand) -> Result<()> {
     match command {
         BagCommand::Info { bag } => {
-            out!("{}", bags::info(&bag)?);
+            let info = bags::info(&bag)?;
+            out!("{info}");
+            if info.scan.corrupt {
+                return Err(Corrupt.into());
+            }
             Ok(())
         }
         BagCommand::Play(args) => play(args),

@@ -106,6 +106,10 @@ impl Progress for Bars {
             RunOutcome::AlreadyFinished => {
                 self.note(&format!("{}: already finished, skipped", key(run)))
             }
+            RunOutcome::Rebuilt => self.note(&format!(
+                "{}: already finished; its missing log.mcap/stats.csv written again from its journal",
+                key(run)
+            )),
             RunOutcome::Evolved { .. } => {
                 bar.bar.finish();
                 self.note(&format!(
