@@ -157,7 +157,7 @@ fn a_full_disk_stops_the_evolution_with_the_reason_and_the_runs_resume_where_the
 }
 
 #[test]
-fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_last_chunk() {
+fn a_full_disk_stops_the_bag_writer_with_the_reason_and_leaves_only_whole_bags() {
     if !mount_namespaces_allowed() {
         return;
     }
@@ -204,17 +204,15 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
     );
     assert_stopped_by_the_full_disk(code, &stderr, &[".mcap"]);
 
-    // Every bag written reads: whole ones whole, the one cut off up to its last chunk
-    // (or, cut off before its first bytes, as an empty one). With one thread the
-    // trials run one after another, so exactly one bag is cut off: `run` post-evaluates
-    // in the threads `--threads` asks for, not in one per core.
+    // Every bag under its name is whole: the one whose writer met the full disk was
+    // written under a temporary name, which is removed on the error (a kill would
+    // leave it, for the next post-evaluation to sweep), so none is cut off.
     let saved = full.path().join("saved-bags");
     let written = bags_under(&saved);
     assert!(
         !written.is_empty(),
         "no bag was written before the disk was full"
     );
-    let mut cut_off = 0;
     for bag in &written {
         let output = evolution_node(
             full.path(),
@@ -222,17 +220,17 @@ fn a_full_disk_stops_the_bag_writer_with_the_reason_and_its_bag_reads_to_the_las
         );
         let text = String::from_utf8_lossy(&output.stdout);
         assert!(
-            output.status.success(),
-            "{}: {}",
+            output.status.success() && text.contains("state:     complete"),
+            "{}: {text}{}",
             bag.display(),
             String::from_utf8_lossy(&output.stderr)
         );
-        if text.contains("INCOMPLETE") {
-            assert!(text.contains("messages recovered"), "{text}");
-            cut_off += 1;
-        }
     }
-    assert_eq!(cut_off, 1, "bags cut off, of {written:?}");
+    let left: Vec<_> = files_under(&saved)
+        .into_iter()
+        .filter(|p| p.to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporaries left: {left:?}");
 
     // With space again the same command finishes with the reference's bags.
     std::fs::remove_dir_all(full.path().join(bags)).unwrap();

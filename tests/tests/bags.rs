@@ -195,6 +195,28 @@ fn wait_for_size(path: &Path, bytes: u64) {
     }
 }
 
+/// The temporary file `<prefix><random>.tmp` in `dir`, once it is there.
+fn wait_for_temporary(dir: &Path, prefix: &str) -> PathBuf {
+    let start = Instant::now();
+    loop {
+        let found = std::fs::read_dir(dir).ok().and_then(|entries| {
+            entries.filter_map(Result::ok).map(|e| e.path()).find(|p| {
+                let name = p.file_name().unwrap_or_default().to_string_lossy();
+                name.starts_with(prefix) && name.ends_with(".tmp")
+            })
+        });
+        if let Some(path) = found {
+            return path;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "no {prefix}….tmp in {}",
+            dir.display()
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// `kill -9` of `child`, as a crash would.
 fn kill_9(child: &mut std::process::Child) {
     let status = Command::new("kill")
@@ -382,7 +404,9 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
     std::fs::remove_dir_all(&bags).ok();
 
     // A post-evaluation killed mid-run (trials made long to catch one being
-    // written) leaves bags that are whole, or readable up to their last chunk.
+    // written) leaves the bags it finished whole, and the one it was writing in
+    // its temporary (renamed over the bag only once whole), readable up to its
+    // last chunk; the next post-evaluation removes it.
     let mut writer = Command::new(binary("evolution_node"))
         .args([
             "post-evaluate",
@@ -395,9 +419,11 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
-    let first = bags.join("S2/generalist/E2/run0-trial0.mcap");
+    let folder = bags.join("S2/generalist/E2");
+    let first = wait_for_temporary(&folder, ".run0-trial0.mcap.");
     wait_for_size(&first, 300_000);
     kill_9(&mut writer);
+    assert!(!folder.join("run0-trial0.mcap").exists());
     let report = info(&first);
     assert!(report.contains("state:     INCOMPLETE"), "{report}");
     assert!(number_after(&report, "messages:") > 100, "{report}");

@@ -290,9 +290,19 @@ impl Iterator for Records<'_> {
 /// whole frame with `lz4.frame`, which checks the checksum. The frame is decoded
 /// a second time here, into nothing: a few milliseconds for a trial bag.
 ///
+/// A chunk longer than `limit` uncompressed ([`record_length_limit`]) is refused
+/// before it is decoded, as the crate refuses it.
+///
 /// # Errors
-/// [`BagError::Lz4Frame`] saying what does not check out.
-pub(super) fn check_lz4_frame(data: &[u8], uncompressed_size: u64) -> Result<(), BagError> {
+/// [`BagError::Lz4Frame`] saying what does not check out; `ChunkTooLarge`.
+pub(super) fn check_lz4_frame(
+    data: &[u8],
+    uncompressed_size: u64,
+    limit: usize,
+) -> Result<(), BagError> {
+    if usize::try_from(uncompressed_size).map_or(true, |size| size > limit) {
+        return Err(mcap::McapError::ChunkTooLarge(uncompressed_size).into());
+    }
     let frame_error = |e: std::io::Error| BagError::Lz4Frame(format!("does not decode: {e}"));
     let mut decoder = lz4::Decoder::new(data).map_err(frame_error)?;
     // One byte more than the chunk holds: reading for it takes the decoder through
@@ -411,7 +421,11 @@ impl<'a> Messages<'a> {
                 source: Box::new(error),
             };
             if header.compression == "lz4"
-                && let Err(error) = check_lz4_frame(data, header.uncompressed_size)
+                && let Err(error) = check_lz4_frame(
+                    data,
+                    header.uncompressed_size,
+                    record_length_limit(self.bytes.len()),
+                )
             {
                 return Some(Err(corrupt(error)));
             }
