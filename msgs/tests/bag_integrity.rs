@@ -59,14 +59,14 @@ fn records(bytes: &[u8]) -> Vec<RecordAt> {
     while offset + 9 <= bytes.len() {
         let opcode = bytes[offset];
         let length = u64::from_le_bytes(bytes[offset + 1..offset + 9].try_into().unwrap());
-        let end = offset + 9 + length as usize;
+        let end = (offset + 9).saturating_add(usize::try_from(length).unwrap_or(usize::MAX));
         out.push(RecordAt {
             offset,
             opcode,
             body: offset + 9,
             end,
         });
-        if opcode == 0x02 {
+        if opcode == 0x02 || end >= bytes.len() {
             break;
         }
         offset = end;
@@ -161,6 +161,9 @@ fn a_chunk_crc_of_deadbeef_is_a_corrupt_chunk() {
             unreachable!("checked above")
         };
         assert!(source.to_string().contains("DEADBEEF"), "{source}");
+        // Said once: the MCAP layer's message is not repeated as a cause.
+        let problem = BagReader::from_bytes(bad).scan().unwrap().problem.unwrap();
+        assert_eq!(problem.matches("DEADBEEF").count(), 1, "{problem}");
     }
 }
 
@@ -275,6 +278,57 @@ fn a_bag_cut_anywhere_is_incomplete_never_corrupt() {
             );
             assert_eq!(scan.message_count % PER_CHUNK, 0);
         }
+    }
+}
+
+/// A `Vec` that a writer and the test share, to look at a bag while it is written.
+#[derive(Clone, Default)]
+struct Shared(std::rc::Rc<std::cell::RefCell<Cursor<Vec<u8>>>>);
+
+impl std::io::Write for Shared {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.borrow_mut().write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl std::io::Seek for Shared {
+    fn seek(&mut self, to: std::io::SeekFrom) -> std::io::Result<u64> {
+        self.0.borrow_mut().seek(to)
+    }
+}
+
+/// The file a writer killed in the middle of a chunk leaves: the chunk's record
+/// length still the writer's placeholder. Incomplete, not corrupt, read up to the
+/// chunk before.
+#[test]
+fn a_bag_whose_writer_stopped_mid_chunk_is_incomplete_not_corrupt() {
+    for compression in COMPRESSIONS {
+        let shared = Shared::default();
+        let options = BagOptions {
+            compression,
+            chunk_size: 1 << 20,
+        };
+        let mut bag = BagWriter::new(shared.clone(), options).unwrap();
+        for k in 0..2 * PER_CHUNK {
+            let clock = Clock {
+                clock: msgs::builtin_interfaces::Time::from_nanos(k),
+            };
+            bag.write("/clock", k, &clock).unwrap();
+            if k == PER_CHUNK - 1 {
+                bag.flush().unwrap();
+            }
+        }
+        let bytes = shared.0.borrow().get_ref().clone();
+        let open = chunks(&bytes).last().copied().unwrap();
+        assert_eq!(bytes[open.offset + 1..open.offset + 9], [0xff; 8]);
+        let scan = BagReader::from_bytes(bytes).scan().unwrap();
+        assert!(!scan.complete && !scan.corrupt, "{compression:?}: {scan:?}");
+        assert_eq!(scan.message_count, PER_CHUNK);
+        assert!(scan.problem.unwrap().contains("stopped mid-chunk"));
+        drop(bag);
     }
 }
 

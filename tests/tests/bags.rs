@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-use integration_tests::{assert_python_reads_bag, binary};
+use integration_tests::{assert_python_reads_bag, binary, test_python};
 
 /// The committed reference bag (`scripts/make-reference-bag` regenerates it).
 fn reference_bag() -> PathBuf {
@@ -183,6 +183,77 @@ fn missing_and_damaged_files_get_clear_errors() {
 }
 
 /// Polls until `path` has at least `bytes` bytes (the writer is busy), at most 60 s.
+/// Python's `mcap` with `validate_crcs=True`, the reference (issue 24): "ok N"
+/// (messages read) or "error …" for the bag at `path`.
+fn python_mcap_reads(path: &Path) -> String {
+    let out = Command::new(test_python("mcap"))
+        .args([
+            "-c",
+            "import io, sys\n\
+             from mcap.reader import make_reader\n\
+             try:\n\
+             \x20   r = make_reader(open(sys.argv[1], 'rb'), validate_crcs=True)\n\
+             \x20   print('ok', sum(1 for _ in r.iter_messages()))\n\
+             except Exception as e:\n\
+             \x20   print('error', type(e).__name__, e)\n",
+        ])
+        .arg(path)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    text(&out.stdout)
+}
+
+/// The reference bag with one flipped bit inside chunk 1 (in its LZ4 data, in
+/// its frame's content checksum), or chunk 1's CRC set to 0xdeadbeef: Python's
+/// `mcap` (validate_crcs) fails each, and `bag info` says CORRUPT naming chunk 1 and
+/// its offset, exit 1; `resim` refuses it.
+#[test]
+fn a_flipped_bit_is_corrupt_for_python_s_mcap_and_for_bag_info_alike() {
+    let good = std::fs::read(reference_bag()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("flipped.mcap");
+    assert!(python_mcap_reads(&reference_bag()).starts_with("ok "));
+    // Chunk 1, walked by the records' lengths from the leading magic.
+    let mut chunks = Vec::new();
+    let mut offset = 8;
+    while chunks.len() < 2 {
+        let length = u64::from_le_bytes(good[offset + 1..offset + 9].try_into().unwrap()) as usize;
+        if good[offset] == 0x06 {
+            chunks.push((offset, offset + 9 + length));
+        }
+        offset += 9 + length;
+    }
+    let (start, end) = chunks[1];
+    let crc = start + 9 + 24;
+    for (what, at, bytes) in [
+        ("LZ4 data", (start + end) / 2, None),
+        ("content checksum", end - 1, None),
+        ("CRC", crc, Some(0xdead_beef_u32.to_le_bytes())),
+    ] {
+        let mut bad = good.clone();
+        match bytes {
+            Some(bytes) => bad[at..at + 4].copy_from_slice(&bytes),
+            None => bad[at] ^= 0x01,
+        }
+        std::fs::write(&path, &bad).unwrap();
+        let python = python_mcap_reads(&path);
+        assert!(python.starts_with("error "), "{what}: python read {python}");
+        let out = bag(&["info", path.to_str().unwrap()]);
+        let said = text(&out.stdout);
+        assert_eq!(out.status.code(), Some(1), "{what}: {said}");
+        assert!(
+            said.contains(&format!(
+                "state:     CORRUPT: chunk 1 (at byte {start} of the file) is corrupt"
+            )),
+            "{what}: {said}"
+        );
+        let out = resim(&path, &[]);
+        assert_eq!(out.status.code(), Some(1), "{what}");
+        assert!(text(&out.stderr).contains("is corrupt"), "{what}");
+    }
+}
+
 fn wait_for_size(path: &Path, bytes: u64) {
     let start = Instant::now();
     while std::fs::metadata(path).map_or(0, |m| m.len()) < bytes {

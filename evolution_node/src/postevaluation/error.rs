@@ -15,9 +15,10 @@ pub enum PostEvaluationError {
     /// The experiment has no `[post_evaluation]` table.
     #[error("experiment {0:?} has no [post_evaluation] table")]
     NotConfigured(String),
-    /// A genome the post-evaluation needs is not in the runs on disk.
+    /// A genome the post-evaluation needs is not in the runs on disk, or cannot be
+    /// read there (its run's log is missing or corrupt).
     #[error(
-        "the {strategy} team of S = {team_size} for budget {budget} needs a genome that is not there"
+        "the {strategy} team of S = {team_size} for budget {budget} needs a genome that cannot be read"
     )]
     Genome {
         /// The team's strategy.

@@ -451,13 +451,22 @@ impl<'a> Messages<'a> {
         }
     }
 
-    /// An error of the file's own records: one that runs past the end of a file
-    /// that yet ends with its closing magic (after more than the leading one) has
-    /// a damaged length, not a stopped writer.
+    /// An error of the file's own records, told apart as torn or damaged: one
+    /// that runs past the end of a file that yet ends with its closing magic (after
+    /// more than the leading one) has a damaged length, not a stopped writer; a
+    /// chunk whose length is still the writer's placeholder (`u64::MAX`, written
+    /// when the chunk starts and replaced when it ends) in a file without it is the
+    /// chunk its writer was writing when it stopped.
     fn file_error(&self, offset: u64, error: BagError) -> BagError {
         let closed = self.bytes.len() >= 2 * mcap::MAGIC.len() && self.bytes.ends_with(mcap::MAGIC);
+        let unfinished_chunk = usize::try_from(offset)
+            .ok()
+            .and_then(|start| self.bytes.get(start..start.checked_add(9)?))
+            .is_some_and(|head| head[0] == op::CHUNK && head[1..] == [0xff; 8]);
         if error.is_cut_short() && closed {
             BagError::DamagedLength { offset }
+        } else if unfinished_chunk && !closed {
+            mcap::McapError::UnexpectedEof.into()
         } else {
             error
         }

@@ -9,9 +9,11 @@ pub enum BagError {
     /// full): the system's error, also when it came up through the MCAP layer.
     #[error("bag I/O: {0}")]
     Io(#[from] std::io::Error),
-    /// The MCAP layer failed (malformed file, writer already failed, …).
+    /// The MCAP layer failed (malformed file, a CRC that does not match, writer
+    /// already failed, …). Its message is this error's own, not a cause behind it,
+    /// so that it is said once.
     #[error("MCAP: {0}")]
-    Mcap(#[source] mcap::McapError),
+    Mcap(mcap::McapError),
     /// A record declares a field (a string, a map, an attachment's data) longer
     /// than the bytes left in the record: the file is malformed, and reading the
     /// field would have allocated what it declares.

@@ -19,7 +19,9 @@ use evolution_node::features::without_ros2;
 pub enum BagCommand {
     /// Topics, types, message counts, duration, size, the recorded trial
     /// (scenario, seed, team, identity, software version) and whether the file is
-    /// complete; for a file whose writer died, how many messages were recovered.
+    /// complete; for a file whose writer died, how many messages were recovered;
+    /// for a damaged file (a CRC or checksum that does not match), which chunk at
+    /// which offset, and exit status 1.
     Info {
         /// The bag (.mcap).
         bag: PathBuf,
