@@ -1,0 +1,210 @@
+"""A real ROS 2 client library on the other end: rclpy (Jazzy or Kilted, from PyPI's
+`ros-<distro>-rclpy[fastrtps]` wheels: rcl, rmw_fastrtps_cpp, Fast DDS) meets our
+free-running sim_node and controllers with nothing of ours.
+
+Usage: python rclpy_peer.py EXPECTED.json OUT.txt SECONDS
+       python rclpy_peer.py observe EXPECTED.json   (an observer alone: see observe())
+
+EXPECTED.json (written by tests/tests/rclpy_peers.rs from the registry
+`msgs::topics`): {"nodes": [[name, namespace], ...], "endpoints": [{"topic", "type",
+"kind": "publisher"|"subscription", "node", "namespace", "reliability",
+"durability"}, ...], "twist_topic": ..., "twist": [linear.x, angular.z],
+"subscribe": [[topic, type], ...]}.
+
+It checks, and fails (exit status 1, saying what) unless:
+- Graph: every expected node is listed, every topic of our nodes has exactly the
+  expected ROS type (one type per topic), every expected endpoint is there with
+  the expected reliability and durability, and our nodes have no endpoint the
+  registry does not name (besides rcl's own /rosout and /parameter_events).
+  History depth is not part of DDS discovery: rmw reports it as UNKNOWN/0, so it
+  is not checked here (bags carry it, tests/tests/bags.rs).
+- Messages: it subscribes to each "subscribe" topic with the rclpy type and writes
+  one line per message received to OUT.txt: `<topic> <hex of rclpy's own CDR
+  serialization of the decoded message>`; the Rust test compares them with the
+  trial's bag, byte for byte.
+- Commands: it publishes the Twist on twist_topic every 20 ms (teleop).
+- Time: a second node with use_sim_time=True must follow /clock: its clock reads
+  one of the /clock stamps received, never system time, and goes forward.
+Runs for SECONDS, or until the simulator's endpoints disappear (episode over).
+"""
+import importlib
+import json
+import sys
+import time
+
+import rclpy
+from rclpy.parameter import Parameter
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
+from rclpy.serialization import serialize_message
+
+RCL_TOPICS = {"/rosout", "/parameter_events"}
+RELIABILITY = {ReliabilityPolicy.RELIABLE: "reliable", ReliabilityPolicy.BEST_EFFORT: "best_effort"}
+DURABILITY = {DurabilityPolicy.VOLATILE: "volatile", DurabilityPolicy.TRANSIENT_LOCAL: "transient_local"}
+
+
+def get_message(type_name):
+    """The rclpy class of `package/msg/Name`."""
+    package, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{package}.msg"), name)
+
+
+def graph_problems(node, expected):
+    """What of the expected graph rclpy does not see (empty when all is there)."""
+    problems = []
+    nodes = set(node.get_node_names_and_namespaces())
+    for name, namespace in expected["nodes"]:
+        if (name, namespace) not in nodes:
+            problems.append(f"node {namespace.rstrip('/')}/{name} not listed (listed: {sorted(nodes)})")
+    types = dict(node.get_topic_names_and_types())
+    ours = {(n, ns) for n, ns in expected["nodes"]}
+    wanted = {}
+    for e in expected["endpoints"]:
+        wanted.setdefault(e["topic"], set()).add(
+            (e["kind"], e["node"], e["namespace"], e["type"], e["reliability"], e["durability"]))
+    for topic, endpoints in wanted.items():
+        want_types = sorted({e[3] for e in endpoints})
+        if types.get(topic) != want_types:
+            problems.append(f"{topic}: types {types.get(topic)}, expected {want_types}")
+    for topic in types:
+        if topic in RCL_TOPICS:
+            continue
+        seen = set()
+        for kind, infos in (("publisher", node.get_publishers_info_by_topic(topic)),
+                            ("subscription", node.get_subscriptions_info_by_topic(topic))):
+            for info in infos:
+                if (info.node_name, info.node_namespace) not in ours:
+                    continue
+                seen.add((kind, info.node_name, info.node_namespace, info.topic_type,
+                          RELIABILITY.get(info.qos_profile.reliability, str(info.qos_profile.reliability)),
+                          DURABILITY.get(info.qos_profile.durability, str(info.qos_profile.durability))))
+        want = wanted.get(topic, set())
+        for missing in sorted(want - seen):
+            problems.append(f"{topic}: no {missing} (seen {sorted(seen)})")
+        for extra in sorted(seen - want):
+            problems.append(f"{topic}: unexpected endpoint {extra}")
+    return problems
+
+
+def observe(expected_path) -> int:
+    """An observer alone (RViz, Foxglove, a logger): with no controller connected, a
+    free-running sim_node must still serve each "subscribe" topic: the latched
+    markers once, the others again and again (the initial state, at time 0)."""
+    expected = json.load(open(expected_path))
+    rclpy.init()
+    node = rclpy.create_node("rclpy_observer")
+    counts = {}
+    stamps = set()
+
+    def counter(topic):
+        def callback(msg):
+            counts[topic] = counts.get(topic, 0) + 1
+            if topic.endswith("/clock"):
+                stamps.add(msg.clock.sec * 10**9 + msg.clock.nanosec)
+        return callback
+
+    subscriptions = []
+    for topic, type_name, durability in expected["subscribe"]:
+        qos = QoSProfile(
+            history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
+            durability=(DurabilityPolicy.TRANSIENT_LOCAL if durability == "transient_local"
+                        else DurabilityPolicy.VOLATILE))
+        subscriptions.append(node.create_subscription(get_message(type_name), topic, counter(topic), qos))
+    wanted = {t: (1 if d == "transient_local" else 3) for t, _, d in expected["subscribe"]}
+    deadline = time.monotonic() + 30
+    while any(counts.get(t, 0) < n for t, n in wanted.items()):
+        if time.monotonic() > deadline:
+            print(f"observer: received {counts}, wanted {wanted}", file=sys.stderr)
+            return 1
+        rclpy.spin_once(node, timeout_sec=0.05)
+    if stamps != {0}:
+        print(f"observer: /clock stamps {sorted(stamps)} while waiting, not 0", file=sys.stderr)
+        return 1
+    print(f"observer received {counts}", file=sys.stderr)
+    rclpy.shutdown()
+    return 0
+
+
+def main() -> int:
+    if sys.argv[1] == "observe":
+        return observe(sys.argv[2])
+    expected_path, out_path, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
+    expected = json.load(open(expected_path))
+    rclpy.init()
+    peer = rclpy.create_node("rclpy_peer")
+    follower = rclpy.create_node("sim_time_follower",
+                                 parameter_overrides=[Parameter("use_sim_time", value=True)])
+    executor = rclpy.executors.SingleThreadedExecutor()
+    executor.add_node(peer)
+    executor.add_node(follower)
+    out = open(out_path, "w")
+    clock_stamps = set()
+
+    def writer(topic):
+        def callback(msg):
+            out.write(f"{topic} {serialize_message(msg).hex()}\n")
+            if topic.endswith("/clock"):
+                clock_stamps.add(msg.clock.sec * 10**9 + msg.clock.nanosec)
+        return callback
+
+    subscriptions = []
+    for topic, type_name, durability in expected["subscribe"]:
+        qos = QoSProfile(
+            history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
+            durability=(DurabilityPolicy.TRANSIENT_LOCAL if durability == "transient_local"
+                        else DurabilityPolicy.VOLATILE))
+        subscriptions.append(peer.create_subscription(get_message(type_name), topic, writer(topic), qos))
+    Twist = get_message("geometry_msgs/msg/Twist")
+    twist = Twist()
+    twist.linear.x, twist.angular.z = expected["twist"]
+    teleop = peer.create_publisher(Twist, expected["twist_topic"], 10)
+
+    graph_ok, problems = False, ["not checked"]
+    follower_times = []
+    started = time.monotonic()
+    last_twist = 0.0
+    sim_seen = False
+    while time.monotonic() - started < seconds:
+        executor.spin_once(timeout_sec=0.005)
+        now = time.monotonic()
+        if now - last_twist >= 0.02:
+            teleop.publish(twist)
+            last_twist = now
+            follower_times.append(follower.get_clock().now().nanoseconds)
+            present = ("sim_node", "/") in set(peer.get_node_names_and_namespaces())
+            if present:
+                sim_seen = True
+            elif sim_seen:
+                break  # the episode is over and sim_node has left
+            if not graph_ok and present:
+                problems = graph_problems(peer, expected)
+                graph_ok = not problems
+                if graph_ok:
+                    print(f"graph as expected after {now - started:.2f} s", file=sys.stderr)
+    for _ in range(50):
+        executor.spin_once(timeout_sec=0.002)
+    out.close()
+    failed = False
+    if not graph_ok:
+        print("graph: " + "\n  ".join(problems), file=sys.stderr)
+        failed = True
+    # Time: the follower's clock reads simulated time (a /clock stamp), not the system's.
+    sim_times = [t for t in follower_times if t != 0]
+    if not sim_times or not clock_stamps:
+        print(f"time: the use_sim_time node never left 0 ({len(clock_stamps)} /clock received)",
+              file=sys.stderr)
+        failed = True
+    else:
+        strange = [t for t in sim_times if t not in clock_stamps and t >= min(clock_stamps)]
+        backwards = [(a, b) for a, b in zip(sim_times, sim_times[1:]) if b < a]
+        if strange or backwards or max(sim_times) < max(clock_stamps) // 2:
+            print(f"time: follower read {strange[:5]} (not /clock stamps), went back {backwards[:5]},"
+                  f" reached {max(sim_times)} of {max(clock_stamps)} ns", file=sys.stderr)
+            failed = True
+        else:
+            print(f"time: use_sim_time followed /clock to {max(sim_times) / 1e9} s", file=sys.stderr)
+    rclpy.shutdown()
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
