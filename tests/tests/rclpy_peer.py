@@ -180,6 +180,13 @@ def main() -> int:
                 graph_ok = not problems
                 if graph_ok:
                     print(f"graph as expected after {now - started:.2f} s", file=sys.stderr)
+                    # Informational (issue 23): the RIHS01 type hash rmw reads for our
+                    # endpoints (RustDDS sends no USER_DATA, so INVALID is expected).
+                    hashes = {str(getattr(info, "topic_type_hash", "n/a"))
+                              for topic, _ in peer.get_topic_names_and_types()
+                              for info in peer.get_publishers_info_by_topic(topic)
+                              if (info.node_name, info.node_namespace) == ("sim_node", "/")}
+                    print(f"type hashes of sim_node's publishers: {sorted(hashes)}", file=sys.stderr)
     for _ in range(50):
         executor.spin_once(timeout_sec=0.002)
     out.close()
