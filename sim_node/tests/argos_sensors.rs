@@ -24,6 +24,9 @@ struct Configuration {
     objects: BTreeMap<usize, Point>,
 }
 
+/// A robot of a configuration: the configuration's name and the robot's index.
+type RobotState = (String, usize);
+
 /// One ARGoS reading: which robot, which sensor, the value, and the rule it exercises.
 struct Reading {
     config: String,
@@ -86,7 +89,7 @@ fn readings() -> Vec<Reading> {
 /// What the simulator senses for every robot of every configuration.
 fn sensed(
     configurations: &BTreeMap<String, Configuration>,
-) -> BTreeMap<(String, usize), SensorReadings> {
+) -> BTreeMap<RobotState, SensorReadings> {
     let mut out = BTreeMap::new();
     for (name, config) in configurations {
         let robots: Vec<Pose> = config.robots.values().copied().collect();
@@ -213,7 +216,8 @@ fn a_scene_of_touching_bodies_records_argos_readings_in_its_bag() {
     // mm) run from outside as a scene, `foraging-episode --scene … --bag …`; the bag's
     // tick-0 sensors messages hold ARGoS's readings.
     let configurations = configurations();
-    let mut expected: BTreeMap<(String, usize), Vec<(String, usize, f64)>> = BTreeMap::new();
+    // Per robot-state: (sensor kind, index, ARGoS's value).
+    let mut expected: BTreeMap<RobotState, Vec<(String, usize, f64)>> = BTreeMap::new();
     for r in readings() {
         expected
             .entry((r.config, r.robot))
