@@ -3,7 +3,9 @@
 //! resim` of a bag with nothing readable is an error (S2); a re-run of
 //! post-evaluate killed mid-bag leaves the complete bags (C2); temporaries left by
 //! kills are swept by the command that owns them (C3); a deleted `log.mcap` is
-//! reported by `status` and written again, byte for byte, by `--resume` (U6).
+//! reported by `status` and written again, byte for byte, by `--resume` (U6);
+//! `status` and `slurm` refuse a directory evolved with another configuration, as
+//! `run` does (S1).
 //!
 //! The damaged files are made here by flipping bytes of freshly written ones at
 //! offsets computed from their records.
@@ -309,4 +311,38 @@ fn a_deleted_log_is_reported_missing_and_resume_writes_it_again_byte_for_byte() 
         "{refused}"
     );
     assert!(!run.join("log.mcap").exists());
+}
+
+#[test]
+fn status_and_slurm_refuse_a_directory_of_another_configuration_as_run_does() {
+    let dir = tempfile::Builder::new()
+        .prefix("integrity-other-config")
+        .tempdir()
+        .unwrap();
+    let root = dir.path();
+    std::fs::write(root.join("bags.toml"), WITH_BAGS).unwrap();
+    succeeds(
+        root,
+        &["run", "bags.toml", "--threads", "2", "--record", "none"],
+    );
+    let status = succeeds(root, &["status", "bags.toml"]);
+    assert!(status.contains("complete: nothing missing"), "{status}");
+
+    // The generalists evolved 4 generations; this configuration asks for 8.
+    let other = ["--set", "behaviours.generalist.generations=8"];
+    let refusal = "out/evolution/generalist-s2-run0 was started with another configuration \
+                   (its config.toml differs from this experiment's)";
+    let by_run = fails(root, &[&["run", "bags.toml"][..], &other].concat());
+    assert!(by_run.contains(refusal), "{by_run}");
+    for command in [
+        &["status", "bags.toml"][..],
+        &["slurm", "bags.toml"],
+        &["slurm", "bags.toml", "--submit"],
+    ] {
+        let said = fails(root, &[command, &other].concat());
+        assert!(said.contains(refusal), "{command:?}: {said}");
+        assert!(!said.contains("8/8 generations"), "{command:?}: {said}");
+        assert!(!said.contains("nothing"), "{command:?}: {said}");
+    }
+    assert!(!root.join("out/slurm").exists(), "slurm wrote its scripts");
 }

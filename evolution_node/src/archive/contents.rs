@@ -12,7 +12,7 @@ use super::manifest::{Manifest, genome_file_name};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::postevaluation::NeededGenomes;
 use crate::reevaluation::{self, REEVALUATION_FILE};
-use crate::run_dir::{self, ARCHIVE_MANIFEST, CONFIG_FILE, STATS_FILE, config_of_file_text};
+use crate::run_dir::{self, ARCHIVE_MANIFEST, CONFIG_FILE, STATS_FILE, is_of_config};
 
 /// The files of one archived run, name → bytes; the checksum file is made from them.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -28,7 +28,7 @@ pub(crate) fn text<'a>(path: &Path, bytes: &'a [u8]) -> Result<&'a str, Archived
 /// Whether the `config.toml` text `stored` is of `experiment`'s configuration (the
 /// check `evolve` makes of a run directory: the software line aside, equal).
 pub(crate) fn same_config(experiment: &Experiment, stored: &str) -> Result<bool, ArchivedRunError> {
-    Ok(config_of_file_text(stored) == experiment.to_toml_string()?)
+    Ok(is_of_config(stored, &experiment.to_toml_string()?))
 }
 
 impl ArchiveContents {

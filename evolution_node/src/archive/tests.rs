@@ -347,7 +347,9 @@ fn an_archive_of_another_configuration_is_refused() {
     let failing = FailAfter(AtomicU32::new(0));
     assert!(matches!(
         evolve_run(&other, &run, &failing, true, &SilentProgress),
-        Err(RunError::ConfigMismatch { .. })
+        Err(RunError::RunDir(
+            crate::run_dir::RunDirError::ConfigMismatch { .. }
+        ))
     ));
     let error = DiskArchive::new(&other)
         .best_fitness(&key(&other, 0))

@@ -17,8 +17,6 @@ use super::status::ExperimentStatus;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
 
-use crate::run_dir::RunDirError;
-
 /// The exit code with which `evolution_node evolve` says "stopped by a signal at a
 /// generation boundary, resumable" (`EX_TEMPFAIL` of sysexits.h); the evolution
 /// script requeues its task on it after Slurm's warning signal.
@@ -84,7 +82,7 @@ pub enum ScriptError {
     },
     /// Reading the state of the runs failed.
     #[error("cannot read the state of the runs")]
-    Status(#[source] RunDirError),
+    Status(#[source] crate::runner::RunError),
     /// Writing a file failed.
     #[error("cannot write {}", path.display())]
     Write {

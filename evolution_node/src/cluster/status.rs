@@ -2,7 +2,10 @@
 //! (with or without a cluster): which runs are finished (and which of them are
 //! restored archives, [`crate::archive`]), which partial (to which generation), which
 //! not started; which parts of the post-evaluation are done; whether
-//! the trial table and the report are written.
+//! the trial table and the report are written. Every started run is checked against
+//! the experiment's configuration, as `evolve` checks it
+//! ([`run_dir::check_config`]): a directory evolved with another configuration is an
+//! error, not a status.
 
 use std::fmt;
 use std::path::PathBuf;
@@ -10,7 +13,8 @@ use std::path::PathBuf;
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
 use crate::report::OutputPaths;
-use crate::run_dir::{self, RunDirError, RunState, run_state};
+use crate::run_dir::{self, RunState, run_state};
+use crate::runner::RunError;
 
 /// One evolutionary run and its state.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -53,15 +57,21 @@ pub struct ExperimentStatus {
 }
 
 impl ExperimentStatus {
-    /// Reads the state of `experiment`'s outputs from its output directory. Fails only
-    /// on a checkpoint that cannot be read.
-    pub fn read(experiment: &Experiment) -> Result<Self, RunDirError> {
+    /// Reads the state of `experiment`'s outputs from its output directory. Fails on
+    /// a checkpoint that cannot be read, and on a started run whose `config.toml` is
+    /// not of `experiment`'s configuration ([`RunDirError::ConfigMismatch`](run_dir::RunDirError::ConfigMismatch),
+    /// as `evolve` refuses it).
+    pub fn read(experiment: &Experiment) -> Result<Self, RunError> {
+        let config = experiment.to_toml_string()?;
         let runs = experiment
             .evolution_runs()
             .map(|run| {
                 let id = run.identity;
                 let dir = run_dir::path(experiment, id.key);
                 let state = run_state(&dir)?;
+                if state != RunState::NotStarted {
+                    run_dir::check_config(&dir, &config)?;
+                }
                 Ok(RunStatus {
                     name: id.key.dir_name(),
                     generations: run.generations,
@@ -73,7 +83,7 @@ impl ExperimentStatus {
                     state,
                 })
             })
-            .collect::<Result<Vec<_>, RunDirError>>()?;
+            .collect::<Result<Vec<_>, RunError>>()?;
         let parts = parts(experiment)
             .into_iter()
             .map(|part| PartStatus {
@@ -306,5 +316,39 @@ mod tests {
         );
         assert!(text.contains("done         s2-b4 (4 trials)"), "{text}");
         assert!(text.contains("missing      s2-b2 (4 trials)"), "{text}");
+    }
+
+    #[test]
+    fn a_run_of_another_configuration_is_refused_as_evolve_refuses_it() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = experiment(tmp.path());
+        let run = experiment.evolution_runs().next().unwrap();
+        let whole = ParallelEvaluator::new(|r: &EvaluationRequest| {
+            Ok::<_, std::convert::Infallible>(r.genome[0])
+        });
+        evolve_run(&experiment, &run, &whole, false, &SilentProgress).unwrap();
+        ExperimentStatus::read(&experiment).unwrap();
+        // The finished 4 generations read as the 8 of this one before.
+        let other = Experiment::from_toml_str(
+            &experiment.to_toml_string().unwrap(),
+            &["behaviours.generalist.generations=8".parse().unwrap()],
+        )
+        .unwrap();
+        let error = ExperimentStatus::read(&other).unwrap_err();
+        assert!(
+            matches!(
+                error,
+                RunError::RunDir(run_dir::RunDirError::ConfigMismatch { .. })
+            ),
+            "{error}"
+        );
+        let refused = evolve_run(&other, &run, &whole, true, &SilentProgress).unwrap_err();
+        assert_eq!(error.to_string(), refused.to_string());
+        assert!(
+            error
+                .to_string()
+                .contains("generalist-s2-run0 was started with another configuration"),
+            "{error}"
+        );
     }
 }

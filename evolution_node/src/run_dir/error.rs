@@ -30,6 +30,16 @@ pub enum RunDirError {
         /// Its lock file.
         lock: PathBuf,
     },
+    /// The run directory was started with another experiment configuration (its
+    /// `config.toml` differs; [`check_config`](super::check_config)).
+    #[error(
+        "{} was started with another configuration (its config.toml differs from this experiment's); choose another output_dir or restore the configuration",
+        dir.display()
+    )]
+    ConfigMismatch {
+        /// The run directory.
+        dir: PathBuf,
+    },
     /// `checkpoint.json` is not a checkpoint of this run.
     #[error("checkpoint {}: {reason}", path.display())]
     Checkpoint {

@@ -39,7 +39,9 @@ mod state;
 mod stats_csv;
 
 pub(crate) use checkpoint::RunCheckpoint;
-pub use config_file::{CONFIG_SOFTWARE_PREFIX, config_file_text, config_of_file_text};
+pub use config_file::{
+    CONFIG_SOFTWARE_PREFIX, check_config, config_file_text, config_of_file_text, is_of_config,
+};
 pub use error::RunDirError;
 pub(crate) use journal::{Journal, read_journal};
 pub use layout::{

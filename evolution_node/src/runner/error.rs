@@ -45,15 +45,6 @@ pub enum RunError {
         /// Generations of the run.
         generations: u32,
     },
-    /// The run directory was started with another experiment configuration.
-    #[error(
-        "{} was started with another configuration (its config.toml differs from this experiment's); choose another output_dir or restore the configuration",
-        dir.display()
-    )]
-    ConfigMismatch {
-        /// The run directory.
-        dir: PathBuf,
-    },
     /// The experiment could not be written as TOML.
     #[error("cannot write the experiment as TOML")]
     Config(#[from] toml::ser::Error),

@@ -14,8 +14,7 @@ use crate::evaluation::{WorkerSetup, evaluator_for};
 use crate::experiment::{EvolutionRun, Experiment};
 use crate::run_dir::{
     self, CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, Journal, LOG_FILE, RunCheckpoint,
-    RunDirError, SNAPSHOT_EVERY, STATS_FILE, config_file_text, config_of_file_text, lock_all,
-    read_journal, write_log,
+    RunDirError, SNAPSHOT_EVERY, STATS_FILE, config_file_text, lock_all, read_journal, write_log,
 };
 
 /// How a run ended.
@@ -108,9 +107,10 @@ fn open(
     if run_dir::is_archived(&files.dir) {
         return match ArchivedRun::open(&files.dir, experiment, run) {
             Ok(_) => Ok(Opening::Finished),
-            Err(ArchivedRunError::ConfigMismatch { .. }) => Err(RunError::ConfigMismatch {
+            Err(ArchivedRunError::ConfigMismatch { .. }) => Err(RunDirError::ConfigMismatch {
                 dir: files.dir.clone(),
-            }),
+            }
+            .into()),
             Err(error) => Err(error.into()),
         };
     }
@@ -123,14 +123,7 @@ fn open(
         RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
         return Ok(Opening::Going { evolution, journal });
     }
-    let stored =
-        std::fs::read_to_string(&files.config).map_err(|e| RunDirError::io(&files.config, e))?;
-    // The software line says which build started the run; any build may resume it.
-    if config_of_file_text(&stored) != config {
-        return Err(RunError::ConfigMismatch {
-            dir: files.dir.clone(),
-        });
-    }
+    run_dir::check_config(&files.dir, config)?;
     let checkpoint = RunCheckpoint::load(&files.checkpoint)?;
     if checkpoint.evolution.identity != run.identity
         || checkpoint.evolution.params != *experiment.ea()
@@ -475,7 +468,7 @@ mod tests {
         .unwrap();
         assert!(matches!(
             evolve_run(&changed, &run, &Failing, true, &SilentProgress),
-            Err(RunError::ConfigMismatch { .. })
+            Err(RunError::RunDir(RunDirError::ConfigMismatch { .. }))
         ));
     }
 
