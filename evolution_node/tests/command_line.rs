@@ -220,3 +220,32 @@ fn slurm_writes_an_array_task_per_run_and_says_clearly_when_sbatch_is_missing() 
         "{status}"
     );
 }
+
+#[test]
+fn a_seed_of_2_to_the_63_or_more_is_taken_by_set_and_file_and_reaches_the_genome_file() {
+    for seed in [1_u64 << 63, u64::MAX] {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("tiny.toml"), TINY).unwrap();
+        let set = format!("seed={seed}");
+        let ok = |args: &[&str]| {
+            let output = evolution_node(dir.path(), args);
+            let said = String::from_utf8_lossy(&output.stderr).into_owned();
+            assert!(output.status.success(), "{args:?}: {said}");
+        };
+        ok(&["evolve", "tiny.toml", "--set", &set]);
+        // The same experiment written in the file, as the string TOML needs.
+        std::fs::write(
+            dir.path().join("file.toml"),
+            TINY.replace("seed = 8", &format!("seed = \"{seed}\"")),
+        )
+        .unwrap();
+        ok(&["status", "file.toml"]);
+        ok(&["evolve", "file.toml", "--resume"]);
+        let run = "out/evolution/collector-s1-run0";
+        ok(&["extract-genome", run, "--generation", "3", "-o", "g.json"]);
+        let file = GenomeFile::load(dir.path().join("g.json")).unwrap();
+        assert_eq!(file.seed, seed);
+        let config = std::fs::read_to_string(dir.path().join(run).join("config.toml")).unwrap();
+        assert!(config.contains(&format!("seed = \"{seed}\"\n")), "{config}");
+    }
+}

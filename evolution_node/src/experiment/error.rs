@@ -18,8 +18,9 @@ pub enum ExperimentError {
         #[source]
         source: std::io::Error,
     },
-    /// Not TOML (the message gives line and column).
-    #[error("{0}")]
+    /// Not TOML (the message gives line and column; for an integer TOML cannot
+    /// hold, how to write a seed from 2^63 on).
+    #[error("{source}{hint}", source = .0, hint = big_integer_hint(.0))]
     Syntax(#[source] toml::de::Error),
     /// An override could not be applied.
     #[error(transparent)]
@@ -40,4 +41,14 @@ pub enum ExperimentError {
         /// What it must satisfy.
         reason: String,
     },
+}
+
+/// For a TOML integer of 2^63 or more (which TOML cannot hold), how a seed that
+/// large is written; else nothing.
+fn big_integer_hint(error: &toml::de::Error) -> &'static str {
+    if error.message().contains("too large") {
+        "(TOML integers end at 2^63 - 1: write a seed from 2^63 to 2^64 - 1 as a string of its digits, seed = \"18446744073709551615\")"
+    } else {
+        ""
+    }
 }

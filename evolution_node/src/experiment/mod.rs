@@ -7,7 +7,7 @@
 //!
 //! ```toml
 //! name = "small"
-//! seed = 2026
+//! seed = 2026                   # any u64; from 2^63 on as a string, "9223372036854775808"
 //! output_dir = "bags/small"
 //! runs = 2                      # independent runs per behaviour and S*
 //!
@@ -41,6 +41,7 @@
 mod error;
 mod overrides;
 mod raw;
+mod seed;
 mod settings;
 
 pub use error::ExperimentError;

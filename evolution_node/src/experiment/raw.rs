@@ -14,6 +14,8 @@ use crate::postevaluation::BestGenome;
 #[serde(deny_unknown_fields)]
 pub(super) struct RawExperiment {
     pub name: String,
+    /// Any `u64`; from 2^63 on, a string in TOML ([`super::seed`]).
+    #[serde(with = "super::seed")]
     pub seed: u64,
     pub output_dir: PathBuf,
     pub runs: u32,

@@ -479,3 +479,57 @@ fn the_models_open_choices_are_read_set_validated_and_written_only_when_not_the_
         assert_eq!(field_of(error), field, "{set}: {message}");
     }
 }
+
+#[test]
+fn every_u64_seed_is_read_from_the_file_and_from_set_and_written_back() {
+    for seed in [1_u64 << 63, u64::MAX] {
+        let in_file = Experiment::from_toml_str(
+            &BASE.replace("seed = 7", &format!("seed = \"{seed}\"")),
+            &[],
+        )
+        .unwrap();
+        assert_eq!(in_file.seed(), seed);
+        let set = load(&[&format!("seed={seed}")]).unwrap();
+        assert_eq!(set, in_file);
+        let quoted = load(&[&format!("seed=\"{seed}\"")]).unwrap();
+        assert_eq!(quoted, in_file);
+        // Written as the string TOML needs, and read back equal.
+        let text = set.to_toml_string().unwrap();
+        assert!(text.contains(&format!("seed = \"{seed}\"\n")), "{text}");
+        assert_eq!(Experiment::from_toml_str(&text, &[]).unwrap(), set);
+        assert!(
+            set.evolution_runs()
+                .all(|r| r.identity.experiment_seed == seed)
+        );
+    }
+    // Below 2^63 an integer, as before (config.toml files keep their bytes), and a
+    // string of digits is taken too.
+    let below = load(&[&format!("seed={}", i64::MAX)]).unwrap();
+    let text = below.to_toml_string().unwrap();
+    assert!(text.contains(&format!("seed = {}\n", i64::MAX)), "{text}");
+    assert_eq!(load(&["seed=\"7\""]).unwrap(), load(&[]).unwrap());
+    let error =
+        Experiment::from_toml_str(&BASE.replace("seed = 7", "seed = 9223372036854775808"), &[])
+            .unwrap_err();
+    assert!(matches!(error, ExperimentError::Syntax(_)), "{error}");
+    assert!(
+        error
+            .to_string()
+            .contains("write a seed from 2^63 to 2^64 - 1 as a string of its digits"),
+        "{error}"
+    );
+    for bad in [
+        "-1",
+        "\"-1\"",
+        "\"+7\"",
+        "\" 7\"",
+        "\"\"",
+        "18446744073709551616",
+        "1.5",
+    ] {
+        let error = load(&[&format!("seed={bad}")]).unwrap_err();
+        let text = error.to_string();
+        assert!(text.contains("18446744073709551615"), "{bad}: {text}");
+        assert_eq!(field_of(error), "seed", "{bad}");
+    }
+}
