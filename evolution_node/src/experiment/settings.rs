@@ -14,7 +14,7 @@ use toml::Table;
 use super::error::ExperimentError;
 use super::overrides::Override;
 use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluation};
-use crate::ea::{EaParams, RunIdentity, RunKey};
+use crate::ea::{EaParams, GENOME_LENGTH, RunIdentity, RunKey};
 use crate::postevaluation::{BestGenome, Strategy};
 
 /// The post-evaluation budgets Ẽ of MODEL.md §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
@@ -26,6 +26,23 @@ pub const PAPER_BUDGETS: [u32; 27] = [
 pub const PAPER_TRIALS: u32 = 20;
 /// Team sizes S of the post-evaluation (MODEL.md §9, §10).
 pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
+
+/// Most robots in a team (S* or S). Robots start at random free spots of the whole
+/// arena, found by rejection sampling (`sim_node::placement`); measured on the full
+/// task and both subtasks, from about 190 robots some layouts find no spot (1 % of
+/// 100 episode seeds at 195, 4 % at 200; none of 1 000 at 100 or 150), and one such
+/// episode stops a run hours in. 100 is half that, and twelve times the paper's
+/// largest team (8).
+pub const MAX_TEAM_SIZE: u32 = 100;
+
+/// Why a team of `size` is refused, or `None`; `what` is `S*` or `S`.
+fn team_size_error(what: &str, size: u32) -> Option<String> {
+    (size > MAX_TEAM_SIZE).then(|| {
+        format!(
+            "{what} = {size} is more than {MAX_TEAM_SIZE} robots (robots start at random free spots of the arena, and from about 190 some layouts find none, so an episode of the run would fail after others had started)"
+        )
+    })
+}
 
 /// How each episode is simulated (MODEL.md §5), and the model's open choices
 /// (docs/MODEL.md §3), each written to a run's config only when not the default, so the
@@ -254,6 +271,15 @@ impl Experiment {
         raw.ea
             .validate()
             .map_err(|e| invalid(format!("ea.{}", e.field), e.reason))?;
+        if raw.ea.genome_length != GENOME_LENGTH {
+            return Err(invalid(
+                "ea.genome_length",
+                format!(
+                    "must be {GENOME_LENGTH}, the weights and biases of the controller's fixed 60-8-2 network (MODEL.md §6); found {}",
+                    raw.ea.genome_length
+                ),
+            ));
+        }
         validate_simulation(&raw.simulation)?;
         let evolution = validate_behaviours(raw.behaviours)?;
         let post_evaluation = raw
@@ -429,6 +455,9 @@ fn validate_behaviours(raw: RawBehaviours) -> Result<Vec<EvolutionPlan>, Experim
                     format!("S* = {size} is listed twice"),
                 ));
             }
+            if let Some(reason) = team_size_error("S*", size) {
+                return Err(invalid(field("team_sizes"), reason));
+            }
         }
         if plan.generations == 0 {
             return Err(invalid(field("generations"), "E* must be at least 1"));
@@ -491,6 +520,9 @@ fn validate_post_evaluation(
         }
         if raw.team_sizes[..i].contains(&size) {
             return Err(invalid(field, format!("S = {size} is listed twice")));
+        }
+        if let Some(reason) = team_size_error("S", size) {
+            return Err(invalid(field, reason));
         }
         for plan in strategies {
             let evolved = Strategy::of(plan.behaviour).evolved_team_size(size);

@@ -533,3 +533,41 @@ fn every_u64_seed_is_read_from_the_file_and_from_set_and_written_back() {
         assert_eq!(field_of(error), "seed", "{bad}");
     }
 }
+
+#[test]
+fn values_that_would_fail_only_at_run_time_are_refused_when_read() {
+    let cases = [
+        (
+            "ea.genome_length=10",
+            "ea.genome_length: must be 506, the weights and biases of the controller's fixed 60-8-2 network (MODEL.md §6); found 10",
+        ),
+        (
+            "behaviours.dropper.team_sizes=[1, 2, 1000]",
+            "behaviours.dropper.team_sizes: S* = 1000 is more than 100 robots",
+        ),
+        (
+            "behaviours.generalist.team_sizes=[2, 4, 101]",
+            "behaviours.generalist.team_sizes: S* = 101 is more than 100 robots",
+        ),
+    ];
+    for (set, expected) in cases {
+        let message = load(&[set]).unwrap_err().to_string();
+        assert!(message.starts_with(expected), "{set}: {message}");
+    }
+    // S = 102 is refused for itself, before what it would need evolved.
+    let message = load(&["post_evaluation.team_sizes=[2, 102]"])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.starts_with("post_evaluation.team_sizes: S = 102 is more than 100 robots"),
+        "{message}"
+    );
+    // The largest team is taken.
+    load(&[
+        "behaviours.generalist.team_sizes=[2, 4, 100]",
+        "behaviours.dropper.team_sizes=[1, 2, 50]",
+        "behaviours.collector.team_sizes=[1, 2, 50]",
+        "post_evaluation.team_sizes=[2, 4, 100]",
+    ])
+    .unwrap();
+}
