@@ -39,7 +39,13 @@ def team_genomes(team, genome, robots):
             raise ValueError(f'robots must be at least 1, got {robots}')
         return [genome] * int(robots)
     present = set(os.listdir(team)) if os.path.isdir(team) else set()
-    count = len([name for name in present if re.fullmatch(r'robot_\d+\.genome', name)])
+    numbered = [name for name in present if re.fullmatch(r'robot_\d+\.genome', name)]
+    for name in sorted(numbered):
+        if name != f'robot_{int(name[6:-7])}.genome':
+            raise ValueError(
+                f"{team} holds {name}, which is not a robot's file name: robot i's is "
+                f'robot_<i>.genome, i without leading zeros (robot_{int(name[6:-7])}.genome); rename it')
+    count = len(numbered)
     if count == 0:
         raise ValueError(f'{team} holds no robot_<i>.genome (write it with evolution_node extract-team)')
     genomes = [os.path.join(team, f'robot_{i}.genome') for i in range(count)]

@@ -34,6 +34,12 @@ done
 genomes=()
 if [ -d "$team" ]; then
   [ -z "$robots" ] || usage "--robots is the number of robot_<i>.genome files in $team"
+  for file in "$team"/robot_*.genome; do
+    [ -e "$file" ] || continue
+    name=${file##*/}; i=${name#robot_}; i=${i%.genome}
+    [[ $i =~ ^(0|[1-9][0-9]*)$ ]] \
+      || usage "$team holds $name, which is not a robot's file name: robot i's is robot_<i>.genome, i without leading zeros; rename it"
+  done
   n=$(find "$team" -maxdepth 1 -name 'robot_*.genome' | wc -l)
   [ "$n" -ge 1 ] || usage "$team holds no robot_<i>.genome (write it with evolution_node extract-team)"
   for ((i = 0; i < n; i++)); do

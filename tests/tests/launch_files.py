@@ -107,6 +107,9 @@ def main() -> int:
                 'controller_node', '--genome', os.path.join(team, f'robot_{i}.genome'),
                 '--robot', str(i),
             ], started
+        open(os.path.join(team, 'robot_01.genome'), 'w').close()
+        fails("holds robot_01.genome, which is not a robot's file name", lambda: processes(trial, team=team))
+        os.remove(os.path.join(team, 'robot_01.genome'))
         os.remove(os.path.join(team, 'robot_1.genome'))
         fails('has 2 genome files but no robot_1.genome', lambda: processes(trial, team=team))
         os.remove(os.path.join(team, 'robot_0.genome'))

@@ -163,9 +163,17 @@ fn bad_teams_are_refused_with_the_reason() {
         std::fs::copy(&genome, dir.join(format!("gap/robot_{i}.genome"))).unwrap();
     }
     std::fs::create_dir(dir.join("empty")).unwrap();
+    std::fs::create_dir(dir.join("zero")).unwrap();
+    for name in ["robot_0", "robot_1", "robot_01"] {
+        std::fs::copy(&genome, dir.join(format!("zero/{name}.genome"))).unwrap();
+    }
     for (args, reason) in [
         (&["gap"][..], "gap has 2 genome files but no robot_1.genome"),
         (&["empty"][..], "empty holds no robot_<i>.genome"),
+        (
+            &["zero"][..],
+            "zero holds robot_01.genome, which is not a robot's file name",
+        ),
         (&["--robots", "3", "gap"][..], "--robots is the number of"),
         (
             &["missing"][..],

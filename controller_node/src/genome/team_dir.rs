@@ -30,6 +30,21 @@ pub enum TeamDirError {
         /// The directory.
         dir: PathBuf,
     },
+    /// A file is named like a robot's but not as [`file_name`] names one (a leading
+    /// zero, `robot_01.genome`): which robot it is for is not certain.
+    #[error(
+        "{} holds {name}, which is not a robot's file name: robot i's is robot_<i>.genome, i without leading zeros (robot_{}.genome); rename it",
+        dir.display(),
+        robot
+    )]
+    NotARobotFile {
+        /// The directory.
+        dir: PathBuf,
+        /// The file's name.
+        name: String,
+        /// The robot its number reads as.
+        robot: usize,
+    },
     /// The files are not robot 0 to S-1.
     #[error("{} has {count} genome files but no {}", dir.display(), file_name(*robot))]
     Missing {
@@ -53,11 +68,18 @@ pub fn genome_files(dir: &Path) -> Result<Vec<PathBuf>, TeamDirError> {
     for entry in std::fs::read_dir(dir).map_err(read)? {
         let name = entry.map_err(read)?.file_name();
         let name = name.to_string_lossy();
-        if name
+        let robot = name
             .strip_prefix("robot_")
             .and_then(|rest| rest.strip_suffix(".genome"))
-            .is_some_and(|i| i.parse::<usize>().is_ok())
-        {
+            .and_then(|i| i.parse::<usize>().ok());
+        if let Some(robot) = robot {
+            if name != file_name(robot) {
+                return Err(TeamDirError::NotARobotFile {
+                    dir: dir.to_owned(),
+                    name: name.into_owned(),
+                    robot,
+                });
+            }
             count += 1;
         }
     }
@@ -123,5 +145,26 @@ mod tests {
         );
         let error = genome_files(&dir.path().join("absent")).unwrap_err();
         assert!(matches!(error, TeamDirError::Read { .. }), "{error}");
+    }
+
+    #[test]
+    fn a_file_named_with_a_leading_zero_is_named_in_the_error() {
+        let dir = tempfile::tempdir().unwrap();
+        for name in ["robot_0.genome", "robot_1.genome", "robot_01.genome"] {
+            std::fs::write(dir.path().join(name), "").unwrap();
+        }
+        let error = genome_files(dir.path()).unwrap_err();
+        assert!(
+            matches!(error, TeamDirError::NotARobotFile { robot: 1, .. }),
+            "{error}"
+        );
+        let text = error.to_string();
+        assert!(
+            text.ends_with(
+                "holds robot_01.genome, which is not a robot's file name: robot i's is robot_<i>.genome, i without leading zeros (robot_1.genome); rename it"
+            ),
+            "{text}"
+        );
+        assert!(!text.contains("robot_2"), "{text}");
     }
 }

@@ -19,9 +19,10 @@ pub enum ExperimentError {
         source: std::io::Error,
     },
     /// Not TOML (the message gives line and column; for an integer TOML cannot
-    /// hold, how to write a seed from 2^63 on).
+    /// hold, how to write a seed from 2^63 on). The parser's message is this
+    /// error's own, not a cause behind it, so that it is said once.
     #[error("{source}{hint}", source = .0, hint = big_integer_hint(.0))]
-    Syntax(#[source] toml::de::Error),
+    Syntax(toml::de::Error),
     /// An override could not be applied.
     #[error(transparent)]
     Override(#[from] OverrideError),

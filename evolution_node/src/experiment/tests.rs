@@ -247,6 +247,9 @@ fn a_missing_field_is_named() {
 fn a_syntax_error_is_reported() {
     let error = Experiment::from_toml_str("name = \n", &[]).unwrap_err();
     assert!(matches!(error, ExperimentError::Syntax(_)), "{error:?}");
+    // Said once: the parser's message is the error's own, not also its cause.
+    assert!(error.to_string().contains("line 1"), "{error}");
+    assert!(std::error::Error::source(&error).is_none(), "{error:?}");
 }
 
 #[test]

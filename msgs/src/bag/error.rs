@@ -6,9 +6,10 @@ use crate::CdrError;
 #[derive(Debug, thiserror::Error)]
 pub enum BagError {
     /// The file could not be created, read, written or flushed (e.g. the disk is
-    /// full): the system's error, also when it came up through the MCAP layer.
+    /// full): the system's error, also when it came up through the MCAP layer. Its
+    /// message is this error's own, not a cause behind it, so that it is said once.
     #[error("bag I/O: {0}")]
-    Io(#[from] std::io::Error),
+    Io(std::io::Error),
     /// The MCAP layer failed (malformed file, a CRC that does not match, writer
     /// already failed, …). Its message is this error's own, not a cause behind it,
     /// so that it is said once.
@@ -94,6 +95,12 @@ impl BagError {
     }
 }
 
+impl From<std::io::Error> for BagError {
+    fn from(error: std::io::Error) -> Self {
+        Self::Io(error)
+    }
+}
+
 impl From<mcap::McapError> for BagError {
     /// The MCAP layer's I/O errors become [`BagError::Io`], so that the system's
     /// reason (`No space left on device`) is the error's own message, not a cause
@@ -118,10 +125,12 @@ mod tests {
             matches!(&error, BagError::Io(e) if e.raw_os_error() == Some(28)),
             "{error:?}"
         );
-        assert!(
-            error.to_string().contains("No space left on device"),
-            "{error}"
+        // Said once: the system's reason is the message, not also a cause.
+        assert_eq!(
+            error.to_string(),
+            "bag I/O: No space left on device (os error 28)"
         );
+        assert!(std::error::Error::source(&error).is_none(), "{error:?}");
         let other = BagError::from(mcap::McapError::BadMagic);
         assert!(matches!(other, BagError::Mcap(_)), "{other:?}");
     }

@@ -130,6 +130,17 @@ mod tests {
     use crate::physics::{PhysicsError, PhysicsParams};
 
     #[test]
+    fn a_scenario_without_robots_says_so_once() {
+        let error = crate::episode::EpisodeError::from(ScenarioError::NoRobots);
+        assert_eq!(
+            error.to_string(),
+            "invalid scenario: a scenario needs at least one robot"
+        );
+        // The reason is the message, not also a cause said again after it.
+        assert!(std::error::Error::source(&error).is_none(), "{error:?}");
+    }
+
+    #[test]
     fn behaviours_have_the_papers_areas() {
         assert_eq!(
             (

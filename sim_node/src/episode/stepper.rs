@@ -18,9 +18,10 @@ use crate::slope::SlideRest;
 /// Why an episode could not start or go on.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum EpisodeError {
-    /// The scenario is not simulable.
+    /// The scenario is not simulable. Its reason is this error's message, not a
+    /// cause behind it, so that it is said once.
     #[error("invalid scenario: {0}")]
-    Scenario(#[from] ScenarioError),
+    Scenario(ScenarioError),
     /// No free spot was found for an initial pose (too many bodies for the area).
     #[error(
         "no free spot for {what} {index} in the {area} after many tries: too many bodies for the arena"
@@ -47,6 +48,12 @@ pub enum EpisodeError {
     /// The episode has already simulated all its ticks.
     #[error("the episode is over ({0} ticks)")]
     Finished(u32),
+}
+
+impl From<ScenarioError> for EpisodeError {
+    fn from(error: ScenarioError) -> Self {
+        Self::Scenario(error)
+    }
 }
 
 /// Where every body starts: robots' poses and objects' centres.
