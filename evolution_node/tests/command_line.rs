@@ -249,3 +249,27 @@ fn a_seed_of_2_to_the_63_or_more_is_taken_by_set_and_file_and_reaches_the_genome
         assert!(config.contains(&format!("seed = \"{seed}\"\n")), "{config}");
     }
 }
+
+#[test]
+fn a_thread_count_far_beyond_the_cores_is_lowered_with_a_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("tiny.toml"), TINY).unwrap();
+    let started = std::time::Instant::now();
+    let output = evolution_node(dir.path(), &["evolve", "tiny.toml", "--threads", "100000"]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let cores = std::thread::available_parallelism().unwrap().get();
+    assert!(
+        stderr.contains(&format!(
+            "warning: --threads 100000 is more than 4 threads per core: using {}",
+            4 * cores
+        )),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!("on {} threads", 4 * cores)),
+        "{stderr}"
+    );
+    // Before: 20 s of spawning 100 000 threads.
+    assert!(started.elapsed().as_secs() < 10, "{:?}", started.elapsed());
+}

@@ -47,6 +47,7 @@ pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
+pub mod threads;
 pub mod topics;
 pub mod type_hash;
 pub mod version;

@@ -14,7 +14,8 @@ pub struct WorkerArgs {
     /// The worker's unique name (default: sim_worker_HOST_PID, this host's name and process id).
     #[arg(long)]
     pub name: Option<String>,
-    /// Episodes evaluated in parallel [default: the machine's cores].
+    /// Episodes evaluated in parallel [default: the machine's cores; at most 4 per
+    /// core, a larger count is lowered with a warning].
     #[arg(long)]
     pub threads: Option<usize>,
 }

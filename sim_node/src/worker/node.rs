@@ -50,13 +50,17 @@ pub fn default_worker_name() -> String {
 /// Runs a worker until SIGINT or SIGTERM, then announces that it leaves.
 pub fn run_worker(options: WorkerOptions) -> Result<(), WorkerError> {
     let armed_fault = fault::check().map_err(WorkerError::UnknownFault)?;
-    let threads = options.threads.max(1);
+    let count = msgs::threads::ThreadCount::for_this_machine(options.threads);
+    let threads = count.threads;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("episodes-{i}"))
         .build()
         .map_err(WorkerError::Threads)?;
     let mut running = RunningNode::start(&options.name, "/", &options.ros_args)?;
+    if let Some(warning) = count.warning() {
+        running.node().log(LogLevel::Warn, &warning);
+    }
     if let Some(armed) = armed_fault {
         running.node().log(
             LogLevel::Warn,

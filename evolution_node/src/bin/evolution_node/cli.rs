@@ -141,8 +141,8 @@ struct PostEvaluateArgs {
     /// and writes no report (`report --merge-parts` does, once every part is done).
     #[arg(long, value_name = "PART")]
     part: Option<Part>,
-    /// Worker threads (default: RAYON_NUM_THREADS, else one per core). The results
-    /// do not depend on it.
+    /// Worker threads (default: RAYON_NUM_THREADS, else one per core; at most 4 per
+    /// core, a larger N is lowered with a warning). The results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
 }
@@ -166,8 +166,8 @@ struct ReevaluateArgs {
     /// same --every and --episodes).
     #[arg(long)]
     missing: bool,
-    /// Worker threads (default: RAYON_NUM_THREADS, else one per core). The results
-    /// do not depend on it.
+    /// Worker threads (default: RAYON_NUM_THREADS, else one per core; at most 4 per
+    /// core, a larger N is lowered with a warning). The results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
 }
@@ -260,7 +260,8 @@ struct EvolveArgs {
     #[arg(long)]
     resume: bool,
     /// Worker threads for all runs and episodes together (default: RAYON_NUM_THREADS,
-    /// else one per core). The results do not depend on it.
+    /// else one per core; at most 4 per core, a larger N is lowered with a warning).
+    /// The results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     threads: Option<u32>,
     /// Evolves only the runs of this behaviour (generalist, dropper, collector),
@@ -662,8 +663,16 @@ fn selected_runs(experiment: &Experiment, only: &[Selection]) -> Result<Vec<Evol
 /// The threads `--threads` asks for (`None`: RAYON_NUM_THREADS, else one per core);
 /// a command's parallel work runs in them, never in rayon's global pool.
 fn worker_pool(threads: Option<u32>) -> Result<rayon::ThreadPool> {
+    // 0: rayon's default, one thread per core.
+    let threads = threads.map_or(0, |n| {
+        let count = msgs::threads::ThreadCount::for_this_machine(n as usize);
+        if let Some(warning) = count.warning() {
+            eprintln!("warning: {warning}");
+        }
+        count.threads
+    });
     rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.map_or(0, |n| n as usize))
+        .num_threads(threads)
         .build()
         .context("cannot start the worker threads")
 }
