@@ -47,8 +47,8 @@ mod settings;
 pub use error::ExperimentError;
 pub use overrides::{Override, OverrideError};
 pub use settings::{
-    EvolutionPlan, EvolutionRun, Experiment, MAX_TEAM_SIZE, PAPER_BUDGETS,
-    PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, PostEvaluation, Simulation,
+    EvolutionPlan, EvolutionRun, Experiment, MAX_POPULATION, MAX_RUNS, MAX_TEAM_SIZE,
+    PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, PostEvaluation, Simulation,
 };
 
 #[cfg(test)]

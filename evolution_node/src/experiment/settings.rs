@@ -35,6 +35,16 @@ pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
 /// largest team (8).
 pub const MAX_TEAM_SIZE: u32 = 100;
 
+/// Most individuals per generation (`ea.population`): the population and its
+/// offspring hold 2 × 65 536 × 506 genes of 8 bytes, 0.5 GB; the paper's is 96.
+/// Before this bound, 4 294 967 295 aborted on a 103 GB allocation.
+pub const MAX_POPULATION: u32 = 65_536;
+
+/// Most independent runs per behaviour and S* (`runs`): `evolve` holds every run
+/// directory's lock file open at once, one file descriptor each, and the usual limit
+/// is 1 024 per process; the paper's is 5. Before this bound, 4 294 967 295 aborted.
+pub const MAX_RUNS: u32 = 100;
+
 /// Why a team of `size` is refused, or `None`; `what` is `S*` or `S`.
 fn team_size_error(what: &str, size: u32) -> Option<String> {
     (size > MAX_TEAM_SIZE).then(|| {
@@ -267,6 +277,25 @@ impl Experiment {
         }
         if raw.runs == 0 {
             return Err(invalid("runs", "must be at least 1"));
+        }
+        if raw.runs > MAX_RUNS {
+            return Err(invalid(
+                "runs",
+                format!(
+                    "{} is more than {MAX_RUNS} (evolve holds every run's lock file open at once, one file descriptor each, and the usual limit is 1024 per process)",
+                    raw.runs
+                ),
+            ));
+        }
+        if raw.ea.population > MAX_POPULATION {
+            return Err(invalid(
+                "ea.population",
+                format!(
+                    "{} is more than {MAX_POPULATION} (a generation and its offspring of 506 genes each would need {:.1} GB)",
+                    raw.ea.population,
+                    2.0 * f64::from(raw.ea.population) * f64::from(GENOME_LENGTH) * 8.0 / 1e9
+                ),
+            ));
         }
         raw.ea
             .validate()

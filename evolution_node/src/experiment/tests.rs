@@ -574,3 +574,26 @@ fn values_that_would_fail_only_at_run_time_are_refused_when_read() {
     ])
     .unwrap();
 }
+
+#[test]
+fn counts_past_their_maxima_are_refused_with_the_reason() {
+    for (set, expected) in [
+        (
+            "ea.population=4294967295",
+            "ea.population: 4294967295 is more than 65536 (a generation and its offspring of 506 genes each would need 34772.1 GB)",
+        ),
+        (
+            "ea.population=65537",
+            "ea.population: 65537 is more than 65536",
+        ),
+        (
+            "runs=4294967295",
+            "runs: 4294967295 is more than 100 (evolve holds every run's lock file open at once",
+        ),
+        ("runs=101", "runs: 101 is more than 100"),
+    ] {
+        let message = load(&[set]).unwrap_err().to_string();
+        assert!(message.starts_with(expected), "{set}: {message}");
+    }
+    load(&["ea.population=65536", "runs=100"]).unwrap();
+}
