@@ -11,7 +11,7 @@
 //! | `version` | integer | `2` (this build also reads `1`) |
 //! | `software` | string, optional | the software that wrote the file, e.g. `"foraging 0.1.0 (commit 5052858a1b2c)"` ([`msgs::software`]) |
 //! | `behaviour` | string | `"generalist"`, `"dropper"` or `"collector"` (MODEL.md §7) |
-//! | `team_size` | integer | S*, the number of robots the genome was evolved with |
+//! | `team_size` | integer, at most [`MAX_TEAM_SIZE`] | S*, the number of robots the genome was evolved with |
 //! | `run` | integer | the evolutionary run, as numbered by the experiment |
 //! | `generation` | integer | the generation the genome was evaluated in (MODEL.md §8) |
 //! | `fitness` | number | its fitness in that generation (deliveries in 60 s) |
@@ -50,6 +50,14 @@ use thiserror::Error;
 use super::{Behaviour, Genome, GenomeError};
 use crate::network::{GROUND, HIDDEN, INPUTS, LIDAR, LIGHT, OUTPUTS, PROXIMITY};
 
+/// Most robots in a team (S* of a genome file, S* and S of an experiment). Robots
+/// start at random free spots of the whole arena, found by rejection sampling
+/// (`sim_node::placement`); measured with `foraging-episode --robots N` on the full
+/// task and both subtasks, from about 190 robots some layouts find no spot (1 % of
+/// 100 episode seeds at 195, 4 % at 200; none of 1 000 at 100 or 150), and one such
+/// episode stops a run hours in. 100 is half that, and twelve times the paper's
+/// largest team (8).
+pub const MAX_TEAM_SIZE: u32 = 100;
 /// A genome with what it is: the content of one genome file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GenomeFile {
@@ -144,6 +152,17 @@ pub enum GenomeFileError {
         path: PathBuf,
         /// The layout it has, as JSON.
         found: String,
+    },
+    /// `team_size` is more robots than any team may have ([`MAX_TEAM_SIZE`]).
+    #[error(
+        "genome file {}: team_size {found} is more than {MAX_TEAM_SIZE} robots (robots start at random free spots of the arena, and from about 190 some layouts find none)",
+        path.display()
+    )]
+    TeamSize {
+        /// The file.
+        path: PathBuf,
+        /// The team size it has.
+        found: u32,
     },
     /// A gene is `null`, which is how JSON writers put NaN or infinity.
     #[error(
@@ -322,6 +341,12 @@ impl GenomeFile {
             return Err(json_error(serde::de::Error::custom(
                 "unknown field `software` (a version-1 document has none; it came with version 2)",
             )));
+        }
+        if document.team_size > MAX_TEAM_SIZE {
+            return Err(GenomeFileError::TeamSize {
+                path: path.to_owned(),
+                found: document.team_size,
+            });
         }
         if document.layout != Layout::v1() {
             return Err(GenomeFileError::WrongLayout {
@@ -855,7 +880,7 @@ mod tests {
         fn round_trip_is_bit_exact(
             genes in prop::collection::vec(finite(), GENOME_LENGTH),
             behaviour in prop::sample::select(Behaviour::ALL.to_vec()),
-            team_size: u32,
+            team_size in 0..=MAX_TEAM_SIZE,
             run: u32,
             generation: u32,
             fitness in finite(),
@@ -879,5 +904,28 @@ mod tests {
             // Same content, same bytes.
             prop_assert_eq!(fs::read_to_string(&path).unwrap(), loaded.to_json());
         }
+    }
+
+    #[test]
+    fn a_team_size_past_the_maximum_is_refused_before_the_genes() {
+        for found in [101, u32::MAX] {
+            let mut value = example_value();
+            value["team_size"] = json!(found);
+            let (error, message) = load_value("huge.json", &value);
+            assert!(
+                matches!(error, GenomeFileError::TeamSize { found: f, .. } if f == found),
+                "{message}"
+            );
+            assert!(
+                message.ends_with(&format!(
+                    "huge.json: team_size {found} is more than 100 robots (robots start at random free spots of the arena, and from about 190 some layouts find none)"
+                )),
+                "{message}"
+            );
+        }
+        let mut value = example_value();
+        value["team_size"] = json!(MAX_TEAM_SIZE);
+        let text = serde_json::to_string_pretty(&value).unwrap();
+        GenomeFile::from_bytes(text.as_bytes(), Path::new("largest.json")).unwrap();
     }
 }

@@ -6,7 +6,7 @@ mod file;
 pub mod team_dir;
 
 pub use behaviour::{Behaviour, ParseBehaviourError};
-pub use file::{GenomeFile, GenomeFileError};
+pub use file::{GenomeFile, GenomeFileError, MAX_TEAM_SIZE};
 
 use thiserror::Error;
 

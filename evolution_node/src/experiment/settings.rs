@@ -27,13 +27,9 @@ pub const PAPER_TRIALS: u32 = 20;
 /// Team sizes S of the post-evaluation (MODEL.md §9, §10).
 pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
 
-/// Most robots in a team (S* or S). Robots start at random free spots of the whole
-/// arena, found by rejection sampling (`sim_node::placement`); measured on the full
-/// task and both subtasks, from about 190 robots some layouts find no spot (1 % of
-/// 100 episode seeds at 195, 4 % at 200; none of 1 000 at 100 or 150), and one such
-/// episode stops a run hours in. 100 is half that, and twelve times the paper's
-/// largest team (8).
-pub const MAX_TEAM_SIZE: u32 = 100;
+/// Most robots in a team (S* or S): the genome file's bound, for the same reason
+/// (random placement fails in some layouts from about 190 robots).
+pub use controller_node::genome::MAX_TEAM_SIZE;
 
 /// Most individuals per generation (`ea.population`): the population and its
 /// offspring hold 2 × 65 536 × 506 genes of 8 bytes, 0.5 GB; the paper's is 96.
