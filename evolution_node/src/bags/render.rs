@@ -68,17 +68,24 @@ struct Snapshot {
     deliveries: u32,
 }
 
+/// Most pixels per metre (`--scale`): a frame of the 2 m × 6 m arena is then about
+/// 1 000 × 3 000 px, 12 MB as RGBA, and the strip of 6 frames 72 MB; a GIF frame
+/// cannot exceed 65 535 px a side. `--scale 100000` (600 000 px tall) aborted on its
+/// allocation and left a 0-byte GIF.
+pub const MAX_SCALE: f64 = 500.0;
+
 /// Draws the trial of the bag at `path`.
 pub fn render(path: &Path, options: &RenderOptions) -> Result<RenderOutput, BagToolError> {
     if options.every == 0
         || options.strip_frames == 0
         || !(options.speed.is_finite() && options.speed > 0.0)
-        || !(options.scale.is_finite() && options.scale >= 10.0)
+        || !(options.scale.is_finite() && (10.0..=MAX_SCALE).contains(&options.scale))
     {
-        return Err(BagToolError::Usage(
-            "--every and --strip-frames must be at least 1, --speed positive, --scale at least 10"
-                .into(),
-        ));
+        return Err(BagToolError::Usage(format!(
+            "--every and --strip-frames must be at least 1, --speed positive, --scale from 10 to {MAX_SCALE} pixels per metre (a frame of the arena is then up to {} × {} px)",
+            (ARENA_WIDTH * MAX_SCALE) as u32,
+            (ARENA_LENGTH * MAX_SCALE) as u32
+        )));
     }
     let reader = open(path)?;
     let not_a_bag = |source| BagToolError::NotABag {
@@ -340,4 +347,29 @@ fn write_gif(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scale_past_the_maximum_is_refused_before_anything_is_read_or_written() {
+        let tmp = tempfile::tempdir().unwrap();
+        let bag = tmp.path().join("absent.mcap");
+        for scale in [100_000.0, 501.0, 9.0, f64::INFINITY] {
+            let options = RenderOptions {
+                scale,
+                ..RenderOptions::beside(&bag)
+            };
+            let error = render(&bag, &options).unwrap_err();
+            assert!(
+                error
+                    .to_string()
+                    .contains("--scale from 10 to 500 pixels per metre (a frame of the arena is then up to 1000 × 3000 px)"),
+                "{scale}: {error}"
+            );
+        }
+        assert!(std::fs::read_dir(tmp.path()).unwrap().next().is_none());
+    }
 }

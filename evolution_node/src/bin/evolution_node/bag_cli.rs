@@ -123,7 +123,7 @@ pub struct RenderArgs {
     /// Frames in the strip, evenly spaced from start to end.
     #[arg(long, value_name = "N", default_value_t = 6)]
     strip_frames: usize,
-    /// Pixels per metre of arena.
+    /// Pixels per metre of arena, from 10 to 500.
     #[arg(long, default_value_t = 60.0)]
     scale: f64,
 }
