@@ -583,6 +583,10 @@ fn counts_past_their_maxima_are_refused_with_the_reason() {
             "ea.population: 4294967295 is more than 65536 (a generation and its offspring of 506 genes each would need 34772.1 GB)",
         ),
         (
+            "ea.population=1000000000",
+            "ea.population: 1000000000 is more than 65536",
+        ),
+        (
             "ea.population=65537",
             "ea.population: 65537 is more than 65536",
         ),
