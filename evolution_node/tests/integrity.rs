@@ -346,3 +346,50 @@ fn status_and_slurm_refuse_a_directory_of_another_configuration_as_run_does() {
     }
     assert!(!root.join("out/slurm").exists(), "slurm wrote its scripts");
 }
+
+/// Runs `args`, which clap or the command refuses before any work (exit 1 or 2,
+/// never 101, a panic); returns what it said.
+fn refused(args: &[&str]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let output = evolution_node(dir.path(), args);
+    let code = output.status.code();
+    assert!(
+        matches!(code, Some(1 | 2)),
+        "{args:?} exited {code:?}: {}",
+        text(&output)
+    );
+    text(&output)
+}
+
+#[test]
+fn huge_seconds_and_tiny_rates_are_refused_with_their_bound_not_a_panic() {
+    let said = refused(&["evolve", "tiny.toml", "--batch-timeout", "1e300"]);
+    assert!(
+        said.contains(
+            "--batch-timeout must be a number of seconds > 0, at most 31622400 (a year), got 1e300"
+        ),
+        "{said}"
+    );
+    // Checked before the bag is opened or a DDS participant is started.
+    let said = refused(&["bag", "play", "none.mcap", "--rate", "1e-300"]);
+    assert!(
+        said.contains("--rate must be a factor from 0.001 to 1000, got 1e-300"),
+        "{said}"
+    );
+    let said = refused(&[
+        "bag",
+        "play",
+        "none.mcap",
+        "--wait-for-subscribers",
+        "1e300",
+    ]);
+    assert!(
+        said.contains("--wait-for-subscribers must be a number of seconds >= 0, at most"),
+        "{said}"
+    );
+    let said = refused(&["bag", "record", "-o", "out.mcap", "--duration", "1e300"]);
+    assert!(
+        said.contains("--duration must be a number of seconds > 0, at most"),
+        "{said}"
+    );
+}

@@ -44,6 +44,7 @@ pub mod qos;
 #[cfg(feature = "ros2")]
 pub mod ros;
 pub mod rosgraph_msgs;
+pub mod seconds;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;

@@ -84,12 +84,8 @@ fn played_qos(recorded: TopicQos) -> QosProfile {
 
 /// Plays the bag; returns the number of messages published.
 pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
-    if !(options.rate > 0.0 && options.rate.is_finite()) {
-        return Err(BagToolError::Usage(format!(
-            "--rate must be positive, got {}",
-            options.rate
-        )));
-    }
+    msgs::seconds::factor("--rate", options.rate)
+        .map_err(|error| BagToolError::Usage(error.to_string()))?;
     let path: &Path = &options.bag;
     let reader = open(path)?;
     let not_a_bag = |source| BagToolError::NotABag {

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use clap::Args;
+use msgs::seconds::{self, SecondsError};
 
 use crate::episode::{
     EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, ScenarioError, SimulationSetting,
@@ -38,7 +39,7 @@ pub struct SimArgs {
     pub robots: usize,
     /// Episode seed: fixes the initial layout and the respawns (not the
     /// experiment seed of experiment and genome files; --seed is an alias).
-    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = 0)]
+    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = crate::episode::DEFAULT_EPISODE_SEED)]
     pub seed: u64,
     /// Physics sub-steps per control tick.
     #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
@@ -77,14 +78,9 @@ pub enum ConfigError {
     /// The scenario is impossible.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
-    /// A duration or factor is not a positive finite number.
-    #[error("{name} must be a positive number of seconds, got {value}")]
-    NotPositive {
-        /// The setting.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-    },
+    /// A timeout or the real-time factor is out of its range.
+    #[error(transparent)]
+    Seconds(#[from] SecondsError),
 }
 
 /// Validated settings of one simulator run.
@@ -121,21 +117,13 @@ impl SimArgs {
             mode,
             scenario,
             seed: self.seed,
-            command_timeout: seconds("command_timeout", self.command_timeout)?,
-            discovery_timeout: seconds("discovery_timeout", self.discovery_timeout)?,
-            real_time_factor: seconds("real_time_factor", self.real_time_factor)?.as_secs_f64(),
+            command_timeout: seconds::positive("command_timeout", self.command_timeout)?,
+            discovery_timeout: seconds::positive("discovery_timeout", self.discovery_timeout)?,
+            real_time_factor: seconds::factor("real_time_factor", self.real_time_factor)?,
             bag: self.bag.clone(),
             trace: self.trace.clone(),
             json: self.json,
         })
-    }
-}
-
-fn seconds(name: &'static str, value: f64) -> Result<Duration, ConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(Duration::from_secs_f64(value))
-    } else {
-        Err(ConfigError::NotPositive { name, value })
     }
 }
 
@@ -191,15 +179,25 @@ mod tests {
         ));
         assert!(matches!(
             args("sim_node --command-timeout 0").validate(Mode::Lockstep),
-            Err(ConfigError::NotPositive {
-                name: "command_timeout",
-                ..
-            })
+            Err(ConfigError::Seconds(SecondsError::Seconds { name, .. })) if name == "command_timeout"
         ));
         assert!(
             args("sim_node --real-time-factor=-1")
                 .validate(Mode::FreeRun)
                 .is_err()
         );
+    }
+
+    #[test]
+    fn huge_timeouts_and_tiny_factors_are_refused_not_a_panic() {
+        // Each of these used to panic in Duration::from_secs_f64.
+        for line in [
+            "sim_node --command-timeout 1e300",
+            "sim_node --discovery-timeout 1e300",
+            "sim_node --real-time-factor 1e-300",
+        ] {
+            let error = args(line).validate(Mode::FreeRun).unwrap_err();
+            assert!(matches!(error, ConfigError::Seconds(_)), "{line}: {error}");
+        }
     }
 }

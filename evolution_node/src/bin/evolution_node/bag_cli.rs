@@ -1,12 +1,10 @@
 //! `evolution_node bag …`: the bag command line (info, play, record, resim, render).
 
 use std::path::PathBuf;
-#[cfg(feature = "ros2")]
-use std::time::Duration;
 
-use anyhow::Result;
 #[cfg(feature = "ros2")]
-use anyhow::{Context, bail};
+use anyhow::Context;
+use anyhow::Result;
 use clap::{Args, Subcommand};
 use evolution_node::bags::{self, RenderOptions, ResimOptions, ResimOutcome};
 #[cfg(feature = "ros2")]
@@ -128,15 +126,6 @@ pub struct RenderArgs {
     scale: f64,
 }
 
-#[cfg(feature = "ros2")]
-fn seconds(name: &str, value: f64) -> Result<Duration> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(Duration::from_secs_f64(value))
-    } else {
-        bail!("{name} must be a non-negative number of seconds, got {value}")
-    }
-}
-
 /// `bag resim` found a difference (already printed): exit status 1.
 #[derive(Debug, thiserror::Error)]
 #[error("the re-simulation differs from the recording")]
@@ -202,7 +191,10 @@ fn play(args: PlayArgs) -> Result<()> {
         rate: args.rate,
         repeat: args.repeat,
         topics: args.topics,
-        wait_for_subscribers: seconds("--wait-for-subscribers", args.wait_for_subscribers)?,
+        wait_for_subscribers: msgs::seconds::non_negative(
+            "--wait-for-subscribers",
+            args.wait_for_subscribers,
+        )?,
         domain: args.domain,
     };
     let published =
@@ -220,7 +212,7 @@ fn record(args: RecordArgs) -> Result<()> {
         robots: args.robots,
         duration: args
             .duration
-            .map(|d| seconds("--duration", d))
+            .map(|d| msgs::seconds::positive("--duration", d))
             .transpose()?,
         until_finished: args.until_finished,
         domain: args.domain,

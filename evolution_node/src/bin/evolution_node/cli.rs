@@ -280,18 +280,19 @@ struct EvolveArgs {
     batch_timeout: f64,
 }
 
-/// A number of seconds > 0 and finite.
+/// A number of seconds > 0, at most [`msgs::seconds::MAX_SECONDS`].
 fn positive_seconds(text: &str) -> Result<f64, String> {
-    match text.parse::<f64>() {
-        Ok(seconds) if seconds.is_finite() && seconds > 0.0 => Ok(seconds),
-        _ => Err(format!("{text:?} is not a number of seconds > 0")),
-    }
+    let seconds = text
+        .parse::<f64>()
+        .map_err(|_| format!("{text:?} is not a number of seconds"))?;
+    msgs::seconds::positive("--batch-timeout", seconds).map_err(|error| error.to_string())?;
+    Ok(seconds)
 }
 
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("which").required(true).args(["generation", "best_of_run"])))]
 struct ExtractArgs {
-    /// The run directory, e.g. bags/small/evolution/generalist-s2-run0.
+    /// The run directory, e.g. bags/small/evolution/generalist-s8-run0.
     run_dir: PathBuf,
     /// The generation whose best genome to write (1 = the initial population).
     #[arg(long, value_name = "G")]
