@@ -11,21 +11,24 @@
 #
 # Binaries: $SIM_NODE and $EVOLUTION_NODE if set, else target/release/ then
 # target/debug/ of the workspace (build first: cargo build --release).
-# Here (no network beyond loopback) run it inside ../shared/netns.
+# Set ROS_DOMAIN_ID to keep it apart from other DDS traffic on the local network.
+# -h prints this text.
 set -euo pipefail
 
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; }
 workers=2
 threads=1
 while getopts "n:t:h" option; do
   case $option in
     n) workers=$OPTARG ;;
     t) threads=$OPTARG ;;
-    *) sed -n '2,15p' "$0" >&2; exit 2 ;;
+    h) usage; exit 0 ;;
+    *) usage >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
 if [ $# -lt 1 ]; then
-  sed -n '2,15p' "$0" >&2
+  usage >&2
   exit 2
 fi
 experiment=$1

@@ -8,11 +8,12 @@
 # TEAM_DIR holds robot_<i>.genome for i = 0..S-1, as `evolution_node extract-team`
 # writes it (which robots are droppers and which collectors is decided there, once);
 # robot i runs robot_<i>.genome. One GENOME file: a homogeneous team of S robots.
-# N is the episode seed (--seed is an alias). Prints the deliveries. Extra sim_node flags go after `--`
+# N is the episode seed (--seed is an alias; default 0, as for sim_node and
+# foraging-episode). Prints the deliveries. Extra sim_node flags go after `--`
 # (e.g. `-- --bag trial.mcap --ticks 100`). Binaries: $BIN_DIR (default
 # target/release, built with `cargo build --release -p sim_node -p controller_node`).
-# Set ROS_DOMAIN_ID to keep trials apart; on this project's machines run it inside
-# ../shared/netns. Every child is stopped (SIGTERM) when the script exits.
+# Set ROS_DOMAIN_ID to keep trials apart (DDS finds its peers by multicast on the
+# local network). Every child is stopped (SIGTERM) when the script exits.
 set -euo pipefail
 
 robots=
@@ -25,7 +26,7 @@ while [ $# -gt 0 ]; do
     --robots) robots="$2"; shift 2 ;;
     --episode-seed|--seed) seed="$2"; shift 2 ;;
     --) shift; sim_extra=("$@"); break ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; exit 0 ;;
     -*) usage "unknown option $1" ;;
     *) [ -z "$team" ] || usage "give one team directory or one genome file"; team="$1"; shift ;;
   esac

@@ -72,6 +72,30 @@ fn a_bad_genome_file_is_named_in_the_error() {
     assert!(stderr.contains("broken.json"), "{stderr}");
 }
 
+/// A dropper/collector team runs the full task, and the summary line says so.
+#[test]
+fn a_specialist_team_is_said_to_run_the_full_task() {
+    let dir = tempfile::tempdir().unwrap();
+    let (d, c) = (
+        genome_file(dir.path(), Behaviour::Dropper),
+        genome_file(dir.path(), Behaviour::Collector),
+    );
+    let output = Command::new(env!("CARGO_BIN_EXE_foraging-episode"))
+        .arg("--dropper")
+        .arg(&d)
+        .arg("--collector")
+        .arg(&c)
+        .args(["--robots", "2", "--seconds", "1"])
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let stdout = String::from_utf8(output.stdout).unwrap();
+    assert!(
+        stdout.starts_with("2 robots (droppers and collectors), full task, seed 0, 1 s: "),
+        "{stdout}"
+    );
+}
+
 #[test]
 fn a_specialist_team_needs_an_even_team_size() {
     let dir = tempfile::tempdir().unwrap();
@@ -124,4 +148,44 @@ fn the_episode_seed_is_episode_seed_or_its_alias_seed() {
     let named = trace("--episode-seed", "5");
     assert_eq!(named, trace("--seed", "5"));
     assert_ne!(named, trace("--episode-seed", "6"));
+}
+
+/// Without `--episode-seed`, `foraging-episode` runs the episode seed that
+/// `sim_node` and `launch_scripts/trial.sh` run by default (0).
+#[test]
+fn the_default_episode_seed_is_the_one_of_sim_node_and_trial_sh() {
+    assert_eq!(sim_node::episode::DEFAULT_EPISODE_SEED, 0);
+    let trial_sh = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../launch_scripts/trial.sh"),
+    )
+    .unwrap();
+    assert!(
+        trial_sh.contains("\nseed=0\n"),
+        "trial.sh's default seed is not 0"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let genome = genome_file(dir.path(), Behaviour::Generalist);
+    let trace = |seed: Option<&str>| {
+        let path = dir.path().join(format!("{seed:?}.csv"));
+        let output = Command::new(env!("CARGO_BIN_EXE_foraging-episode"))
+            .arg("--genome")
+            .arg(&genome)
+            .args(["--seconds", "2"])
+            .args(seed.map(|s| ["--episode-seed", s]).into_iter().flatten())
+            .arg("--trace")
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let stdout = String::from_utf8(output.stdout).unwrap();
+        (std::fs::read(path).unwrap(), stdout)
+    };
+    let (default, said) = trace(None);
+    assert!(said.contains(", seed 0,"), "{said}");
+    assert_eq!(default, trace(Some("0")).0);
+    assert_ne!(default, trace(Some("1")).0);
 }

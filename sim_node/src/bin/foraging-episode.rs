@@ -98,7 +98,7 @@ struct Args {
     robots: Option<usize>,
     /// Episode seed: fixes initial poses, object positions and respawns (not the
     /// experiment seed of experiment and genome files; --seed is an alias).
-    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = 1)]
+    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = sim_node::episode::DEFAULT_EPISODE_SEED)]
     seed: u64,
     /// Physics sub-steps per control tick (a scene file's own value wins).
     #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
@@ -346,8 +346,8 @@ fn run(args: Args) -> Result<()> {
         );
     }
     let (networks, roles) = (team.networks, team.roles);
-    let default_task = team.task;
-    let behaviour = args.task.unwrap_or(default_task).behaviour();
+    let task = args.task.unwrap_or(team.task);
+    let behaviour = task.behaviour();
     let scenario = Scenario::new(behaviour, robots, &args.setting());
     // Each robot's network: one per role of a specialist team, else one per robot
     // (a team directory) or one for all.
@@ -389,9 +389,14 @@ fn run(args: Args) -> Result<()> {
         }
     };
     println!(
-        "{} robots, {} task, seed {}, {} s: {} deliveries to the {}",
+        "{} robots{}, {} task, seed {}, {} s: {} deliveries to the {}",
         robots,
-        behaviour,
+        if team.specialists {
+            " (droppers and collectors)"
+        } else {
+            ""
+        },
+        task.name(),
         args.seed,
         args.seconds,
         result.deliveries,

@@ -32,3 +32,7 @@ pub use setting::{
 pub use stepper::{Episode, EpisodeError, Layout, TickReport};
 pub use task::Task;
 pub use trace::{ObjectRecord, RobotRecord, TickRecord, Trace};
+
+/// The episode seed of a trial when none is given: the same for `foraging-episode`,
+/// `sim_node` and `launch_scripts/trial.sh` (`--episode-seed`).
+pub const DEFAULT_EPISODE_SEED: u64 = 0;

@@ -29,6 +29,15 @@ impl Task {
         }
     }
 
+    /// The task's name on the command line (`full`, `dropper`, `collector`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Task::Full => "full",
+            Task::Dropper => "dropper",
+            Task::Collector => "collector",
+        }
+    }
+
     /// The task `behaviour` is evolved on.
     pub const fn of(behaviour: Behaviour) -> Task {
         match behaviour {
@@ -49,6 +58,9 @@ mod tests {
         assert_eq!(Task::from_str("full", false), Ok(Task::Full));
         for behaviour in Behaviour::ALL {
             assert_eq!(Task::of(behaviour).behaviour(), behaviour);
+        }
+        for task in [Task::Full, Task::Dropper, Task::Collector] {
+            assert_eq!(Task::from_str(task.name(), false), Ok(task));
         }
     }
 }

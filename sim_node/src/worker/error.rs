@@ -24,7 +24,7 @@ pub enum WorkerError {
     #[error(transparent)]
     Ros(#[from] RosError),
     /// The test hook names a fault it does not know.
-    #[error("{variable}={0:?} is not a fault (hang, nan-fitness, short-fitness, foreign-results, episode-failed)", variable = super::fault::WORKER_FAULT_VARIABLE)]
+    #[error("{variable}={0:?} is not a fault ({names})", variable = super::fault::WORKER_FAULT_VARIABLE, names = super::fault::Fault::names())]
     UnknownFault(String),
     /// The thread that evaluates batches is gone (it panicked).
     #[error("the batch thread has stopped")]

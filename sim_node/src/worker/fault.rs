@@ -41,17 +41,27 @@ pub enum Fault {
 }
 
 impl Fault {
+    /// Every fault with its name in the variable, in the order the module lists them.
+    pub const ALL: [(&'static str, Fault); 6] = [
+        ("hang", Fault::Hang),
+        ("slow-first", Fault::SlowFirst),
+        ("nan-fitness", Fault::NanFitness),
+        ("short-fitness", Fault::ShortFitness),
+        ("foreign-results", Fault::ForeignResults),
+        ("episode-failed", Fault::EpisodeFailed),
+    ];
+
     /// The fault named `name`, as in the variable.
     pub fn named(name: &str) -> Option<Fault> {
-        Some(match name {
-            "hang" => Fault::Hang,
-            "slow-first" => Fault::SlowFirst,
-            "nan-fitness" => Fault::NanFitness,
-            "short-fitness" => Fault::ShortFitness,
-            "foreign-results" => Fault::ForeignResults,
-            "episode-failed" => Fault::EpisodeFailed,
-            _ => return None,
-        })
+        Fault::ALL
+            .iter()
+            .find(|(known, _)| *known == name)
+            .map(|&(_, fault)| fault)
+    }
+
+    /// The names of every fault, comma-separated (for an error message).
+    pub fn names() -> String {
+        Fault::ALL.map(|(name, _)| name).join(", ")
     }
 }
 
@@ -140,6 +150,10 @@ mod tests {
         }
         assert_eq!(Fault::named("Hang"), None);
         assert_eq!(Fault::named(""), None);
+        assert_eq!(
+            Fault::names(),
+            "hang, slow-first, nan-fitness, short-fitness, foreign-results, episode-failed"
+        );
     }
 
     #[test]
