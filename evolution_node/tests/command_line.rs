@@ -188,6 +188,13 @@ fn slurm_writes_an_array_task_per_run_and_says_clearly_when_sbatch_is_missing() 
         report.contains("report") && report.contains("--merge-parts"),
         "{report}"
     );
+    // submit.sh, which the error above tells the user to run, is executable.
+    let mode = std::os::unix::fs::PermissionsExt::mode(
+        &std::fs::metadata(slurm.join("submit.sh"))
+            .unwrap()
+            .permissions(),
+    );
+    assert_eq!(mode & 0o777, 0o755, "submit.sh has mode {mode:o}");
     // The jobs read the resolved experiment.
     let copy = std::fs::read_to_string(slurm.join("experiment.toml")).unwrap();
     assert!(copy.contains("runs = 3"), "{copy}");

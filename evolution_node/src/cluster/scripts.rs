@@ -183,6 +183,19 @@ fn write_file(path: &Path, text: &str) -> Result<(), ScriptError> {
     })
 }
 
+/// Writes `text` to `path` as an executable script (mode 0755, also when `path`
+/// was there before with another mode): `submit.sh`, which users run by hand.
+fn write_script(path: &Path, text: &str) -> Result<(), ScriptError> {
+    use std::os::unix::fs::PermissionsExt;
+    write_file(path, text)?;
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755)).map_err(|source| {
+        ScriptError::Write {
+            path: path.to_owned(),
+            source,
+        }
+    })
+}
+
 /// The `#SBATCH` lines every job shares.
 fn common_header(
     out: &mut String,
@@ -430,7 +443,7 @@ exit "$status"
     };
 
     let submit = dir.join(SUBMIT_SCRIPT);
-    write_file(
+    write_script(
         &submit,
         &submit_script(evolve.is_some(), post_evaluate.is_some()),
     )?;
@@ -472,4 +485,26 @@ fn submit_script(evolve: bool, post_evaluate: bool) -> String {
     }
     step(REPORT_SCRIPT, "report");
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::os::unix::fs::PermissionsExt;
+
+    #[test]
+    fn submit_sh_is_written_executable_even_over_a_file_that_was_not() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join(SUBMIT_SCRIPT);
+        std::fs::write(&path, "old").unwrap();
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o644)).unwrap();
+        write_script(&path, &submit_script(true, true)).unwrap();
+        let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o755, "{mode:o}");
+        assert!(
+            std::fs::read_to_string(&path)
+                .unwrap()
+                .starts_with("#!/bin/bash\n")
+        );
+    }
 }
