@@ -34,6 +34,7 @@ mod message;
 
 pub mod atomic_file;
 pub mod bag;
+pub mod bounded_file;
 mod cdr;
 
 pub mod builtin_interfaces;

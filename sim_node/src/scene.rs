@@ -37,12 +37,12 @@ use msgs::foraging_msgs::WheelVelocities;
 #[derive(Debug, Error)]
 pub enum SceneError {
     /// The file could not be read.
-    #[error("cannot read scene file {path}: {source}")]
+    #[error("cannot read scene file {path}: {error}")]
     Read {
         /// The file.
         path: String,
-        /// Why.
-        source: std::io::Error,
+        /// Why (in the message, so not also a source).
+        error: std::io::Error,
     },
     /// The file is not a valid scene.
     #[error("scene file {path} is not valid: {message}")]
@@ -51,14 +51,6 @@ pub enum SceneError {
         path: String,
         /// What is wrong, with the field.
         message: String,
-    },
-    /// The scene's bodies or settings cannot be simulated.
-    #[error("scene {path} cannot be simulated: {source}")]
-    Episode {
-        /// The file.
-        path: String,
-        /// Why.
-        source: EpisodeError,
     },
 }
 
@@ -109,11 +101,16 @@ pub struct Scene {
 }
 
 impl Scene {
+    /// The largest scene file read: 1 MiB, hundreds of times a real one (a file
+    /// named by mistake is refused after that many bytes).
+    pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
     /// Reads a scene file.
     pub fn read(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
+        let text = msgs::bounded_file::read_to_string(path, Self::MAX_FILE_BYTES, "a scene file")
+            .map_err(|error| SceneError::Read {
             path: path.display().to_string(),
-            source,
+            error,
         })?;
         Scene::parse(&text).map_err(|message| SceneError::Parse {
             path: path.display().to_string(),
@@ -235,6 +232,16 @@ impl Scene {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_file_named_by_mistake_is_refused_after_the_size_limit_and_said_once() {
+        let error = Scene::read(Path::new("/dev/zero")).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "cannot read scene file /dev/zero: more than 1048576 bytes, the most a scene file may hold: not a scene file"
+        );
+        assert!(std::error::Error::source(&error).is_none());
+    }
 
     #[test]
     fn a_scene_file_in_the_reference_format_parses() {

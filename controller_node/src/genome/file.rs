@@ -38,7 +38,6 @@
 //! build reads both and writes version 2. `docs/GENOME_FORMAT.md` has a complete
 //! example.
 
-use std::fs;
 use std::io;
 use std::path::{Path, PathBuf};
 
@@ -203,6 +202,10 @@ impl GenomeFile {
     pub const VERSION: u64 = 2;
     /// The format versions this build reads.
     pub const VERSIONS_READ: [u64; 2] = [1, 2];
+    /// The largest genome file read: 1 MiB, about 80 times a real one (13 kB). A
+    /// file named by mistake (`--genome /dev/urandom`) is refused after that many
+    /// bytes.
+    pub const MAX_BYTES: u64 = 1 << 20;
 
     /// Reads and checks a genome file.
     ///
@@ -224,10 +227,13 @@ impl GenomeFile {
         path: impl AsRef<Path>,
     ) -> Result<(Self, Option<String>), GenomeFileError> {
         let path = path.as_ref();
-        let bytes = fs::read(path).map_err(|error| GenomeFileError::Read {
-            path: path.to_owned(),
-            error,
-        })?;
+        let bytes =
+            msgs::bounded_file::read(path, Self::MAX_BYTES, "a genome file").map_err(|error| {
+                GenomeFileError::Read {
+                    path: path.to_owned(),
+                    error,
+                }
+            })?;
         Self::from_json(&bytes, path)
     }
 
@@ -456,6 +462,7 @@ mod tests {
     use crate::network::GENOME_LENGTH;
     use proptest::prelude::*;
     use serde_json::{Value, json};
+    use std::fs;
 
     fn example() -> GenomeFile {
         let genes: Vec<f64> = (0..GENOME_LENGTH).map(|i| i as f64 / 8.0 - 1.0).collect();
@@ -811,6 +818,18 @@ mod tests {
             assert!(message.contains(expected), "{message}");
             assert!(message.contains("line"), "{message}");
         }
+    }
+
+    #[test]
+    fn a_file_past_the_size_limit_is_refused_after_the_limit() {
+        let error = GenomeFile::load("/dev/urandom").unwrap_err();
+        assert!(
+            matches!(&error, GenomeFileError::Read { error, .. } if error.kind() == io::ErrorKind::FileTooLarge)
+        );
+        assert_eq!(
+            error.to_string(),
+            "cannot read genome file /dev/urandom: more than 1048576 bytes, the most a genome file may hold: not a genome file"
+        );
     }
 
     #[test]

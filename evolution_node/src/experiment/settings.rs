@@ -232,12 +232,18 @@ fn invalid(field: impl Into<String>, reason: impl Into<String>) -> ExperimentErr
 }
 
 impl Experiment {
+    /// The largest experiment file read: 1 MiB, hundreds of times a real one (a file
+    /// named by mistake is refused after that many bytes).
+    pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
     /// Reads the experiment file at `path`, applies `overrides`, validates.
     pub fn load(path: &Path, overrides: &[Override]) -> Result<Self, ExperimentError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Read {
-            path: path.to_owned(),
-            source,
-        })?;
+        let text =
+            msgs::bounded_file::read_to_string(path, Self::MAX_FILE_BYTES, "an experiment file")
+                .map_err(|source| ExperimentError::Read {
+                    path: path.to_owned(),
+                    source,
+                })?;
         Self::from_toml_str(&text, overrides)
     }
 

@@ -253,6 +253,19 @@ fn a_syntax_error_is_reported() {
 }
 
 #[test]
+fn a_file_named_by_mistake_is_refused_after_the_size_limit() {
+    let error = Experiment::load(Path::new("/dev/zero"), &[]).unwrap_err();
+    let ExperimentError::Read { source, .. } = &error else {
+        panic!("{error:?}")
+    };
+    assert_eq!(source.kind(), std::io::ErrorKind::FileTooLarge);
+    assert!(
+        source.to_string().contains("not an experiment file"),
+        "{source}"
+    );
+}
+
+#[test]
 fn each_invalid_value_names_its_field() {
     let cases = [
         ("runs=0", "runs"),
