@@ -356,3 +356,53 @@ fn a_flipped_bit_anywhere_is_an_error_never_the_same_bag() {
         }
     }
 }
+
+/// The peak resident memory of this process so far (VmHWM), in bytes.
+fn peak_resident_bytes() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap();
+    let line = status.lines().find(|l| l.starts_with("VmHWM:")).unwrap();
+    let kb: u64 = line.split_whitespace().nth(1).unwrap().parse().unwrap();
+    kb * 1024
+}
+
+#[test]
+fn a_sparse_4_gib_bag_costs_no_more_memory_than_its_data() {
+    // A bag then a 4 GiB hole; and a bag whose first chunk claims the hole. Before,
+    // the reader took the whole file into memory (4 GiB) and allowed records as
+    // long as the file: `bag info` of such a file reached 10.6 GB and aborted.
+    const HOLE: u64 = 4 << 30;
+    let dir = tempfile::tempdir().unwrap();
+    let good = bag(BagCompression::Zstd);
+    let chunk = chunks(&good)[0];
+    let mut claiming = good.clone();
+    let claim = HOLE - chunk.body as u64;
+    claiming[chunk.offset + 1..chunk.offset + 9].copy_from_slice(&claim.to_le_bytes());
+    for (name, bytes) in [("trailing-hole", &good), ("claiming-the-hole", &claiming)] {
+        let path = dir.path().join(name);
+        std::fs::write(&path, bytes).unwrap();
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open(&path)
+            .unwrap()
+            .set_len(HOLE)
+            .unwrap();
+        let reader = BagReader::open(&path).unwrap();
+        let read: Result<Vec<_>, _> = reader.messages().unwrap().map(|m| m.map(|_| ())).collect();
+        let scan = reader.scan().unwrap();
+        assert!(!scan.complete, "{name}: {scan:?}");
+        if name == "trailing-hole" {
+            assert_eq!(read.unwrap().len() as u64, 3 * PER_CHUNK, "{name}");
+        } else {
+            assert!(
+                matches!(
+                    read,
+                    Err(BagError::Mcap(mcap::McapError::RecordTooLarge { .. }))
+                ),
+                "{name}"
+            );
+            assert!(scan.corrupt, "{name}: {scan:?}");
+        }
+    }
+    let peak = peak_resident_bytes();
+    assert!(peak < 1 << 30, "peak resident memory {peak} bytes");
+}

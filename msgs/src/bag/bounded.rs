@@ -8,7 +8,7 @@
 //!
 //! - a record is at most [`record_length_limit`] long (the file's length, at least
 //!   [`RECORD_LENGTH_FLOOR`], since a record in a compressed chunk may be longer than
-//!   the file);
+//!   the file, and at most [`RECORD_LENGTH_MAX`], however long the file);
 //! - every length-prefixed field of a record (strings, string maps, integer maps,
 //!   the room for an attachment's data) fits in the bytes of the record after it,
 //!   checked by [`check_lengths`] before the record is handed to
@@ -50,9 +50,15 @@ use super::BagError;
 /// chunk may be longer than the file, and none of ours comes near this.
 pub(super) const RECORD_LENGTH_FLOOR: usize = 64 << 20;
 
+/// The longest record accepted in any file: 256 MiB (our chunks are about 1 MiB,
+/// other writers' default to at most a few MiB). A record is copied and a chunk
+/// decompressed into memory whole, so this bounds what one damaged or hostile
+/// length can cost, however long the file (a sparse one included).
+pub(super) const RECORD_LENGTH_MAX: usize = 256 << 20;
+
 /// The longest record accepted in a file of `file_length` bytes.
 pub(super) fn record_length_limit(file_length: usize) -> usize {
-    file_length.max(RECORD_LENGTH_FLOOR)
+    file_length.clamp(RECORD_LENGTH_FLOOR, RECORD_LENGTH_MAX)
 }
 
 /// Footer record and closing magic: opcode, record length, 20 bytes of body, magic.

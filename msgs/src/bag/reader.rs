@@ -19,9 +19,29 @@ pub(super) fn check_magic(bytes: &[u8]) -> Result<(), BagError> {
     }
 }
 
-/// An MCAP file held in memory.
+/// An MCAP file, mapped from disk ([`BagReader::open`]) or held in memory
+/// ([`BagReader::from_bytes`]).
 pub struct BagReader {
-    bytes: Vec<u8>,
+    bytes: Contents,
+}
+
+/// The bytes of a bag.
+enum Contents {
+    Owned(Vec<u8>),
+    /// Mapped read-only: only the pages a read touches come into memory, so a
+    /// sparse 4 GiB file with a few kB of data costs a few kB.
+    Mapped(memmap2::Mmap),
+}
+
+impl std::ops::Deref for Contents {
+    type Target = [u8];
+
+    fn deref(&self) -> &[u8] {
+        match self {
+            Contents::Owned(bytes) => bytes,
+            Contents::Mapped(map) => map,
+        }
+    }
 }
 
 /// One recorded message.
@@ -77,17 +97,34 @@ pub struct BagStatistics {
 }
 
 impl BagReader {
-    /// Reads the bag file at `path` into memory.
+    /// Maps the bag file at `path` (read-only; nothing is read until a read needs
+    /// it).
+    ///
+    /// A finished bag is never changed in place (the stack's writers write a
+    /// temporary file and rename it; `bag record` only appends), so the mapping
+    /// stays valid. A file that another program cuts shorter while it is read would
+    /// end the reading process (SIGBUS), as for any reader that maps files.
     ///
     /// # Errors
-    /// [`BagError::Io`] if the file cannot be read.
+    /// [`BagError::Io`] if the file cannot be opened or mapped.
     pub fn open(path: impl AsRef<Path>) -> Result<Self, BagError> {
-        Ok(Self::from_bytes(std::fs::read(path)?))
+        let file = std::fs::File::open(path)?;
+        if file.metadata()?.len() == 0 {
+            return Ok(Self::from_bytes(Vec::new()));
+        }
+        // SAFETY: the map is read-only and only read through shared slices; see
+        // above for a file changed underneath it.
+        let map = unsafe { memmap2::Mmap::map(&file)? };
+        Ok(Self {
+            bytes: Contents::Mapped(map),
+        })
     }
 
     /// Wraps the bytes of an MCAP file.
     pub fn from_bytes(bytes: Vec<u8>) -> Self {
-        Self { bytes }
+        Self {
+            bytes: Contents::Owned(bytes),
+        }
     }
 
     /// The file's bytes.
