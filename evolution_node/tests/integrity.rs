@@ -155,6 +155,33 @@ fn a_flipped_bit_in_a_trial_bag_is_corrupt_and_resim_of_nothing_is_an_error() {
     let resim = fails(root, &["bag", "resim", bag_arg]);
     assert!(resim.contains("no message could be read"), "{resim}");
     assert!(!resim.contains("identical"), "{resim}");
+
+    // Cut inside its trial metadata record (U3). Before: "holds no trial metadata
+    // record: it is not a trial recording (an evolution log?)" and "stopped
+    // mid-chunk".
+    let metadata = first_metadata_record(&good);
+    std::fs::write(&bag, &good[..metadata + 40]).unwrap();
+    let said = "the file ends inside a metadata record (its writer stopped writing it)";
+    let info = succeeds(root, &["bag", "info", bag_arg]);
+    assert!(info.contains("INCOMPLETE") && info.contains(said), "{info}");
+    let resim = fails(root, &["bag", "resim", bag_arg]);
+    assert!(
+        resim.contains("no trial metadata record could be read") && resim.contains(said),
+        "{resim}"
+    );
+    assert!(!resim.contains("evolution log"), "{resim}");
+}
+
+/// The offset of the first metadata record of the MCAP file `bytes`.
+fn first_metadata_record(bytes: &[u8]) -> usize {
+    let mut offset = 8;
+    loop {
+        let length = u64::from_le_bytes(bytes[offset + 1..offset + 9].try_into().unwrap());
+        if bytes[offset] == 0x0C {
+            return offset;
+        }
+        offset += 9 + length as usize;
+    }
 }
 
 /// Every bag under `dir`, with its bytes.

@@ -332,6 +332,24 @@ fn a_bag_whose_writer_stopped_mid_chunk_is_incomplete_not_corrupt() {
     }
 }
 
+#[test]
+fn a_bag_cut_inside_its_metadata_record_says_so() {
+    let good = bag(BagCompression::Zstd);
+    let metadata = records(&good)
+        .into_iter()
+        .find(|r| r.opcode == 0x0C)
+        .unwrap();
+    for cut in [metadata.offset + 3, (metadata.body + metadata.end) / 2] {
+        let scan = BagReader::from_bytes(good[..cut].to_vec()).scan().unwrap();
+        assert!(!scan.complete && !scan.corrupt, "{scan:?}");
+        assert!(scan.metadata.is_empty(), "{scan:?}");
+        assert_eq!(
+            scan.problem.as_deref(),
+            Some("the file ends inside a metadata record (its writer stopped writing it)")
+        );
+    }
+}
+
 /// One flipped bit anywhere in a bag, at each byte with two masks: a whole read
 /// of its messages is an error, and its scan says corrupt, never complete.
 #[test]

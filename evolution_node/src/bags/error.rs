@@ -43,6 +43,15 @@ pub enum BagToolError {
         /// Why (where reading stopped), or that the bag holds none.
         problem: String,
     },
+    /// The bag ends before its trial metadata record could be read (its writer
+    /// stopped first).
+    #[error("{}: no trial metadata record could be read ({problem}): nothing to re-simulate", path.display())]
+    TrialMetadataCut {
+        /// The file.
+        path: PathBuf,
+        /// Where reading stopped.
+        problem: String,
+    },
     /// The bag has no trial metadata (it is not a recording of one trial).
     #[error("{} holds no trial metadata record: it is not a trial recording (an evolution log?)", path.display())]
     NotATrial {

@@ -92,8 +92,14 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
     let scan = scan_intact(path, &reader)?;
     let entries = scan
         .metadata_named(TRIAL_METADATA)
-        .ok_or_else(|| BagToolError::NotATrial {
-            path: path.to_owned(),
+        .ok_or_else(|| match &scan.problem {
+            Some(problem) => BagToolError::TrialMetadataCut {
+                path: path.to_owned(),
+                problem: problem.clone(),
+            },
+            None => BagToolError::NotATrial {
+                path: path.to_owned(),
+            },
         })?;
     let mut metadata =
         TrialMetadata::from_entries(entries).map_err(|source| BagToolError::Metadata {

@@ -61,6 +61,33 @@ pub(super) fn record_length_limit(file_length: usize) -> usize {
     file_length.clamp(RECORD_LENGTH_FLOOR, RECORD_LENGTH_MAX)
 }
 
+/// The opcode of the record inside which `bytes` end, found by walking the file's
+/// records by their lengths from the leading magic; `None` if the file ends
+/// between records or after its footer.
+pub(super) fn record_cut_short(bytes: &[u8]) -> Option<u8> {
+    let mut offset = mcap::MAGIC.len();
+    while offset < bytes.len() {
+        let opcode = bytes[offset];
+        let Some(length) = bytes.get(offset + 1..offset + 9) else {
+            return Some(opcode);
+        };
+        let length = u64::from_le_bytes(length.try_into().expect("8 bytes"));
+        let end = usize::try_from(length)
+            .ok()
+            .and_then(|length| (offset + 9).checked_add(length));
+        match end {
+            Some(end) if end <= bytes.len() => {
+                if opcode == op::FOOTER {
+                    return None;
+                }
+                offset = end;
+            }
+            _ => return Some(opcode),
+        }
+    }
+    None
+}
+
 /// Footer record and closing magic: opcode, record length, 20 bytes of body, magic.
 const FOOTER_AND_MAGIC: usize = 1 + 8 + 20 + 8;
 

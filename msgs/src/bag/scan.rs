@@ -5,6 +5,8 @@
 
 use std::collections::BTreeMap;
 
+use mcap::records::op;
+
 use super::bounded;
 use super::reader::{BagMessage, BagMetadata, BagReader, TopicInfo, check_magic};
 use super::{BagError, QOS_METADATA_KEY, TYPE_HASH_METADATA_KEY};
@@ -105,7 +107,13 @@ impl BagReader {
                 false,
             ),
             Some(error) if error.is_cut_short() => (
-                ends_early("inside a record (its writer stopped mid-chunk)"),
+                ends_early(match bounded::record_cut_short(bytes) {
+                    Some(op::METADATA) => {
+                        "inside a metadata record (its writer stopped writing it)"
+                    }
+                    Some(op::CHUNK) => "inside a chunk (its writer stopped mid-chunk)",
+                    _ => "inside a record (its writer stopped writing it)",
+                }),
                 false,
             ),
             Some(error) => (Some(describe(&error)), true),
