@@ -244,3 +244,54 @@ fn a_second_post_evaluation_or_report_on_the_same_output_refuses_to_start() {
         );
     }
 }
+
+#[test]
+fn ctrl_c_during_post_evaluation_says_what_is_kept_and_the_command_that_goes_on() {
+    let dir = tempfile::Builder::new()
+        .prefix("ctrl-c-post")
+        .tempdir()
+        .unwrap();
+    std::fs::write(dir.path().join("bags.toml"), WITH_BAGS).unwrap();
+    let evolved = evolution_node(dir.path(), &["evolve", "bags.toml", "--threads", "2"]);
+    assert!(evolved.status.success());
+    let args = [
+        "post-evaluate",
+        "bags.toml",
+        "--set",
+        "post_evaluation.trials=2",
+        "--threads",
+        "1",
+        "--record",
+        "all",
+    ];
+    let mut child = spawn_evolution_node(dir.path(), &args);
+    // Stopped (SIGSTOP) once a trial's bag exists, it is surely inside the
+    // post-evaluation when the SIGINT it receives meanwhile is handled.
+    let bags = dir.path().join("out/post_evaluation/bags");
+    while !bags.is_dir() || bags_under(&bags).is_empty() {
+        assert!(child.try_wait().unwrap().is_none(), "it ended early");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    signal(&child, "-STOP");
+    signal(&child, "-INT");
+    signal(&child, "-CONT");
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(130), "{stderr}");
+    let said = "stopped by SIGINT (Ctrl-C). The evolved runs are kept; the post-evaluation wrote no trial table (an earlier out/post_evaluation/trials.csv is unchanged) and every trial bag on disk is whole; to post-evaluate again: ";
+    assert!(stderr.contains(said), "{stderr}");
+    let again = stderr.split(said).nth(1).unwrap().lines().next().unwrap();
+    assert!(
+        again.ends_with(" post-evaluate bags.toml --set post_evaluation.trials=2"),
+        "{again}"
+    );
+    assert!(!dir.path().join("out/post_evaluation/trials.csv").exists());
+    let words: Vec<&str> = again.split(' ').skip(1).collect();
+    let rerun = evolution_node(dir.path(), &words);
+    assert!(
+        rerun.status.success(),
+        "{}",
+        String::from_utf8_lossy(&rerun.stderr)
+    );
+    assert!(dir.path().join("out/post_evaluation/trials.csv").is_file());
+}

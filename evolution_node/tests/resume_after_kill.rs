@@ -78,10 +78,17 @@ fn status_generations(dir: &Path) -> Vec<(String, usize)> {
 }
 
 #[test]
-fn sigusr1_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same_bytes() {
+fn sigusr1_or_ctrl_c_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same_bytes() {
     let (reference, _) = workspace("usr1-reference");
     run_to_end(reference.path(), &["--threads", "2"]);
+    for signal in ["-USR1", "-INT"] {
+        stop_and_resume(reference.path(), signal);
+    }
+}
 
+/// Evolves the tiny experiment, sends `signal` once 6 generations are journalled,
+/// checks the stop, resumes and compares with `reference`.
+fn stop_and_resume(reference: &Path, signal: &str) {
     let (stopped, _) = workspace("usr1-stopped");
     let mut child = evolve(stopped.path(), &["--threads", "2"]).spawn().unwrap();
     let deadline = Instant::now() + Duration::from_secs(300);
@@ -94,14 +101,18 @@ fn sigusr1_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same
         std::thread::sleep(Duration::from_millis(2));
     }
     let signalled = Command::new("kill")
-        .args(["-USR1", &child.id().to_string()])
+        .args([signal, &child.id().to_string()])
         .status()
         .unwrap();
     assert!(signalled.success());
     let output = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(75), "{stderr}");
+    assert_eq!(output.status.code(), Some(75), "{signal}: {stderr}");
     assert!(stderr.contains("stopped by a signal"), "{stderr}");
+    assert!(
+        stderr.contains(": stopping every run after its current generation, checkpointed"),
+        "{signal}: {stderr}"
+    );
     // At a generation boundary: every run's checkpoint is at its journal's end.
     let done = status_generations(stopped.path());
     assert_eq!(done.len(), RUNS.len(), "{done:?}");
@@ -125,5 +136,5 @@ fn sigusr1_stops_at_a_generation_boundary_with_exit_75_and_resume_gives_the_same
         "nothing was left to do: {done:?}"
     );
     run_to_end(stopped.path(), &["--threads", "2", "--resume"]);
-    assert_same_files(reference.path(), stopped.path());
+    assert_same_files(reference, stopped.path());
 }

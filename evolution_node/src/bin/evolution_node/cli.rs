@@ -1,8 +1,7 @@
 //! The command line: raw flags (clap) → one validated experiment → the library.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
@@ -21,6 +20,7 @@ use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reev
 use evolution_node::run_dir::{self, best_genome, best_of_run};
 use evolution_node::runner::{RunOutcome, evolve_until};
 
+use crate::interrupt::{self, Interrupts};
 use crate::progress::Bars;
 
 /// Evolves foraging controllers as in "The Evaluation Cost of Task Specialization in
@@ -391,14 +391,26 @@ impl Selection {
 
 /// Carries out the command.
 pub fn execute(cli: Cli) -> Result<()> {
+    if let Command::Bag(command) = cli.command {
+        return crate::bag_cli::execute(command);
+    }
+    let interrupts = Interrupts::install(format!(
+        "Nothing it wrote is left torn (each file is replaced whole); run it again: {}",
+        interrupt::again(None)
+    ))?;
     match cli.command {
         Command::Evolve(args) => {
-            evolve_experiment(&args, &worker_pool(args.threads)?)?;
+            evolve_experiment(&args, &worker_pool(args.threads)?, &interrupts)?;
             Ok(())
         }
         Command::Run(args) => {
             let pool = worker_pool(args.evolve.threads)?;
-            let experiment = evolve_experiment(&args.evolve, &pool)?;
+            let experiment = evolve_experiment(&args.evolve, &pool, &interrupts)?;
+            interrupts.phase(post_evaluation_kept(
+                &experiment,
+                &args.evolve.experiment,
+                &args.evolve.set,
+            ));
             pool.install(|| {
                 evolution_node::pipeline::after_evolution(
                     &experiment,
@@ -410,9 +422,21 @@ pub fn execute(cli: Cli) -> Result<()> {
         }
         Command::ExtractGenome(args) => extract_genome(&args),
         Command::ExtractTeam(args) => extract_team(&args),
-        Command::PostEvaluate(args) => post_evaluate(&args),
+        Command::PostEvaluate(args) => {
+            let experiment = load_experiment(&args.experiment)?;
+            interrupts.phase(post_evaluation_kept(
+                &experiment,
+                &args.experiment.experiment,
+                &args.experiment.set,
+            ));
+            post_evaluate(&args, &experiment)
+        }
         Command::Report(args) => {
             let experiment = load_experiment(&args.experiment)?;
+            interrupts.phase(format!(
+                "The report's files are as they were (each is replaced whole); run it again: {}",
+                interrupt::again(None)
+            ));
             let out = &mut std::io::stdout().lock();
             if args.merge_parts {
                 evolution_node::pipeline::merge_and_report(&experiment, out)
@@ -421,7 +445,13 @@ pub fn execute(cli: Cli) -> Result<()> {
             }
             .context("report")
         }
-        Command::Reevaluate(args) => reevaluate(&args),
+        Command::Reevaluate(args) => {
+            interrupts.phase(format!(
+                "Each run re-evaluated so far has its reevaluation.csv; to go on: {}",
+                interrupt::again(Some("--missing"))
+            ));
+            reevaluate(&args)
+        }
         Command::Archive(args) => archive(&args),
         Command::Restore(args) => restore(&args),
         Command::Status(args) => {
@@ -432,23 +462,49 @@ pub fn execute(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Slurm(args) => slurm(&args),
-        Command::Bag(command) => crate::bag_cli::execute(command),
+        Command::Bag(_) => unreachable!("handled above"),
     }
 }
 
-fn post_evaluate(args: &PostEvaluateArgs) -> Result<()> {
-    let experiment = load_experiment(&args.experiment)?;
+/// What an interrupted post-evaluation of `experiment` (the file `file` with the
+/// overrides `set`) keeps, and how to go on.
+fn post_evaluation_kept(experiment: &Experiment, file: &Path, set: &[Override]) -> String {
+    let mut again = vec![
+        std::env::args()
+            .next()
+            .unwrap_or_else(|| "evolution_node".into()),
+        "post-evaluate".into(),
+        file.display().to_string(),
+    ];
+    for value in set {
+        again.extend(["--set".into(), value.to_string()]);
+    }
+    format!(
+        "The evolved runs are kept; the post-evaluation wrote no trial table (an earlier {} is unchanged) and every trial bag on disk is whole; to post-evaluate again: {}",
+        experiment
+            .output_dir()
+            .join("post_evaluation/trials.csv")
+            .display(),
+        again
+            .iter()
+            .map(|a| interrupt::quoted(a))
+            .collect::<Vec<_>>()
+            .join(" ")
+    )
+}
+
+fn post_evaluate(args: &PostEvaluateArgs, experiment: &Experiment) -> Result<()> {
     let pool = worker_pool(args.threads)?;
     pool.install(|| {
         let out = &mut std::io::stdout();
         match args.part {
             Some(part) => evolution_node::pipeline::post_evaluate_part(
-                &experiment,
+                experiment,
                 part,
                 args.record.record,
                 out,
             ),
-            None => evolution_node::pipeline::after_evolution(&experiment, args.record.record, out),
+            None => evolution_node::pipeline::after_evolution(experiment, args.record.record, out),
         }
     })
     .context("post-evaluation")
@@ -679,7 +735,11 @@ fn worker_pool(threads: Option<u32>) -> Result<rayon::ThreadPool> {
 }
 
 /// Evolves the runs `args` selects on `pool`'s threads.
-fn evolve_experiment(args: &EvolveArgs, pool: &rayon::ThreadPool) -> Result<Experiment> {
+fn evolve_experiment(
+    args: &EvolveArgs,
+    pool: &rayon::ThreadPool,
+    interrupts: &Interrupts,
+) -> Result<Experiment> {
     let experiment = Experiment::load(&args.experiment, &args.set)
         .with_context(|| format!("experiment {}", args.experiment.display()))?;
     let runs = selected_runs(&experiment, &args.only)?;
@@ -698,25 +758,17 @@ fn evolve_experiment(args: &EvolveArgs, pool: &rayon::ThreadPool) -> Result<Expe
         pool.current_num_threads(),
         experiment.output_dir().join("evolution").display()
     ));
-    // SIGUSR1 (Slurm's warning before a time limit or preemption) and SIGTERM stop
-    // every run after its current generation, checkpointed. Once evolution is over
-    // (`run` goes on to post-evaluate), they end the process at once, with the
-    // shell's code for death by the signal.
-    let stop = Arc::new(AtomicBool::new(false));
-    let evolved = Arc::new(AtomicBool::new(false));
-    for signal in [signal_hook::consts::SIGUSR1, signal_hook::consts::SIGTERM] {
-        signal_hook::flag::register_conditional_shutdown(
-            signal,
-            128 + signal,
-            Arc::clone(&evolved),
-        )
-        .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&stop)))
-        .context("cannot install the signal handlers")?;
-    }
+    interrupts.phase(format!(
+        "Every run is kept at its last checkpointed generation; to go on: {}",
+        interrupt::again(Some("--resume"))
+    ));
+    interrupts.evolving();
+    let stop = interrupts.stop_flag();
     let outcomes = pool
-        .install(|| evolve_until(&experiment, &runs, workers, args.resume, &bars, &stop))
-        .with_context(|| format!("evolving {}", experiment.name()))?;
-    evolved.store(true, Ordering::SeqCst);
+        .install(|| evolve_until(&experiment, &runs, workers, args.resume, &bars, stop))
+        .with_context(|| format!("evolving {}", experiment.name()));
+    interrupts.evolved();
+    let outcomes = outcomes?;
     if stop.load(Ordering::SeqCst) && outcomes.contains(&RunOutcome::Stopped) {
         return Err(Stopped.into());
     }

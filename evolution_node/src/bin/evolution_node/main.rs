@@ -21,6 +21,7 @@ macro_rules! out {
 
 mod bag_cli;
 mod cli;
+mod interrupt;
 mod progress;
 
 use std::io::Write;
