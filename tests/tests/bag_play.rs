@@ -334,3 +334,30 @@ fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
         "a status said the episode ended"
     );
 }
+
+/// `bag record --until-finished` with nobody publishing the episode's status: it
+/// says, after a few seconds, what it waits for and what stops it (before, it
+/// waited forever, silently), and SIGTERM ends it with a whole, empty bag.
+#[test]
+fn bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for() {
+    if !dds_allowed("bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for") {
+        return;
+    }
+    let domain = 59;
+    let dir = tempfile::tempdir().unwrap();
+    let recorded = dir.path().join("waiting.mcap");
+    let mut recorder = bag_record(&recorded, &["--robots", "1", "--until-finished"], domain);
+    let lines = recorder.stderr_lines();
+    assert!(
+        std::iter::from_fn(|| lines.recv_timeout(LIMIT).ok()).any(|line| line.contains(
+            "bag record: no publisher of /episode/status after 5 s: --until-finished waits for \
+             an episode to start and end (Ctrl-C or SIGTERM stops and keeps what was recorded; \
+             --duration sets a limit)"
+        )),
+        "bag record never said what it waits for"
+    );
+    let status = recorder.terminate();
+    assert!(status.success(), "bag record on SIGTERM: {status}");
+    let scan = BagReader::open(&recorded).unwrap().scan().unwrap();
+    assert!(scan.complete && scan.message_count == 0, "{scan:?}");
+}

@@ -18,6 +18,10 @@ use tokio::time::Instant;
 use super::decode::{AnyMessage, KNOWN_TYPES};
 use super::error::BagToolError;
 
+/// How long `--until-finished` waits for a publisher of the episode's status
+/// before it says that it is waiting (and what stops it).
+pub const UNTIL_FINISHED_NOTICE: Duration = Duration::from_secs(5);
+
 /// What to record.
 #[derive(Debug, Clone)]
 pub struct RecordOptions {
@@ -168,7 +172,9 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
         .iter()
         .position(|(topic, _)| *topic == status_topic);
     let ended = running.until_shutdown(async |node| {
-        let deadline = options.duration.map(|d| Instant::now() + d);
+        let started = Instant::now();
+        let deadline = options.duration.map(|d| started + d);
+        let mut waiting_said = false;
         let mut undecodable = 0u64;
         let mut last_time = 0u64;
         let mut finished = false;
@@ -210,6 +216,20 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
             }
             let left =
                 publishers.is_some_and(|count| status_publishers.all_left(count, status_received));
+            if options.until_finished
+                && !waiting_said
+                && publishers == Some(0)
+                && !status_received
+                && started.elapsed() >= UNTIL_FINISHED_NOTICE
+            {
+                waiting_said = true;
+                eprintln!(
+                    "bag record: no publisher of {status_topic} after {} s: --until-finished waits \
+                     for an episode to start and end (Ctrl-C or SIGTERM stops and keeps what \
+                     was recorded; --duration sets a limit)",
+                    UNTIL_FINISHED_NOTICE.as_secs()
+                );
+            }
             if options.until_finished && left && !finished {
                 eprintln!(
                     "bag record: every publisher of {status_topic} left before the episode's \
