@@ -30,10 +30,10 @@ pub enum CdrError {
     UnsupportedEncapsulation(u8, u8),
     /// The value cannot be represented in CDR (e.g. a map or a sequence of unknown length).
     #[error("cannot encode as CDR: {0}")]
-    Encode(#[source] cdr_encoding::Error),
+    Encode(cdr_encoding::Error),
     /// The bytes are not a valid encoding of the requested type.
     #[error("cannot decode CDR: {0}")]
-    Decode(#[source] cdr_encoding::Error),
+    Decode(cdr_encoding::Error),
     /// More bytes follow the message than alignment padding explains.
     #[error("{0} unexpected bytes after the end of the message")]
     TrailingBytes(usize),

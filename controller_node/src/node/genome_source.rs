@@ -25,12 +25,12 @@ pub enum ControllerNodeError {
         generation: u32,
     },
     /// The logged best genome is not a valid genome.
-    #[error("best genome of generation {generation}: {source}")]
+    #[error("best genome of generation {generation}: {error}")]
     BadGenome {
         /// The generation.
         generation: u32,
-        /// Why.
-        source: GenomeError,
+        /// Why (in the message, so not also a source).
+        error: GenomeError,
     },
 }
 
@@ -75,7 +75,7 @@ pub fn best_genome_of_generation(
             generation,
         })?;
     Genome::from_genes(&stats.best_genome)
-        .map_err(|source| ControllerNodeError::BadGenome { generation, source })
+        .map_err(|error| ControllerNodeError::BadGenome { generation, error })
 }
 
 #[cfg(test)]

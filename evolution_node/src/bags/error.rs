@@ -94,7 +94,7 @@ pub enum BagToolError {
     #[error("{0}")]
     Message(String),
     /// The trial could not be simulated.
-    #[error("re-simulating: {0}")]
+    #[error("re-simulating")]
     Trial(#[from] TrialError),
     /// A bag could not be written.
     #[error("cannot write {}", path.display())]

@@ -58,7 +58,7 @@ pub enum BagError {
         offset: u64,
     },
     /// A message could not be encoded or decoded.
-    #[error("CDR: {0}")]
+    #[error(transparent)]
     Cdr(#[from] CdrError),
     /// A topic was used with two different message types.
     #[error("topic {topic} carries {existing}, not {requested}")]

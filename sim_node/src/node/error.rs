@@ -39,7 +39,7 @@ pub enum SimNodeError {
         timeout: Duration,
     },
     /// The episode itself failed.
-    #[error("episode: {0}")]
+    #[error(transparent)]
     Episode(#[from] EpisodeError),
     /// DDS failed.
     #[error(transparent)]
@@ -53,10 +53,10 @@ pub enum SimNodeError {
         robots: usize,
     },
     /// The bag could not be written.
-    #[error("bag: {0}")]
+    #[error(transparent)]
     Bag(#[from] BagError),
     /// The trace could not be written.
-    #[error("trace: {0}")]
+    #[error("cannot write the trace")]
     Trace(#[from] std::io::Error),
 }
 
@@ -80,5 +80,25 @@ mod tests {
             error.to_string(),
             "controller of footbot_1, footbot_3 silent at tick 42: no command within 2.0 s"
         );
+    }
+
+    #[test]
+    fn each_cause_is_said_once_in_the_chain() {
+        let full = || std::io::Error::from_raw_os_error(28);
+        let chains = [
+            msgs::ros::error_chain(&SimNodeError::Trace(full())),
+            msgs::ros::error_chain(&SimNodeError::Bag(BagError::Io(full()))),
+            msgs::ros::error_chain(&SimNodeError::Episode(EpisodeError::Scenario(
+                crate::episode::ScenarioError::NoRobots,
+            ))),
+        ];
+        assert_eq!(
+            chains[0],
+            "cannot write the trace: No space left on device (os error 28)"
+        );
+        for chain in &chains[1..] {
+            let first = chain.split(": ").last().unwrap();
+            assert_eq!(chain.matches(first).count(), 1, "{chain}");
+        }
     }
 }

@@ -11,13 +11,12 @@ use crate::episode::{EvolutionSetting, SimulationSetting};
 #[derive(Debug, Error, PartialEq)]
 pub enum BatchError {
     /// The behaviour's name is not one of the paper's.
-    #[error("batch {batch_id}: {source}")]
+    #[error("batch {batch_id}: {error}")]
     Behaviour {
         /// The batch.
         batch_id: u64,
-        /// The parse error.
-        #[source]
-        source: ParseBehaviourError,
+        /// The parse error (in the message, so not also a source).
+        error: ParseBehaviourError,
     },
     /// The genomes do not split into one per task.
     #[error("batch {batch_id}: {values} genome values do not split into {tasks} genomes")]
@@ -48,9 +47,9 @@ impl EvolutionSetting {
         let behaviour = batch
             .behaviour
             .parse()
-            .map_err(|source| BatchError::Behaviour {
+            .map_err(|error| BatchError::Behaviour {
                 batch_id: batch.batch_id,
-                source,
+                error,
             })?;
         Ok(EvolutionSetting {
             behaviour,

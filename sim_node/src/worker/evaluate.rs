@@ -15,7 +15,7 @@ use crate::episode::{EpisodeError, FitnessError};
 #[derive(Debug, Error)]
 pub enum BatchFailure {
     /// The batch was refused before any episode ran.
-    #[error("refused: {0}")]
+    #[error("refused")]
     Refused(#[from] BatchRejection),
     /// An individual's genome is not a network's.
     #[error("episode of individual {index}: bad genome")]
@@ -166,6 +166,13 @@ mod tests {
         assert!(refused.error.starts_with("refused: "), "{}", refused.error);
         assert_eq!(refused.error_kind, EvaluationResults::ERROR_BAD_REQUEST);
         assert!(refused.error.contains("juggler"), "{}", refused.error);
+        // Each cause said once in the chain (before: "refused: batch 1: X: X").
+        assert_eq!(
+            refused.error.matches("juggler").count(),
+            1,
+            "{}",
+            refused.error
+        );
         // A genome one value short is refused before any episode runs.
         let mut short = batch();
         short.genomes.pop();
