@@ -2,6 +2,7 @@
 
 mod support;
 
+use std::path::Path;
 use std::process::Command;
 
 use controller_node::{Behaviour, GenomeFile};
@@ -279,4 +280,91 @@ fn a_thread_count_far_beyond_the_cores_is_lowered_with_a_warning() {
     );
     // Before: 20 s of spawning 100 000 threads.
     assert!(started.elapsed().as_secs() < 10, "{:?}", started.elapsed());
+}
+
+/// The bags of a post-evaluation under `dir`'s output directory `out`.
+fn trial_bags(dir: &Path) -> Vec<String> {
+    fn walk(path: &Path, found: &mut Vec<String>, root: &Path) {
+        for entry in std::fs::read_dir(path).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, found, root);
+            } else if path.extension().is_some_and(|e| e == "mcap") {
+                found.push(path.strip_prefix(root).unwrap().display().to_string());
+            }
+        }
+    }
+    let root = dir.join("out/post_evaluation/bags");
+    let mut found = Vec::new();
+    walk(&root, &mut found, &root);
+    found.sort();
+    found
+}
+
+/// A re-run of the post-evaluation with `--record failures` or `none` removes the
+/// bags an earlier one recorded of the trials it does not record.
+#[test]
+fn a_post_evaluation_re_run_keeps_only_the_bags_its_policy_records() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("pe.toml"),
+        r#"
+name = "pe"
+seed = 8
+output_dir = "out"
+runs = 1
+[ea]
+population = 4
+[simulation]
+episode_seconds = 2
+substeps_per_tick = 2
+[behaviours.generalist]
+team_sizes = [2]
+generations = 4
+[behaviours.dropper]
+team_sizes = [1]
+generations = 2
+[behaviours.collector]
+team_sizes = [1]
+generations = 2
+[post_evaluation]
+team_sizes = [2]
+trials = 3
+budgets = [2, 4]
+"#,
+    )
+    .unwrap();
+    let ok = |args: &[&str]| {
+        let output = evolution_node(dir.path(), args);
+        assert!(
+            output.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    };
+    ok(&["run", "pe.toml"]);
+    assert_eq!(
+        trial_bags(dir.path()).len(),
+        12,
+        "2 strategies × 2 budgets × 3 trials"
+    );
+    ok(&["post-evaluate", "pe.toml", "--record", "failures"]);
+    let table = std::fs::read_to_string(dir.path().join("out/post_evaluation/trials.csv")).unwrap();
+    let failures: Vec<String> = table
+        .lines()
+        .skip(1)
+        .filter(|row| row.ends_with(",0"))
+        .map(|row| {
+            let f: Vec<&str> = row.split(',').collect();
+            format!(
+                "S{}/{}/E{}/run{}-trial{}.mcap",
+                f[0], f[1], f[2], f[3], f[4]
+            )
+        })
+        .collect();
+    let mut failures = failures;
+    failures.sort();
+    assert_eq!(trial_bags(dir.path()), failures, "{table}");
+    ok(&["post-evaluate", "pe.toml", "--record", "none"]);
+    assert_eq!(trial_bags(dir.path()), Vec::<String>::new());
 }

@@ -109,13 +109,26 @@ pub fn run_trial(
 ) -> Result<u32, PostEvaluationError> {
     let episode_error = |source| super::trials::episode_error(trial, source);
     let controllers = team.controllers();
+    let path = trial_bag_path(&bags.dir, trial);
     if bags.policy != RecordPolicy::All {
         let result = run_episode(scenario, trial.seed, &controllers).map_err(episode_error)?;
         if bags.policy == RecordPolicy::None || result.deliveries > 0 {
+            // Not recorded this time: the bag an earlier post-evaluation recorded
+            // for this trial goes, so the folder holds what this policy records.
+            if !bags.dir.as_os_str().is_empty() {
+                match std::fs::remove_file(&path) {
+                    Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
+                        return Err(PostEvaluationError::Bag {
+                            path,
+                            source: TrialError::Bag(error.into()),
+                        });
+                    }
+                    _ => {}
+                }
+            }
             return Ok(result.deliveries);
         }
     }
-    let path = trial_bag_path(&bags.dir, trial);
     let bag_error = |source| PostEvaluationError::Bag {
         path: path.clone(),
         source,
