@@ -124,12 +124,15 @@ pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<
 /// Removes the temporary files a kill in the middle of its atomic write left of
 /// the trial table `table` (the caller holds the lock that covers it).
 fn remove_table_temporaries(table: &std::path::Path) -> Result<(), ReportError> {
-    msgs::atomic_file::remove_temporaries(table).map_err(|source| {
-        ReportError::from(PostEvaluationError::Sweep {
-            path: table.parent().unwrap_or(table).to_owned(),
-            source,
+    [table.to_owned(), msgs::checksum_file::checksum_path(table)]
+        .iter()
+        .try_for_each(|path| msgs::atomic_file::remove_temporaries(path))
+        .map_err(|source| {
+            ReportError::from(PostEvaluationError::Sweep {
+                path: table.parent().unwrap_or(table).to_owned(),
+                source,
+            })
         })
-    })
 }
 
 /// A bar counting trials, drawn on stderr (hidden when stderr is not a terminal).

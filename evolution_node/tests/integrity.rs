@@ -420,3 +420,33 @@ fn huge_seconds_and_tiny_rates_are_refused_with_their_bound_not_a_panic() {
         "{said}"
     );
 }
+
+#[test]
+fn a_flipped_bit_in_the_trial_table_stops_status_and_report_naming_its_checksum() {
+    let dir = evaluated("integrity-table");
+    let root = dir.path();
+    let table = root.join("out/post_evaluation/trials.csv");
+    let checksum = root.join("out/post_evaluation/trials.csv.sha256");
+    let line = std::fs::read_to_string(&checksum).unwrap();
+    assert!(
+        line.ends_with("  trials.csv\n") && line.len() == 64 + 2 + 10 + 1,
+        "{line:?}"
+    );
+    assert!(std::fs::read_to_string(root.join("out/post_evaluation/summary.csv.sha256")).is_ok());
+    let report = read(&root.join("out/report.md"));
+    // The last digit of the table: still a digit with its lowest bit flipped, so
+    // the table still parses, with another C_target.
+    let mut bytes = read(&table);
+    let at = bytes.iter().rposition(u8::is_ascii_digit).unwrap();
+    bytes[at] ^= 0x01;
+    assert!(bytes[at].is_ascii_digit());
+    std::fs::write(&table, &bytes).unwrap();
+    for command in ["status", "report"] {
+        let said = fails(root, &[command, "bags.toml"]);
+        assert!(
+            said.contains("out/post_evaluation/trials.csv does not match its checksum out/post_evaluation/trials.csv.sha256"),
+            "{command}: {said}"
+        );
+    }
+    assert_eq!(read(&root.join("out/report.md")), report);
+}

@@ -38,6 +38,7 @@ pub mod bounded_file;
 mod cdr;
 
 pub mod builtin_interfaces;
+pub mod checksum_file;
 pub mod foraging_msgs;
 pub mod geometry_msgs;
 pub mod kill_point;

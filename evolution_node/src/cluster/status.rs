@@ -8,7 +8,7 @@
 //! error, not a status.
 
 use std::fmt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use crate::experiment::Experiment;
 use crate::postevaluation::{Part, parts};
@@ -84,27 +84,37 @@ impl ExperimentStatus {
                 })
             })
             .collect::<Result<Vec<_>, RunError>>()?;
+        // A trial table is done if it is there and matches its checksum; one that
+        // does not match is an error, as a run of another configuration is.
+        let table_done = |path: &Path| -> Result<bool, RunError> {
+            if !path.is_file() {
+                return Ok(false);
+            }
+            msgs::checksum_file::verify(path)?;
+            Ok(true)
+        };
         let parts = parts(experiment)
             .into_iter()
-            .map(|part| PartStatus {
-                part,
-                trials: part.trials(experiment).len(),
-                done: part.table(experiment).is_file(),
+            .map(|part| {
+                Ok(PartStatus {
+                    part,
+                    trials: part.trials(experiment).len(),
+                    done: table_done(&part.table(experiment))?,
+                })
             })
-            .collect();
+            .collect::<Result<Vec<_>, RunError>>()?;
         let paths = OutputPaths::of(experiment);
-        let written = |path: PathBuf| {
-            let done = path.is_file();
-            (path, done)
+        let trials = match experiment.post_evaluation() {
+            Some(_) => Some((paths.trials.clone(), table_done(&paths.trials)?)),
+            None => None,
         };
+        let report_done = paths.report.is_file();
         Ok(Self {
             name: experiment.name().to_owned(),
             runs,
             parts,
-            trials: experiment
-                .post_evaluation()
-                .map(|_| written(paths.trials.clone())),
-            report: written(paths.report),
+            trials,
+            report: (paths.report, report_done),
         })
     }
 

@@ -50,6 +50,9 @@ pub enum PostEvaluationError {
         #[source]
         source: EpisodeError,
     },
+    /// A trial table does not match its checksum (or cannot be read).
+    #[error(transparent)]
+    Damaged(#[from] msgs::checksum_file::ChecksumError),
     /// The trial table could not be written or read.
     #[error("trial table {}", path.display())]
     Table {

@@ -2,14 +2,15 @@
 
 use std::path::Path;
 
-use msgs::atomic_file::write_atomically;
+use msgs::checksum_file;
 
 use super::error::PostEvaluationError;
 use super::trials::TrialRecord;
 
 /// Writes `records` to `path` as CSV with the header
 /// `S,strategy,budget,run,trial,seed,c_target`, in the order given, replacing the
-/// file atomically (a killed process leaves the old table or the new, never half).
+/// file atomically (a killed process leaves the old table or the new, never half),
+/// and its checksum beside it (`<path>.sha256`, [`checksum_file`]).
 pub fn write_trials(path: &Path, records: &[TrialRecord]) -> Result<(), PostEvaluationError> {
     let table_error = |source| PostEvaluationError::Table {
         path: path.to_owned(),
@@ -22,16 +23,19 @@ pub fn write_trials(path: &Path, records: &[TrialRecord]) -> Result<(), PostEval
     let bytes = writer
         .into_inner()
         .map_err(|e| table_error(csv::Error::from(e.into_error())))?;
-    write_atomically(path, &bytes).map_err(|e| table_error(csv::Error::from(e)))
+    checksum_file::write(path, &bytes).map_err(|e| table_error(csv::Error::from(e)))
 }
 
-/// Reads a table written by [`write_trials`], rows in file order.
+/// Reads a table written by [`write_trials`], rows in file order, after checking
+/// it against its checksum (a table without one, written before checksums were, is
+/// read as it is).
 pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>, PostEvaluationError> {
     let table_error = |source| PostEvaluationError::Table {
         path: path.to_owned(),
         source,
     };
-    let mut reader = csv::Reader::from_path(path).map_err(table_error)?;
+    let (bytes, _) = checksum_file::read(path)?;
+    let mut reader = csv::Reader::from_reader(bytes.as_slice());
     reader
         .deserialize()
         .collect::<Result<Vec<TrialRecord>, _>>()

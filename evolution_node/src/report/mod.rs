@@ -71,7 +71,8 @@ impl OutputPaths {
             let stem = self.figure(experiment, figure);
             ["svg", "png"].map(|extension| stem.with_extension(extension))
         });
-        for path in [self.summary.clone(), self.report.clone()]
+        let summary_checksum = msgs::checksum_file::checksum_path(&self.summary);
+        for path in [self.summary.clone(), summary_checksum, self.report.clone()]
             .into_iter()
             .chain(figures)
         {

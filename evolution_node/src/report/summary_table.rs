@@ -38,9 +38,9 @@ pub fn summary_csv(analyses: &[TeamSizeAnalysis]) -> String {
 }
 
 /// Writes [`summary_csv`] to `path`, atomically (a kill or a full disk leaves the old
-/// table whole).
+/// table whole), with its checksum beside it (`<path>.sha256`).
 pub fn write_summary(path: &Path, analyses: &[TeamSizeAnalysis]) -> Result<(), ReportError> {
-    msgs::atomic_file::write_atomically(path, summary_csv(analyses).as_bytes()).map_err(|source| {
+    msgs::checksum_file::write(path, summary_csv(analyses).as_bytes()).map_err(|source| {
         ReportError::Write {
             path: path.to_owned(),
             source,

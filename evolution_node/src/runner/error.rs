@@ -45,6 +45,9 @@ pub enum RunError {
         /// Generations of the run.
         generations: u32,
     },
+    /// A result file does not match its checksum.
+    #[error(transparent)]
+    Damaged(#[from] msgs::checksum_file::ChecksumError),
     /// The experiment could not be written as TOML.
     #[error("cannot write the experiment as TOML")]
     Config(#[from] toml::ser::Error),
