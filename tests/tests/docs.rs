@@ -476,14 +476,38 @@ fn every_command_of_the_tutorial_runs() {
     let stdout = ran.stdout;
     assert_eq!(ran.counts.1, 0, "every block of the tutorial runs");
 
-    // What the tutorial says the commands show and make.
+    // What the tutorial says the commands show and make. The version string is
+    // the binaries' own (they may be built at a later commit than this test when
+    // commits land while it runs): this version, a commit, and in every file.
+    let version = String::from_utf8(
+        Command::new(binary("evolution_node"))
+            .arg("--version")
+            .output()
+            .unwrap()
+            .stdout,
+    )
+    .unwrap();
+    let version = version
+        .trim_end()
+        .strip_prefix("evolution_node ")
+        .unwrap()
+        .to_owned();
     assert!(
-        stdout.contains(&format!("evolution_node {}\n", msgs::SOFTWARE_VERSION)),
+        version.starts_with(&format!("{} (commit ", env!("CARGO_PKG_VERSION"))),
+        "{version}"
+    );
+    let software = format!("foraging {version}");
+    assert_eq!(
+        msgs::software().split(" (").next(),
+        Some(format!("foraging {}", env!("CARGO_PKG_VERSION")).as_str())
+    );
+    assert!(
+        stdout.contains(&format!("evolution_node {version}\n")),
         "{stdout}"
     );
     let file = |name: &str| dir.path().join(name);
     let genome = std::fs::read_to_string(file("generalist.json")).unwrap();
-    assert!(genome.contains(&format!("\"software\": \"{}\"", msgs::software())));
+    assert!(genome.contains(&format!("\"software\": \"{software}\"")));
     for trace in ["generalist-trace.csv", "team-trace.csv"] {
         let text = std::fs::read_to_string(file(trace)).unwrap();
         assert!(
@@ -505,10 +529,7 @@ fn every_command_of_the_tutorial_runs() {
     let config =
         std::fs::read_to_string(file("bags/small/evolution/generalist-s8-run0/config.toml"))
             .unwrap();
-    assert!(config.starts_with(&format!(
-        "# Resolved experiment, written by {}\n",
-        msgs::software()
-    )));
+    assert!(config.starts_with(&format!("# Resolved experiment, written by {software}\n")));
     let report = std::fs::read_to_string(file("bags/my-experiment/report.md")).unwrap();
     assert!(
         report.starts_with("# Experiment `my-experiment`: report\n"),
