@@ -413,7 +413,7 @@ fn a_failing_block_or_a_process_left_running_fails_the_page() {
     let page = dir.path().join("page.md");
     std::fs::write(
         &page,
-        "```sh\ntrue\n```\n\n```sh\nevolution_node --version\n```\n\n```sh\ntouch after\n```\n",
+        "```sh\ntrue\n```\n\n```sh\nno-such-command-of-the-docs-test --version\n```\n\n```sh\ntouch after\n```\n",
     )
     .unwrap();
     let relative = page.to_str().unwrap().to_owned();
