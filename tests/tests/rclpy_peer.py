@@ -4,6 +4,7 @@ free-running sim_node and controllers with nothing of ours.
 
 Usage: python rclpy_peer.py EXPECTED.json OUT.txt SECONDS
        python rclpy_peer.py observe EXPECTED.json   (an observer alone: see observe())
+       python rclpy_peer.py listen EXPECTED.json OUT.txt SECONDS   (a bag's listener: see listen())
 
 EXPECTED.json (written by tests/tests/rclpy_peers.rs from the registry
 `msgs::topics`): {"nodes": [[name, namespace], ...], "endpoints": [{"topic", "type",
@@ -104,10 +105,7 @@ def observe(expected_path) -> int:
 
     subscriptions = []
     for topic, type_name, durability in expected["subscribe"]:
-        qos = QoSProfile(
-            history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
-            durability=(DurabilityPolicy.TRANSIENT_LOCAL if durability == "transient_local"
-                        else DurabilityPolicy.VOLATILE))
+        qos = subscription_qos(durability, HistoryPolicy.KEEP_LAST)
         subscriptions.append(node.create_subscription(get_message(type_name), topic, counter(topic), qos))
     wanted = {t: (1 if d == "transient_local" else 3) for t, _, d in expected["subscribe"]}
     deadline = time.monotonic() + 30
@@ -124,9 +122,49 @@ def observe(expected_path) -> int:
     return 0
 
 
+def subscription_qos(durability, history=HistoryPolicy.KEEP_ALL):
+    """Reliable, with the topic's durability: what our publishers offer."""
+    return QoSProfile(
+        history=history, depth=10, reliability=ReliabilityPolicy.RELIABLE,
+        durability=(DurabilityPolicy.TRANSIENT_LOCAL if durability == "transient_local"
+                    else DurabilityPolicy.VOLATILE))
+
+
+def listen(expected_path, out_path, seconds) -> int:
+    """A subscriber of some of a bag's topics (`bag play` onto it): writes each
+    message received as `<topic> <hex of rclpy's CDR>`; ends 3 s after the last one,
+    or after SECONDS."""
+    expected = json.load(open(expected_path))
+    rclpy.init()
+    node = rclpy.create_node("rclpy_listener")
+    out = open(out_path, "w")
+    last = [None]
+
+    def writer(topic):
+        def callback(msg):
+            out.write(f"{topic} {serialize_message(msg).hex()}\n")
+            last[0] = time.monotonic()
+        return callback
+
+    subscriptions = [node.create_subscription(get_message(t), topic, writer(topic), subscription_qos(d))
+                     for topic, t, d in expected["subscribe"]]
+    started = time.monotonic()
+    while time.monotonic() - started < seconds:
+        rclpy.spin_once(node, timeout_sec=0.02)
+        if last[0] is not None and time.monotonic() - last[0] > 3:
+            break
+    out.close()
+    print(f"listener: {len(subscriptions)} subscriptions, last message "
+          f"{'never' if last[0] is None else f'{last[0] - started:.1f} s in'}", file=sys.stderr)
+    rclpy.shutdown()
+    return 0
+
+
 def main() -> int:
     if sys.argv[1] == "observe":
         return observe(sys.argv[2])
+    if sys.argv[1] == "listen":
+        return listen(sys.argv[2], sys.argv[3], float(sys.argv[4]))
     expected_path, out_path, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
     expected = json.load(open(expected_path))
     rclpy.init()
@@ -148,10 +186,7 @@ def main() -> int:
 
     subscriptions = []
     for topic, type_name, durability in expected["subscribe"]:
-        qos = QoSProfile(
-            history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
-            durability=(DurabilityPolicy.TRANSIENT_LOCAL if durability == "transient_local"
-                        else DurabilityPolicy.VOLATILE))
+        qos = subscription_qos(durability)
         subscriptions.append(peer.create_subscription(get_message(type_name), topic, writer(topic), qos))
     Twist = get_message("geometry_msgs/msg/Twist")
     twist = Twist()

@@ -413,3 +413,108 @@ fn an_rclpy_jazzy_observer_alone_gets_the_initial_state() {
 fn an_rclpy_kilted_observer_alone_gets_the_initial_state() {
     an_rclpy_observer_alone_gets_the_initial_state("kilted", 84);
 }
+
+/// `bag play` onto rclpy: a node that reads 4 of the reference bag's 11 topics
+/// (those of standard types: rclpy has no wheel of our `foraging_msgs` nor of
+/// `tf2_msgs`) receives every message of them, byte for byte. The player, told to
+/// wait for subscribers, starts once the listener's 4 are matched and no other is
+/// (not after its whole limit), and names the 7 topics nobody reads.
+fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
+    let test = format!("rclpy_{distro}_hears_what_bag_play_publishes");
+    if !dds_allowed(&test) {
+        return;
+    }
+    let Some(python) = ros_python(distro) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let expected = dir.path().join("listen.json");
+    let listened = [
+        subscribed(&topics::CLOCK),
+        subscribed(&topics::SCAN.of(0)),
+        subscribed(&topics::OBJECTS),
+        subscribed(&topics::MARKERS),
+    ];
+    std::fs::write(
+        &expected,
+        format!(r#"{{"subscribe": [{}]}}"#, listened.join(", ")),
+    )
+    .unwrap();
+    let received = dir.path().join("received.txt");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/rclpy_peer.py");
+    let mut listener = Command::new(&python)
+        .arg(script)
+        .arg("listen")
+        .arg(&expected)
+        .arg(&received)
+        .arg("120")
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+        .spawn()
+        .unwrap();
+    let bag = Path::new(env!("CARGO_MANIFEST_DIR")).join("../bags/reference/s2-specialists.mcap");
+    let mut player = Node::start(
+        &binary("evolution_node"),
+        &[
+            "bag",
+            "play",
+            bag.to_str().unwrap(),
+            "--wait-for-subscribers",
+            "90",
+        ],
+        domain,
+    );
+    let said = player.stderr_lines();
+    let (status, _) = player
+        .wait(Duration::from_secs(150))
+        .expect("bag play ended in time");
+    assert!(status.success(), "bag play: {status}");
+    assert!(
+        listener.wait().unwrap().success(),
+        "the rclpy {distro} listener failed"
+    );
+    let said: Vec<String> = said.try_iter().collect();
+    assert!(
+        said.iter().any(|l| l.starts_with(
+            "bag play: 1 s after the last topic matched, no other was; playing 4 of 11 topics to subscribers (no subscriber on /episode/status, /footbot_0/cmd_wheels, /footbot_0/sensors, /footbot_1/cmd_wheels, /footbot_1/scan, /footbot_1/sensors, /tf)"
+        )),
+        "bag play did not start on the settled subscribers: {said:?}"
+    );
+    let reader = BagReader::open(&bag).unwrap();
+    let names: Vec<String> = [
+        topics::CLOCK.resolve("/"),
+        topics::SCAN.of(0).resolve("/"),
+        topics::OBJECTS.resolve("/"),
+        topics::MARKERS.resolve("/"),
+    ]
+    .into();
+    let mut in_bag: Vec<String> = reader
+        .messages()
+        .unwrap()
+        .map(|m| m.unwrap())
+        .filter(|m| names.iter().any(|n| n == m.topic()))
+        .map(|m| format!("{} {}", m.topic(), hex(m.cdr())))
+        .collect();
+    let mut heard: Vec<String> = std::fs::read_to_string(&received)
+        .unwrap()
+        .lines()
+        .map(str::to_owned)
+        .collect();
+    in_bag.sort();
+    heard.sort();
+    assert_eq!(in_bag.len(), 1 + 51 + 51 + 51);
+    assert_eq!(
+        heard, in_bag,
+        "rclpy {distro} heard other messages than the bag's"
+    );
+}
+
+#[test]
+fn rclpy_jazzy_hears_what_bag_play_publishes() {
+    rclpy_hears_what_bag_play_publishes("jazzy", 88);
+}
+
+#[test]
+fn rclpy_kilted_hears_what_bag_play_publishes() {
+    rclpy_hears_what_bag_play_publishes("kilted", 89);
+}

@@ -35,6 +35,8 @@ mod play;
 mod record;
 mod render;
 mod resim;
+#[cfg(feature = "ros2")]
+mod subscriber_wait;
 
 pub use crate::postevaluation::{BAGS_DIR, RecordPolicy, trial_bag_path};
 pub use decode::{AnyMessage, KNOWN_TYPES};

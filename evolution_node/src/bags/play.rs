@@ -15,6 +15,7 @@ use tokio::time::Instant;
 use super::decode::AnyMessage;
 use super::error::BagToolError;
 use super::info::{open, scan_intact};
+use super::subscriber_wait::{SETTLE, SubscriberWait, WaitEnd};
 
 /// How to play.
 #[derive(Debug, Clone)]
@@ -28,7 +29,8 @@ pub struct PlayOptions {
     /// Only these topics (all if empty).
     pub topics: Vec<String>,
     /// Before the first message, waits (at most this long) until every played
-    /// topic has a subscriber.
+    /// topic has a subscriber, or until some have and no other was matched for
+    /// [`SETTLE`] (a subscriber that reads only some topics).
     pub wait_for_subscribers: Duration,
     /// DDS domain (default: `ROS_DOMAIN_ID`).
     pub domain: Option<u16>,
@@ -140,18 +142,51 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
     }
 }
 
+/// Waits as [`SubscriberWait`] says, then names the played topics that no
+/// subscriber reads.
+async fn wait_for_subscribers(
+    node: &RosNode,
+    publishers: &std::collections::BTreeMap<String, AnyPublisher>,
+    limit: Duration,
+) {
+    let mut wait = SubscriberWait::new(Instant::now(), limit);
+    let end = loop {
+        let matched = publishers.values().filter(|p| p.matched(node)).count();
+        if let Some(end) = wait.poll(Instant::now(), matched, publishers.len()) {
+            break end;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    };
+    let unread: Vec<&str> = publishers
+        .iter()
+        .filter(|(_, p)| !p.matched(node))
+        .map(|(topic, _)| topic.as_str())
+        .collect();
+    if !unread.is_empty() {
+        let why = match end {
+            WaitEnd::Settled => format!(
+                "{} s after the last topic matched, no other was",
+                SETTLE.as_secs_f64()
+            ),
+            _ => format!("after the {} s limit", limit.as_secs_f64()),
+        };
+        eprintln!(
+            "bag play: {why}; playing {} of {} topics to subscribers (no subscriber on {})",
+            publishers.len() - unread.len(),
+            publishers.len(),
+            unread.join(", ")
+        );
+    }
+}
+
 async fn run(
     node: &RosNode,
     publishers: &std::collections::BTreeMap<String, AnyPublisher>,
     messages: &[(String, u64, AnyMessage)],
     options: &PlayOptions,
 ) -> Result<u64, BagToolError> {
-    let deadline = Instant::now() + options.wait_for_subscribers;
-    while !options.wait_for_subscribers.is_zero()
-        && Instant::now() < deadline
-        && !publishers.values().all(|p| p.matched(node))
-    {
-        tokio::time::sleep(Duration::from_millis(20)).await;
+    if !options.wait_for_subscribers.is_zero() {
+        wait_for_subscribers(node, publishers, options.wait_for_subscribers).await;
     }
     let mut published = 0;
     loop {

@@ -55,8 +55,11 @@ pub struct PlayArgs {
     /// Plays only these topics (repeatable, or comma-separated).
     #[arg(long, value_delimiter = ',')]
     topics: Vec<String>,
-    /// Waits at most this many seconds for a subscriber on every played topic
-    /// before the first message.
+    /// Waits at most this many seconds for subscribers before the first message:
+    /// until every played topic has one, or until 1 s passes with no other topic
+    /// matched after the first (a node that reads only some topics); then says
+    /// which topics nobody reads. Subscribers are counted on the ROS graph, so a
+    /// raw DDS reader is not seen and the whole wait passes.
     #[arg(long, value_name = "SECONDS", default_value_t = 0.0)]
     wait_for_subscribers: f64,
     /// DDS domain (default: ROS_DOMAIN_ID, else 0).
