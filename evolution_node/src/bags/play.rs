@@ -30,7 +30,7 @@ pub struct PlayOptions {
     pub topics: Vec<String>,
     /// Before the first message, waits (at most this long) until every played
     /// topic has a subscriber, or until some have and no other was matched for
-    /// [`SETTLE`] (a subscriber that reads only some topics).
+    /// a second (a subscriber that reads only some topics).
     pub wait_for_subscribers: Duration,
     /// DDS domain (default: `ROS_DOMAIN_ID`).
     pub domain: Option<u16>,
