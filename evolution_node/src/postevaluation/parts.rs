@@ -297,6 +297,11 @@ mod tests {
             budget: 10,
         };
         std::fs::copy(other.table(&experiment), part.table(&experiment)).unwrap();
+        // Beside the checksum of the part's own table: a mismatch.
+        let error = merge_parts(&experiment).unwrap_err().to_string();
+        assert!(error.contains("does not match its checksum"), "{error}");
+        // With no checksum (a table from before checksums): its rows are checked.
+        std::fs::remove_file(msgs::checksum_file::checksum_path(&part.table(&experiment))).unwrap();
         let error = merge_parts(&experiment).unwrap_err().to_string();
         assert!(error.contains("another trial"), "{error}");
     }
