@@ -322,7 +322,7 @@ fn a_trial_bag_whose_writer_is_killed_mid_trial_is_read_to_its_last_chunk() {
     assert_eq!(recovered, number_after(&report, "messages:"));
     // The metadata survived (written and flushed first), and what was recovered is
     // the trial as it ran: the re-simulation agrees with every recovered message.
-    assert!(report.contains("seed:     1"), "{report}");
+    assert!(report.contains("seed:     0"), "{report}");
     let out = resim(&path, &[]);
     let said = text(&out.stdout);
     assert!(out.status.success(), "{said}{}", text(&out.stderr));
