@@ -148,6 +148,11 @@ def listen(expected_path, out_path, seconds) -> int:
 
     subscriptions = [node.create_subscription(get_message(t), topic, writer(topic), subscription_qos(d))
                      for topic, t, d in expected["subscribe"]]
+    # Up and idle before the player starts (the test waits for this line), so that
+    # discovery on this side keeps pace with the player's.
+    for _ in range(50):
+        rclpy.spin_once(node, timeout_sec=0.02)
+    print("listening", flush=True)
     started = time.monotonic()
     while time.monotonic() - started < seconds:
         rclpy.spin_once(node, timeout_sec=0.02)

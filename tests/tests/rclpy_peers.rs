@@ -450,8 +450,19 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
         .arg("120")
         .env("ROS_DOMAIN_ID", domain.to_string())
         .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+        .stdout(std::process::Stdio::piped())
         .spawn()
         .unwrap();
+    let mut ready = String::new();
+    std::io::BufRead::read_line(
+        &mut std::io::BufReader::new(listener.stdout.take().unwrap()),
+        &mut ready,
+    )
+    .unwrap();
+    assert_eq!(
+        ready, "listening\n",
+        "the rclpy {distro} listener did not start"
+    );
     let bag = Path::new(env!("CARGO_MANIFEST_DIR")).join("../bags/reference/s2-specialists.mcap");
     let mut player = Node::start(
         &binary("evolution_node"),
@@ -503,9 +514,21 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
     in_bag.sort();
     heard.sort();
     assert_eq!(in_bag.len(), 1 + 51 + 51 + 51);
-    assert_eq!(
-        heard, in_bag,
-        "rclpy {distro} heard other messages than the bag's"
+    let count = |lines: &[String], topic: &str| {
+        lines
+            .iter()
+            .filter(|l| l.split(' ').next() == Some(topic))
+            .count()
+    };
+    let counts: Vec<(String, usize, usize)> = names
+        .iter()
+        .map(|n| (n.clone(), count(&heard, n), count(&in_bag, n)))
+        .collect();
+    let strangers: Vec<&String> = heard.iter().filter(|l| !in_bag.contains(l)).collect();
+    assert!(
+        heard == in_bag,
+        "rclpy {distro} heard other messages than the bag's: (topic, heard, in the bag) {counts:?}; {} not in the bag",
+        strangers.len()
     );
 }
 
