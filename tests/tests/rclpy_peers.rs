@@ -72,6 +72,17 @@ fn ros_python(distro: &str) -> Option<PathBuf> {
     Some(python)
 }
 
+/// `rclpy_peer.py` run by `python` (a distribution's venv) on `domain`, over
+/// rmw_fastrtps_cpp; its arguments follow.
+fn rclpy_peer(python: &Path, domain: u16) -> Command {
+    let mut command = Command::new(python);
+    command
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/rclpy_peer.py"))
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp");
+    command
+}
+
 fn reliability(r: Reliability) -> &'static str {
     match r {
         Reliability::Reliable => "reliable",
@@ -192,17 +203,13 @@ fn rclpy_meets_our_nodes(distro: &str, domain: u16) {
     let received = dir.path().join("received.txt");
     let bag = dir.path().join("trial.mcap");
     let genome = genome_file(dir.path(), Behaviour::Generalist, 3);
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/rclpy_peer.py");
     // binary() builds the nodes first: not on the peer's clock.
     let (sim_binary, _) = (binary("sim_node"), binary("controller_node"));
     let start = Instant::now();
-    let peer = Command::new(&python)
-        .arg(script)
+    let peer = rclpy_peer(&python, domain)
         .arg(&expected)
         .arg(&received)
         .arg("120")
-        .env("ROS_DOMAIN_ID", domain.to_string())
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
         .stdout(std::process::Stdio::inherit())
         .spawn()
         .unwrap();
@@ -361,7 +368,6 @@ fn an_rclpy_observer_alone_gets_the_initial_state(distro: &str, domain: u16) {
     let dir = tempfile::tempdir().unwrap();
     let expected = dir.path().join("expected.json");
     std::fs::write(&expected, expected_graph()).unwrap();
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/rclpy_peer.py");
     let sim_binary = binary("sim_node");
     let start = Instant::now();
     let mut sim = Node::start(
@@ -377,12 +383,9 @@ fn an_rclpy_observer_alone_gets_the_initial_state(distro: &str, domain: u16) {
         domain,
     );
     let lines = sim.stderr_lines();
-    let status = Command::new(&python)
-        .arg(script)
+    let status = rclpy_peer(&python, domain)
         .arg("observe")
         .arg(&expected)
-        .env("ROS_DOMAIN_ID", domain.to_string())
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
         .status()
         .unwrap();
     assert!(
@@ -441,15 +444,11 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
     )
     .unwrap();
     let received = dir.path().join("received.txt");
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/rclpy_peer.py");
-    let mut listener = Command::new(&python)
-        .arg(script)
+    let mut listener = rclpy_peer(&python, domain)
         .arg("listen")
         .arg(&expected)
         .arg(&received)
         .arg("120")
-        .env("ROS_DOMAIN_ID", domain.to_string())
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
         .stdout(std::process::Stdio::piped())
         .spawn()
         .unwrap();
