@@ -60,10 +60,14 @@ def nodes(context):
     arg = lambda name: LaunchConfiguration(name).perform(context)  # noqa: E731
     genomes = team_genomes(arg('team'), arg('genome'), arg('robots'))
     robots = len(genomes)
+    trial_id = arg('trial_id') or arg('episode_seed')
     controllers = [
         ExecuteProcess(
             name=f'controller_{i}',
-            cmd=[executable('controller_node'), '--genome', genome, '--robot', str(i)],
+            cmd=[
+                executable('controller_node'), '--genome', genome, '--robot', str(i),
+                '--trial-id', trial_id,
+            ],
             output='screen',
         )
         for i, genome in enumerate(genomes)
@@ -72,7 +76,7 @@ def nodes(context):
         name='sim',
         cmd=[
             executable('sim_node'), '--robots', str(robots), '--episode-seed', arg('episode_seed'),
-            '--ticks', arg('ticks'), '--mode', arg('mode'), '--bag', arg('bag'),
+            '--trial-id', trial_id, '--ticks', arg('ticks'), '--mode', arg('mode'), '--bag', arg('bag'),
         ],
         output='screen',
     )
@@ -87,6 +91,7 @@ def generate_launch_description():
         DeclareLaunchArgument('genome', default_value='', description='one genome file for a homogeneous team (with robots)'),
         DeclareLaunchArgument('robots', default_value='2', description='team size S with genome'),
         DeclareLaunchArgument('episode_seed', default_value='0', description='episode seed of the trial'),
+        DeclareLaunchArgument('trial_id', default_value='', description='trial id on the wire, keeping trials on one DDS domain apart (default: the episode seed)'),
         DeclareLaunchArgument('ticks', default_value='600', description='control ticks (10 per second)'),
         DeclareLaunchArgument('mode', default_value='lockstep', description='lockstep or free-run'),
         DeclareLaunchArgument('bag', default_value='trial.mcap', description='recording of the trial'),

@@ -2,8 +2,8 @@
 # A post-evaluation trial as 1 + S processes over DDS, in lockstep:
 # sim_node plus one controller_node per robot.
 #
-#   launch_scripts/trial.sh [--episode-seed N] TEAM_DIR
-#   launch_scripts/trial.sh --robots S [--episode-seed N] GENOME
+#   launch_scripts/trial.sh [--episode-seed N] [--trial-id T] TEAM_DIR
+#   launch_scripts/trial.sh --robots S [--episode-seed N] [--trial-id T] GENOME
 #
 # TEAM_DIR holds robot_<i>.genome for i = 0..S-1, as `evolution_node extract-team`
 # writes it (which robots are droppers and which collectors is decided there, once);
@@ -12,12 +12,15 @@
 # foraging-episode). Prints the deliveries. Extra sim_node flags go after `--`
 # (e.g. `-- --bag trial.mcap --ticks 100`). Binaries: $BIN_DIR (default
 # target/release, built with `cargo build --release -p sim_node -p controller_node`).
-# Set ROS_DOMAIN_ID to keep trials apart (DDS finds its peers by multicast on the
-# local network). Every child is stopped (SIGTERM) when the script exits.
+# T is the trial id every sensors message and command carries (default: N), so
+# that trials sharing a DDS domain (DDS finds its peers by multicast on the local
+# network) ignore each other: two trials of one seed at once need two trial ids,
+# or two ROS_DOMAIN_IDs. Every child is stopped (SIGTERM) when the script exits.
 set -euo pipefail
 
 robots=
 seed=0
+trial_id=
 team=
 sim_extra=()
 usage() { echo "trial.sh: $1 (see trial.sh --help)" >&2; exit 2; }
@@ -25,6 +28,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
     --episode-seed|--seed) seed="$2"; shift 2 ;;
+    --trial-id) trial_id="$2"; shift 2 ;;
     --) shift; sim_extra=("$@"); break ;;
     -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; exit 0 ;;
     -*) usage "unknown option $1" ;;
@@ -56,6 +60,7 @@ else
   usage "no such team directory or genome file: $team"
 fi
 
+trial_id="${trial_id:-$seed}"
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${BIN_DIR:-$here/target/release}"
 children=()
@@ -66,8 +71,8 @@ cleanup() {
 trap cleanup EXIT INT TERM
 
 for ((i = 0; i < robots; i++)); do
-  "$bin/controller_node" --genome "${genomes[$i]}" --ros-args -r "__ns:=/footbot_$i" &
+  "$bin/controller_node" --genome "${genomes[$i]}" --trial-id "$trial_id" --ros-args -r "__ns:=/footbot_$i" &
   children+=($!)
 done
 
-"$bin/sim_node" --robots "$robots" --episode-seed "$seed" "${sim_extra[@]}"
+"$bin/sim_node" --robots "$robots" --episode-seed "$seed" --trial-id "$trial_id" "${sim_extra[@]}"

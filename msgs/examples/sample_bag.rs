@@ -76,6 +76,7 @@ fn write(path: &str, ticks: u64) -> Result<u64, BagError> {
             let phase = (tick as f64) * 0.01 + i as f64;
             let sensors = FootBotSensors {
                 header: Header::new(stamp, frame.clone()),
+                trial: 0,
                 light: std::array::from_fn(|k| ((phase + k as f64).sin() + 1.0) / 2.0),
                 proximity: std::array::from_fn(|k| if k == i { 0.5 } else { 0.0 }),
                 ground: [2.0 / 3.0; 4],
@@ -84,6 +85,7 @@ fn write(path: &str, ticks: u64) -> Result<u64, BagError> {
             bag.write(&format!("/footbot_{i}/sensors"), t, &sensors)?;
             let wheels = WheelVelocities {
                 header: Header::new(stamp, frame.clone()),
+                trial: 0,
                 left: 0.5,
                 right: 0.25 + i as f64 * 0.1,
             };

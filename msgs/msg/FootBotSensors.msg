@@ -5,6 +5,10 @@
 # stamp: simulation time of the tick the readings belong to; frame_id: the robot's base_link.
 std_msgs/Header header
 
+# The trial the readings belong to: the simulator's trial id (by default the episode
+# seed). A controller answers with it; the simulator acts only on commands of its own.
+uint64 trial
+
 # Light ring: sensor i at 7.5 + 15 * i degrees counter-clockwise from the front.
 float64[24] light
 # Proximity ring, same angles as the light ring.

@@ -87,12 +87,16 @@ fn worker_protocol() {
 #[test]
 fn sensors_layout_by_hand() {
     // Header: 8 (Time) + 4 (length 20) + 20 ("footbot_3/base_link" + NUL) = 32
-    // bytes, already 8-aligned; then 24 + 24 + 4 + 8 = 60 float64 without length
-    // prefixes: 4 + 32 + 480 = 516 bytes.
+    // bytes, already 8-aligned; then the trial (uint64, 8 bytes), then
+    // 24 + 24 + 4 + 8 = 60 float64 without length prefixes: 4 + 32 + 8 + 480 = 524 bytes.
     let bytes = encode_cdr(&sensors_sample());
-    assert_eq!(bytes.len(), 516);
+    assert_eq!(bytes.len(), 524);
     assert_eq!(
-        &bytes[4 + 32 + 8..4 + 32 + 16],
+        &bytes[4 + 32..4 + 32 + 8],
+        &0x0123_4567_89AB_CDEF_u64.to_le_bytes()
+    );
+    assert_eq!(
+        &bytes[4 + 40 + 8..4 + 40 + 16],
         &(1.0f64 / 24.0).to_le_bytes()
     );
 }

@@ -22,17 +22,18 @@ proptest! {
     #[test]
     fn sensors_round_trip(
         header in header(),
+        trial in any::<u64>(),
         light in prop::array::uniform24(value()),
         proximity in prop::array::uniform24(value()),
         ground in prop::array::uniform4(value()),
         lidar in prop::array::uniform8(value()),
     ) {
-        let m = FootBotSensors { header, light, proximity, ground, lidar };
+        let m = FootBotSensors { header, trial, light, proximity, ground, lidar };
         let bytes = encode_cdr(&m);
         // Fixed arrays carry no length: the size depends only on the frame id.
         let frame = m.header.frame_id.len() + 1;
         let body = 8 + 4 + frame;
-        prop_assert_eq!(bytes.len(), 4 + body.next_multiple_of(8) + 60 * 8);
+        prop_assert_eq!(bytes.len(), 4 + body.next_multiple_of(8) + 8 + 60 * 8);
         prop_assert_eq!(decode_cdr::<FootBotSensors>(&bytes).unwrap(), m);
     }
 

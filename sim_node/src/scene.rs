@@ -221,6 +221,7 @@ impl Scene {
                     .zip(&commands)
                     .map(|(sensors, command)| WheelVelocities {
                         header: sensors.header.clone(),
+                        trial: sensors.trial,
                         left: command.left,
                         right: command.right,
                     }),

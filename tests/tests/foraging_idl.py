@@ -11,7 +11,7 @@ run as a script from this directory, so Python finds this module beside it).
 from dataclasses import dataclass
 
 from cyclonedds.idl import IdlStruct
-from cyclonedds.idl.types import array, float64, int32, uint32
+from cyclonedds.idl.types import array, float64, int32, uint32, uint64
 
 
 @dataclass
@@ -34,6 +34,7 @@ class Clock(IdlStruct, typename="rosgraph_msgs::msg::dds_::Clock_"):
 @dataclass
 class FootBotSensors(IdlStruct, typename="foraging_msgs::msg::dds_::FootBotSensors_"):
     header: Header
+    trial: uint64
     light: array[float64, 24]
     proximity: array[float64, 24]
     ground: array[float64, 4]
@@ -43,6 +44,7 @@ class FootBotSensors(IdlStruct, typename="foraging_msgs::msg::dds_::FootBotSenso
 @dataclass
 class WheelVelocities(IdlStruct, typename="foraging_msgs::msg::dds_::WheelVelocities_"):
     header: Header
+    trial: uint64
     left: float64
     right: float64
 

@@ -67,7 +67,7 @@ def main() -> int:
             # Tick k is stamped k × 0.1 s.
             tick = round((reading.header.stamp.sec * 1e9 + reading.header.stamp.nanosec) / 1e8)
             # Straight ahead at 0.3 m/s: the robot must move.
-            commands.write(WheelVelocities(header=reading.header, left=0.3, right=0.3))
+            commands.write(WheelVelocities(header=reading.header, trial=reading.trial, left=0.3, right=0.3))
             answered = max(answered, tick + 1)
         time.sleep(0.0005)
     clocks += len(clock_reader.take(N=100))

@@ -99,14 +99,17 @@ def main() -> int:
         started = processes(trial, team=team, episode_seed='7')
         assert started['shutdown after'] == 'sim', started
         assert started['sim'] == [
-            'sim_node', '--robots', '3', '--episode-seed', '7', '--ticks', '600',
+            'sim_node', '--robots', '3', '--episode-seed', '7', '--trial-id', '7', '--ticks', '600',
             '--mode', 'lockstep', '--bag', 'trial.mcap',
         ], started['sim']
         for i in range(3):
             assert started[f'controller_{i}'] == [
                 'controller_node', '--genome', os.path.join(team, f'robot_{i}.genome'),
-                '--robot', str(i),
+                '--robot', str(i), '--trial-id', '7',
             ], started
+        own = processes(trial, team=team, episode_seed='7', trial_id='12')
+        assert own['sim'][5:7] == ['--trial-id', '12'], own['sim']
+        assert own['controller_0'][-2:] == ['--trial-id', '12'], own['controller_0']
         open(os.path.join(team, 'robot_01.genome'), 'w').close()
         fails("holds robot_01.genome, which is not a robot's file name", lambda: processes(trial, team=team))
         os.remove(os.path.join(team, 'robot_01.genome'))

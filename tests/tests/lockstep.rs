@@ -149,7 +149,7 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     let names = TopicNames::new("/", 2);
     let metadata = TrialMetadata::new(&scenario, SEED);
     let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
-    let recorded = record_trial(&scenario, SEED, &[&net_d, &net_c], &mut recorder).unwrap();
+    let recorded = record_trial(&scenario, SEED, SEED, &[&net_d, &net_c], &mut recorder).unwrap();
     assert_eq!(recorded, result);
     let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
     assert_eq!(in_process.topics().unwrap(), reader.topics().unwrap());
@@ -230,7 +230,7 @@ fn lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit() {
     // The same trial recorded in process: the same messages at the same log times.
     let names = TopicNames::new("/", 2);
     let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
-    record_trial(&scenario, SEED, &[&net, &net], &mut recorder).unwrap();
+    record_trial(&scenario, SEED, SEED, &[&net, &net], &mut recorder).unwrap();
     let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
     let (ours, dds) = (stream(&in_process), stream(&reader));
     assert_eq!(ours.len(), dds.len());
@@ -441,4 +441,188 @@ fn a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag() 
     assert_eq!(end.entries["state"], "aborted");
     assert_eq!(end.entries["tick"], tick.to_string());
     assert_eq!(end.entries["reason"], last.message);
+}
+
+/// One lockstep trial of `genome` (both robots), episode seed `seed`, started on
+/// `domain` beside whatever else runs there; the controllers are given `trial`.
+/// Returns the simulator's node, to be waited for, and its controllers.
+fn trial_beside(
+    dir: &Path,
+    genome: &Path,
+    seed: u64,
+    trial: u64,
+    domain: u16,
+    tag: &str,
+) -> (Node, Vec<Node>) {
+    let trial = trial.to_string();
+    let controllers = (0..2)
+        .map(|i| controller(genome, i, &["--trial-id", &trial], domain))
+        .collect();
+    let bag = dir.join(format!("{tag}.mcap"));
+    let sim = Node::start(
+        &binary("sim_node"),
+        &[
+            "--robots",
+            "2",
+            "--ticks",
+            &TICKS.to_string(),
+            "--episode-seed",
+            &seed.to_string(),
+            "--trial-id",
+            &trial,
+            "--json",
+            "--discovery-timeout",
+            "60",
+            "--bag",
+            bag.to_str().unwrap(),
+        ],
+        domain,
+    );
+    (sim, controllers)
+}
+
+/// The bag of `genome`'s trial of episode seed `seed`, recorded in process.
+fn in_process_bag(genome: &Path, seed: u64) -> BagReader {
+    let scenario = Scenario::new(
+        Behaviour::Generalist,
+        2,
+        &SimulationSetting {
+            ticks: TICKS,
+            ..SimulationSetting::PAPER
+        },
+    );
+    let net = network(genome);
+    let metadata = TrialMetadata::new(&scenario, seed);
+    let names = TopicNames::new("/", 2);
+    let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
+    record_trial(&scenario, seed, seed, &[&net, &net], &mut recorder).unwrap();
+    BagReader::from_bytes(recorder.finish().unwrap().into_inner())
+}
+
+#[test]
+fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
+    if !dds_allowed("two_trials_on_one_domain_run_side_by_side_each_as_alone") {
+        return;
+    }
+    // Two experiments on one lab network: the same robot names and topics, other
+    // genomes and seeds. Each sim and its controllers share a trial id (here the
+    // seed, sim_node's default), and each ignores the other trial's messages.
+    const DOMAIN: u16 = 168;
+    let dir = tempfile::tempdir().unwrap();
+    let genomes = [
+        genome_file(dir.path(), Behaviour::Generalist, 5),
+        genome_file(dir.path(), Behaviour::Generalist, 6),
+    ];
+    let started: Vec<_> = [3u64, 4]
+        .iter()
+        .zip(&genomes)
+        .map(|(&seed, genome)| {
+            let tag = format!("seed{seed}");
+            (
+                seed,
+                trial_beside(dir.path(), genome, seed, seed, DOMAIN, &tag),
+            )
+        })
+        .collect();
+    let mut heard_the_other = Vec::new();
+    for (seed, (sim, controllers)) in started {
+        let (status, stdout) = sim.wait(LIMIT).expect("sim_node finished in time");
+        assert!(
+            status.success(),
+            "the trial of seed {seed} failed: {status}"
+        );
+        heard_the_other.push(integration_tests::json_count(&stdout, "foreign_trial"));
+        for controller in controllers {
+            assert!(controller.terminate().success());
+        }
+    }
+    // The trials overlapped: each rejected commands of the other's controllers.
+    assert!(
+        heard_the_other.iter().all(|&n| n > 0),
+        "foreign-trial commands rejected: {heard_the_other:?}"
+    );
+    for (seed, genome) in [3u64, 4].iter().zip(&genomes) {
+        let dds = BagReader::open(dir.path().join(format!("seed{seed}.mcap"))).unwrap();
+        let (ours, theirs) = (stream(&in_process_bag(genome, *seed)), stream(&dds));
+        assert_eq!(ours.len(), theirs.len(), "seed {seed}");
+        if let Some(k) = (0..ours.len()).find(|&k| ours[k] != theirs[k]) {
+            panic!(
+                "seed {seed}: message {k} ({} at {} ns) differs from the trial's in process",
+                theirs[k].0, theirs[k].1
+            );
+        }
+    }
+}
+
+#[test]
+fn two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_result() {
+    if !dds_allowed(
+        "two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_result",
+    ) {
+        return;
+    }
+    // Two trials given the same trial id: each simulator hears two controllers per
+    // robot. A trial may end cleanly only with the bag it has alone; the one that
+    // hears the other's answers stops and says why.
+    const DOMAIN: u16 = 169;
+    let dir = tempfile::tempdir().unwrap();
+    let genomes = [
+        genome_file(dir.path(), Behaviour::Generalist, 5),
+        genome_file(dir.path(), Behaviour::Generalist, 6),
+    ];
+    let started: Vec<_> = [3u64, 4]
+        .iter()
+        .zip(&genomes)
+        .map(|(&seed, genome)| {
+            let tag = format!("seed{seed}");
+            let mut sim = trial_beside(dir.path(), genome, seed, 7, DOMAIN, &tag);
+            let lines = sim.0.stderr_lines();
+            (seed, genome, sim, lines)
+        })
+        .collect();
+    let mut stopped = 0;
+    for (seed, genome, (sim, controllers), lines) in started {
+        let (status, _) = sim.wait(LIMIT).expect("sim_node finished in time");
+        for controller in controllers {
+            controller.terminate();
+        }
+        if status.success() {
+            let dds = BagReader::open(dir.path().join(format!("seed{seed}.mcap"))).unwrap();
+            let metadata = dds.metadata().unwrap();
+            let trial_id = metadata
+                .iter()
+                .find_map(|record| record.entries.get("trial_id").cloned());
+            assert_eq!(trial_id.as_deref(), Some("7"), "the bag names its trial id");
+            let scenario = Scenario::new(
+                Behaviour::Generalist,
+                2,
+                &SimulationSetting {
+                    ticks: TICKS,
+                    ..SimulationSetting::PAPER
+                },
+            );
+            let net = network(genome);
+            let names = TopicNames::new("/", 2);
+            let metadata = TrialMetadata::new(&scenario, seed).with_trial(7);
+            let mut recorder =
+                TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
+            record_trial(&scenario, seed, 7, &[&net, &net], &mut recorder).unwrap();
+            let alone = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
+            assert!(
+                stream(&alone) == stream(&dds),
+                "seed {seed} exited 0 with a bag other than its own"
+            );
+        } else {
+            stopped += 1;
+            let errors: Vec<String> = lines.iter().collect();
+            assert!(
+                errors
+                    .iter()
+                    .any(|l| l.contains("two controllers answer footbot_")
+                        && l.contains("--trial-id")),
+                "seed {seed}: {errors:#?}"
+            );
+        }
+    }
+    assert!(stopped > 0, "neither trial noticed the other");
 }

@@ -235,6 +235,9 @@ fn our_stranger(domain: u16, stop: Arc<AtomicBool>) -> Seen {
     let commands = topics::CMD_WHEELS.of(0).publisher(&mut node).unwrap();
     let command = WheelVelocities {
         header: Header::default(),
+        // Trial 0, the free-running simulator's (its default episode seed): a
+        // stranger can read it off the sensors.
+        trial: 0,
         left: OUR_STRANGER.0,
         right: OUR_STRANGER.1,
     };

@@ -48,7 +48,9 @@ def main() -> int:
     )
     publications = BuiltinDataReader(participant, BuiltinTopicDcpsPublication)
     command = WheelVelocities(
-        header=Header(stamp=Time(sec=0, nanosec=0), frame_id=""), left=left, right=right)
+        # Trial 0, the free-running simulator's (its default episode seed): a
+        # stranger can read it off the sensors.
+        header=Header(stamp=Time(sec=0, nanosec=0), frame_id=""), trial=0, left=left, right=right)
     own = str(participant.guid)
 
     topics, readings, clocks, written, matched = set(), 0, 0, 0, False

@@ -31,12 +31,16 @@ const DOMAIN: u16 = 81;
 /// an unbounded queue of the flood's commands would pass it within seconds.
 const MEMORY_GROWTH_LIMIT_KB: u64 = 128 * 1024;
 
+/// The simulator's trial: its default episode seed.
+const TRIAL: u64 = 0;
+
 fn command(stamp: Time, frame: &str, left: f64, right: f64) -> WheelVelocities {
     WheelVelocities {
         header: Header {
             stamp,
             frame_id: frame.into(),
         },
+        trial: TRIAL,
         left,
         right,
     }
@@ -59,8 +63,8 @@ fn resident_kb(pid: u32) -> u64 {
 }
 
 /// Robot 1's bad controller: answers every reading (resent ones too) with a stale
-/// (after tick 0), an early and a foreign-frame command, then the one acted on, NaN left and
-/// 5 m/s right. Tracks the simulator's resident memory as it goes.
+/// (after tick 0), an early, a foreign-frame and another trial's command, then the one
+/// acted on, NaN left and 5 m/s right. Tracks the simulator's resident memory as it goes.
 fn bad_controller(stop: Arc<AtomicBool>, sim_pid: u32, memory: Arc<[AtomicU64; 2]>) {
     let mut node = RosNode::on_domain(DOMAIN, "bad_controller", "/footbot_1", &RosArgs::default())
         .expect("a DDS participant");
@@ -86,6 +90,10 @@ fn bad_controller(stop: Arc<AtomicBool>, sim_pid: u32, memory: Arc<[AtomicU64; 2
         let mut answers = vec![
             command(stamp_of_tick(tick + 1, 10), own, 0.5, 0.5),
             command(stamp, "footbot_7/base_link", 0.5, 0.5),
+            WheelVelocities {
+                trial: TRIAL + 1,
+                ..command(stamp, own, 0.5, 0.5)
+            },
             command(stamp, own, f64::NAN, 5.0),
         ];
         if tick > 0 {
@@ -176,6 +184,7 @@ fn bad_and_flooding_commands_are_clamped_or_rejected_and_counted() {
     assert!(json_count(json, "stale") > 0, "{json}");
     assert!(json_count(json, "early") >= u64::from(TICKS), "{json}");
     assert!(json_count(json, "foreign_frame") > 0, "{json}");
+    assert!(json_count(json, "foreign_trial") > 0, "{json}");
     assert_eq!(json_count(json, "undecodable"), 0);
 
     // The bag records what the physics acted on, and the counts.
@@ -202,7 +211,14 @@ fn bad_and_flooding_commands_are_clamped_or_rejected_and_counted() {
         .into_iter()
         .find(|m| m.name == COMMAND_CHECKS_METADATA)
         .expect("the bag records the command counts");
-    for key in ["clamped", "stale", "early", "foreign_frame", "undecodable"] {
+    for key in [
+        "clamped",
+        "stale",
+        "early",
+        "foreign_frame",
+        "foreign_trial",
+        "undecodable",
+    ] {
         assert_eq!(
             checks.entries[key],
             json_count(json, key).to_string(),

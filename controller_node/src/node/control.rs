@@ -33,6 +33,8 @@ pub struct ControlOptions {
     /// Take the 8 LiDAR inputs from `sensor_msgs/LaserScan` on `scan`, folded
     /// thus, instead of from the readings' `lidar` field.
     pub lidar_from_scan: Option<LidarFolding>,
+    /// The trial whose readings to answer ([`TrialFilter`]); `None`: the first heard.
+    pub trial: Option<u64>,
 }
 
 impl Default for ControlOptions {
@@ -43,7 +45,59 @@ impl Default for ControlOptions {
             twist: false,
             drive: DifferentialDrive::FOOT_BOT,
             lidar_from_scan: None,
+            trial: None,
         }
+    }
+}
+
+/// Which trial's readings a controller answers: the one it was given
+/// (`--trial-id`), or else the first it hears. Another trial sharing the DDS domain
+/// publishes on the same topics; its readings are counted and not answered.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct TrialFilter {
+    served: Option<u64>,
+    /// Readings of other trials ignored so far.
+    pub foreign: u64,
+}
+
+/// What [`TrialFilter::admit`] says of one reading.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrialVerdict {
+    /// Of the trial served: answer it.
+    Answer,
+    /// The first reading heard, with no trial given: its trial is served from now on.
+    Latched,
+    /// Of another trial: ignore it (counted in [`TrialFilter::foreign`]).
+    Foreign,
+}
+
+impl TrialFilter {
+    /// A filter serving `trial`, or the first trial heard.
+    pub fn serving(trial: Option<u64>) -> TrialFilter {
+        TrialFilter {
+            served: trial,
+            foreign: 0,
+        }
+    }
+
+    /// The verdict on a reading of trial `trial`.
+    pub fn admit(&mut self, trial: u64) -> TrialVerdict {
+        match self.served {
+            None => {
+                self.served = Some(trial);
+                TrialVerdict::Latched
+            }
+            Some(served) if served == trial => TrialVerdict::Answer,
+            Some(_) => {
+                self.foreign += 1;
+                TrialVerdict::Foreign
+            }
+        }
+    }
+
+    /// Whether to say so after the `foreign`-th foreign reading: the 1st, 10th, 100th…
+    pub fn worth_saying(foreign: u64) -> bool {
+        foreign > 0 && 10u64.pow(foreign.ilog10()) == foreign
     }
 }
 
@@ -57,8 +111,8 @@ pub fn inputs(sensors: &FootBotSensors) -> [f64; INPUTS] {
     )
 }
 
-/// The command answering `sensors`: the network's wheel speeds, stamped and
-/// framed as the reading it answers.
+/// The command answering `sensors`: the network's wheel speeds, stamped,
+/// framed and of the trial of the reading it answers.
 pub fn answer(network: &Network, sensors: &FootBotSensors) -> WheelVelocities {
     let speeds = network.activate(&inputs(sensors));
     WheelVelocities {
@@ -66,6 +120,7 @@ pub fn answer(network: &Network, sensors: &FootBotSensors) -> WheelVelocities {
             stamp: sensors.header.stamp,
             frame_id: sensors.header.frame_id.clone(),
         },
+        trial: sensors.trial,
         left: speeds.left,
         right: speeds.right,
     }
@@ -109,6 +164,7 @@ pub async fn run(
     };
     let mut latest_sectors = None;
     let mut undecodable = 0u64;
+    let mut trials = TrialFilter::serving(options.trial);
     loop {
         let read = tokio::select! {
             reading = sensors.async_take() => reading
@@ -133,6 +189,29 @@ pub async fn run(
             }
             Err(error) => return Err(error),
         };
+        match trials.admit(reading.trial) {
+            TrialVerdict::Answer => {}
+            TrialVerdict::Latched => node.log(
+                LogLevel::Info,
+                &format!(
+                    "answering trial {}, the first heard (--trial-id chooses it)",
+                    reading.trial
+                ),
+            ),
+            TrialVerdict::Foreign => {
+                if TrialFilter::worth_saying(trials.foreign) {
+                    node.log(
+                        LogLevel::Warn,
+                        &format!(
+                            "ignored {} readings of other trials (the latest of trial {}): \
+                             another trial shares this DDS domain",
+                            trials.foreign, reading.trial
+                        ),
+                    );
+                }
+                continue;
+            }
+        }
         let command = answer(network, &with_lidar(reading, latest_sectors));
         publish(&wheels, || command.clone())?;
         publish(&twist, || {
@@ -233,5 +312,29 @@ mod tests {
         let command = answer(&network, &numbered());
         assert_eq!(command.right, 1.0);
         assert!(command.left < 1e-15);
+    }
+
+    #[test]
+    fn a_controller_answers_one_trial_the_given_or_the_first_heard() {
+        let mut given = TrialFilter::serving(Some(4));
+        assert_eq!(given.admit(3), TrialVerdict::Foreign);
+        assert_eq!(given.admit(4), TrialVerdict::Answer);
+        assert_eq!(given.foreign, 1);
+        let mut first = TrialFilter::serving(None);
+        assert_eq!(first.admit(3), TrialVerdict::Latched);
+        assert_eq!(first.admit(3), TrialVerdict::Answer);
+        assert_eq!(first.admit(4), TrialVerdict::Foreign);
+        let said: Vec<u64> = (0..=1000)
+            .filter(|&n| TrialFilter::worth_saying(n))
+            .collect();
+        assert_eq!(said, [1, 10, 100, 1000]);
+    }
+
+    #[test]
+    fn the_answer_is_of_the_readings_trial() {
+        let network = Network::new(&Genome::from_genes(&[0.0; GENOME_LENGTH]).unwrap());
+        let mut reading = numbered();
+        reading.trial = u64::MAX - 1;
+        assert_eq!(answer(&network, &reading).trial, u64::MAX - 1);
     }
 }

@@ -4,7 +4,8 @@
 //! (`/footbot_<i>`), answers each reading with `cmd_wheels`
 //! (foraging_msgs/WheelVelocities) stamped with the reading's stamp, and/or
 //! with `cmd_vel` (geometry_msgs/Twist); it can take its LiDAR inputs from a
-//! real `scan` (sensor_msgs/LaserScan). It knows nothing of a simulator: a
+//! real `scan` (sensor_msgs/LaserScan). It answers one trial's readings only
+//! ([`TrialFilter`]), so that trials sharing a DDS domain stay apart. It knows nothing of a simulator: a
 //! hardware driver publishing the same sensors and obeying the same commands
 //! runs it unchanged (docs/HARDWARE.md).
 //!
@@ -16,7 +17,7 @@ mod genome_source;
 
 #[cfg(feature = "ros2")]
 pub use control::run;
-pub use control::{ControlOptions, answer, inputs, with_lidar};
+pub use control::{ControlOptions, TrialFilter, TrialVerdict, answer, inputs, with_lidar};
 pub use genome_source::{ControllerNodeError, GenomeSource, best_genome_of_generation};
 
 /// Default name of the controller node.

@@ -150,6 +150,7 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
     let result = record_trial(
         &metadata.scenario,
         metadata.seed,
+        metadata.trial_id,
         &controllers,
         &mut compare,
     );

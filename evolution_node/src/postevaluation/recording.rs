@@ -149,7 +149,13 @@ pub fn run_trial(
     let temporary = msgs::atomic_file::temporary_beside(&path).map_err(io_error)?;
     let mut recorder = TrialRecorder::new(BufWriter::new(temporary), names, Some(&metadata))
         .map_err(|e| bag_error(TrialError::Bag(e)))?;
-    let result = match record_trial(scenario, trial.seed, &controllers, &mut recorder) {
+    let result = match record_trial(
+        scenario,
+        trial.seed,
+        trial.seed,
+        &controllers,
+        &mut recorder,
+    ) {
         Ok(result) => result,
         Err(TrialError::Episode(source)) => return Err(episode_error(source)),
         Err(other) => return Err(bag_error(other)),

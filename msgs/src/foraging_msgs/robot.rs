@@ -10,6 +10,9 @@ use crate::std_msgs::Header;
 pub struct FootBotSensors {
     /// Stamp: simulation time of the tick; frame: the robot's base_link.
     pub header: Header,
+    /// The trial the readings belong to: the simulator's trial id (by default the
+    /// episode seed; see `docs/ROS2.md`, "Two trials on one domain").
+    pub trial: u64,
     /// Light ring, sensor i at 7.5° + 15°·i counter-clockwise from the front.
     pub light: [f64; FootBotSensors::LIGHT_LEN],
     /// Proximity ring, same angles as the light ring.
@@ -36,6 +39,8 @@ impl FootBotSensors {
 pub struct WheelVelocities {
     /// Stamp: that of the [`FootBotSensors`] this command answers.
     pub header: Header,
+    /// Trial: that of the [`FootBotSensors`] this command answers.
+    pub trial: u64,
     /// Left wheel speed, m/s.
     pub left: f64,
     /// Right wheel speed, m/s.

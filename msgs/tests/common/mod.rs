@@ -164,6 +164,7 @@ pub fn marker_array_sample() -> MarkerArray {
 pub fn sensors_sample() -> FootBotSensors {
     FootBotSensors {
         header: header(12, 300_000_000, "footbot_3/base_link"),
+        trial: 0x0123_4567_89AB_CDEF,
         light: std::array::from_fn(|i| i as f64 / 24.0),
         proximity: std::array::from_fn(|i| 1.0 - i as f64 / 48.0),
         ground: [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0],
@@ -174,6 +175,7 @@ pub fn sensors_sample() -> FootBotSensors {
 pub fn wheels_sample() -> WheelVelocities {
     WheelVelocities {
         header: header(12, 300_000_000, "footbot_3/base_link"),
+        trial: 0x0123_4567_89AB_CDEF,
         left: 0.25,
         right: 0.75,
     }

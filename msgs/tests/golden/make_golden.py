@@ -144,13 +144,17 @@ def main():
         ),
         'foraging_msgs__FootBotSensors': T['foraging_msgs/msg/FootBotSensors'](
             header=header(12, 300_000_000, 'footbot_3/base_link'),
+            trial=0x0123456789ABCDEF,
             light=f64([i / 24 for i in range(24)]),
             proximity=f64([1.0 - i / 48 for i in range(24)]),
             ground=f64([0.0, 1 / 3, 2 / 3, 1.0]),
             lidar=f64([0.125 * k for k in range(8)]),
         ),
         'foraging_msgs__WheelVelocities': T['foraging_msgs/msg/WheelVelocities'](
-            header=header(12, 300_000_000, 'footbot_3/base_link'), left=0.25, right=0.75
+            header=header(12, 300_000_000, 'footbot_3/base_link'),
+            trial=0x0123456789ABCDEF,
+            left=0.25,
+            right=0.75,
         ),
         'foraging_msgs__EpisodeStatus': T['foraging_msgs/msg/EpisodeStatus'](
             header=header(60, 0, ''),

@@ -100,6 +100,10 @@ struct Args {
     /// experiment seed of experiment and genome files; --seed is an alias).
     #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = sim_node::episode::DEFAULT_EPISODE_SEED)]
     seed: u64,
+    /// Trial id of the bag's messages (`FootBotSensors.trial`), by default the episode
+    /// seed: give the `--trial-id` of the `sim_node` trial this one stands for.
+    #[arg(long, requires = "bag", conflicts_with = "scene")]
+    trial_id: Option<u64>,
     /// Physics sub-steps per control tick (a scene file's own value wins).
     #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
     substeps: u32,
@@ -367,11 +371,13 @@ fn run(args: Args) -> Result<()> {
             .iter()
             .map(|&m| (networks[m].genes(), roles[m]))
             .collect();
+        let trial = args.trial_id.unwrap_or(args.seed);
         let metadata = TrialMetadata::new(&scenario, args.seed)
+            .with_trial(trial)
             .with_team(&team)
             .label("recorded_by", "foraging-episode");
         let mut recorder = args.recorder(path, robots, &metadata)?;
-        let result = record_trial(&scenario, args.seed, &controllers, &mut recorder)?;
+        let result = record_trial(&scenario, args.seed, trial, &controllers, &mut recorder)?;
         recorder
             .finish()
             .with_context(|| format!("cannot write bag {}", path.display()))?;

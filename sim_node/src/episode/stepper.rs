@@ -175,6 +175,7 @@ pub struct TickReport {
 pub struct Episode {
     scenario: Scenario,
     seed: u64,
+    trial: u64,
     physics: ArenaPhysics,
     rng: ChaCha8Rng,
     tick: u32,
@@ -235,6 +236,7 @@ impl Episode {
         let mut episode = Episode {
             scenario: *scenario,
             seed,
+            trial: seed,
             physics,
             rng,
             tick: 0,
@@ -260,6 +262,19 @@ impl Episode {
     /// The seed the episode was reset with.
     pub fn seed(&self) -> u64 {
         self.seed
+    }
+
+    /// The trial id its messages carry (`FootBotSensors.trial`): the seed, unless
+    /// [`Episode::with_trial`] set another. It names the trial on a shared DDS domain
+    /// and changes nothing simulated.
+    pub fn trial(&self) -> u64 {
+        self.trial
+    }
+
+    /// The episode with its messages carrying trial id `trial` ([`Episode::trial`]).
+    pub fn with_trial(mut self, trial: u64) -> Episode {
+        self.trial = trial;
+        self
     }
 
     /// Ticks simulated so far (0 right after reset).

@@ -41,6 +41,11 @@ pub struct SimArgs {
     /// experiment seed of experiment and genome files; --seed is an alias).
     #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = crate::episode::DEFAULT_EPISODE_SEED)]
     pub seed: u64,
+    /// Trial id carried by every sensors message and expected back on every
+    /// command, so that trials sharing a DDS domain do not answer each other (give
+    /// each its own, and the same to its controllers); by default the episode seed.
+    #[arg(long)]
+    pub trial_id: Option<u64>,
     /// Physics sub-steps per control tick.
     #[arg(long, default_value_t = SUBSTEPS_PER_TICK)]
     pub substeps: u32,
@@ -92,6 +97,8 @@ pub struct SimConfig {
     pub scenario: Scenario,
     /// Seed of the episode.
     pub seed: u64,
+    /// The trial id on the wire ([`SimArgs::trial_id`], by default the seed).
+    pub trial: u64,
     /// Lockstep: longest wait for one tick's commands.
     pub command_timeout: Duration,
     /// Longest wait for every controller before tick 0.
@@ -117,6 +124,7 @@ impl SimArgs {
             mode,
             scenario,
             seed: self.seed,
+            trial: self.trial_id.unwrap_or(self.seed),
             command_timeout: seconds::positive("command_timeout", self.command_timeout)?,
             discovery_timeout: seconds::positive("discovery_timeout", self.discovery_timeout)?,
             real_time_factor: seconds::factor("real_time_factor", self.real_time_factor)?,
@@ -151,6 +159,11 @@ mod tests {
         assert_eq!(config.scenario.setting.ticks, 600);
         assert_eq!(config.scenario.tick_seconds(), 0.1);
         assert_eq!(config.command_timeout, Duration::from_secs(2));
+        assert_eq!(config.trial, config.seed);
+        let own = args("sim_node --episode-seed 4 --trial-id 99")
+            .validate(Mode::Lockstep)
+            .unwrap();
+        assert_eq!((own.seed, own.trial), (4, 99));
     }
 
     #[test]

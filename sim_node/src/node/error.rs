@@ -5,6 +5,7 @@ use std::time::Duration;
 use msgs::bag::BagError;
 use msgs::ros::RosError;
 
+use super::commands::{GateError, SecondWriter};
 use super::config::ConfigError;
 use crate::episode::EpisodeError;
 
@@ -38,6 +39,9 @@ pub enum SimNodeError {
         /// The command timeout.
         timeout: Duration,
     },
+    /// Lockstep: two controllers answer one robot in this trial.
+    #[error(transparent)]
+    SecondWriter(#[from] SecondWriter),
     /// The episode itself failed.
     #[error(transparent)]
     Episode(#[from] EpisodeError),
@@ -58,6 +62,15 @@ pub enum SimNodeError {
     /// The trace could not be written.
     #[error("cannot write the trace")]
     Trace(#[from] std::io::Error),
+}
+
+impl From<GateError> for SimNodeError {
+    fn from(error: GateError) -> SimNodeError {
+        match error {
+            GateError::Read(e) => SimNodeError::Ros(RosError::read("commands", e)),
+            GateError::SecondWriter(e) => SimNodeError::SecondWriter(e),
+        }
+    }
 }
 
 fn robot_list(robots: &[usize]) -> String {

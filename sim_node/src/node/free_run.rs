@@ -12,7 +12,7 @@ use controller_node::drive::DifferentialDrive;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
 use msgs::geometry_msgs::Twist;
-use msgs::ros::{RosError, ticker};
+use msgs::ros::ticker;
 use msgs::std_msgs::Header;
 
 use super::base_link;
@@ -34,15 +34,13 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
         ticker.tick().await;
         let stamp = sim.stamp();
         for (i, (robot, command)) in sim.topics.robots.iter().zip(latest.iter_mut()).enumerate() {
-            let counts = &mut sim.command_counts;
+            let trial = sim.episode.trial();
+            let gate = &mut sim.commands;
             for _ in 0..TAKES_PER_WAKE {
                 let Some(received) = robot.commands.take().transpose() else {
                     break;
                 };
-                if let Some(admitted) = counts
-                    .receive(received, i, stamp, false)
-                    .map_err(read_error)?
-                {
+                if let Some(admitted) = gate.receive(received, i, stamp, false)? {
                     *command = admitted;
                 }
             }
@@ -51,12 +49,9 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
                     let Some(received) = velocity.take().transpose() else {
                         break;
                     };
-                    let received =
-                        received.map(|(twist, info)| (wheel_command(&twist, stamp, i), info));
-                    if let Some(admitted) = counts
-                        .receive(received, i, stamp, false)
-                        .map_err(read_error)?
-                    {
+                    let received = received
+                        .map(|(twist, info)| (wheel_command(&twist, stamp, i, trial), info));
+                    if let Some(admitted) = gate.receive(received, i, stamp, false)? {
                         *command = admitted;
                     }
                 }
@@ -71,21 +66,18 @@ pub async fn run(sim: &mut Simulation, real_time_factor: f64) -> Result<(), SimN
 }
 
 /// The foot-bot's wheel command for `twist`, stamped with the tick it is
-/// acted on.
-pub fn wheel_command(twist: &Twist, stamp: Time, robot: usize) -> WheelVelocities {
+/// acted on, of trial `trial` (a Twist carries no trial: it is taken as one's own).
+pub fn wheel_command(twist: &Twist, stamp: Time, robot: usize, trial: u64) -> WheelVelocities {
     let speeds = DifferentialDrive::FOOT_BOT.wheel_speeds(twist);
     WheelVelocities {
         header: Header {
             stamp,
             frame_id: base_link(robot),
         },
+        trial,
         left: speeds.left,
         right: speeds.right,
     }
-}
-
-fn read_error(e: msgs::ros::ros2_client::ReadError) -> SimNodeError {
-    SimNodeError::Ros(RosError::read("commands", e))
 }
 
 #[cfg(test)]
@@ -108,7 +100,7 @@ mod tests {
                 z: 1.0,
             },
         };
-        let command = wheel_command(&twist, Time { sec: 3, nanosec: 0 }, 1);
+        let command = wheel_command(&twist, Time { sec: 3, nanosec: 0 }, 1, 5);
         assert!((command.right - 0.27).abs() < 1e-15 && (command.left - 0.13).abs() < 1e-15);
         assert_eq!(command.header.frame_id, "footbot_1/base_link");
         assert_eq!(command.header.stamp.sec, 3);

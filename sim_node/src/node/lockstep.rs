@@ -6,7 +6,6 @@ use std::time::Duration;
 
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
-use msgs::ros::RosError;
 use tokio::time::Instant;
 
 use super::commands::TAKES_PER_WAKE;
@@ -44,10 +43,7 @@ pub async fn run(sim: &mut Simulation, timeout: Duration) -> Result<(), SimNodeE
                 let subscription = &sim.topics.robots[i].commands;
                 match tokio::time::timeout_at(wake, subscription.async_take()).await {
                     Ok(received) => {
-                        commands[i] = sim
-                            .command_counts
-                            .receive(received, i, stamp, true)
-                            .map_err(read_error)?;
+                        commands[i] = sim.commands.receive(received, i, stamp, true)?;
                     }
                     Err(_elapsed) if Instant::now() >= next_resend => {
                         for (j, command) in commands.iter().enumerate() {
@@ -87,17 +83,9 @@ fn take_for(
         let Some(received) = sim.topics.robots[robot].commands.take().transpose() else {
             return Ok(None);
         };
-        if let Some(command) = sim
-            .command_counts
-            .receive(received, robot, stamp, true)
-            .map_err(read_error)?
-        {
+        if let Some(command) = sim.commands.receive(received, robot, stamp, true)? {
             return Ok(Some(command));
         }
     }
     Ok(None)
-}
-
-fn read_error(e: msgs::ros::ros2_client::ReadError) -> SimNodeError {
-    SimNodeError::Ros(RosError::read("commands", e))
 }

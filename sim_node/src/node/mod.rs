@@ -33,7 +33,8 @@ use msgs::ros::{LogLevel, RosNode};
 
 pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
 pub use commands::{
-    COMMAND_CHECKS_METADATA, CommandCounts, Rejection, TAKES_PER_WAKE, check as check_command,
+    COMMAND_CHECKS_METADATA, CommandCounts, CommandGate, GateError, Rejection, SecondWriter,
+    TAKES_PER_WAKE, check as check_command,
 };
 pub use config::{ConfigError, Mode, SimArgs, SimConfig};
 pub use error::SimNodeError;
@@ -88,10 +89,10 @@ pub async fn run(node: &mut RosNode, config: &SimConfig) -> Result<SimOutcome, S
         robots,
         discovery,
         tick_loop,
-        commands: sim.command_counts,
+        commands: sim.commands.counts,
     };
-    let counts = sim.command_counts;
-    let level = if counts.any_bad() {
+    let counts = sim.commands.counts;
+    let level = if counts.any_bad() || counts.foreign_trial > 0 {
         LogLevel::Warn
     } else {
         LogLevel::Info

@@ -9,7 +9,7 @@ use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
 use msgs::ros::{LogLevel, RosNode};
 
-use super::commands::{COMMAND_CHECKS_METADATA, CommandCounts};
+use super::commands::{COMMAND_CHECKS_METADATA, CommandCounts, CommandGate};
 use super::config::SimConfig;
 use super::error::SimNodeError;
 use super::recording::{Recorder, TRIAL_END_METADATA};
@@ -42,8 +42,8 @@ pub struct Simulation {
     pub episode: Episode,
     /// The topics.
     pub topics: SimTopics,
-    /// The commands clamped or rejected so far.
-    pub command_counts: CommandCounts,
+    /// What is admitted of the robots' commands, and the counts of the rest.
+    pub commands: CommandGate,
     recorder: Recorder,
     trace: Option<Trace>,
 }
@@ -52,13 +52,15 @@ impl Simulation {
     /// Resets the episode and creates its topics (publishing the latched arena
     /// markers).
     pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
-        let episode = Episode::new(&config.scenario, config.seed)?;
+        let episode = Episode::new(&config.scenario, config.seed)?.with_trial(config.trial);
         let velocity_commands = config.mode == super::config::Mode::FreeRun;
         let topics = SimTopics::create(node, config.scenario.robots, velocity_commands)?;
-        let metadata = TrialMetadata::new(&config.scenario, config.seed).label(
-            "recorded_by",
-            "sim_node (over DDS; the controllers' genomes are not known to it)",
-        );
+        let metadata = TrialMetadata::new(&config.scenario, config.seed)
+            .with_trial(config.trial)
+            .label(
+                "recorded_by",
+                "sim_node (over DDS; the controllers' genomes are not known to it)",
+            );
         let mut recorder = Recorder::create(config.bag.as_deref(), topics.names(node), &metadata)?;
         stream::start(&mut Outgoing {
             topics: &topics,
@@ -70,7 +72,11 @@ impl Simulation {
         Ok(Simulation {
             episode,
             topics,
-            command_counts: CommandCounts::default(),
+            commands: CommandGate::new(
+                config.trial,
+                config.scenario.robots,
+                config.mode == super::config::Mode::Lockstep,
+            ),
             recorder,
             trace,
         })
@@ -156,7 +162,12 @@ impl Simulation {
 
     /// Publishes robot `i`'s current sensors again (unrecorded).
     pub fn resend_sensors(&self, i: usize) -> Result<(), SimNodeError> {
-        let msg = messages::sensors(i, self.stamp(), self.episode.sensors(i));
+        let msg = messages::sensors(
+            i,
+            self.episode.trial(),
+            self.stamp(),
+            self.episode.sensors(i),
+        );
         self.topics.robots[i].sensors.resend(msg)
     }
 
@@ -214,9 +225,9 @@ impl Simulation {
                 entries.map(|(k, v)| (k.to_owned(), v)).into(),
             )?;
         }
-        if self.command_counts.any_bad() {
+        if self.commands.counts.any_bad() {
             self.recorder
-                .add_metadata(COMMAND_CHECKS_METADATA, self.command_counts.entries())?;
+                .add_metadata(COMMAND_CHECKS_METADATA, self.commands.counts.entries())?;
         }
         self.recorder.finish()?;
         if let (Some(trace), Some(path)) = (&self.trace, &config.trace) {

@@ -32,10 +32,11 @@ pub fn clock(stamp: Time) -> Clock {
     Clock { clock: stamp }
 }
 
-/// `/footbot_<i>/sensors`: the readings, in the ANN's input order.
-pub fn sensors(robot: usize, stamp: Time, readings: &SensorReadings) -> FootBotSensors {
+/// `/footbot_<i>/sensors` of trial `trial`: the readings, in the ANN's input order.
+pub fn sensors(robot: usize, trial: u64, stamp: Time, readings: &SensorReadings) -> FootBotSensors {
     FootBotSensors {
         header: header(stamp, base_link(robot)),
+        trial,
         light: readings.light,
         proximity: readings.proximity,
         ground: readings.ground,

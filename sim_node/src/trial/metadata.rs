@@ -21,9 +21,10 @@ pub fn software_version() -> String {
 }
 
 /// Keys this module writes itself; a label may not use them.
-const RESERVED: [&str; 20] = [
+const RESERVED: [&str; 21] = [
     "software_version",
     "seed",
+    "trial_id",
     "robots",
     "objects",
     "ticks",
@@ -56,6 +57,9 @@ pub struct TrialMetadata {
     pub scenario: Scenario,
     /// The episode's seed.
     pub seed: u64,
+    /// The trial id its messages carry (`FootBotSensors.trial`): the seed unless the
+    /// simulator was given another (`--trial-id`).
+    pub trial_id: u64,
     /// The distinct genomes of the team (empty when the recorder did not know
     /// them, e.g. a DDS recording whose controllers run elsewhere).
     pub genomes: Vec<Vec<f64>>,
@@ -92,12 +96,19 @@ impl TrialMetadata {
         TrialMetadata {
             scenario: *scenario,
             seed,
+            trial_id: seed,
             genomes: Vec::new(),
             robot_genomes: Vec::new(),
             roles: Vec::new(),
             labels: BTreeMap::new(),
             software_version: software_version(),
         }
+    }
+
+    /// The metadata of a trial whose messages carry trial id `trial_id`.
+    pub fn with_trial(mut self, trial_id: u64) -> TrialMetadata {
+        self.trial_id = trial_id;
+        self
     }
 
     /// The team: each robot's genome (the same slice for robots that share one).
@@ -143,8 +154,9 @@ impl TrialMetadata {
 
     /// The metadata record's entries. Floats are written in their shortest
     /// round-tripping form, so they read back bit for bit. The model's readings added
-    /// after the first bags (slope speed rule, slide speed, contact frictions) are
-    /// written only when not the default, so a default trial's bag keeps its bytes.
+    /// after the first bags (slope speed rule, slide speed, contact frictions) and the
+    /// trial id are written only when not the default, so a default trial's bag keeps
+    /// its bytes.
     pub fn to_entries(&self) -> BTreeMap<String, String> {
         let s = &self.scenario;
         let mut entries = self.labels.clone();
@@ -153,6 +165,9 @@ impl TrialMetadata {
         };
         put("software_version", self.software_version.clone());
         put("seed", self.seed.to_string());
+        if self.trial_id != self.seed {
+            put("trial_id", self.trial_id.to_string());
+        }
         put("robots", s.robots.to_string());
         put("objects", s.objects.to_string());
         put("ticks", s.setting.ticks.to_string());
@@ -332,9 +347,15 @@ impl TrialMetadata {
             .filter(|(k, _)| !RESERVED.contains(&k.as_str()) && !k.starts_with("genome_"))
             .map(|(k, v)| (k.clone(), v.clone()))
             .collect();
+        let seed = parse("seed", get("seed")?, bad)?;
+        let trial_id = match entries.get("trial_id") {
+            Some(value) => parse("trial_id", value, bad)?,
+            None => seed,
+        };
         Ok(TrialMetadata {
             scenario,
-            seed: parse("seed", get("seed")?, bad)?,
+            seed,
+            trial_id,
             genomes,
             robot_genomes,
             roles,
@@ -389,6 +410,7 @@ mod tests {
         let scenario = Scenario::new(Behaviour::Collector, 4, &setting);
         assert_eq!(scenario.tick_seconds(), 0.125);
         let metadata = TrialMetadata::new(&scenario, 0xDEAD_BEEF_0123)
+            .with_trial(u64::MAX)
             .with_team(&[
                 (&genes_a, Behaviour::Dropper),
                 (&genes_a, Behaviour::Dropper),
@@ -411,6 +433,7 @@ mod tests {
         let scenario = Scenario::full_task(2);
         let entries = TrialMetadata::new(&scenario, 1).to_entries();
         for key in [
+            "trial_id",
             "slope_speed_rule",
             "slide_speed",
             "body_friction",
@@ -418,10 +441,8 @@ mod tests {
         ] {
             assert!(!entries.contains_key(key), "{key}");
         }
-        assert_eq!(
-            TrialMetadata::from_entries(&entries).unwrap().scenario,
-            scenario
-        );
+        let back = TrialMetadata::from_entries(&entries).unwrap();
+        assert_eq!((back.scenario, back.trial_id), (scenario, 1));
         let mut slow = scenario;
         slow.setting.physics.slide_speed = 0.25;
         let entries = TrialMetadata::new(&slow, 1).to_entries();

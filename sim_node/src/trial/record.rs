@@ -44,7 +44,8 @@ impl<S: TrialSink> TrialSink for Capture<'_, S> {
     }
 }
 
-/// Runs the trial of `scenario` and `seed` in process, robot `i` driven by
+/// Runs the trial of `scenario` and `seed`, trial id `trial` (the seed, unless the
+/// lockstep trial it stands for had another), in process, robot `i` driven by
 /// `controllers[i]`, and sends its every message to `sink` exactly as the
 /// lockstep simulator node publishes and records them: each controller answers
 /// the sensors message (as `controller_node` does), the simulator acts on the
@@ -53,6 +54,7 @@ impl<S: TrialSink> TrialSink for Capture<'_, S> {
 pub fn record_trial<S>(
     scenario: &Scenario,
     seed: u64,
+    trial: u64,
     controllers: &[&Network],
     sink: &mut S,
 ) -> Result<EpisodeResult, TrialError>
@@ -67,7 +69,7 @@ where
         }
         .into());
     }
-    let episode = Episode::new(scenario, seed)?;
+    let episode = Episode::new(scenario, seed)?.with_trial(trial);
     record_episode(episode, sink, |sensors, commands| {
         commands.extend(
             controllers
@@ -159,7 +161,7 @@ mod tests {
         let scenario = Scenario::new(controller_node::Behaviour::Generalist, 2, &setting);
         let (a, b) = (network(1), network(2));
         let mut messages = Vec::new();
-        let recorded = record_trial(&scenario, 5, &[&a, &b], &mut messages).unwrap();
+        let recorded = record_trial(&scenario, 5, 5, &[&a, &b], &mut messages).unwrap();
         assert_eq!(recorded, run_episode(&scenario, 5, &[&a, &b]).unwrap());
         // markers; per tick 2 sensors + clock + tf + objects + 2 scans + status +
         // 2 commands; the final state without sensors; FINISHED.

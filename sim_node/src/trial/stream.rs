@@ -44,7 +44,7 @@ pub fn state<S: TrialSink>(
     let robots = episode.scenario().robots;
     if with_sensors {
         for i in 0..robots {
-            let msg = messages::sensors(i, stamp, episode.sensors(i));
+            let msg = messages::sensors(i, episode.trial(), stamp, episode.sensors(i));
             sink.send(time, TrialMessage::Sensors(i, msg))?;
         }
     }

@@ -29,6 +29,11 @@ struct Args {
     /// Robot index: the node's namespace is `/footbot_<robot>` unless `-r __ns:=` says otherwise.
     #[arg(long, default_value_t = 0)]
     robot: usize,
+    /// Trial id whose readings to answer (the simulator's `--trial-id`, by default
+    /// its episode seed); without it, the first trial heard. Readings of other trials
+    /// sharing the DDS domain are counted and ignored.
+    #[arg(long)]
+    trial_id: Option<u64>,
     /// Commands to publish: `wheels` (foraging_msgs/WheelVelocities on
     /// `cmd_wheels`, the simulator's lockstep), `twist` (geometry_msgs/Twist on
     /// `cmd_vel`, for robot drivers and the simulator's free-run), or `both`.
@@ -92,6 +97,7 @@ fn run() -> anyhow::Result<ExitCode> {
             )?),
             false => None,
         },
+        trial: args.trial_id,
     };
     let network = source.network()?;
     let namespace = format!("/{}", msgs::topics::robot_name(args.robot));

@@ -44,7 +44,7 @@ fn print_outcome(outcome: &SimOutcome, json: bool) {
         let c = &outcome.commands;
         println!(
             "{{\"deliveries\":{},\"ticks\":{},\"seed\":{},\"robots\":{},\"discovery_s\":{},\"tick_loop_s\":{},\
-             \"commands\":{{\"clamped\":{},\"stale\":{},\"early\":{},\"foreign_frame\":{},\"undecodable\":{}}}}}",
+             \"commands\":{{\"clamped\":{},\"stale\":{},\"early\":{},\"foreign_frame\":{},\"foreign_trial\":{},\"undecodable\":{}}}}}",
             outcome.deliveries,
             outcome.ticks,
             outcome.seed,
@@ -55,6 +55,7 @@ fn print_outcome(outcome: &SimOutcome, json: bool) {
             c.stale,
             c.early,
             c.foreign_frame,
+            c.foreign_trial,
             c.undecodable
         );
     } else {
