@@ -450,3 +450,45 @@ fn a_flipped_bit_in_the_trial_table_stops_status_and_report_naming_its_checksum(
     }
     assert_eq!(read(&root.join("out/report.md")), report);
 }
+
+#[test]
+fn a_kill_during_bag_render_leaves_the_earlier_drawings_whole_and_the_next_render_sweeps_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    let reference =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../bags/reference/s2-specialists.mcap");
+    std::fs::copy(&reference, root.join("trial.mcap")).unwrap();
+    let render = ["bag", "render", "trial.mcap", "--every", "10"];
+    succeeds(root, &render);
+    let drawings = || {
+        [
+            read(&root.join("trial.gif")),
+            read(&root.join("trial-strip.png")),
+        ]
+    };
+    let before = drawings();
+    for point in ["before-rename@trial.gif:1", "temp-half@trial-strip.png:1"] {
+        let killed = std::process::Command::new(env!("CARGO_BIN_EXE_evolution_node"))
+            .current_dir(root)
+            .args(render)
+            .env("FORAGING_KILL_AT", point)
+            .output()
+            .unwrap();
+        assert_eq!(
+            killed.status.signal(),
+            Some(9),
+            "{point}: {}",
+            text(&killed)
+        );
+        assert!(drawings() == before, "{point}: a drawing changed");
+        assert_eq!(
+            temporaries(root).len(),
+            1,
+            "{point}: {:?}",
+            temporaries(root)
+        );
+        succeeds(root, &render);
+        assert_eq!(temporaries(root), Vec::<PathBuf>::new(), "{point}");
+        assert!(drawings() == before, "{point}: the re-render differs");
+    }
+}

@@ -3,11 +3,11 @@
 //! by role with their heading) and a strip of frames as one PNG.
 
 use std::fmt::Write as _;
-use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use controller_node::Behaviour;
+use msgs::atomic_file::{persist, remove_temporaries, temporary_beside, write_atomically};
 use msgs::geometry_msgs::Quaternion;
 use resvg::{tiny_skia, usvg};
 use sim_node::arena::{ARENA_LENGTH, ARENA_WIDTH, Area, LIGHTS};
@@ -114,6 +114,11 @@ pub fn render(path: &Path, options: &RenderOptions) -> Result<RenderOutput, BagT
         .collect();
     let gif = with_suffix(&options.stem, ".gif");
     let strip = with_suffix(&options.stem, "-strip.png");
+    for path in [&gif, &strip] {
+        // What a killed render left of these two.
+        remove_temporaries(path)
+            .map_err(|e| BagToolError::Render(format!("{}: {e}", path.display())))?;
+    }
     write_gif(&gif, &frames, &roles, options, font, &snapshots)?;
     let picks: Vec<&Snapshot> = (0..options.strip_frames)
         .map(|k| {
@@ -128,8 +133,10 @@ pub fn render(path: &Path, options: &RenderOptions) -> Result<RenderOutput, BagT
         .collect();
     let svg = svg_of(&picks, &roles, options.scale);
     let pixmap = rasterise(&svg, font)?;
-    pixmap
-        .save_png(&strip)
+    let png = pixmap
+        .encode_png()
+        .map_err(|e| BagToolError::Render(format!("{}: {e}", strip.display())))?;
+    write_atomically(&strip, &png)
         .map_err(|e| BagToolError::Render(format!("{}: {e}", strip.display())))?;
     Ok(RenderOutput {
         gif,
@@ -320,7 +327,9 @@ fn write_gif(
     let io = |e: std::io::Error| BagToolError::Render(format!("{}: {e}", path.display()));
     let gif_error =
         |e: gif::EncodingError| BagToolError::Render(format!("{}: {e}", path.display()));
-    let file = BufWriter::new(File::create(path).map_err(io)?);
+    // Written beside `path` and renamed over it when whole: a kill or a full disk
+    // leaves the earlier GIF, if any, and a temporary the next render sweeps.
+    let file = BufWriter::new(temporary_beside(path).map_err(io)?);
     let tick_s = match all {
         [a, b, ..] => (b.time_ns - a.time_ns) as f64 * 1e-9,
         _ => 0.1,
@@ -328,7 +337,7 @@ fn write_gif(
     let delay = ((options.every as f64 * tick_s / options.speed) * 100.0)
         .round()
         .clamp(2.0, 6000.0) as u16;
-    let mut encoder: Option<gif::Encoder<BufWriter<File>>> = None;
+    let mut encoder = None;
     let mut file = Some(file);
     for snapshot in frames {
         let pixmap = rasterise(&svg_of(&[snapshot], roles, options.scale), font)?;
@@ -346,7 +355,15 @@ fn write_gif(
             e.write_frame(&frame).map_err(gif_error)?;
         }
     }
-    Ok(())
+    let Some(encoder) = encoder else {
+        return Ok(());
+    };
+    let file = encoder
+        .into_inner()
+        .map_err(gif_error)?
+        .into_inner()
+        .map_err(|e| io(e.into_error()))?;
+    persist(file, path).map_err(io)
 }
 
 #[cfg(test)]
