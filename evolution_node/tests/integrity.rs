@@ -1,4 +1,4 @@
-//! Integrity (issue 24), with the binary: a flipped bit in an evolution log or a
+//! Integrity (docs/RELIABILITY.md), with the binary: a flipped bit in an evolution log or a
 //! trial bag stops every command that reads it with a clear error (C1); `bag
 //! resim` of a bag with nothing readable is an error (S2); a re-run of
 //! post-evaluate killed mid-bag leaves the complete bags (C2); temporaries left by

@@ -1,4 +1,4 @@
-//! Flipped bits (issue 24, C1): every read of a bag checks what the MCAP format
+//! Flipped bits (docs/RELIABILITY.md, "Integrity"): every read of a bag checks what the MCAP format
 //! offers (chunk CRCs, LZ4 frames' content checksums, the data and summary
 //! sections' CRCs), and a damaged bag is told apart from one whose writer stopped.
 //!

@@ -1,4 +1,4 @@
-//! The physics settings side by side (issue 9): for each engine and stepping, the
+//! The physics settings side by side: for each engine and stepping, the
 //! episode's CPU time at S = 2 and 8, how far ARGoS's reference scenes end up from
 //! ARGoS's trajectories, and the freeze metric with random and with the committed
 //! evolved genomes — so that the default is chosen on evidence.

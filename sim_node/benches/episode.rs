@@ -1,4 +1,4 @@
-//! Episode speed (issue 2): whole episodes against the bare physics floor, the time
+//! Episode speed: whole episodes against the bare physics floor, the time
 //! split between physics, sensors, ANN and bookkeeping, and how time grows with the
 //! team size S and the physics sub-steps per tick.
 //!

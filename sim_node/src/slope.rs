@@ -5,7 +5,7 @@ use crate::arena::Area;
 use crate::body::Pose;
 
 /// Where an object that slides off the slope into the cache comes to rest: a reading
-/// the paper leaves open (issue 10 measures it).
+/// the paper leaves open (docs/MODEL.md, "The model's open choices", measures it).
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
 )]
@@ -29,7 +29,8 @@ impl SlideRest {
 
 /// How the slope's speed rule reads the heading: the paper says robots are slowed to
 /// 0.2 "when moving uphill" and sped up to 1.5 "when moving downhill", which leaves
-/// open what a heading across the slope at an angle gets (issue 10 measures it).
+/// open what a heading across the slope at an angle gets (docs/MODEL.md, "The model's open
+/// choices", measures it).
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
 )]

@@ -1,4 +1,4 @@
-//! The physics held against ARGoS (issue 9): every reference scene recorded in ARGoS
+//! The physics held against ARGoS: every reference scene recorded in ARGoS
 //! (`tests/argos/`) runs here and each body's trajectory is compared with ARGoS's; the
 //! behaviour each scene shows is checked on its own; and scenes of our own cover what
 //! the reference does not, with expectations worked out by hand.

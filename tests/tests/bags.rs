@@ -183,7 +183,7 @@ fn missing_and_damaged_files_get_clear_errors() {
 }
 
 /// Polls until `path` has at least `bytes` bytes (the writer is busy), at most 60 s.
-/// Python's `mcap` with `validate_crcs=True`, the reference (issue 24): "ok N"
+/// Python's `mcap` with `validate_crcs=True`, the reference: "ok N"
 /// (messages read) or "error …" for the bag at `path`.
 fn python_mcap_reads(path: &Path) -> String {
     let out = Command::new(test_python("mcap"))

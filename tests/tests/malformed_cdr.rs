@@ -1,4 +1,4 @@
-//! Malformed CDR from a foreign DDS peer (issue 14): a Cyclone DDS participant
+//! Malformed CDR from a foreign DDS peer (docs/RELIABILITY.md): a Cyclone DDS participant
 //! (see malformed_cdr.py) publishes truncated, huge-length and invalid-UTF-8
 //! samples under our type names on every topic the nodes subscribe to. Each node
 //! skips and counts them and goes on: the simulator finishes its lockstep trial,

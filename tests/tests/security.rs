@@ -1,4 +1,4 @@
-//! DDS Security (issue 14, "Security"; docs/SECURITY.md): nodes secured with an
+//! DDS Security (docs/SECURITY.md): nodes secured with an
 //! SROS2 keystore that `scripts/make-keystore` makes in a temporary directory.
 //!
 //! * Secured, the simulator and two controllers run a lockstep trial whose trace

@@ -1,4 +1,4 @@
-//! Bad wheel commands from a DDS peer (issue 14, "bad input from DDS peers"):
+//! Bad wheel commands from a DDS peer (docs/RELIABILITY.md, "Bad input from DDS peers"):
 //! a participant of this test process is robot 1's controller and answers every
 //! reading with a stale, an early, a foreign-frame and a NaN/huge command, while a
 //! second participant floods robot 1's topic with early commands as fast as it

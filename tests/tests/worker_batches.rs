@@ -1,4 +1,4 @@
-//! Bad evaluation batches from a DDS peer (issue 14): a participant of this test
+//! Bad evaluation batches from a DDS peer (docs/RELIABILITY.md): a participant of this test
 //! process sends a `sim_node` worker batches no evolution node would send: an
 //! absurd number of episodes, genomes of the wrong length, an unknown task kind,
 //! a NaN gene, and a flood of batches. The worker answers each with an error of

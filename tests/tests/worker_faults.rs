@@ -1,5 +1,5 @@
 //! Workers that hang or lie during a real `evolution_node evolve --workers dds`
-//! (issue 14): a worker stopped (SIGSTOP) while it holds a batch, one that is
+//! (docs/RELIABILITY.md): a worker stopped (SIGSTOP) while it holds a batch, one that is
 //! still heard but never finishes, ones that answer garbage (a NaN fitness, a
 //! fitness short, results for a batch sent to another) and one whose episodes
 //! fail. Each time the work is done by another worker, the refusal is logged,

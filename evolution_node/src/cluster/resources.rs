@@ -1,7 +1,7 @@
 //! Resource hints for cluster jobs, from the episode CPU times in BENCHMARKS.md
 //! ("Simulator core: episode time", thread CPU time per 60 s episode, one core).
 //!
-//! The measured ms per 60-s episode on the dynamics2d physics (issue 9) fit, within
+//! The measured ms per 60-s episode on the dynamics2d physics fit, within
 //! 12 %, a cost proportional to the robots S and
 //! linear in the sub-steps per tick k: `S·(0.58 + 0.09·k)` (S = 2, k = 10: 2.96 ms
 //! against 2.88 measured; S = 8, k = 10: 11.84 against 11.96; S = 4, k = 1: 2.68

@@ -19,7 +19,7 @@
 //! crate's own readers (`MessageStream`, `Summary::read`, `read::metadata`,
 //! `read::LinearReader`), which apply neither bound.
 //!
-//! Every read also checks what the format offers against flipped bits (issue 24;
+//! Every read also checks what the format offers against flipped bits (docs/RELIABILITY.md;
 //! Python's `mcap` with `validate_crcs=True` is the reference):
 //!
 //! - each chunk's uncompressed CRC, before any record of the chunk is yielded (the

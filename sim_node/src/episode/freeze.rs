@@ -1,4 +1,4 @@
-//! The freeze metric (issue 9): how much of its time a robot that is told to move stands
+//! The freeze metric: how much of its time a robot that is told to move stands
 //! still — stuck against a wall or another body — over stretches long enough to matter.
 
 use super::trace::{TickRecord, Trace};

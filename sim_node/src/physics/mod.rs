@@ -8,7 +8,7 @@
 //! towards the floor's velocity (zero, or [`OBJECT_SLIDE_VELOCITY`] on the slope) with at
 //! most [`OBJECT_MAX_FRICTION_FORCE`] and [`OBJECT_MAX_FRICTION_TORQUE`]. The servos are
 //! solved together with the contacts, by sequential impulses, in every sub-step.
-//! `docs/MODEL.md` gives the source of every constant.
+//! `docs/MODEL.md` gives the source of every constant; F1–F16 are its ARGoS facts (§11).
 //!
 //! [`Engine::Rapier`] keeps the first pass's rapier2d world for comparison.
 
@@ -24,7 +24,7 @@ pub use drive::{DriveTarget, capped_impulse};
 pub use world::{ArenaPhysics, Engine, PhysicsError, PhysicsParams};
 
 /// Most force a foot-bot's drive exerts to reach the commanded velocity, newtons (ARGoS
-/// foot-bot dynamics2d model: `FOOTBOT_MAX_FORCE = 15`; F5 in `argos-reference`).
+/// foot-bot dynamics2d model: `FOOTBOT_MAX_FORCE = 15`; F5).
 pub const ROBOT_MAX_DRIVE_FORCE: f64 = 15.0;
 /// Most torque a foot-bot's drive exerts to reach the commanded turn rate, N·m (ARGoS:
 /// `FOOTBOT_MAX_TORQUE = 150`; F5).
