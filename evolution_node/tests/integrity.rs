@@ -492,3 +492,18 @@ fn a_kill_during_bag_render_leaves_the_earlier_drawings_whole_and_the_next_rende
         assert!(drawings() == before, "{point}: the re-render differs");
     }
 }
+
+#[test]
+fn a_bag_of_an_older_message_definition_is_named_so_not_a_difference_of_the_physics() {
+    // The reference bag as written before FootBotSensors and WheelVelocities had their
+    // trial id (commit 41fcee55d525).
+    let dir = tempfile::tempdir().unwrap();
+    let old = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/before-trial-ids.mcap");
+    let said = fails(dir.path(), &["bag", "resim", old.to_str().unwrap()]);
+    assert!(
+        said.contains("follows another definition than this version's")
+            && said.contains("written by foraging 0.1.0 (commit 41fcee55d525)"),
+        "{said}"
+    );
+    assert!(!said.contains("first difference"), "{said}");
+}

@@ -78,6 +78,24 @@ pub enum BagToolError {
         /// The scene file it was recorded from.
         scene: String,
     },
+    /// The bag's messages of a type of ours follow another definition than this
+    /// version's (written by another version of the software).
+    #[error(
+        "{}: its {type_name} follows another definition than this version's (type hash {recorded}, this version's {ours}): it was written by {software}, which re-simulates it",
+        path.display()
+    )]
+    OtherDefinition {
+        /// The file.
+        path: PathBuf,
+        /// The message type.
+        type_name: String,
+        /// The type hash the bag records.
+        recorded: String,
+        /// This version's.
+        ours: String,
+        /// The software that wrote the bag.
+        software: String,
+    },
     /// The bag does not carry the genomes needed to re-run the trial.
     #[error(
         "{} does not carry its team's genomes (recorded over DDS?): pass --genome FILE (one for the whole team, or one per robot)",

@@ -112,6 +112,7 @@ pub fn resim(path: &Path, options: &ResimOptions) -> Result<ResimOutcome, BagToo
             scene: scene.clone(),
         });
     }
+    same_definitions(path, &reader, &metadata.software_version)?;
     if let Some(substeps) = options.substeps {
         metadata.scenario.setting.physics.substeps = substeps;
     }
@@ -341,4 +342,42 @@ impl TrialSink for Compare<'_, '_> {
         self.next += 1;
         Ok(())
     }
+}
+
+/// Refuses a bag whose messages of our own types (those a trial's stream has) follow
+/// another definition than this version's: it would differ from the first message on,
+/// which would read like a change of the physics.
+fn same_definitions(
+    path: &Path,
+    reader: &msgs::bag::BagReader,
+    software: &str,
+) -> Result<(), BagToolError> {
+    use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
+    use msgs::type_hash::type_hash;
+    let ours = [
+        (FootBotSensors::TYPE_NAME, type_hash::<FootBotSensors>()),
+        (WheelVelocities::TYPE_NAME, type_hash::<WheelVelocities>()),
+        (EpisodeStatus::TYPE_NAME, type_hash::<EpisodeStatus>()),
+    ];
+    // A torn bag has no summary to list its channels: its messages are compared.
+    let Ok(topics) = reader.topics() else {
+        return Ok(());
+    };
+    for topic in topics {
+        let Some(recorded) = topic.topic_type_hash else {
+            continue;
+        };
+        if let Some((_, hash)) = ours.iter().find(|(name, _)| *name == topic.type_name)
+            && *hash != recorded
+        {
+            return Err(BagToolError::OtherDefinition {
+                path: path.to_owned(),
+                type_name: topic.type_name,
+                recorded,
+                ours: hash.clone(),
+                software: software.to_owned(),
+            });
+        }
+    }
+    Ok(())
 }
