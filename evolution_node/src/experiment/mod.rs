@@ -45,7 +45,7 @@ mod seed;
 mod settings;
 
 pub use error::ExperimentError;
-pub use overrides::{Override, OverrideError};
+pub use overrides::{NumericKey, Override, OverrideError, numeric_keys};
 pub use settings::{
     EvolutionPlan, EvolutionRun, Experiment, MAX_POPULATION, MAX_RUNS, MAX_TEAM_SIZE,
     PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, PostEvaluation, Simulation,

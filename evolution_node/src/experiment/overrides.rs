@@ -111,6 +111,42 @@ fn parse_value(text: &str) -> Value {
     }
 }
 
+/// A key of an experiment file that holds a number, or a list of numbers.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NumericKey {
+    /// Its dotted path, as `--set` takes it (`ea.population`).
+    pub key: String,
+    /// Whether it holds a list (`post_evaluation.budgets`).
+    pub list: bool,
+}
+
+/// Every key of the TOML document `resolved` (an experiment with its defaults written
+/// out, [`Experiment::to_toml_string`](super::Experiment::to_toml_string)) that holds a
+/// number or a list of numbers: what a `--set` can give any number to, for tests
+/// and fuzzing of the readers' ranges.
+pub fn numeric_keys(resolved: &Table) -> Vec<NumericKey> {
+    fn walk(prefix: &str, table: &Table, out: &mut Vec<NumericKey>) {
+        for (name, value) in table {
+            let key = match prefix {
+                "" => name.clone(),
+                _ => format!("{prefix}.{name}"),
+            };
+            let number = |v: &Value| matches!(v, Value::Integer(_) | Value::Float(_));
+            match value {
+                Value::Table(inner) => walk(&key, inner, out),
+                Value::Array(items) if items.iter().all(number) => {
+                    out.push(NumericKey { key, list: true })
+                }
+                v if number(v) => out.push(NumericKey { key, list: false }),
+                _ => {}
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk("", resolved, &mut out);
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

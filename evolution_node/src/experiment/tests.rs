@@ -614,3 +614,100 @@ fn counts_past_their_maxima_are_refused_with_the_reason() {
     }
     load(&["ea.population=65536", "runs=100"]).unwrap();
 }
+
+/// Values at the edges of every numeric type TOML and the reader know.
+const NUMBER_EDGES: [&str; 16] = [
+    "0",
+    "1",
+    "-1",
+    "2",
+    "4294967295",
+    "4294967296",
+    "9223372036854775807",
+    "-9223372036854775808",
+    "18446744073709551616",
+    "0.0",
+    "-0.0",
+    "1e300",
+    "1e-300",
+    "inf",
+    "-inf",
+    "nan",
+];
+
+#[test]
+fn every_number_at_every_edge_is_validated_or_refused_never_a_panic() {
+    // The small preset with the numbers it leaves out (defaults not written) set, so
+    // that every numeric key of the file is found.
+    let present = sets(&[
+        "simulation.slide_speed=0.4",
+        "simulation.body_friction=0.5",
+        "simulation.wall_friction=0.1",
+    ]);
+    let small = std::fs::read_to_string(preset("small")).unwrap();
+    let resolved = Experiment::from_toml_str(&small, &present).unwrap();
+    let tree: toml::Table = toml::from_str(&resolved.to_toml_string().unwrap()).unwrap();
+    let keys = numeric_keys(&tree);
+    for expected in [
+        "seed",
+        "runs",
+        "ea.population",
+        "ea.mutation_sigma",
+        "simulation.wall_friction",
+        "behaviours.dropper.team_sizes",
+        "post_evaluation.budgets",
+    ] {
+        assert!(
+            keys.iter().any(|k| k.key == expected),
+            "{expected}: {keys:?}"
+        );
+    }
+    let (mut accepted, mut refused) = (0, 0);
+    for NumericKey { key, list } in &keys {
+        for edge in NUMBER_EDGES {
+            let values = match list {
+                true => vec![format!("[{edge}]"), format!("[2, {edge}]")],
+                false => vec![edge.to_owned()],
+            };
+            for value in values {
+                let Ok(set) = format!("{key}={value}").parse::<Override>() else {
+                    refused += 1; // Not TOML (an integer beyond i64).
+                    continue;
+                };
+                match Experiment::from_toml_str(&small, &[set]) {
+                    Err(_) => refused += 1,
+                    Ok(experiment) => {
+                        accepted += 1;
+                        assert!(
+                            experiment.ea().population <= MAX_POPULATION,
+                            "{key}={value}"
+                        );
+                        assert!(experiment.runs() <= MAX_RUNS, "{key}={value}");
+                        let sizes = experiment
+                            .evolution()
+                            .iter()
+                            .flat_map(|plan| plan.team_sizes())
+                            .chain(
+                                experiment
+                                    .post_evaluation()
+                                    .into_iter()
+                                    .flat_map(|p| p.team_sizes()),
+                            );
+                        for &size in sizes {
+                            assert!((1..=MAX_TEAM_SIZE).contains(&size), "{key}={value}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{} numeric keys: {accepted} values accepted, {refused} refused",
+        keys.len()
+    );
+    // Both happen: the edges are not all refused by the syntax alone.
+    assert!(
+        accepted > 0 && refused > accepted,
+        "{accepted} accepted, {refused} refused"
+    );
+}
