@@ -37,6 +37,8 @@ import rclpy
 from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 from rclpy.serialization import serialize_message
+from rosidl_parser.definition import (AbstractNestedType, AbstractSequence, AbstractString, Array,
+                                      BasicType, NamespacedType)
 
 RCL_TOPICS = {"/rosout", "/parameter_events"}
 RELIABILITY = {ReliabilityPolicy.RELIABLE: "reliable", ReliabilityPolicy.BEST_EFFORT: "best_effort"}
@@ -130,20 +132,101 @@ def subscription_qos(durability, history=HistoryPolicy.KEEP_ALL):
                     else DurabilityPolicy.VOLATILE))
 
 
+# Bytes of rosidl's basic types in CDR, which XCDR1 (rmw_fastrtps' encapsulation
+# 00 01, CDR_LE) also aligns them to.
+BASIC_SIZES = {"boolean": 1, "octet": 1, "char": 1, "int8": 1, "uint8": 1, "int16": 2,
+               "uint16": 2, "wchar": 2, "int32": 4, "uint32": 4, "float": 4, "int64": 8,
+               "uint64": 8, "double": 8}
+
+
+def padding(msg):
+    """The alignment padding of `msg`'s CDR (XCDR1): (start, end) byte ranges of
+    the payload (after the 4-byte encapsulation header), and the payload's length.
+
+    Walks the message as rosidl's Python type support describes it (SLOT_TYPES),
+    which is how rmw_fastrtps' Fast CDR lays it out; fails on a type it does not
+    know (wide strings, long double) rather than guess."""
+    gaps = []
+
+    def align(offset, size):
+        pad = -offset % size
+        if pad:
+            gaps.append((offset, offset + pad))
+        return offset + pad
+
+    def walk(value, slot, offset):
+        if isinstance(slot, BasicType):
+            size = BASIC_SIZES[slot.typename]
+            return align(offset, size) + size
+        if isinstance(slot, AbstractString):
+            return align(offset, 4) + 4 + len(value.encode("utf-8")) + 1
+        if isinstance(slot, NamespacedType):
+            return walk_message(value, offset)
+        if isinstance(slot, AbstractNestedType):
+            if isinstance(slot, AbstractSequence):
+                offset = align(offset, 4) + 4
+            elif not isinstance(slot, Array):
+                raise TypeError(f"padding: unknown slot type {slot!r}")
+            for item in value:
+                offset = walk(item, slot.value_type, offset)
+            return offset
+        raise TypeError(f"padding: unknown slot type {slot!r}")
+
+    def walk_message(value, offset):
+        names = value.get_fields_and_field_types().keys()
+        for name, slot in zip(names, type(value).SLOT_TYPES, strict=True):
+            offset = walk(getattr(value, name), slot, offset)
+        return offset
+
+    return gaps, walk_message(msg, 0)
+
+
+def serialized(msg):
+    """rclpy's CDR of `msg`, its alignment padding set to 0, and the number of
+    padding bytes that were not 0.
+
+    Fast CDR (rmw_serialize) skips padding without writing it, so those bytes hold
+    whatever the freshly allocated buffer held: now and then heap garbage (seen:
+    ASCII of an earlier message's hex line). They carry no value; our writer, and
+    the bag, have 0 there. Every other byte is rclpy's, compared as is; the layout
+    must span exactly rclpy's bytes, or this fails."""
+    data = bytearray(serialize_message(msg))
+    gaps, length = padding(msg)
+    if len(data) != 4 + length:
+        raise ValueError(f"padding: {type(msg).__name__} laid out as {length} bytes "
+                         f"after the header, rclpy serialized {len(data) - 4}")
+    dirty = 0
+    for start, end in gaps:
+        dirty += sum(1 for b in data[4 + start:4 + end] if b)
+        data[4 + start:4 + end] = bytes(end - start)
+    return bytes(data), dirty
+
+
 def listen(expected_path, out_path, seconds) -> int:
     """A subscriber of some of a bag's topics (`bag play` onto it): writes each
-    message received as `<topic> <hex of rclpy's CDR>`; ends 3 s after the last one,
-    or after SECONDS."""
+    message received as `<topic> <hex of rclpy's CDR, padding 0>` (see serialized());
+    ends 3 s after the last one, or after SECONDS. On stderr: per topic, how many
+    were heard and when, and in how many rclpy's padding was not 0."""
     expected = json.load(open(expected_path))
     rclpy.init()
     node = rclpy.create_node("rclpy_listener")
     out = open(out_path, "w")
     last = [None]
+    heard = {}  # topic: [count, first, last] (monotonic times)
+    dirty = {}  # topic: [messages, bytes] of padding rclpy left not 0
 
     def writer(topic):
         def callback(msg):
-            out.write(f"{topic} {serialize_message(msg).hex()}\n")
-            last[0] = time.monotonic()
+            data, garbage = serialized(msg)
+            out.write(f"{topic} {data.hex()}\n")
+            if garbage:
+                counts = dirty.setdefault(topic, [0, 0])
+                counts[0] += 1
+                counts[1] += garbage
+            last[0] = now = time.monotonic()
+            seen = heard.setdefault(topic, [0, now, now])
+            seen[0] += 1
+            seen[2] = now
         return callback
 
     subscriptions = [node.create_subscription(get_message(t), topic, writer(topic), subscription_qos(d))
@@ -160,7 +243,12 @@ def listen(expected_path, out_path, seconds) -> int:
             break
     out.close()
     print(f"listener: {len(subscriptions)} subscriptions, last message "
-          f"{'never' if last[0] is None else f'{last[0] - started:.1f} s in'}", file=sys.stderr)
+          f"{'never' if last[0] is None else f'{last[0] - started:.1f} s in'}; heard (count, "
+          f"first and last s in) " + ", ".join(f"{t} ({n}, {a - started:.2f}, {b - started:.2f})"
+                                              for t, (n, a, b) in sorted(heard.items()))
+          + "; padding rclpy left not 0, set to 0 (messages, bytes): "
+          + (", ".join(f"{t} ({m}, {b})" for t, (m, b) in sorted(dirty.items())) or "none"),
+          file=sys.stderr)
     rclpy.shutdown()
     return 0
 

@@ -419,9 +419,17 @@ fn an_rclpy_kilted_observer_alone_gets_the_initial_state() {
 
 /// `bag play` onto rclpy: a node that reads 4 of the reference bag's 11 topics
 /// (those of standard types: rclpy has no wheel of our `foraging_msgs` nor of
-/// `tf2_msgs`) receives every message of them, byte for byte. The player, told to
-/// wait for subscribers, starts once the listener's 4 are matched and no other is
-/// (not after its whole limit), and names the 7 topics nobody reads.
+/// `tf2_msgs`) receives every message of them, in order, byte for byte. The player,
+/// told to wait for subscribers, starts once the listener's 4 are matched and no
+/// other is (not after its whole limit), and names the 7 topics nobody reads.
+///
+/// "Byte for byte" is rclpy's serialization of what it decoded, with its CDR
+/// alignment padding set to 0 (`serialized` in rclpy_peer.py): Fast CDR leaves
+/// padding unwritten, so now and then it holds heap garbage (the 2 bytes after
+/// `/objects`' frame id "arena", e.g. `3366`, ASCII of an earlier hex line: in about
+/// a third of Kilted's runs here). The peer's padding layout must span exactly
+/// rclpy's bytes; every other byte is compared as rclpy wrote it. docs/ROS2.md
+/// ("Tested against a real ROS 2 stack") says why.
 fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
     let test = format!("rclpy_{distro}_hears_what_bag_play_publishes");
     if !dds_allowed(&test) {
@@ -444,6 +452,8 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
     )
     .unwrap();
     let received = dir.path().join("received.txt");
+    let player_binary = binary("evolution_node");
+    let start = Instant::now();
     let mut listener = rclpy_peer(&python, domain)
         .arg("listen")
         .arg(&expected)
@@ -463,8 +473,9 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
         "the rclpy {distro} listener did not start"
     );
     let bag = Path::new(env!("CARGO_MANIFEST_DIR")).join("../bags/reference/s2-specialists.mcap");
+    let listening = start.elapsed();
     let mut player = Node::start(
-        &binary("evolution_node"),
+        &player_binary,
         &[
             "bag",
             "play",
@@ -478,10 +489,17 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
     let (status, _) = player
         .wait(Duration::from_secs(150))
         .expect("bag play ended in time");
+    let played = start.elapsed();
     assert!(status.success(), "bag play: {status}");
     assert!(
         listener.wait().unwrap().success(),
         "the rclpy {distro} listener failed"
+    );
+    eprintln!(
+        "rclpy {distro} listener: listening at {:.1} s, bag play done at {:.1} s, listener done at {:.1} s",
+        listening.as_secs_f64(),
+        played.as_secs_f64(),
+        start.elapsed().as_secs_f64()
     );
     let said: Vec<String> = said.try_iter().collect();
     assert!(
@@ -498,47 +516,107 @@ fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
         topics::MARKERS.resolve("/"),
     ]
     .into();
-    let mut in_bag: Vec<String> = reader
-        .messages()
-        .unwrap()
-        .map(|m| m.unwrap())
-        .filter(|m| names.iter().any(|n| n == m.topic()))
-        .map(|m| format!("{} {}", m.topic(), hex(m.cdr())))
-        .collect();
-    let mut heard: Vec<String> = std::fs::read_to_string(&received)
-        .unwrap()
-        .lines()
-        .map(str::to_owned)
-        .collect();
-    in_bag.sort();
-    heard.sort();
-    assert_eq!(in_bag.len(), 1 + 51 + 51 + 51);
-    let count = |lines: &[String], topic: &str| {
-        lines
-            .iter()
-            .filter(|l| l.split(' ').next() == Some(topic))
-            .count()
-    };
-    let counts: Vec<(String, usize, usize)> = names
+    // Per topic, in order: the bag's messages, and rclpy's re-serialization of those
+    // it heard (a reliable KEEP_ALL reader of a single writer gets them in order).
+    let mut in_bag: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for message in reader.messages().unwrap() {
+        let message = message.unwrap();
+        if names.iter().any(|n| n == message.topic()) {
+            in_bag
+                .entry(message.topic().to_owned())
+                .or_default()
+                .push(hex(message.cdr()));
+        }
+    }
+    let mut heard: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for line in std::fs::read_to_string(&received).unwrap().lines() {
+        let (topic, bytes) = line.split_once(' ').unwrap();
+        heard
+            .entry(topic.to_owned())
+            .or_default()
+            .push(bytes.to_owned());
+    }
+    assert_eq!(
+        in_bag.values().map(Vec::len).sum::<usize>(),
+        1 + 51 + 51 + 51
+    );
+    let counts: Vec<(&String, usize, usize)> = names
         .iter()
-        .map(|n| (n.clone(), count(&heard, n), count(&in_bag, n)))
+        .map(|n| {
+            let len = |m: &BTreeMap<String, Vec<String>>| m.get(n).map_or(0, Vec::len);
+            (n, len(&heard), len(&in_bag))
+        })
         .collect();
-    let strangers: Vec<&String> = heard.iter().filter(|l| !in_bag.contains(l)).collect();
+    let differences = differing_messages(&heard, &in_bag);
     assert!(
-        heard == in_bag,
-        "rclpy {distro} heard other messages than the bag's: (topic, heard, in the bag) {counts:?}; {} not in the bag",
-        strangers.len()
+        differences.is_empty(),
+        "rclpy {distro} heard other messages than the bag's: (topic, heard, in the bag) {counts:?}; \
+         {} heard differ from the bag's at the same index; the first:\n{}",
+        differences.len(),
+        differences
+            .iter()
+            .take(5)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }
 
+/// The messages of `heard` that differ from `in_bag`'s at the same index of the
+/// same topic (or that `in_bag` lacks), each told as topic, index, lengths, first
+/// differing byte and both in hex; and each of `in_bag` that was not heard.
+fn differing_messages(
+    heard: &BTreeMap<String, Vec<String>>,
+    in_bag: &BTreeMap<String, Vec<String>>,
+) -> Vec<String> {
+    let empty = Vec::new();
+    let mut differences = Vec::new();
+    for topic in heard.keys().chain(in_bag.keys()).collect::<BTreeSet<_>>() {
+        let (got, want) = (
+            heard.get(topic).unwrap_or(&empty),
+            in_bag.get(topic).unwrap_or(&empty),
+        );
+        for i in 0..got.len().max(want.len()) {
+            match (got.get(i), want.get(i)) {
+                (Some(g), Some(w)) if g == w => {}
+                (Some(g), Some(w)) => {
+                    let offset = g
+                        .as_bytes()
+                        .chunks(2)
+                        .zip(w.as_bytes().chunks(2))
+                        .position(|(a, b)| a != b)
+                        .unwrap_or(g.len().min(w.len()) / 2);
+                    let also = want
+                        .iter()
+                        .position(|b| b == g)
+                        .map_or("in no message of the bag".to_owned(), |j| {
+                            format!("the bag's message {j}")
+                        });
+                    differences.push(format!(
+                        "  {topic} #{i}: {} bytes heard, {} in the bag, first differing byte {offset}; \
+                         heard ({also}) {g}; bag {w}",
+                        g.len() / 2,
+                        w.len() / 2
+                    ));
+                }
+                (Some(g), None) => differences.push(format!(
+                    "  {topic} #{i}: heard beyond the bag's {}: {g}",
+                    want.len()
+                )),
+                (None, Some(w)) => differences.push(format!("  {topic} #{i}: not heard: {w}")),
+                (None, None) => unreachable!(),
+            }
+        }
+    }
+    differences
+}
+
 #[test]
-#[ignore = "flaky under CI load, as the Kilted one (rclpy re-serialized some messages to other bytes, counts equal); under investigation (issue 23)"]
 fn rclpy_jazzy_hears_what_bag_play_publishes() {
     rclpy_hears_what_bag_play_publishes("jazzy", 88);
 }
 
 #[test]
-#[ignore = "flaky: 1 run in 6 under CI load, Kilted re-serialized 27 of the 154 messages to other bytes (counts equal); under investigation (issue 23)"]
 fn rclpy_kilted_hears_what_bag_play_publishes() {
     rclpy_hears_what_bag_play_publishes("kilted", 89);
 }
