@@ -5,14 +5,17 @@ use std::path::Path;
 
 use msgs::atomic_file::write_atomically;
 use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 
 use super::error::RunDirError;
 use crate::ea::Checkpoint;
 
 /// The `format` tag of a run checkpoint file.
 const FORMAT: &str = "foraging-evolution-checkpoint";
-/// The version this build writes and reads.
-const VERSION: u32 = 1;
+/// The version this build writes: 2 carries the SHA-256 of its content.
+const VERSION: u32 = 2;
+/// The versions this build reads (1 without a SHA-256, from before).
+const READS: [u32; 2] = [1, 2];
 
 /// The content of `checkpoint.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -24,6 +27,20 @@ pub(crate) struct RunCheckpoint {
     pub finished: bool,
     /// The EA at its next, not yet evaluated, generation.
     pub evolution: Checkpoint,
+    /// Hex SHA-256 of `finished` and `evolution` as JSON ([`content_sha256`]):
+    /// a flipped bit that still parses is found, not resumed from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    sha256: Option<String>,
+}
+
+/// The SHA-256 a checkpoint carries: of `[finished, evolution]` as JSON, which
+/// reads back bit for bit (floats in their shortest round-trip form).
+fn content_sha256(finished: bool, evolution: &Checkpoint) -> String {
+    let bytes = serde_json::to_vec(&(finished, evolution)).expect("a checkpoint serialises");
+    Sha256::digest(bytes)
+        .iter()
+        .map(|byte| format!("{byte:02x}"))
+        .collect()
 }
 
 impl RunCheckpoint {
@@ -33,6 +50,7 @@ impl RunCheckpoint {
             format: FORMAT.to_owned(),
             version: VERSION,
             finished,
+            sha256: Some(content_sha256(finished, &evolution)),
             evolution,
         }
     }
@@ -51,14 +69,30 @@ impl RunCheckpoint {
                 path: path.to_owned(),
                 reason: source.to_string(),
             })?;
-        if checkpoint.format != FORMAT || checkpoint.version != VERSION {
+        if checkpoint.format != FORMAT || !READS.contains(&checkpoint.version) {
             return Err(RunDirError::Checkpoint {
                 path: path.to_owned(),
                 reason: format!(
-                    "format {:?} version {}, expected {FORMAT:?} version {VERSION}",
-                    checkpoint.format, checkpoint.version
+                    "format {:?} version {}, expected {FORMAT:?} version {}",
+                    checkpoint.format,
+                    checkpoint.version,
+                    READS.map(|v| v.to_string()).join(" or ")
                 ),
             });
+        }
+        let expected = checkpoint.version >= 2;
+        match &checkpoint.sha256 {
+            None if !expected => {}
+            Some(sha) if *sha == content_sha256(checkpoint.finished, &checkpoint.evolution) => {}
+            _ => {
+                return Err(RunDirError::Checkpoint {
+                    path: path.to_owned(),
+                    reason: "its content does not match the SHA-256 it carries (a damaged file, or \
+                             one changed by hand): the run cannot go on from it; restore its archive \
+                             or evolve it again"
+                        .to_owned(),
+                });
+            }
         }
         Ok(checkpoint)
     }
@@ -129,5 +163,67 @@ mod tests {
             );
             assert!(error.to_string().contains("checkpoint.json"), "{error}");
         }
+    }
+
+    #[test]
+    fn a_flipped_digit_of_a_checkpoint_is_found_and_version_1_still_reads() {
+        let params = EaParams {
+            population: 3,
+            genome_length: 2,
+            ..EaParams::default()
+        };
+        let identity = RunIdentity {
+            experiment_seed: 1,
+            key: RunKey {
+                behaviour: Behaviour::Dropper,
+                team_size: 1,
+                run: 0,
+            },
+        };
+        let evolution = Evolution::new(params, identity).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("checkpoint.json");
+        let saved = RunCheckpoint::new(evolution.checkpoint(), false);
+        saved.save(&path).unwrap();
+        let whole = std::fs::read_to_string(&path).unwrap();
+        // Every digit of the EA's state, one at a time, changed to another digit: the
+        // file still parses, as another state.
+        let evolution_at = whole.find("\"evolution\"").unwrap();
+        let sha_at = whole.find("\"sha256\"").unwrap();
+        let mut flipped = 0;
+        for (at, c) in whole.char_indices() {
+            if !(evolution_at..sha_at).contains(&at) || !c.is_ascii_digit() {
+                continue;
+            }
+            let other = if c == '9' { '8' } else { (c as u8 + 1) as char };
+            let mut changed = whole.clone();
+            changed.replace_range(at..at + 1, &other.to_string());
+            std::fs::write(&path, &changed).unwrap();
+            match RunCheckpoint::load(&path) {
+                Err(RunDirError::Checkpoint { reason, .. }) => {
+                    assert!(!reason.is_empty());
+                    flipped += 1;
+                }
+                Err(other) => panic!("at {at}: {other}"),
+                // A 17th significant digit may name the same float: the same state.
+                Ok(read) => assert_eq!(read, saved, "at {at}: a changed state was read"),
+            }
+        }
+        assert!(flipped > 10, "{flipped} digits");
+        // A version 1 checkpoint, without a SHA-256, is read as it is.
+        let v1 = RunCheckpoint {
+            version: 1,
+            sha256: None,
+            ..saved.clone()
+        };
+        std::fs::write(&path, serde_json::to_vec(&v1).unwrap()).unwrap();
+        assert_eq!(RunCheckpoint::load(&path).unwrap(), v1);
+        // A version 2 one without it is not.
+        let unsummed = RunCheckpoint {
+            sha256: None,
+            ..saved
+        };
+        std::fs::write(&path, serde_json::to_vec(&unsummed).unwrap()).unwrap();
+        assert!(RunCheckpoint::load(&path).is_err());
     }
 }
