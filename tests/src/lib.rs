@@ -36,6 +36,10 @@ pub fn binary(name: &str) -> PathBuf {
     BUILT.get_or_init(|| {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut command = Command::new(cargo);
+        // cargo test sets CARGO_MANIFEST_DIR for the test; a build script (ring's)
+        // watches it, so passing it on would rebuild the DDS stack on every alternation
+        // of a plain build and a test's.
+        command.env_remove("CARGO_MANIFEST_DIR");
         command.current_dir(env!("CARGO_MANIFEST_DIR")).args([
             "build",
             "--offline",

@@ -272,7 +272,7 @@ def main() -> int:
 
     def writer(topic):
         def callback(msg):
-            out.write(f"{topic} {serialize_message(msg).hex()}\n")
+            out.write(f"{topic} {serialized(msg)[0].hex()}\n")
             if topic.endswith("/clock"):
                 clock_stamps.add(msg.clock.sec * 10**9 + msg.clock.nanosec)
         return callback
