@@ -104,22 +104,38 @@ mod tests {
     use crate::ea::{EaParams, Evolution, RunIdentity, RunKey};
     use controller_node::Behaviour;
 
-    #[test]
-    fn a_checkpoint_reads_back_equal() {
+    /// A new EA of `population` genomes of `genome_length` genes, for run `run` of
+    /// `behaviour` (S* = 1) under `experiment_seed`.
+    fn evolution(
+        population: u32,
+        genome_length: u32,
+        behaviour: Behaviour,
+        experiment_seed: u64,
+        run: u32,
+    ) -> Evolution {
         let params = EaParams {
-            population: 4,
-            genome_length: 3,
+            population,
+            genome_length,
             ..EaParams::default()
         };
-        let identity = RunIdentity {
-            experiment_seed: 5,
-            key: RunKey {
-                behaviour: Behaviour::Collector,
-                team_size: 1,
-                run: 2,
-            },
+        let key = RunKey {
+            behaviour,
+            team_size: 1,
+            run,
         };
-        let evolution = Evolution::new(params, identity).unwrap();
+        Evolution::new(
+            params,
+            RunIdentity {
+                experiment_seed,
+                key,
+            },
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn a_checkpoint_reads_back_equal() {
+        let evolution = evolution(4, 3, Behaviour::Collector, 5, 2);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.json");
         let saved = RunCheckpoint::new(evolution.checkpoint(), true);
@@ -134,20 +150,7 @@ mod tests {
 
     #[test]
     fn a_checkpoint_torn_at_any_byte_is_never_taken_for_a_good_one() {
-        let params = EaParams {
-            population: 3,
-            genome_length: 2,
-            ..EaParams::default()
-        };
-        let identity = RunIdentity {
-            experiment_seed: 1,
-            key: RunKey {
-                behaviour: Behaviour::Dropper,
-                team_size: 1,
-                run: 0,
-            },
-        };
-        let evolution = Evolution::new(params, identity).unwrap();
+        let evolution = evolution(3, 2, Behaviour::Dropper, 1, 0);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.json");
         RunCheckpoint::new(evolution.checkpoint(), false)
@@ -167,20 +170,7 @@ mod tests {
 
     #[test]
     fn a_flipped_digit_of_a_checkpoint_is_found_and_version_1_still_reads() {
-        let params = EaParams {
-            population: 3,
-            genome_length: 2,
-            ..EaParams::default()
-        };
-        let identity = RunIdentity {
-            experiment_seed: 1,
-            key: RunKey {
-                behaviour: Behaviour::Dropper,
-                team_size: 1,
-                run: 0,
-            },
-        };
-        let evolution = Evolution::new(params, identity).unwrap();
+        let evolution = evolution(3, 2, Behaviour::Dropper, 1, 0);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.json");
         let saved = RunCheckpoint::new(evolution.checkpoint(), false);
