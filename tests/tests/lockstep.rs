@@ -481,8 +481,9 @@ fn trial_beside(
     (sim, controllers)
 }
 
-/// The bag of `genome`'s trial of episode seed `seed`, recorded in process.
-fn in_process_bag(genome: &Path, seed: u64) -> BagReader {
+/// The bag of `genome`'s trial of episode seed `seed` and trial id `trial`, recorded
+/// in process.
+fn in_process_bag(genome: &Path, seed: u64, trial: u64) -> BagReader {
     let scenario = Scenario::new(
         Behaviour::Generalist,
         2,
@@ -492,10 +493,10 @@ fn in_process_bag(genome: &Path, seed: u64) -> BagReader {
         },
     );
     let net = network(genome);
-    let metadata = TrialMetadata::new(&scenario, seed);
+    let metadata = TrialMetadata::new(&scenario, seed).with_trial(trial);
     let names = TopicNames::new("/", 2);
     let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
-    record_trial(&scenario, seed, seed, &[&net, &net], &mut recorder).unwrap();
+    record_trial(&scenario, seed, trial, &[&net, &net], &mut recorder).unwrap();
     BagReader::from_bytes(recorder.finish().unwrap().into_inner())
 }
 
@@ -543,7 +544,7 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
     );
     for (seed, genome) in [3u64, 4].iter().zip(&genomes) {
         let dds = BagReader::open(dir.path().join(format!("seed{seed}.mcap"))).unwrap();
-        let (ours, theirs) = (stream(&in_process_bag(genome, *seed)), stream(&dds));
+        let (ours, theirs) = (stream(&in_process_bag(genome, *seed, *seed)), stream(&dds));
         assert_eq!(ours.len(), theirs.len(), "seed {seed}");
         if let Some(k) = (0..ours.len()).find(|&k| ours[k] != theirs[k]) {
             panic!(
@@ -593,21 +594,7 @@ fn two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_re
                 .iter()
                 .find_map(|record| record.entries.get("trial_id").cloned());
             assert_eq!(trial_id.as_deref(), Some("7"), "the bag names its trial id");
-            let scenario = Scenario::new(
-                Behaviour::Generalist,
-                2,
-                &SimulationSetting {
-                    ticks: TICKS,
-                    ..SimulationSetting::PAPER
-                },
-            );
-            let net = network(genome);
-            let names = TopicNames::new("/", 2);
-            let metadata = TrialMetadata::new(&scenario, seed).with_trial(7);
-            let mut recorder =
-                TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
-            record_trial(&scenario, seed, 7, &[&net, &net], &mut recorder).unwrap();
-            let alone = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
+            let alone = in_process_bag(genome, seed, 7);
             assert!(
                 stream(&alone) == stream(&dds),
                 "seed {seed} exited 0 with a bag other than its own"
