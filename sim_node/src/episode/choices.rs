@@ -2,8 +2,6 @@
 //! reading as its default (docs/MODEL.md §3 gives the source of each).
 
 #[cfg(doc)]
-use super::setting::SimulationSetting;
-#[cfg(doc)]
 use crate::physics::PhysicsParams;
 use crate::physics::{BODY_FRICTION, BODY_WALL_FRICTION, OBJECT_SLIDE_VELOCITY};
 use crate::slope::{SlideRest, SlopeSpeedRule};
@@ -11,8 +9,7 @@ use crate::slope::{SlideRest, SlopeSpeedRule};
 /// The model's open choices, together: where a slid object rests, how the slope's speed
 /// rule reads the heading, the slide speed and the two contact frictions. The default
 /// is the reading every earlier result was simulated with. A
-/// [`SimulationSetting`] holds them ([`SimulationSetting::choices`],
-/// [`SimulationSetting::with_choices`]).
+/// [`SimulationSetting`](crate::episode::SimulationSetting) holds them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelChoices {
     /// Where an object that slid off the slope comes to rest.
@@ -34,8 +31,8 @@ impl Default for ModelChoices {
 }
 
 impl ModelChoices {
-    /// Today's readings: what [`PhysicsParams::default`] and
-    /// [`SimulationSetting::PAPER`] simulate.
+    /// Today's readings: what [`PhysicsParams::default`] and the paper's
+    /// [`SimulationSetting`](crate::episode::SimulationSetting) simulate.
     pub const DEFAULT: ModelChoices = ModelChoices {
         slide_rest: SlideRest::Edge,
         slope_speed_rule: SlopeSpeedRule::Sign,

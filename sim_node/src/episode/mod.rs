@@ -1,7 +1,7 @@
 //! Episodes: a scenario and a seed in, deliveries (and optionally a trace) out.
 //!
-//! [`SimulationSetting`] is how every episode is simulated (the paper's tick rate,
-//! episode length and sub-steps are defined here); [`Scenario::new`] adds a task
+//! [`SimulationSetting`] is how every episode is simulated (the paper's tick rate and
+//! episode length are defined here, its [`SUBSTEPS_PER_TICK`] by the physics); [`Scenario::new`] adds a task
 //! ([`Task`], as command lines name it) and a team to it; [`EvolutionSetting::fitness`] is what an episode of evolution scores.
 //!
 //! [`Episode`] is the stepper (reset with a seed, sense, apply one command per robot,
@@ -19,6 +19,7 @@ mod stepper;
 mod task;
 mod trace;
 
+pub use crate::physics::SUBSTEPS_PER_TICK;
 pub use choices::ModelChoices;
 pub use fitness::{EvolutionSetting, FitnessError};
 pub use freeze::{
@@ -26,9 +27,7 @@ pub use freeze::{
 };
 pub use runner::{EpisodeResult, run_episode, run_episode_traced};
 pub use scenario::{Scenario, ScenarioError, behaviour_of_areas, goal_area, initial_area};
-pub use setting::{
-    EPISODE_SECONDS, SUBSTEPS_PER_TICK, SettingError, SimulationSetting, TICKS_PER_SECOND,
-};
+pub use setting::{EPISODE_SECONDS, SettingError, SimulationSetting, TICKS_PER_SECOND};
 pub use stepper::{Episode, EpisodeError, Layout, TickReport};
 pub use task::Task;
 pub use trace::{ObjectRecord, RobotRecord, TickRecord, Trace};

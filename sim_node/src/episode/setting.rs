@@ -1,19 +1,18 @@
 //! [`SimulationSetting`]: how every episode of an experiment is simulated — tick rate,
 //! episode length, physics stepping and the model's open choices — and the paper's
-//! values of each, defined once here.
+//! tick rate and episode length, defined once here (its sub-steps per tick are the
+//! physics' [`SUBSTEPS_PER_TICK`]).
 
 use thiserror::Error;
 
 use super::choices::ModelChoices;
-use crate::physics::{PhysicsError, PhysicsParams};
+use crate::physics::{PhysicsError, PhysicsParams, SUBSTEPS_PER_TICK};
 use crate::slope::{SlideRest, SlopeSpeedRule};
 
 /// Control ticks per simulated second (MODEL.md §5: the controllers run at 10 Hz).
 pub const TICKS_PER_SECOND: u32 = 10;
 /// Length of an episode in simulated seconds (paper: T_eval = T_p-eval = 60 s).
 pub const EPISODE_SECONDS: u32 = 60;
-/// Physics sub-steps per control tick (MODEL.md §5; ARGoS dynamics2d's default, 10).
-pub const SUBSTEPS_PER_TICK: u32 = 10;
 
 /// How an episode is simulated, whatever its task and team: the one setting the
 /// in-process evaluator, the `sim_node` workers and nodes, post-evaluation and the

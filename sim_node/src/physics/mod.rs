@@ -77,3 +77,5 @@ pub const COLLISION_BIAS: f64 = 0.001_797_010_299_914_434;
 pub const COLLISION_PERSISTENCE: u64 = 3;
 /// Solver passes per sub-step (ARGoS dynamics2d `iterations = 10`; F15, F16).
 pub const SOLVER_ITERATIONS: usize = 10;
+/// Physics sub-steps per control tick (MODEL.md §5; ARGoS dynamics2d's default, 10).
+pub const SUBSTEPS_PER_TICK: u32 = 10;

@@ -11,13 +11,10 @@ use super::{
     BODY_FRICTION, BODY_WALL_FRICTION, DriveTarget, OBJECT_MAX_FRICTION_FORCE,
     OBJECT_MAX_FRICTION_TORQUE, OBJECT_MOMENT_OF_INERTIA, OBJECT_SLIDE_VELOCITY,
     ROBOT_DYNAMIC_MASS, ROBOT_MAX_DRIVE_FORCE, ROBOT_MAX_DRIVE_TORQUE, ROBOT_MOMENT_OF_INERTIA,
-    SOLVER_ITERATIONS,
+    SOLVER_ITERATIONS, SUBSTEPS_PER_TICK,
 };
 use crate::arena::{Area, Floor};
 use crate::body::{OBJECT_MASS, OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
-use crate::episode::SUBSTEPS_PER_TICK;
-#[cfg(doc)]
-use crate::episode::SimulationSetting;
 
 /// Which physics computes the contacts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -33,7 +30,8 @@ pub enum Engine {
 }
 
 /// How the physics is stepped within a control tick (whose length is the
-/// simulation setting's, [`SimulationSetting::tick_seconds`]).
+/// simulation setting's,
+/// [`SimulationSetting::tick_seconds`](crate::episode::SimulationSetting::tick_seconds)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PhysicsParams {
     /// Physics sub-steps per tick (default [`SUBSTEPS_PER_TICK`], ARGoS dynamics2d's 10).
