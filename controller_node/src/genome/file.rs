@@ -46,8 +46,8 @@ use serde::{Deserialize, Serialize};
 use serde_json::error::Category;
 use thiserror::Error;
 
+use super::layout::{GROUND, HIDDEN, INPUTS, LIDAR, LIGHT, OUTPUTS, PROXIMITY};
 use super::{Behaviour, Genome, GenomeError};
-use crate::network::{GROUND, HIDDEN, INPUTS, LIDAR, LIGHT, OUTPUTS, PROXIMITY};
 
 /// Most robots in a team (S* of a genome file, S* and S of an experiment). Robots
 /// start at random free spots of the whole arena, found by rejection sampling
@@ -459,7 +459,7 @@ fn layout_json(layout: &Layout) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::GENOME_LENGTH;
+    use crate::genome::GENOME_LENGTH;
     use proptest::prelude::*;
     use serde_json::{Value, json};
     use std::fs;

@@ -3,14 +3,14 @@
 
 mod behaviour;
 mod file;
+pub mod layout;
 pub mod team_dir;
 
 pub use behaviour::{Behaviour, ParseBehaviourError};
 pub use file::{GenomeFile, GenomeFileError, MAX_TEAM_SIZE};
+pub use layout::GENOME_LENGTH;
 
 use thiserror::Error;
-
-use crate::network::GENOME_LENGTH;
 
 /// Why a list of numbers is not a genome.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -34,7 +34,7 @@ pub enum GenomeError {
 }
 
 /// The genes of one 60-8-2 controller: [`GENOME_LENGTH`] finite numbers in the
-/// layout of MODEL.md §6 (see [`crate::network`]). All robots of one behaviour share one.
+/// layout of MODEL.md §6 (see [`layout`] and [`crate::network`]). All robots of one behaviour share one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Genome {
     genes: Box<[f64; GENOME_LENGTH]>,

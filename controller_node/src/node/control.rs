@@ -256,8 +256,8 @@ fn publish<T: serde::Serialize + std::fmt::Debug>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::genome::GENOME_LENGTH;
     use crate::genome::Genome;
-    use crate::network::GENOME_LENGTH;
     use msgs::builtin_interfaces::Time;
 
     /// Reading whose k-th input (in MODEL.md §6 order) is k.

@@ -81,7 +81,7 @@ pub fn best_genome_of_generation(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::GENOME_LENGTH;
+    use crate::genome::GENOME_LENGTH;
     use msgs::bag::{BagOptions, BagWriter};
     use msgs::foraging_msgs::GenerationStats;
     use msgs::topics;

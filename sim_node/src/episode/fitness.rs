@@ -80,7 +80,7 @@ mod tests {
 
     #[test]
     fn fitness_is_the_deliveries_of_the_homogeneous_team() {
-        let genome = vec![0.1; controller_node::network::GENOME_LENGTH];
+        let genome = vec![0.1; controller_node::genome::GENOME_LENGTH];
         let network = Network::from_genes(&genome).unwrap();
         let expected = run_episode(&setting().scenario(), 77, &[&network, &network])
             .unwrap()

@@ -6,7 +6,7 @@
 
 use std::collections::BTreeSet;
 
-use controller_node::network::GENOME_LENGTH;
+use controller_node::genome::GENOME_LENGTH;
 use msgs::foraging_msgs::EvaluationBatch;
 use thiserror::Error;
 

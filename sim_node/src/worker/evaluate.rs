@@ -105,7 +105,7 @@ mod tests {
     use super::*;
     use crate::episode::EvolutionSetting;
     use controller_node::Behaviour;
-    use controller_node::network::GENOME_LENGTH;
+    use controller_node::genome::GENOME_LENGTH;
     use msgs::foraging_msgs::EpisodeTask;
 
     fn batch() -> EvaluationBatch {
