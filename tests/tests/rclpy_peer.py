@@ -30,10 +30,13 @@ Runs for SECONDS, or until the simulator's endpoints disappear (episode over).
 """
 import importlib
 import json
+import struct
 import sys
 import time
 
+import numpy as np
 import rclpy
+from rclpy.duration import Duration
 from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 from rclpy.serialization import serialize_message
@@ -253,11 +256,269 @@ def listen(expected_path, out_path, seconds) -> int:
     return 0
 
 
+# --- The 60-8-2 network in numpy (controller_node/src/network.rs, MODEL.md §6) ---
+
+INPUTS, HIDDEN, OUTPUTS = 60, 8, 2
+
+# libm's exp (the `libm` crate, a port of FreeBSD msun's e_exp.c), which the Rust
+# sigmoid calls rather than the platform's exp, to the bit: the same constants, the
+# same operations in the same order (numpy's float64 ufuncs round each one as Rust's
+# f64 does, and neither fuses a multiply-add).
+HALF = np.array([0.5, -0.5])
+LN2HI = 6.93147180369123816490e-01
+LN2LO = 1.90821492927058770002e-10
+INVLN2 = 1.44269504088896338700e+00
+P1 = 1.66666666666666019037e-01
+P2 = -2.77777777770155933842e-03
+P3 = 6.61375632143793436117e-05
+P4 = -1.65339022054652515390e-06
+P5 = 4.13813679705723846039e-08
+
+
+def libm_exp(x):
+    """libm::exp of each element of the float64 array `x`, branch for branch.
+
+    Differs from libm only where libm's result is subnormal (x < -708.39: numpy's
+    ldexp rounds once where libm's scalbn multiplies twice); σ never sees that, as
+    1 + such a value is exactly 1. NaN, overflow and underflow as libm."""
+    x = np.asarray(x, dtype=np.float64)
+    hx = (x.view(np.uint64) >> np.uint64(32)).astype(np.int64)
+    sign = hx >> 31
+    hx &= 0x7FFFFFFF
+    reduced = hx > 0x3FD62E42                      # |x| > 0.5 ln2
+    k = np.where(hx >= 0x3FF0A2B2,                 # |x| >= 1.5 ln2
+                 np.trunc(INVLN2 * x + HALF[sign]), (1 - 2 * sign).astype(np.float64))
+    k = np.where(reduced, k, 0.0)
+    hi = np.where(reduced, x - k * LN2HI, x)
+    lo = np.where(reduced, k * LN2LO, 0.0)
+    r = np.where(reduced, hi - lo, x)
+    xx = r * r
+    c = r - xx * (P1 + xx * (P2 + xx * (P3 + xx * (P4 + xx * P5))))
+    y = 1.0 + (r * c / (2.0 - c) - lo + hi)
+    y = np.where(k == 0, y, np.ldexp(y, k.astype(np.int64)))
+    y = np.where(hx <= 0x3E300000, 1.0 + x, y)     # |x| <= 2^-28
+    y = np.where(x > 709.782712893383973096, np.inf, y)
+    y = np.where(x < -745.13321910194110842, 0.0, y)
+    return np.where(np.isnan(x), x, y)
+
+
+def sigmoid(a, exp=libm_exp):
+    return 1.0 / (1.0 + exp(-a))
+
+
+class Network:
+    """A 60-8-2 network of a genome's 506 genes: hidden weights 8 rows of 60, hidden
+    biases, output weights 2 rows of 8, output biases. Each unit's sum starts at its
+    bias and adds weight × input in index order (as network.rs's `layer`, not a BLAS
+    dot product, whose order is its own)."""
+
+    def __init__(self, genes):
+        genes = np.asarray(genes, dtype=np.float64)
+        assert genes.shape == (HIDDEN * INPUTS + HIDDEN + OUTPUTS * HIDDEN + OUTPUTS,)
+        at = HIDDEN * INPUTS
+        self.hidden_w = genes[:at].reshape(HIDDEN, INPUTS)
+        self.hidden_b = genes[at:at + HIDDEN]
+        at += HIDDEN
+        self.output_w = genes[at:at + OUTPUTS * HIDDEN].reshape(OUTPUTS, HIDDEN)
+        self.output_b = genes[at + OUTPUTS * HIDDEN:]
+
+    @staticmethod
+    def layer(weights, biases, values, exp):
+        sums = biases.copy()
+        for i in range(values.shape[0]):
+            sums = sums + weights[:, i] * values[i]
+        return sigmoid(sums, exp)
+
+    def outputs(self, inputs, exp=libm_exp):
+        hidden = self.layer(self.hidden_w, self.hidden_b, inputs, exp)
+        return self.layer(self.output_w, self.output_b, hidden, exp)
+
+
+def bits(value):
+    return struct.unpack("<Q", struct.pack("<d", value))[0]
+
+
+def control(config_path, out_path, seconds) -> int:
+    """The lockstep controller of one robot, in rclpy and numpy: answers every
+    reading on config["sensors"] with the network's WheelVelocities on
+    config["commands"] (stamp, frame and trial of the reading; right = output 0,
+    left = output 1, × 1 m/s), as controller_node does. It also subscribes to
+    config["subscribe"] (our foraging_msgs and /tf among them) and writes every
+    message received, its own sensors included, as listen() does; its own commands
+    are written too, as published. Ends when the simulator has left, or after SECONDS.
+
+    On stderr: how many readings were answered, and at how many hidden units, output
+    units and outputs numpy's own np.exp in σ (instead of libm_exp) would have given
+    other bits on the same inputs; the answer published always uses libm_exp."""
+    config = json.load(open(config_path))
+    genes = [struct.unpack("<d", struct.pack("<Q", g))[0] for g in config["genome_bits"]]
+    network = Network(genes)
+    FootBotSensors = get_message("foraging_msgs/msg/FootBotSensors")
+    WheelVelocities = get_message("foraging_msgs/msg/WheelVelocities")
+    rclpy.init()
+    node = rclpy.create_node("rclpy_controller", namespace=config["namespace"])
+    out = open(out_path, "w")
+    answered = [0]
+    np_differs = []   # (tick index, output, libm bits, np.exp bits)
+    units_differ = [0, 0]  # hidden and output units whose σ differs with np.exp
+    control_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=config["depth"],
+                             reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.VOLATILE)
+    commands = node.create_publisher(WheelVelocities, config["commands"], control_qos)
+
+    def answer(reading):
+        inputs = np.concatenate([np.asarray(reading.light), np.asarray(reading.proximity),
+                                 np.asarray(reading.ground), np.asarray(reading.lidar)])
+        outputs = network.outputs(inputs)
+        # The same reading through np.exp (glibc's exp or numpy's SIMD one): measured.
+        hidden = Network.layer(network.hidden_w, network.hidden_b, inputs, libm_exp)
+        hidden_np = Network.layer(network.hidden_w, network.hidden_b, inputs, np.exp)
+        units_differ[0] += int(np.sum(hidden.view(np.uint64) != hidden_np.view(np.uint64)))
+        outputs_np = network.outputs(inputs, np.exp)
+        units_differ[1] += int(np.sum(
+            Network.layer(network.output_w, network.output_b, hidden, libm_exp).view(np.uint64)
+            != Network.layer(network.output_w, network.output_b, hidden, np.exp).view(np.uint64)))
+        for k in range(OUTPUTS):
+            if bits(outputs[k]) != bits(outputs_np[k]):
+                np_differs.append((answered[0], k, bits(outputs[k]), bits(outputs_np[k])))
+        command = WheelVelocities()
+        command.header = reading.header
+        command.trial = reading.trial
+        command.right = float(outputs[0]) * 1.0
+        command.left = float(outputs[1]) * 1.0
+        commands.publish(command)
+        out.write(f"{config['commands']} {serialized(command)[0].hex()}\n")
+        answered[0] += 1
+
+    def writer(topic, then=None):
+        def callback(msg):
+            out.write(f"{topic} {serialized(msg)[0].hex()}\n")
+            if then:
+                then(msg)
+        return callback
+
+    subscriptions = [node.create_subscription(FootBotSensors, config["sensors"],
+                                              writer(config["sensors"], answer), control_qos)]
+    for topic, type_name, durability in config["subscribe"]:
+        subscriptions.append(node.create_subscription(
+            get_message(type_name), topic, writer(topic), subscription_qos(durability)))
+    started = time.monotonic()
+    sim_seen = False
+    last_check = 0.0
+    while time.monotonic() - started < seconds:
+        rclpy.spin_once(node, timeout_sec=0.01)
+        now = time.monotonic()
+        if now - last_check > 0.2:
+            last_check = now
+            present = ("sim_node", "/") in set(node.get_node_names_and_namespaces())
+            sim_seen |= present
+            if sim_seen and not present:
+                break
+    for _ in range(50):
+        rclpy.spin_once(node, timeout_sec=0.002)
+    out.close()
+    print(f"rclpy controller: {answered[0]} readings answered; with np.exp in σ instead of "
+          f"libm's exp, {units_differ[0]} of {answered[0] * HIDDEN} hidden and {units_differ[1]} "
+          f"of {answered[0] * OUTPUTS} output units (same inputs) would differ, and the "
+          f"network's outputs at {len(np_differs)} of {answered[0] * OUTPUTS}"
+          + (f"; the first: tick {np_differs[0][0]} output {np_differs[0][1]}: libm "
+             f"{np_differs[0][2]:016x}, np.exp {np_differs[0][3]:016x}" if np_differs else ""),
+          file=sys.stderr)
+    rclpy.shutdown()
+    return 0 if answered[0] > 0 else 1
+
+
+def publish(config_path) -> int:
+    """Publishes, once the recorder is matched on every topic, the messages of
+    config["messages"] ([topic, type, durability, [message as a dict, ...]]), in
+    order, waits until every one is acknowledged, then publishes config["last"]
+    (the episode's final status, which stops `bag record --until-finished`) and
+    waits for its acknowledgement too. Writes nothing: the Rust test knows the
+    values, and reads them back from the bag."""
+    config = json.load(open(config_path))
+    rclpy.init()
+    node = rclpy.create_node("rclpy_publisher")
+    publishers = []
+    for topic, type_name, durability, messages in config["messages"] + [config["last"]]:
+        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=max(len(messages), 1),
+                         reliability=ReliabilityPolicy.RELIABLE,
+                         durability=(DurabilityPolicy.TRANSIENT_LOCAL if durability == "transient_local"
+                                     else DurabilityPolicy.VOLATILE))
+        Type = get_message(type_name)
+        publishers.append((node.create_publisher(Type, topic, qos),
+                           [from_dict(Type, m) for m in messages], topic))
+    deadline = time.monotonic() + 60
+    while any(p.get_subscription_count() == 0 for p, _, _ in publishers):
+        if time.monotonic() > deadline:
+            print("publisher: no recorder on " + ", ".join(t for p, _, t in publishers
+                                                          if p.get_subscription_count() == 0),
+                  file=sys.stderr)
+            return 1
+        rclpy.spin_once(node, timeout_sec=0.05)
+    # Matched both ways: give the recorder's side of discovery a moment as well.
+    for _ in range(25):
+        rclpy.spin_once(node, timeout_sec=0.02)
+    *data, last = publishers
+    for publisher, messages, topic in data:
+        for message in messages:
+            publisher.publish(message)
+    for publisher, _, topic in data:
+        if not publisher.wait_for_all_acked(Duration(seconds=30)):
+            print(f"publisher: {topic} not acknowledged", file=sys.stderr)
+            return 1
+    publisher, messages, topic = last
+    for message in messages:
+        publisher.publish(message)
+    ok = publisher.wait_for_all_acked(Duration(seconds=30))
+    for _ in range(25):
+        rclpy.spin_once(node, timeout_sec=0.02)
+    count = sum(len(m) for _, m, _ in publishers)
+    print(f"publisher: {count} messages on {len(publishers)} topics, acknowledged", file=sys.stderr)
+    rclpy.shutdown()
+    return 0 if ok else 1
+
+
+def from_dict(Type, value):
+    """An rclpy message of `Type` from a dict of its fields (nested dicts, lists of
+    dicts for sequences of messages, lists of numbers for arrays; a float may be
+    given as {"bits": u64} for an exact double, or {"bits32": u32} for a float)."""
+    msg = Type()
+    unknown = set(value) - set(msg.get_fields_and_field_types())
+    if unknown:
+        raise ValueError(f"{Type.__name__} has no fields {sorted(unknown)}")
+    for name, slot in zip(msg.get_fields_and_field_types().keys(), Type.SLOT_TYPES, strict=True):
+        if name not in value:
+            continue
+        setattr(msg, name, convert(slot, value[name]))
+    return msg
+
+
+def convert(slot, value):
+    if isinstance(slot, NamespacedType):
+        module = importlib.import_module(".".join(slot.namespaces))
+        return from_dict(getattr(module, slot.name), value)
+    if isinstance(slot, AbstractNestedType):
+        items = [convert(slot.value_type, v) for v in value]
+        if (isinstance(slot, Array) and isinstance(slot.value_type, BasicType)
+                and slot.value_type.typename in ("float", "double")):
+            return np.array(items, dtype=np.float32 if slot.value_type.typename == "float" else np.float64)
+        return items
+    if isinstance(value, dict) and "bits" in value:
+        return struct.unpack("<d", struct.pack("<Q", value["bits"]))[0]
+    if isinstance(value, dict) and "bits32" in value:
+        return struct.unpack("<f", struct.pack("<I", value["bits32"]))[0]
+    return value
+
+
 def main() -> int:
     if sys.argv[1] == "observe":
         return observe(sys.argv[2])
     if sys.argv[1] == "listen":
         return listen(sys.argv[2], sys.argv[3], float(sys.argv[4]))
+    if sys.argv[1] == "control":
+        return control(sys.argv[2], sys.argv[3], float(sys.argv[4]))
+    if sys.argv[1] == "publish":
+        return publish(sys.argv[2])
     expected_path, out_path, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
     expected = json.load(open(expected_path))
     rclpy.init()

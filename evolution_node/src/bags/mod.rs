@@ -22,6 +22,7 @@ macro_rules! for_each_recorded_type {
             MarkerArray(msgs::visualization_msgs::MarkerArray),
             EpisodeStatus(msgs::foraging_msgs::EpisodeStatus),
             GenerationStats(msgs::foraging_msgs::GenerationStats),
+            Twist(msgs::geometry_msgs::Twist),
         }
     };
 }

@@ -110,7 +110,7 @@ fn stamp_of(message: &AnyMessage) -> Option<Time> {
         AnyMessage::PoseArray(m) => m.header.stamp,
         AnyMessage::EpisodeStatus(m) => m.header.stamp,
         AnyMessage::GenerationStats(m) => m.header.stamp,
-        AnyMessage::MarkerArray(_) => return None,
+        AnyMessage::MarkerArray(_) | AnyMessage::Twist(_) => return None,
     })
 }
 
@@ -297,7 +297,8 @@ fn declare(
         msgs::geometry_msgs::PoseArray,
         msgs::visualization_msgs::MarkerArray,
         EpisodeStatus,
-        msgs::foraging_msgs::GenerationStats
+        msgs::foraging_msgs::GenerationStats,
+        msgs::geometry_msgs::Twist
     );
     Ok(())
 }
@@ -330,8 +331,12 @@ mod tests {
             Some(topics::SENSORS.own().qos().policies)
         );
         assert_eq!(qos("/evolution/generation"), Some(TopicQos::RELIABLE));
+        // A teleop's or a driver's commands (rclpy's Twist, tests/tests/rclpy_peers.rs).
+        assert_eq!(
+            qos("/footbot_0/cmd_vel"),
+            Some(topics::CMD_VEL.own().qos().policies)
+        );
         // Registered, but of types this tool does not decode.
-        assert_eq!(qos("/footbot_0/cmd_vel"), None);
         assert_eq!(qos("/evolution/batches"), None);
         // Not the stack's.
         assert_eq!(qos("/markers"), None);
