@@ -38,18 +38,26 @@
 //! The presets are `experiments/paper.toml` (the paper's grid) and
 //! `experiments/small.toml` (a quick job).
 
+mod best_genome;
 mod error;
 mod overrides;
+mod paper;
 mod raw;
 mod seed;
 mod settings;
+mod simulation;
+mod strategy;
 
+pub use best_genome::BestGenome;
 pub use error::ExperimentError;
 pub use overrides::{NumericKey, Override, OverrideError, numeric_keys};
+pub use paper::{PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS};
 pub use settings::{
     EvolutionPlan, EvolutionRun, Experiment, MAX_POPULATION, MAX_RUNS, MAX_TEAM_SIZE,
-    PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, PostEvaluation, Simulation,
+    PostEvaluation,
 };
+pub use simulation::Simulation;
+pub use strategy::Strategy;
 
 #[cfg(test)]
 mod tests;

@@ -5,9 +5,10 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-use super::settings::{PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS, Simulation};
+use super::best_genome::BestGenome;
+use super::paper::{PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS};
+use super::simulation::Simulation;
 use crate::ea::EaParams;
-use crate::postevaluation::BestGenome;
 
 /// An experiment file before validation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -4,28 +4,15 @@
 use std::path::{Path, PathBuf};
 
 use controller_node::Behaviour;
-use serde::{Deserialize, Serialize};
-use sim_node::episode::{
-    EPISODE_SECONDS, ModelChoices, SUBSTEPS_PER_TICK, SimulationSetting, TICKS_PER_SECOND,
-};
-use sim_node::slope::{SlideRest, SlopeSpeedRule};
 use toml::Table;
 
+use super::best_genome::BestGenome;
 use super::error::ExperimentError;
 use super::overrides::Override;
 use super::raw::{RawBehaviours, RawEvolutionPlan, RawExperiment, RawPostEvaluation};
+use super::simulation::Simulation;
+use super::strategy::Strategy;
 use crate::ea::{EaParams, GENOME_LENGTH, RunIdentity, RunKey};
-use crate::postevaluation::{BestGenome, Strategy};
-
-/// The post-evaluation budgets Ẽ of MODEL.md §9: 10 … 90, 100 … 900, 1000 … 5000 by 500.
-pub const PAPER_BUDGETS: [u32; 27] = [
-    10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1500,
-    2000, 2500, 3000, 3500, 4000, 4500, 5000,
-];
-/// Trials of 60 s per controller or team in the post-evaluation (MODEL.md §9).
-pub const PAPER_TRIALS: u32 = 20;
-/// Team sizes S of the post-evaluation (MODEL.md §9, §10).
-pub const PAPER_POST_EVALUATION_TEAM_SIZES: [u32; 4] = [2, 4, 6, 8];
 
 /// Most robots in a team (S* or S): the genome file's bound, for the same reason
 /// (random placement fails in some layouts from about 190 robots).
@@ -48,100 +35,6 @@ fn team_size_error(what: &str, size: u32) -> Option<String> {
             "{what} = {size} is more than {MAX_TEAM_SIZE} robots (robots start at random free spots of the arena, and from about 190 some layouts find none, so an episode of the run would fail after others had started)"
         )
     })
-}
-
-/// How each episode is simulated (MODEL.md §5), and the model's open choices
-/// (docs/MODEL.md §3), each written to a run's config only when not the default, so the
-/// configs of earlier runs stay byte-identical: the experiment file's form of a
-/// [`SimulationSetting`] ([`Simulation::setting`]), the paper's by default.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Simulation {
-    /// Physics sub-steps per control tick.
-    pub substeps_per_tick: u32,
-    /// Length of an episode in seconds.
-    pub episode_seconds: u32,
-    /// Control ticks per second.
-    pub ticks_per_second: u32,
-    /// Where an object that slid off the slope comes to rest: "edge" (the default, where
-    /// floor friction stops it) or "cache" (a random free spot of the cache;
-    /// docs/MODEL.md §3). Written to a run's config only when not the default, so the
-    /// configs of earlier runs stay byte-identical.
-    #[serde(skip_serializing_if = "SlideRest::is_edge")]
-    pub slide_rest: SlideRest,
-    /// How the slope's speed rule reads a robot's heading: "sign" (the default: the
-    /// sign of the heading's uphill component picks 0.2 or 1.5) or "continuous" (the
-    /// factor scales with the uphill component; docs/MODEL.md §3).
-    #[serde(skip_serializing_if = "SlopeSpeedRule::is_sign")]
-    pub slope_speed_rule: SlopeSpeedRule,
-    /// Speed objects slide down the slope at by themselves, m/s (default 0.5).
-    #[serde(skip_serializing_if = "is_default_slide_speed")]
-    pub slide_speed: f64,
-    /// Contact friction between two bodies: robot–robot, robot–object, object–object
-    /// (default ARGoS's 0.7 × 0.7, which f64 makes 0.48999999999999994; an explicit
-    /// 0.49 is one ulp above it).
-    #[serde(skip_serializing_if = "is_default_body_friction")]
-    pub body_friction: f64,
-    /// Contact friction between a body and a wall (default ARGoS's 0.7 × 0.1, which
-    /// f64 makes 0.06999999999999999).
-    #[serde(skip_serializing_if = "is_default_wall_friction")]
-    pub wall_friction: f64,
-}
-
-fn is_default_slide_speed(value: &f64) -> bool {
-    value.to_bits() == ModelChoices::default().slide_speed.to_bits()
-}
-
-fn is_default_body_friction(value: &f64) -> bool {
-    value.to_bits() == ModelChoices::default().body_friction.to_bits()
-}
-
-fn is_default_wall_friction(value: &f64) -> bool {
-    value.to_bits() == ModelChoices::default().wall_friction.to_bits()
-}
-
-impl Default for Simulation {
-    fn default() -> Self {
-        Self {
-            substeps_per_tick: SUBSTEPS_PER_TICK,
-            episode_seconds: EPISODE_SECONDS,
-            ticks_per_second: TICKS_PER_SECOND,
-            slide_rest: SlideRest::Edge,
-            slope_speed_rule: SlopeSpeedRule::Sign,
-            slide_speed: ModelChoices::default().slide_speed,
-            body_friction: ModelChoices::default().body_friction,
-            wall_friction: ModelChoices::default().wall_friction,
-        }
-    }
-}
-
-impl Simulation {
-    /// The model's open choices this simulation makes.
-    pub fn choices(&self) -> ModelChoices {
-        ModelChoices {
-            slide_rest: self.slide_rest,
-            slope_speed_rule: self.slope_speed_rule,
-            slide_speed: self.slide_speed,
-            body_friction: self.body_friction,
-            wall_friction: self.wall_friction,
-        }
-    }
-
-    /// Control ticks in one episode (600 for the paper's 60 s at 10 ticks/s).
-    pub fn episode_ticks(&self) -> u32 {
-        self.episode_seconds * self.ticks_per_second
-    }
-
-    /// The setting every episode of the experiment is simulated in: evolution's,
-    /// post-evaluation's and re-evaluation's alike.
-    pub fn setting(&self) -> SimulationSetting {
-        SimulationSetting::new(
-            self.ticks_per_second,
-            self.episode_ticks(),
-            self.substeps_per_tick,
-        )
-        .with_choices(self.choices())
-    }
 }
 
 /// How one behaviour is evolved: with which team sizes S*, for how many generations E*.

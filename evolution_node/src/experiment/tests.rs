@@ -410,7 +410,6 @@ fn slide_rest_is_read_set_validated_and_written_only_when_not_the_default() {
 
 #[test]
 fn the_models_open_choices_are_read_set_validated_and_written_only_when_not_the_default() {
-    use crate::postevaluation::BestGenome;
     use sim_node::episode::ModelChoices;
     use sim_node::slope::SlopeSpeedRule;
     let default = load(&[]).unwrap();

@@ -7,7 +7,7 @@ use thiserror::Error;
 
 use super::archive::ArchiveError;
 use super::parts::PartError;
-use super::strategy::Strategy;
+use crate::experiment::Strategy;
 
 /// Why a post-evaluation could not be done or its table not be read or written.
 #[derive(Debug, Error)]

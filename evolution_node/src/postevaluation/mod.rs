@@ -19,17 +19,17 @@ mod archive;
 mod disk;
 mod error;
 mod lock;
+mod members;
 mod needed;
 mod parts;
 mod plan;
 mod recording;
-mod selection;
-mod strategy;
 mod table;
 mod team;
 mod trials;
 
 pub use crate::ea::trial_seed;
+pub use crate::experiment::{BestGenome, Strategy};
 pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
@@ -38,8 +38,6 @@ pub use needed::NeededGenomes;
 pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
-pub use selection::BestGenome;
-pub use strategy::Strategy;
 pub use table::{read_trials, write_trials};
 pub use team::Team;
 pub use trials::{

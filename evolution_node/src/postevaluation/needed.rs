@@ -5,9 +5,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use controller_node::Behaviour;
 
-use super::selection::BestGenome;
-use super::strategy::Strategy;
-use crate::experiment::Experiment;
+use crate::experiment::{BestGenome, Experiment, Strategy};
 
 /// The generations whose best genomes an experiment's post-evaluation needs, per
 /// behaviour: one definition for the runs on disk ([`DiskArchive`](super::DiskArchive))

@@ -2,9 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::strategy::Strategy;
 use crate::ea::trial_seed;
-use crate::experiment::Experiment;
+use crate::experiment::{Experiment, Strategy};
 
 /// One trial to run: which team, which budget, which run, which trial, which seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]

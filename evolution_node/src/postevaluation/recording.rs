@@ -208,7 +208,7 @@ pub fn remove_temporary_bags(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::postevaluation::Strategy;
+    use crate::experiment::Strategy;
 
     #[test]
     fn only_trial_bag_names_are_trial_bags() {

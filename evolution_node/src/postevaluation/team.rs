@@ -5,7 +5,7 @@ use controller_node::{Behaviour, Network};
 use super::archive::{GenomeRef, RunArchive};
 use super::error::PostEvaluationError;
 use super::plan::TeamKey;
-use super::selection::BestGenome;
+use crate::experiment::BestGenome;
 
 /// The error of a genome of `team` that could not be read.
 fn genome_error(team: TeamKey) -> impl Fn(super::ArchiveError) -> PostEvaluationError {

@@ -14,9 +14,8 @@ use super::archive::RunArchive;
 use super::error::PostEvaluationError;
 use super::plan::{TeamKey, Trial, trial_plan};
 use super::recording::{TrialBags, remove_temporary_bags, run_trial};
-use super::selection::BestGenome;
 use super::team::Team;
-use crate::experiment::Experiment;
+use crate::experiment::{BestGenome, Experiment};
 
 /// One row of the trial table: a trial and what the team delivered.
 ///
