@@ -6,7 +6,8 @@ use sim_node::episode::EpisodeError;
 use thiserror::Error;
 
 use super::archive::ArchiveError;
-use super::parts::PartError;
+use super::part::PartError;
+use super::plan::Trial;
 use crate::experiment::Strategy;
 
 /// Why a post-evaluation could not be done or its table not be read or written.
@@ -113,4 +114,18 @@ pub enum PostEvaluationError {
     /// A part of a split post-evaluation is missing or wrong.
     #[error(transparent)]
     Part(#[from] PartError),
+}
+
+impl PostEvaluationError {
+    /// [`PostEvaluationError::Episode`]: `trial`'s episode failed with `source`.
+    pub(super) fn episode(trial: &Trial, source: EpisodeError) -> Self {
+        Self::Episode {
+            strategy: trial.strategy,
+            team_size: trial.team_size,
+            budget: trial.budget,
+            run: trial.run,
+            trial: trial.trial,
+            source,
+        }
+    }
 }

@@ -11,7 +11,7 @@
 use std::path::Path;
 
 use super::error::PostEvaluationError;
-use super::parts::{Part, parts_dir};
+use super::part::{Part, parts_dir};
 use crate::experiment::Experiment;
 use crate::file_lock::{Access, FileLock};
 

@@ -21,6 +21,7 @@ mod error;
 mod lock;
 mod members;
 mod needed;
+mod part;
 mod parts;
 mod plan;
 mod recording;
@@ -35,14 +36,14 @@ pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
 pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock, RESULTS_LOCK};
 pub use needed::NeededGenomes;
-pub use parts::{Part, PartError, merge_parts, parts, parts_dir, write_part};
+pub use part::{Part, PartError, parts, parts_dir};
+pub use parts::{merge_parts, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
-pub use table::{read_trials, write_trials};
+pub use table::{TrialRecord, read_trials, write_trials};
 pub use team::Team;
 pub use trials::{
-    TrialRecord, evaluate_trials, full_task_scenario, post_evaluate, post_evaluate_recorded,
-    trace_trial,
+    evaluate_trials, full_task_scenario, post_evaluate, post_evaluate_recorded, trace_trial,
 };
 
 /// `<output_dir>/post_evaluation`: the trial table, its parts, the trials' bags and

@@ -107,7 +107,7 @@ pub fn run_trial(
     trial: &Trial,
     bags: &TrialBags,
 ) -> Result<u32, PostEvaluationError> {
-    let episode_error = |source| super::trials::episode_error(trial, source);
+    let episode_error = |source| PostEvaluationError::episode(trial, source);
     let controllers = team.controllers();
     let path = trial_bag_path(&bags.dir, trial);
     if bags.policy != RecordPolicy::All {

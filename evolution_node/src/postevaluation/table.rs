@@ -1,11 +1,61 @@
-//! The trial table `trials.csv`: one row per trial, so anyone can redo the statistics.
+//! The trial table `trials.csv`: one row per trial ([`TrialRecord`]), so anyone can
+//! redo the statistics; its writer and its reader.
 
 use std::path::Path;
 
 use msgs::checksum_file;
+use serde::ser::SerializeStruct;
+use serde::{Deserialize, Serialize, Serializer};
 
 use super::error::PostEvaluationError;
-use super::trials::TrialRecord;
+use super::plan::Trial;
+
+/// One row of the trial table: a trial and what the team delivered.
+///
+/// In `trials.csv` the trial's fields come first, flat, then `c_target`:
+/// `S,strategy,budget,run,trial,seed,c_target`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+pub struct TrialRecord {
+    /// The trial.
+    #[serde(flatten)]
+    pub trial: Trial,
+    /// C_target: objects delivered to the target in the trial.
+    pub c_target: u32,
+}
+
+impl TrialRecord {
+    /// The record of `trial` with its outcome.
+    pub fn new(trial: &Trial, c_target: u32) -> Self {
+        Self {
+            trial: *trial,
+            c_target,
+        }
+    }
+}
+
+/// Written flat, as [`Trial`]'s fields then `c_target` (the CSV writer has no
+/// `#[serde(flatten)]`: it writes no maps).
+impl Serialize for TrialRecord {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let Trial {
+            team_size,
+            strategy,
+            budget,
+            run,
+            trial,
+            seed,
+        } = self.trial;
+        let mut row = serializer.serialize_struct("TrialRecord", 7)?;
+        row.serialize_field("S", &team_size)?;
+        row.serialize_field("strategy", &strategy)?;
+        row.serialize_field("budget", &budget)?;
+        row.serialize_field("run", &run)?;
+        row.serialize_field("trial", &trial)?;
+        row.serialize_field("seed", &seed)?;
+        row.serialize_field("c_target", &self.c_target)?;
+        row.end()
+    }
+}
 
 /// Writes `records` to `path` as CSV with the header
 /// `S,strategy,budget,run,trial,seed,c_target`, in the order given, replacing the
@@ -45,7 +95,7 @@ pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>, PostEvaluationError>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::postevaluation::{Strategy, Trial};
+    use crate::experiment::Strategy;
 
     #[test]
     fn a_table_is_flat_csv_and_reads_back_equal() {

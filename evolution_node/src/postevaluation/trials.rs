@@ -6,63 +6,15 @@ use std::collections::btree_map::Entry;
 use controller_node::Behaviour;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
-use serde::ser::SerializeStruct;
-use serde::{Deserialize, Serialize, Serializer};
 use sim_node::episode::{Scenario, Trace, run_episode_traced};
 
 use super::archive::RunArchive;
 use super::error::PostEvaluationError;
 use super::plan::{TeamKey, Trial, trial_plan};
 use super::recording::{TrialBags, remove_temporary_bags, run_trial};
+use super::table::TrialRecord;
 use super::team::Team;
 use crate::experiment::{BestGenome, Experiment};
-
-/// One row of the trial table: a trial and what the team delivered.
-///
-/// In `trials.csv` the trial's fields come first, flat, then `c_target`:
-/// `S,strategy,budget,run,trial,seed,c_target`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-pub struct TrialRecord {
-    /// The trial.
-    #[serde(flatten)]
-    pub trial: Trial,
-    /// C_target: objects delivered to the target in the trial.
-    pub c_target: u32,
-}
-
-impl TrialRecord {
-    /// The record of `trial` with its outcome.
-    pub fn new(trial: &Trial, c_target: u32) -> Self {
-        Self {
-            trial: *trial,
-            c_target,
-        }
-    }
-}
-
-/// Written flat, as [`Trial`]'s fields then `c_target` (the CSV writer has no
-/// `#[serde(flatten)]`: it writes no maps).
-impl Serialize for TrialRecord {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let Trial {
-            team_size,
-            strategy,
-            budget,
-            run,
-            trial,
-            seed,
-        } = self.trial;
-        let mut row = serializer.serialize_struct("TrialRecord", 7)?;
-        row.serialize_field("S", &team_size)?;
-        row.serialize_field("strategy", &strategy)?;
-        row.serialize_field("budget", &budget)?;
-        row.serialize_field("run", &run)?;
-        row.serialize_field("trial", &trial)?;
-        row.serialize_field("seed", &seed)?;
-        row.serialize_field("c_target", &self.c_target)?;
-        row.end()
-    }
-}
 
 /// The full task (source → target) with `team_size` robots, simulated in the
 /// experiment's setting ([`Simulation::setting`](crate::experiment::Simulation::setting)),
@@ -151,20 +103,6 @@ pub fn trace_trial(
 ) -> Result<(u32, Trace), PostEvaluationError> {
     let scenario = full_task_scenario(experiment, trial.team_size);
     let (result, trace) = run_episode_traced(&scenario, trial.seed, &team.controllers())
-        .map_err(|source| episode_error(trial, source))?;
+        .map_err(|source| PostEvaluationError::episode(trial, source))?;
     Ok((result.deliveries, trace))
-}
-
-pub(super) fn episode_error(
-    trial: &Trial,
-    source: sim_node::episode::EpisodeError,
-) -> PostEvaluationError {
-    PostEvaluationError::Episode {
-        strategy: trial.strategy,
-        team_size: trial.team_size,
-        budget: trial.budget,
-        run: trial.run,
-        trial: trial.trial,
-        source,
-    }
 }
