@@ -40,6 +40,7 @@
 
 mod best_genome;
 mod error;
+mod needed;
 mod overrides;
 mod paper;
 mod raw;
@@ -50,6 +51,7 @@ mod strategy;
 
 pub use best_genome::BestGenome;
 pub use error::ExperimentError;
+pub use needed::NeededGenomes;
 pub use overrides::{NumericKey, Override, OverrideError, numeric_keys};
 pub use paper::{PAPER_BUDGETS, PAPER_POST_EVALUATION_TEAM_SIZES, PAPER_TRIALS};
 pub use settings::{

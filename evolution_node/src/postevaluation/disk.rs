@@ -8,9 +8,8 @@ use std::path::PathBuf;
 use controller_node::Genome;
 
 use super::archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
-use super::needed::NeededGenomes;
 use crate::archive::ArchivedRun;
-use crate::experiment::Experiment;
+use crate::experiment::{Experiment, NeededGenomes};
 use crate::reevaluation::ReevaluatedGeneration;
 use crate::run_dir::{self, RunDirError};
 

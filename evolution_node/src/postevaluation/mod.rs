@@ -10,7 +10,7 @@
 //! - [`Part`]: the post-evaluation split by (S, Ẽ) for separate processes (cluster
 //!   jobs), whose tables [`merge_parts`] joins into the same `trials.csv`;
 //! - [`BestGenome`]: which genome of a run a budget buys; [`NeededGenomes`]: which
-//!   genomes of each run the budgets buy;
+//!   genomes of each run the budgets buy (both the experiment's, named here too);
 //! - [`RunArchive`]: where the genomes come from; [`DiskArchive`]: the run
 //!   directories on disk;
 //! - [`PostEvaluationLock`]: one process writing each of its files at a time.
@@ -20,7 +20,6 @@ mod disk;
 mod error;
 mod lock;
 mod members;
-mod needed;
 mod part;
 mod parts;
 mod plan;
@@ -30,12 +29,11 @@ mod team;
 mod trials;
 
 pub use crate::ea::trial_seed;
-pub use crate::experiment::{BestGenome, Strategy};
+pub use crate::experiment::{BestGenome, NeededGenomes, Strategy};
 pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
 pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock, RESULTS_LOCK};
-pub use needed::NeededGenomes;
 pub use part::{Part, PartError, parts, parts_dir};
 pub use parts::{merge_parts, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};

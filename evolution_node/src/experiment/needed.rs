@@ -1,15 +1,19 @@
 //! [`NeededGenomes`]: which best genomes of each run the post-evaluation reads (and
-//! with them the report, whose traced trials are post-evaluation teams).
+//! with them the report, whose traced trials are post-evaluation teams), as the
+//! experiment's `[post_evaluation]` table fixes them.
 
 use std::collections::{BTreeMap, BTreeSet};
 
 use controller_node::Behaviour;
 
-use crate::experiment::{BestGenome, Experiment, Strategy};
+use super::best_genome::BestGenome;
+use super::settings::Experiment;
+use super::strategy::Strategy;
 
 /// The generations whose best genomes an experiment's post-evaluation needs, per
-/// behaviour: one definition for the runs on disk ([`DiskArchive`](super::DiskArchive))
-/// and for what an archive of a run keeps ([`crate::archive`]).
+/// behaviour: one definition for the runs on disk
+/// ([`DiskArchive`](crate::postevaluation::DiskArchive)) and for what an archive of a
+/// run keeps ([`crate::archive`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct NeededGenomes {
     budgets: BTreeMap<Behaviour, BTreeSet<u32>>,
@@ -17,18 +21,18 @@ pub struct NeededGenomes {
 }
 
 impl NeededGenomes {
-    /// The genomes `experiment`'s budgets buy (none without a post-evaluation).
+    /// The genomes `experiment`'s budgets buy (none without a post-evaluation): a
+    /// budget Ẽ buys each behaviour generation Ẽ/n of its strategy's n subtasks, as
+    /// its teams' members ([`Strategy::members`]).
     pub fn of(experiment: &Experiment) -> Self {
         let mut budgets: BTreeMap<Behaviour, BTreeSet<u32>> = BTreeMap::new();
         if let Some(post) = experiment.post_evaluation() {
             for &budget in post.budgets() {
-                for strategy in Strategy::ALL {
-                    for member in strategy.members(2, budget, 0) {
-                        budgets
-                            .entry(member.run.behaviour)
-                            .or_default()
-                            .insert(member.generation);
-                    }
+                for behaviour in Behaviour::ALL {
+                    budgets
+                        .entry(behaviour)
+                        .or_default()
+                        .insert(budget / Strategy::of(behaviour).subtasks());
                 }
             }
         }
