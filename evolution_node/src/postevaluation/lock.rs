@@ -11,7 +11,8 @@
 use std::path::Path;
 
 use super::error::PostEvaluationError;
-use super::part::{Part, parts_dir};
+use super::layout::parts_dir;
+use super::part::Part;
 use crate::experiment::Experiment;
 use crate::file_lock::{Access, FileLock};
 

@@ -18,6 +18,7 @@
 mod archive;
 mod disk;
 mod error;
+mod layout;
 mod lock;
 mod members;
 mod part;
@@ -33,8 +34,9 @@ pub use crate::experiment::{BestGenome, NeededGenomes, Strategy};
 pub use archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
+pub use layout::{parts_dir, post_evaluation_dir};
 pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock, RESULTS_LOCK};
-pub use part::{Part, PartError, parts, parts_dir};
+pub use part::{Part, PartError, parts};
 pub use parts::{merge_parts, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};
 pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
@@ -43,12 +45,6 @@ pub use team::Team;
 pub use trials::{
     evaluate_trials, full_task_scenario, post_evaluate, post_evaluate_recorded, trace_trial,
 };
-
-/// `<output_dir>/post_evaluation`: the trial table, its parts, the trials' bags and
-/// the summary.
-pub fn post_evaluation_dir(experiment: &crate::experiment::Experiment) -> std::path::PathBuf {
-    experiment.output_dir().join("post_evaluation")
-}
 
 #[cfg(test)]
 pub(crate) mod fixtures;

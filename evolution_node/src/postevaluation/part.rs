@@ -7,6 +7,7 @@ use std::str::FromStr;
 
 use thiserror::Error;
 
+use super::layout::parts_dir;
 use super::plan::{Trial, trial_plan};
 use crate::experiment::Experiment;
 
@@ -130,9 +131,4 @@ pub fn parts(experiment: &Experiment) -> Vec<Part> {
                 .map(move |&budget| Part { team_size, budget })
         })
         .collect()
-}
-
-/// `<output_dir>/post_evaluation/parts`, where the parts' tables go.
-pub fn parts_dir(experiment: &Experiment) -> PathBuf {
-    super::post_evaluation_dir(experiment).join("parts")
 }

@@ -7,7 +7,8 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use super::error::PostEvaluationError;
-use super::part::{Part, PartError, parts, parts_dir};
+use super::layout::parts_dir;
+use super::part::{Part, PartError, parts};
 use super::plan::{Trial, trial_plan};
 use super::table::{TrialRecord, read_trials, write_trials};
 use crate::experiment::Experiment;

@@ -9,6 +9,7 @@ use sim_node::episode::{Scenario, run_episode};
 use sim_node::trial::{TopicNames, TrialError, TrialMetadata, TrialRecorder, record_trial};
 
 use super::error::PostEvaluationError;
+use super::layout::post_evaluation_dir;
 use super::plan::Trial;
 use super::team::Team;
 use crate::experiment::Experiment;
@@ -50,7 +51,7 @@ impl TrialBags {
     /// The experiment's `<output_dir>/post_evaluation/bags/` with `policy`.
     pub fn of(experiment: &Experiment, policy: RecordPolicy) -> TrialBags {
         TrialBags {
-            dir: super::post_evaluation_dir(experiment).join(BAGS_DIR),
+            dir: post_evaluation_dir(experiment).join(BAGS_DIR),
             policy,
         }
     }

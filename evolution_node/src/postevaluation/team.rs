@@ -2,13 +2,13 @@
 
 use controller_node::{Behaviour, Network};
 
-use super::archive::{GenomeRef, RunArchive};
+use super::archive::{ArchiveError, GenomeRef, RunArchive};
 use super::error::PostEvaluationError;
 use super::plan::TeamKey;
 use crate::experiment::BestGenome;
 
 /// The error of a genome of `team` that could not be read.
-fn genome_error(team: TeamKey) -> impl Fn(super::ArchiveError) -> PostEvaluationError {
+fn genome_error(team: TeamKey) -> impl Fn(ArchiveError) -> PostEvaluationError {
     move |source| PostEvaluationError::Genome {
         strategy: team.strategy,
         team_size: team.team_size,
