@@ -46,8 +46,9 @@ use serde::{Deserialize, Serialize};
 use serde_json::error::Category;
 use thiserror::Error;
 
+use super::behaviour::Behaviour;
+use super::genes::{Genome, GenomeError};
 use super::layout::{GROUND, HIDDEN, INPUTS, LIDAR, LIGHT, OUTPUTS, PROXIMITY};
-use super::{Behaviour, Genome, GenomeError};
 
 /// Most robots in a team (S* of a genome file, S* and S of an experiment). Robots
 /// start at random free spots of the whole arena, found by rejection sampling
