@@ -397,11 +397,21 @@ def control(config_path, out_path, seconds) -> int:
                 then(msg)
         return callback
 
-    subscriptions = [node.create_subscription(FootBotSensors, config["sensors"],
-                                              writer(config["sensors"], answer), control_qos)]
-    for topic, type_name, durability in config["subscribe"]:
-        subscriptions.append(node.create_subscription(
-            get_message(type_name), topic, writer(topic), subscription_qos(durability)))
+    # The listening subscriptions first, matched with their publishers, and only then
+    # the controller's own: the simulator starts once it sees those, so by then it
+    # has seen these too (announced before them), and sends them its first messages.
+    subscriptions = [node.create_subscription(get_message(type_name), topic, writer(topic),
+                                              subscription_qos(durability))
+                     for topic, type_name, durability in config["subscribe"]]
+    deadline = time.monotonic() + 60
+    while any(s.get_publisher_count() == 0 for s in subscriptions):
+        if time.monotonic() > deadline:
+            print("rclpy controller: no publisher of " + ", ".join(
+                s.topic_name for s in subscriptions if s.get_publisher_count() == 0), file=sys.stderr)
+            return 1
+        rclpy.spin_once(node, timeout_sec=0.02)
+    subscriptions.append(node.create_subscription(FootBotSensors, config["sensors"],
+                                                  writer(config["sensors"], answer), control_qos))
     started = time.monotonic()
     sim_seen = False
     last_check = 0.0

@@ -939,9 +939,10 @@ fn rclpy_publishes_what_bag_record_records(distro: &str, domain: u16) {
     }
     eprintln!(
         "rclpy {distro} → bag record: {compared} messages on {} topics, each read back to the bit \
-         by our reader and by rosbags; recorded in {:.1} s",
+         by our reader and by rosbags; recorded in {:.1} s, all checked in {:.1} s",
         published.len(),
-        recorded.as_secs_f64()
+        recorded.as_secs_f64(),
+        start.elapsed().as_secs_f64()
     );
 }
 
@@ -1230,9 +1231,10 @@ fn an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(distro: &str, domain:
         most.push(format!("{topic} {} of {}", h.len(), b.len()));
     }
     eprintln!(
-        "rclpy {distro} lockstep: {:.1} s; {} messages bit for bit those of the in-process trial \
+        "rclpy {distro} lockstep: trial {:.1} s, all checked in {:.1} s; {} messages bit for bit those of the in-process trial \
          ({} commands of the numpy network); rclpy heard: {}; {}; robot 0 moved {moved:.3} m",
         ran.as_secs_f64(),
+        start.elapsed().as_secs_f64(),
         got.len(),
         commands.len(),
         every.join(", "),
