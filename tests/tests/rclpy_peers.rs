@@ -987,10 +987,12 @@ fn heard_per_topic(path: &Path) -> BTreeMap<String, Vec<String>> {
 ///   set to 0, see [`rclpy_hears_what_bag_play_publishes`]), every
 ///   `FootBotSensors` on `/footbot_0/sensors` (the controller's own) is the bag's,
 ///   all of them, in order; of robot 1's `FootBotSensors` and `WheelVelocities`,
-///   which rclpy only listens to, the bag's last ones from the first heard (the
-///   simulator does not wait for a listener: the first may go before it is
-///   matched); and each `/tf` and `/episode/status` heard is the bag's, in order
-///   (a depth-1 writer may replace one before it is acknowledged: most of them). rosidl's type hashes of those types
+///   which rclpy only listens to, the bag's last ones from the first heard, more
+///   than half (the simulator waits for controllers, not listeners: the first may
+///   go before a listener is matched; the peer subscribes as robot 0's controller
+///   only once its listening subscriptions are matched, so here they get all 100);
+///   and each `/tf` and `/episode/status` heard is the bag's, in order (a depth-1
+///   writer may replace one before it is acknowledged: more than half; here all). rosidl's type hashes of those types
 ///   are ours (test `rosidl_type_hashes_of_our_messages_are_ours_*`).
 ///
 /// The numpy port reproduces the Rust network's arithmetic, not numpy's habits:
