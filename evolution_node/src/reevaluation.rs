@@ -12,6 +12,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use msgs::checksum_file::{self, ChecksumError};
 use thiserror::Error;
 
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator};
@@ -129,6 +130,9 @@ pub enum ReevaluationError {
         #[source]
         source: std::io::Error,
     },
+    /// The file does not match its checksum (`reevaluation.csv.sha256`).
+    #[error(transparent)]
+    Damaged(#[from] msgs::checksum_file::ChecksumError),
     /// The file is not a re-evaluation table.
     #[error("{}, line {line}: {reason}", path.display())]
     Format {
@@ -274,21 +278,44 @@ pub fn from_csv(path: &Path, text: &str) -> Result<Vec<ReevaluatedGeneration>, R
     Ok(rows)
 }
 
-/// Writes `rows` as `dir`'s [`REEVALUATION_FILE`], atomically.
+/// Writes `rows` as `dir`'s [`REEVALUATION_FILE`], atomically, and its checksum
+/// beside it ([`msgs::checksum_file`]).
 pub fn write(dir: &Path, rows: &[ReevaluatedGeneration]) -> Result<(), ReevaluationError> {
     let path = dir.join(REEVALUATION_FILE);
-    msgs::atomic_file::write_atomically(&path, to_csv(rows).as_bytes())
+    checksum_file::write(&path, to_csv(rows).as_bytes())
         .map_err(|source| ReevaluationError::Io { path, source })
 }
 
-/// Reads `dir`'s [`REEVALUATION_FILE`]; `None` if the run was never re-evaluated.
+/// The bytes of `dir`'s [`REEVALUATION_FILE`], checked against its checksum if it has
+/// one (a file written before checksums were has none); `None` if the run was never
+/// re-evaluated.
+pub fn read_bytes(dir: &Path) -> Result<Option<Vec<u8>>, ReevaluationError> {
+    match checksum_file::read(&dir.join(REEVALUATION_FILE)) {
+        Ok((bytes, _)) => Ok(Some(bytes)),
+        Err(ChecksumError::Io { error, .. }) if error.kind() == std::io::ErrorKind::NotFound => {
+            Ok(None)
+        }
+        Err(ChecksumError::Io { path, error }) => Err(ReevaluationError::Io {
+            path,
+            source: error,
+        }),
+        Err(damaged) => Err(damaged.into()),
+    }
+}
+
+/// Reads `dir`'s [`REEVALUATION_FILE`] ([`read_bytes`]); `None` if the run was never
+/// re-evaluated.
 pub fn read(dir: &Path) -> Result<Option<Vec<ReevaluatedGeneration>>, ReevaluationError> {
     let path = dir.join(REEVALUATION_FILE);
-    match std::fs::read_to_string(&path) {
-        Ok(text) => from_csv(&path, &text).map(Some),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(source) => Err(ReevaluationError::Io { path, source }),
-    }
+    let Some(bytes) = read_bytes(dir)? else {
+        return Ok(None);
+    };
+    let text = std::str::from_utf8(&bytes).map_err(|_| ReevaluationError::Format {
+        path: path.clone(),
+        line: 1,
+        reason: "not UTF-8".to_owned(),
+    })?;
+    from_csv(&path, text).map(Some)
 }
 
 #[cfg(test)]
@@ -352,6 +379,35 @@ mod tests {
         assert_eq!(read(dir.path()).unwrap(), None);
         let rows = vec![row(1, 2.0, &[0.0, 1.0])];
         write(dir.path(), &rows).unwrap();
+        assert_eq!(read(dir.path()).unwrap(), Some(rows));
+    }
+
+    #[test]
+    fn a_changed_digit_is_refused_by_its_checksum_and_an_unsummed_file_still_reads() {
+        let dir = tempfile::tempdir().unwrap();
+        let rows = vec![row(1, 2.0, &[0.25, 1.0]), row(6, 3.0, &[2.0])];
+        write(dir.path(), &rows).unwrap();
+        let path = dir.path().join(REEVALUATION_FILE);
+        let whole = std::fs::read_to_string(&path).unwrap();
+        // Every digit of the table, changed to another: still a table, another one.
+        let mut refused = 0;
+        for (at, c) in whole.char_indices().filter(|(_, c)| c.is_ascii_digit()) {
+            let other = if c == '9' { '8' } else { (c as u8 + 1) as char };
+            let mut changed = whole.clone();
+            changed.replace_range(at..at + 1, &other.to_string());
+            std::fs::write(&path, &changed).unwrap();
+            let error = read(dir.path()).unwrap_err();
+            assert!(
+                matches!(error, ReevaluationError::Damaged(_))
+                    && error.to_string().contains("does not match its checksum"),
+                "at {at}: {error}"
+            );
+            refused += 1;
+        }
+        assert!(refused > 10, "{refused} digits");
+        // A file from before checksums, without one, reads as it is.
+        std::fs::write(&path, &whole).unwrap();
+        std::fs::remove_file(checksum_file::checksum_path(&path)).unwrap();
         assert_eq!(read(dir.path()).unwrap(), Some(rows));
     }
 }

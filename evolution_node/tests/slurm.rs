@@ -49,10 +49,11 @@ const RUNS: [&str; 6] = [
     "collector-s1-run0",
     "collector-s1-run1",
 ];
-const RUN_FILES: [&str; 5] = [
+const RUN_FILES: [&str; 6] = [
     "config.toml",
     "log.mcap",
     "stats.csv",
+    "stats.csv.sha256",
     "generations.jsonl",
     "checkpoint.json",
 ];

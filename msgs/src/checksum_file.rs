@@ -133,10 +133,16 @@ fn check(path: &Path, bytes: &[u8]) -> Result<Checked, ChecksumError> {
     }
 }
 
-fn hex_sha256(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
+/// The SHA-256 of `bytes`, in lowercase hex (as `sha256sum` prints it).
+pub fn hex_sha256(bytes: &[u8]) -> String {
+    hex(&Sha256::digest(bytes))
+}
+
+/// `bytes` in lowercase hex, two digits a byte (a digest as `sha256sum` prints it).
+pub fn hex(bytes: &[u8]) -> String {
+    bytes
         .iter()
-        .fold(String::with_capacity(64), |mut hex, byte| {
+        .fold(String::with_capacity(2 * bytes.len()), |mut hex, byte| {
             let _ = write!(hex, "{byte:02x}");
             hex
         })

@@ -23,8 +23,6 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use sha2::{Digest, Sha256};
-
 use crate::{RosMessage, SCHEMA_SEPARATOR};
 
 /// Prefix of a version-1 hash.
@@ -66,13 +64,10 @@ pub fn type_hash<T: RosMessage>() -> String {
 /// line and a `MSG: pkg/Name` line).
 pub fn rihs01(type_name: &str, schema: &str) -> Result<String, TypeHashError> {
     let text = hashed_json(type_name, schema)?;
-    let digest = Sha256::digest(text.as_bytes());
-    let mut hash = String::with_capacity(RIHS01_PREFIX.len() + 64);
-    hash.push_str(RIHS01_PREFIX);
-    for byte in digest {
-        let _ = write!(hash, "{byte:02x}");
-    }
-    Ok(hash)
+    Ok(format!(
+        "{RIHS01_PREFIX}{}",
+        crate::checksum_file::hex_sha256(text.as_bytes())
+    ))
 }
 
 /// The JSON text whose SHA-256 is the hash (see the module documentation).

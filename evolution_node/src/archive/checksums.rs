@@ -5,29 +5,19 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use sha2::{Digest, Sha256};
+use msgs::checksum_file::hex_sha256;
 
 use super::error::ArchivedRunError;
 
 /// The checksum file of an archived run.
 pub const CHECKSUM_FILE: &str = "SHA256SUMS";
 
-/// The lowercase hex sha256 of `bytes`.
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    let digest = Sha256::digest(bytes);
-    let mut hex = String::with_capacity(64);
-    for byte in digest {
-        write!(hex, "{byte:02x}").expect("writing to a String cannot fail");
-    }
-    hex
-}
-
 /// The text of the checksum file of `files` (name → bytes): one line
 /// `<sha256>  <name>` per file, in name order.
 pub fn checksum_text(files: &BTreeMap<String, Vec<u8>>) -> String {
     let mut text = String::new();
     for (name, bytes) in files {
-        writeln!(text, "{}  {name}", sha256_hex(bytes)).expect("writing to a String cannot fail");
+        writeln!(text, "{}  {name}", hex_sha256(bytes)).expect("writing to a String cannot fail");
     }
     text
 }
@@ -88,7 +78,7 @@ pub fn read_verified(dir: &Path) -> Result<BTreeMap<String, Vec<u8>>, ArchivedRu
     for (name, sum) in parse_checksums(&checksums, &text)? {
         let path = dir.join(&name);
         let bytes = std::fs::read(&path).map_err(|e| ArchivedRunError::io(&path, e))?;
-        if sha256_hex(&bytes) != sum {
+        if hex_sha256(&bytes) != sum {
             return Err(ArchivedRunError::Checksum { path, checksums });
         }
         files.insert(name, bytes);
@@ -104,7 +94,7 @@ mod tests {
     fn sha256_of_a_known_text() {
         // sha256("abc"), FIPS 180-2's example.
         assert_eq!(
-            sha256_hex(b"abc"),
+            hex_sha256(b"abc"),
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
         );
     }
@@ -119,8 +109,8 @@ mod tests {
         assert!(text.starts_with("ba7816bf"), "{text}");
         let sums = parse_checksums(Path::new("S"), &text).unwrap();
         assert_eq!(sums.len(), 2);
-        assert_eq!(sums["a.txt"], sha256_hex(b"abc"));
-        let sum = sha256_hex(b"");
+        assert_eq!(sums["a.txt"], hex_sha256(b"abc"));
+        let sum = hex_sha256(b"");
         for bad in [
             format!("{sum} a\n"),
             format!("{}  a\n", &sum[1..]),

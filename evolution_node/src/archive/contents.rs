@@ -10,7 +10,7 @@ use super::checksums::{CHECKSUM_FILE, checksum_text, read_verified};
 use super::error::ArchivedRunError;
 use super::manifest::{Manifest, genome_file_name};
 use crate::experiment::{EvolutionRun, Experiment};
-use crate::postevaluation::NeededGenomes;
+use crate::experiment::NeededGenomes;
 use crate::reevaluation::{self, REEVALUATION_FILE};
 use crate::run_dir::{self, ARCHIVE_MANIFEST, CONFIG_FILE, STATS_FILE, is_of_config};
 
@@ -65,7 +65,7 @@ impl ArchiveContents {
                 ),
             ));
         }
-        let stats = read(STATS_FILE)?;
+        let (stats, _) = msgs::checksum_file::read(&dir.join(STATS_FILE))?;
         if stats != run_dir::stats_csv(&records).into_bytes() {
             return Err(ArchivedRunError::malformed(
                 &dir.join(STATS_FILE),
@@ -77,8 +77,7 @@ impl ArchiveContents {
             (STATS_FILE.to_owned(), stats),
         ]);
         let reevaluation_path = dir.join(REEVALUATION_FILE);
-        if reevaluation_path.is_file() {
-            let bytes = read(REEVALUATION_FILE)?;
+        if let Some(bytes) = reevaluation::read_bytes(dir)? {
             reevaluation::from_csv(&reevaluation_path, text(&reevaluation_path, &bytes)?)?;
             files.insert(REEVALUATION_FILE.to_owned(), bytes);
         }

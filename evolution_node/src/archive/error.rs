@@ -33,6 +33,10 @@ pub enum ArchivedRunError {
         /// The checksum file.
         checksums: PathBuf,
     },
+    /// A file of the run directory to archive does not match the checksum beside it
+    /// (`stats.csv.sha256`).
+    #[error(transparent)]
+    Damaged(#[from] msgs::checksum_file::ChecksumError),
     /// A file of the archive is malformed (the checksum file, the manifest, the
     /// statistics) or does not belong to the run it should.
     #[error("{}: {reason}", path.display())]

@@ -11,7 +11,7 @@
 //! | `archive.json` | the [`Manifest`]: experiment name, run, E*, the generations whose best genomes are archived |
 //! | `config.toml` | the run's resolved experiment, as the run directory has it |
 //! | `stats.csv` | as the run directory has it: every generation's logged best fitness, exactly |
-//! | `best-g<g>.json` | the best genome of generation g as a genome file (docs/GENOME_FORMAT.md, without `software`), for every g the post-evaluation's budgets need ([`NeededGenomes`](crate::postevaluation::NeededGenomes)) |
+//! | `best-g<g>.json` | the best genome of generation g as a genome file (docs/GENOME_FORMAT.md, without `software`), for every g the post-evaluation's budgets need ([`NeededGenomes`](crate::experiment::NeededGenomes)) |
 //! | `reevaluation.csv` | if the run was re-evaluated before it was archived |
 //! | `SHA256SUMS` | the sha256 of every other file, as `sha256sum` writes them |
 //!
@@ -34,7 +34,7 @@ mod error;
 mod manifest;
 mod read;
 
-pub use checksums::{CHECKSUM_FILE, sha256_hex};
+pub use checksums::CHECKSUM_FILE;
 pub use commands::{
     Archiving, Restoring, RunLine, archive_experiment, default_archive_dir, restore_experiment,
 };

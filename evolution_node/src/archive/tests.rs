@@ -4,6 +4,8 @@
 use std::path::Path;
 use std::sync::atomic::{AtomicU32, Ordering};
 
+use msgs::checksum_file::hex_sha256;
+
 use super::*;
 use crate::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator};
 use crate::experiment::Experiment;
@@ -147,7 +149,7 @@ fn finished_runs_are_archived_restored_and_read_as_the_runs_themselves() {
     let sums = std::fs::read_to_string(into.join("dropper-s1-run0/SHA256SUMS")).unwrap();
     let config = std::fs::read(into.join("dropper-s1-run0/config.toml")).unwrap();
     assert!(
-        sums.contains(&format!("{}  config.toml\n", sha256_hex(&config))),
+        sums.contains(&format!("{}  config.toml\n", hex_sha256(&config))),
         "{sums}"
     );
     // A genome file the controller reads, without software.

@@ -1,21 +1,23 @@
-//! `checkpoint.json`: the EA's state after the last journalled generation, and
-//! whether the run is finished.
+//! `checkpoint.json`: the EA's state after the last journalled generation, whether
+//! the run is finished, and the SHA-256 of the journal up to it.
 
 use std::path::Path;
 
 use msgs::atomic_file::write_atomically;
+use msgs::checksum_file::hex_sha256;
 use serde::{Deserialize, Serialize};
-use sha2::{Digest, Sha256};
 
 use super::error::RunDirError;
 use crate::ea::Checkpoint;
 
 /// The `format` tag of a run checkpoint file.
 const FORMAT: &str = "foraging-evolution-checkpoint";
-/// The version this build writes: 2 carries the SHA-256 of its content.
-const VERSION: u32 = 2;
-/// The versions this build reads (1 without a SHA-256, from before).
-const READS: [u32; 2] = [1, 2];
+/// The version this build writes: 2 carries the SHA-256 of its content, 3 also that
+/// of the journal's lines up to it.
+const VERSION: u32 = 3;
+/// The versions this build reads (1 without a SHA-256, 2 without the journal's, from
+/// before).
+const READS: [u32; 3] = [1, 2, 3];
 
 /// The content of `checkpoint.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -27,32 +29,45 @@ pub(crate) struct RunCheckpoint {
     pub finished: bool,
     /// The EA at its next, not yet evaluated, generation.
     pub evolution: Checkpoint,
-    /// Hex SHA-256 of `finished` and `evolution` as JSON ([`content_sha256`]):
-    /// a flipped bit that still parses is found, not resumed from.
+    /// Hex SHA-256 of the journal's lines of every generation before `evolution`'s
+    /// (version 3 on; [`super::Journal::sha256`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    journal_sha256: Option<String>,
+    /// Hex SHA-256 of the content above as JSON ([`content_sha256`]): a flipped bit
+    /// that still parses is found, not resumed from.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     sha256: Option<String>,
 }
 
-/// The SHA-256 a checkpoint carries: of `[finished, evolution]` as JSON, which
-/// reads back bit for bit (floats in their shortest round-trip form).
-fn content_sha256(finished: bool, evolution: &Checkpoint) -> String {
-    let bytes = serde_json::to_vec(&(finished, evolution)).expect("a checkpoint serialises");
-    Sha256::digest(bytes)
-        .iter()
-        .map(|byte| format!("{byte:02x}"))
-        .collect()
+/// The SHA-256 a checkpoint carries: of `[finished, evolution]` as JSON (version 2),
+/// with the journal's SHA-256 as a third item (version 3); JSON that reads back bit for
+/// bit (floats in their shortest round-trip form).
+fn content_sha256(finished: bool, evolution: &Checkpoint, journal_sha256: Option<&str>) -> String {
+    let bytes = match journal_sha256 {
+        None => serde_json::to_vec(&(finished, evolution)),
+        Some(journal) => serde_json::to_vec(&(finished, evolution, journal)),
+    };
+    hex_sha256(&bytes.expect("a checkpoint serialises"))
 }
 
 impl RunCheckpoint {
-    /// A checkpoint of an unfinished (`finished` false) or finished run.
-    pub(crate) fn new(evolution: Checkpoint, finished: bool) -> Self {
+    /// A checkpoint of an unfinished (`finished` false) or finished run whose journal's
+    /// lines so far have the SHA-256 `journal_sha256`.
+    pub(crate) fn new(evolution: Checkpoint, finished: bool, journal_sha256: String) -> Self {
         Self {
             format: FORMAT.to_owned(),
             version: VERSION,
             finished,
-            sha256: Some(content_sha256(finished, &evolution)),
+            sha256: Some(content_sha256(finished, &evolution, Some(&journal_sha256))),
+            journal_sha256: Some(journal_sha256),
             evolution,
         }
+    }
+
+    /// The SHA-256 of the journal's lines before this checkpoint's generation (none in
+    /// a checkpoint of version 1 or 2).
+    pub(crate) fn journal_sha256(&self) -> Option<&str> {
+        self.journal_sha256.as_deref()
     }
 
     /// Replaces the checkpoint at `path` atomically.
@@ -80,10 +95,18 @@ impl RunCheckpoint {
                 ),
             });
         }
-        let expected = checkpoint.version >= 2;
+        let summed = checkpoint.version >= 2;
+        let journal_summed = checkpoint.version >= 3;
         match &checkpoint.sha256 {
-            None if !expected => {}
-            Some(sha) if *sha == content_sha256(checkpoint.finished, &checkpoint.evolution) => {}
+            None if !summed => {}
+            Some(sha)
+                if checkpoint.journal_sha256.is_some() == journal_summed
+                    && *sha
+                        == content_sha256(
+                            checkpoint.finished,
+                            &checkpoint.evolution,
+                            checkpoint.journal_sha256(),
+                        ) => {}
             _ => {
                 return Err(RunDirError::Checkpoint {
                     path: path.to_owned(),
@@ -138,7 +161,7 @@ mod tests {
         let evolution = evolution(4, 3, Behaviour::Collector, 5, 2);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.json");
-        let saved = RunCheckpoint::new(evolution.checkpoint(), true);
+        let saved = RunCheckpoint::new(evolution.checkpoint(), true, hex_sha256(b"a journal"));
         saved.save(&path).unwrap();
         assert_eq!(RunCheckpoint::load(&path).unwrap(), saved);
         std::fs::write(&path, b"{\"format\":\"x\"").unwrap();
@@ -153,7 +176,7 @@ mod tests {
         let evolution = evolution(3, 2, Behaviour::Dropper, 1, 0);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.json");
-        RunCheckpoint::new(evolution.checkpoint(), false)
+        RunCheckpoint::new(evolution.checkpoint(), false, hex_sha256(b"a journal"))
             .save(&path)
             .unwrap();
         let whole = std::fs::read(&path).unwrap();
@@ -169,15 +192,15 @@ mod tests {
     }
 
     #[test]
-    fn a_flipped_digit_of_a_checkpoint_is_found_and_version_1_still_reads() {
+    fn a_flipped_digit_of_a_checkpoint_is_found_and_versions_1_and_2_still_read() {
         let evolution = evolution(3, 2, Behaviour::Dropper, 1, 0);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.json");
-        let saved = RunCheckpoint::new(evolution.checkpoint(), false);
+        let saved = RunCheckpoint::new(evolution.checkpoint(), false, hex_sha256(b"a journal"));
         saved.save(&path).unwrap();
         let whole = std::fs::read_to_string(&path).unwrap();
-        // Every digit of the EA's state, one at a time, changed to another digit: the
-        // file still parses, as another state.
+        // Every digit of the EA's state and of the journal's SHA-256, one at a time,
+        // changed to another digit: the file still parses, as another state.
         let evolution_at = whole.find("\"evolution\"").unwrap();
         let sha_at = whole.find("\"sha256\"").unwrap();
         let mut flipped = 0;
@@ -200,20 +223,38 @@ mod tests {
             }
         }
         assert!(flipped > 10, "{flipped} digits");
-        // A version 1 checkpoint, without a SHA-256, is read as it is.
+        // A version 1 checkpoint, without a SHA-256, is read as it is; so is a version
+        // 2 one, whose SHA-256 covers no journal.
         let v1 = RunCheckpoint {
             version: 1,
             sha256: None,
+            journal_sha256: None,
             ..saved.clone()
         };
-        std::fs::write(&path, serde_json::to_vec(&v1).unwrap()).unwrap();
-        assert_eq!(RunCheckpoint::load(&path).unwrap(), v1);
-        // A version 2 one without it is not.
+        let v2 = RunCheckpoint {
+            version: 2,
+            sha256: Some(content_sha256(false, &saved.evolution, None)),
+            journal_sha256: None,
+            ..saved.clone()
+        };
+        for old in [v1, v2] {
+            std::fs::write(&path, serde_json::to_vec(&old).unwrap()).unwrap();
+            let read = RunCheckpoint::load(&path).unwrap();
+            assert_eq!((read.journal_sha256(), &read), (None, &old));
+        }
+        // A version 3 one without either SHA-256 is not.
         let unsummed = RunCheckpoint {
             sha256: None,
+            ..saved.clone()
+        };
+        let journal_unsummed = RunCheckpoint {
+            sha256: Some(content_sha256(false, &saved.evolution, None)),
+            journal_sha256: None,
             ..saved
         };
-        std::fs::write(&path, serde_json::to_vec(&unsummed).unwrap()).unwrap();
-        assert!(RunCheckpoint::load(&path).is_err());
+        for bad in [unsummed, journal_unsummed] {
+            std::fs::write(&path, serde_json::to_vec(&bad).unwrap()).unwrap();
+            assert!(RunCheckpoint::load(&path).is_err());
+        }
     }
 }

@@ -61,6 +61,18 @@ pub enum RunDirError {
         /// The checkpoint's next generation.
         checkpoint: u32,
     },
+    /// The journal's lines are not those its checkpoint was written after: their
+    /// SHA-256 differs from the one the checkpoint carries.
+    #[error(
+        "journal {}: its first {generations} generations do not match the SHA-256 their checkpoint holds (a damaged file, or one changed by hand): neither a log nor the run's next generation is made from it; restore the run's archive or evolve the run again",
+        path.display()
+    )]
+    JournalSha256 {
+        /// The journal.
+        path: PathBuf,
+        /// The generations checked, from 1.
+        generations: usize,
+    },
     /// A line of the journal is not the generation it should be.
     #[error("journal {} line {line}: {reason}", path.display())]
     JournalLine {

@@ -1,12 +1,16 @@
 //! The journal: one JSON line per evaluated generation, appended and synced before
 //! the checkpoint that follows it, so that it always holds at least the generations
-//! the checkpoint has left behind.
+//! the checkpoint has left behind. Each checkpoint carries the SHA-256 of the journal's
+//! lines up to it ([`Journal::sha256`]): a changed digit that still parses (another
+//! gene, another fitness) is found before a log is written from it or a run goes on.
 
 use std::fs::{File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
+use msgs::checksum_file::{hex, hex_sha256};
 use msgs::kill_point;
+use sha2::{Digest, Sha256};
 
 use super::error::RunDirError;
 use crate::ea::GenerationRecord;
@@ -16,6 +20,8 @@ use crate::ea::GenerationRecord;
 pub(crate) struct Journal {
     path: PathBuf,
     file: File,
+    /// Of the journal's bytes so far, whole lines only.
+    sha256: Sha256,
 }
 
 impl Journal {
@@ -27,6 +33,7 @@ impl Journal {
         Ok(Self {
             path: path.to_owned(),
             file,
+            sha256: Sha256::new(),
         })
     }
 
@@ -34,10 +41,13 @@ impl Journal {
     /// (not yet evaluated): keeps generations 1 to `generation − 1`, cuts off anything
     /// after them (a generation journalled before a kill that left no checkpoint, a
     /// torn last line), and returns the journal with the generations kept. A journal
-    /// corrupt before its last line is an error (see [`read_journal`]).
+    /// corrupt before its last line is an error (see [`read_journal`]), and so are
+    /// kept generations whose SHA-256 is not `expected` (the checkpoint's, if it has
+    /// one); nothing is cut off then.
     pub(crate) fn resume(
         path: &Path,
         generation: u32,
+        expected: Option<&str>,
     ) -> Result<(Self, Vec<GenerationRecord>), RunDirError> {
         let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
         let mut lines = parse(path, &bytes)?;
@@ -51,6 +61,7 @@ impl Journal {
         }
         lines.truncate(wanted);
         let length = lines.last().map_or(0, |line| line.end);
+        check_sha256(path, &bytes[..length], wanted, expected)?;
         let file = OpenOptions::new()
             .write(true)
             .open(path)
@@ -63,6 +74,7 @@ impl Journal {
         let mut journal = Self {
             path: path.to_owned(),
             file,
+            sha256: Sha256::new_with_prefix(&bytes[..length]),
         };
         io::Seek::seek(&mut journal.file, io::SeekFrom::End(0))
             .map_err(|source| RunDirError::io(path, source))?;
@@ -88,8 +100,31 @@ impl Journal {
             .write_all(&line)
             .and_then(|()| self.file.sync_data())
             .map_err(|source| RunDirError::io(&self.path, source))?;
+        self.sha256.update(&line);
         kill_point::reached("after-line", name);
         Ok(())
+    }
+
+    /// The SHA-256 of the journal's lines so far, in hex: what the checkpoint that
+    /// follows them carries.
+    pub(crate) fn sha256(&self) -> String {
+        hex(&self.sha256.clone().finalize())
+    }
+}
+
+/// Checks `kept`, the journal's first `generations` lines, against `expected`.
+fn check_sha256(
+    path: &Path,
+    kept: &[u8],
+    generations: usize,
+    expected: Option<&str>,
+) -> Result<(), RunDirError> {
+    match expected {
+        Some(expected) if hex_sha256(kept) != expected => Err(RunDirError::JournalSha256 {
+            path: path.to_owned(),
+            generations,
+        }),
+        _ => Ok(()),
     }
 }
 
@@ -141,13 +176,18 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Line>, RunDirError> {
 }
 
 /// Every generation in the journal at `path`, 1, 2, 3, … (by the rule of [`parse`]:
-/// a torn last line is left out, corruption before it is an error).
-pub(crate) fn read_journal(path: &Path) -> Result<Vec<GenerationRecord>, RunDirError> {
+/// a torn last line is left out, corruption before it is an error), checked against
+/// `expected`, the SHA-256 of those lines (a checkpoint's or a live [`Journal`]'s),
+/// if given.
+pub(crate) fn read_journal(
+    path: &Path,
+    expected: Option<&str>,
+) -> Result<Vec<GenerationRecord>, RunDirError> {
     let bytes = std::fs::read(path).map_err(|source| RunDirError::io(path, source))?;
-    Ok(parse(path, &bytes)?
-        .into_iter()
-        .map(|line| line.stats)
-        .collect())
+    let lines = parse(path, &bytes)?;
+    let length = lines.last().map_or(0, |line| line.end);
+    check_sha256(path, &bytes[..length], lines.len(), expected)?;
+    Ok(lines.into_iter().map(|line| line.stats).collect())
 }
 
 #[cfg(test)]
@@ -175,7 +215,7 @@ mod tests {
         for g in 1..=3 {
             journal.append(&generation(g)).unwrap();
         }
-        let read = read_journal(&path).unwrap();
+        let read = read_journal(&path, None).unwrap();
         assert_eq!(read, (1..=3).map(generation).collect::<Vec<_>>());
     }
 
@@ -194,11 +234,51 @@ mod tests {
         std::fs::write(&path, &bytes).unwrap();
 
         // Checkpoint at generation 3: generation 3 was journalled but not checkpointed.
-        let (mut journal, kept) = Journal::resume(&path, 3).unwrap();
+        let (mut journal, kept) = Journal::resume(&path, 3, None).unwrap();
         assert_eq!(kept, vec![generation(1), generation(2)]);
         journal.append(&generation(3)).unwrap();
         assert_eq!(std::fs::read(&path).unwrap().len(), whole);
-        assert_eq!(read_journal(&path).unwrap().len(), 3);
+        assert_eq!(read_journal(&path, None).unwrap().len(), 3);
+    }
+
+    #[test]
+    fn the_sha256_of_the_lines_is_what_reading_and_resuming_check() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("j.jsonl");
+        let mut journal = Journal::create(&path).unwrap();
+        assert_eq!(journal.sha256(), hex_sha256(b""));
+        let mut after = Vec::new();
+        for g in 1..=3 {
+            journal.append(&generation(g)).unwrap();
+            after.push(journal.sha256());
+        }
+        let whole = std::fs::read(&path).unwrap();
+        assert_eq!(after[2], hex_sha256(&whole));
+        assert_eq!(read_journal(&path, Some(&after[2])).unwrap().len(), 3);
+        // Resumed at generation 3 against the SHA-256 after generation 2, and the
+        // journal goes on to the same SHA-256 after generation 3.
+        let (mut resumed, kept) = Journal::resume(&path, 3, Some(&after[1])).unwrap();
+        assert_eq!(kept.len(), 2);
+        resumed.append(&generation(3)).unwrap();
+        assert_eq!(resumed.sha256(), after[2]);
+        // One byte of generation 1's best genome changed, still a journal that parses.
+        let mut changed = whole.clone();
+        let at = whole.windows(4).position(|w| w == b"1e-3").unwrap();
+        changed[at + 3] = b'2';
+        std::fs::write(&path, &changed).unwrap();
+        assert_eq!(read_journal(&path, None).unwrap().len(), 3);
+        for error in [
+            read_journal(&path, Some(&after[2])).unwrap_err(),
+            Journal::resume(&path, 3, Some(&after[1])).unwrap_err(),
+        ] {
+            assert!(
+                matches!(error, RunDirError::JournalSha256 { .. }),
+                "{error}"
+            );
+            assert!(error.to_string().contains("j.jsonl"), "{error}");
+        }
+        // Nothing was cut off.
+        assert_eq!(std::fs::read(&path).unwrap(), changed);
     }
 
     #[test]
@@ -208,7 +288,7 @@ mod tests {
         let mut journal = Journal::create(&path).unwrap();
         journal.append(&generation(1)).unwrap();
         assert!(matches!(
-            Journal::resume(&path, 4),
+            Journal::resume(&path, 4, None),
             Err(RunDirError::JournalBehind {
                 journalled: 1,
                 checkpoint: 4,
@@ -236,9 +316,9 @@ mod tests {
         // Every prefix of line 3, and line 3 whole but without its newline.
         for cut in two..whole.len() {
             std::fs::write(&path, &whole[..cut]).unwrap();
-            let read = read_journal(&path).unwrap();
+            let read = read_journal(&path, None).unwrap();
             assert_eq!(read, vec![generation(1), generation(2)], "cut at {cut}");
-            let (_, kept) = Journal::resume(&path, 3).unwrap();
+            let (_, kept) = Journal::resume(&path, 3, None).unwrap();
             assert_eq!(kept.len(), 2);
             assert_eq!(std::fs::read(&path).unwrap(), &whole[..two], "cut at {cut}");
         }
@@ -253,8 +333,8 @@ mod tests {
         bytes.push(b'\n');
         let path = dir.path().join("j.jsonl");
         std::fs::write(&path, &bytes).unwrap();
-        assert_eq!(read_journal(&path).unwrap().len(), 2);
-        let (_, kept) = Journal::resume(&path, 3).unwrap();
+        assert_eq!(read_journal(&path, None).unwrap().len(), 2);
+        let (_, kept) = Journal::resume(&path, 3, None).unwrap();
         assert_eq!(kept.len(), 2);
         assert_eq!(std::fs::read(&path).unwrap().len(), two);
     }
@@ -273,8 +353,8 @@ mod tests {
         for bytes in [corrupt, cut] {
             std::fs::write(&path, &bytes).unwrap();
             for error in [
-                read_journal(&path).unwrap_err(),
-                Journal::resume(&path, 3).unwrap_err(),
+                read_journal(&path, None).unwrap_err(),
+                Journal::resume(&path, 3, None).unwrap_err(),
             ] {
                 assert!(
                     matches!(error, RunDirError::JournalLine { line: 2, .. }),
@@ -295,7 +375,7 @@ mod tests {
         let mut journal = Journal::create(&path).unwrap();
         journal.append(&generation(1)).unwrap();
         journal.append(&generation(3)).unwrap();
-        let error = read_journal(&path).unwrap_err();
+        let error = read_journal(&path, None).unwrap_err();
         assert!(
             error.to_string().contains("holds generation 3, expected 2"),
             "{error}"

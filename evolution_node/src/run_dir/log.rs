@@ -100,7 +100,7 @@ pub fn write_log(
     })?;
     write_atomically(&log, &bytes).map_err(|source| RunDirError::Write { path: log, source })?;
     let csv = run_dir.join(STATS_FILE);
-    write_atomically(&csv, stats_csv(generations).as_bytes())
+    msgs::checksum_file::write(&csv, stats_csv(generations).as_bytes())
         .map_err(|source| RunDirError::Write { path: csv, source })
 }
 
@@ -297,6 +297,23 @@ mod tests {
             format!("2,4,2,2,{},1", 2.0 * (2.0f64 / 3.0).sqrt())
         );
         assert_eq!(lines.len(), 3);
+        // Its checksum beside it, in sha256sum's format.
+        let path = dir.path().join(STATS_FILE);
+        assert_eq!(
+            msgs::checksum_file::verify(&path).unwrap(),
+            msgs::checksum_file::Checked::Matches
+        );
+        let mut changed = text.into_bytes();
+        let digit = text_digit(&changed);
+        changed[digit] ^= 1;
+        std::fs::write(&path, changed).unwrap();
+        assert!(msgs::checksum_file::verify(&path).is_err());
+    }
+
+    /// The offset of the first digit of the second line.
+    fn text_digit(text: &[u8]) -> usize {
+        let second = text.iter().position(|&b| b == b'\n').unwrap() + 1;
+        second + text[second..].iter().position(u8::is_ascii_digit).unwrap()
     }
 
     #[test]

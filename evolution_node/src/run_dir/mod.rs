@@ -8,11 +8,11 @@
 //! |---|---|
 //! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) under a comment line naming the software that started the run ([`config_file_text`]) |
 //! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`msgs::topics::GENERATION`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`]; the software that wrote it as metadata `software` (as every bag) |
-//! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation |
+//! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation, with `stats.csv.sha256` beside it ([`msgs::checksum_file`]) |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
-//! | `checkpoint.json` | the EA's state after the last journalled generation, replaced atomically |
+//! | `checkpoint.json` | the EA's state after the last journalled generation and the SHA-256 of the journal up to it, replaced atomically |
 //! | `run.lock` | empty; locked by the process evolving or re-evaluating the run ([`LOCK_FILE`]: one process per run directory) |
-//! | `reevaluation.csv` | only after `reevaluate`: fresh episodes of sampled generations' best genomes ([`crate::reevaluation`]), replaced atomically |
+//! | `reevaluation.csv` | only after `reevaluate`: fresh episodes of sampled generations' best genomes ([`crate::reevaluation`]), replaced atomically, with `reevaluation.csv.sha256` beside it |
 //!
 //! A run directory may instead hold the compact archive of a finished run
 //! (`evolution_node restore`; [`crate::archive`]): `archive.json`

@@ -81,9 +81,10 @@ impl RunFiles {
 enum Opening {
     Finished,
     Rebuilt,
+    /// Boxed: the journal carries its SHA-256 state.
     Going {
         evolution: Evolution,
-        journal: Journal,
+        journal: Box<Journal>,
     },
 }
 
@@ -98,8 +99,12 @@ fn open(
     resume: bool,
 ) -> Result<Opening, RunError> {
     // What a kill in the middle of an atomic write left (the directory is locked).
-    for file in [CONFIG_FILE, CHECKPOINT_FILE, LOG_FILE, STATS_FILE] {
-        let path = files.dir.join(file);
+    let stats = files.dir.join(STATS_FILE);
+    for path in [CONFIG_FILE, CHECKPOINT_FILE, LOG_FILE, STATS_FILE]
+        .map(|file| files.dir.join(file))
+        .into_iter()
+        .chain([msgs::checksum_file::checksum_path(&stats)])
+    {
         remove_temporaries(&path).map_err(|e| RunDirError::io(&path, e))?;
     }
     // A restored archive of the finished run: nothing to evolve, if it is of this
@@ -120,8 +125,12 @@ fn open(
             .map_err(|e| RunDirError::io(&files.config, e))?;
         let journal = Journal::create(&files.journal)?;
         let evolution = Evolution::new(*experiment.ea(), run.identity)?;
-        RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
-        return Ok(Opening::Going { evolution, journal });
+        RunCheckpoint::new(evolution.checkpoint(), false, journal.sha256())
+            .save(&files.checkpoint)?;
+        return Ok(Opening::Going {
+            evolution,
+            journal: Box::new(journal),
+        });
     }
     run_dir::check_config(&files.dir, config)?;
     let checkpoint = RunCheckpoint::load(&files.checkpoint)?;
@@ -135,16 +144,23 @@ fn open(
         .into());
     }
     if checkpoint.finished {
-        return finished(files, config, run, resume);
+        return finished(files, config, run, resume, checkpoint.journal_sha256());
     }
     if !resume {
         return Err(RunError::NotResumed {
             dir: files.dir.clone(),
         });
     }
-    let (journal, _) = Journal::resume(&files.journal, checkpoint.evolution.generation)?;
+    let (journal, _) = Journal::resume(
+        &files.journal,
+        checkpoint.evolution.generation,
+        checkpoint.journal_sha256(),
+    )?;
     let evolution = Evolution::restore(checkpoint.evolution)?;
-    Ok(Opening::Going { evolution, journal })
+    Ok(Opening::Going {
+        evolution,
+        journal: Box::new(journal),
+    })
 }
 
 /// A finished run's directory: as it is if its log and CSV are there; else, with
@@ -155,12 +171,14 @@ fn open(
 /// configuration (checked equal before) and the run's identity: the same bytes,
 /// but for the `software` record if another build rebuilds them. The journal must
 /// hold every generation of the run, or the files cannot be made whole, and that
-/// is refused.
+/// is refused, and so is one whose SHA-256 is not `journal_sha256`, the final
+/// checkpoint's.
 fn finished(
     files: &RunFiles,
     config: &str,
     run: &EvolutionRun,
     resume: bool,
+    journal_sha256: Option<&str>,
 ) -> Result<Opening, RunError> {
     let missing = run_dir::missing_results(&files.dir);
     if missing.is_empty() {
@@ -173,7 +191,22 @@ fn finished(
             missing,
         });
     }
-    let journalled = read_journal(&files.journal)?.len();
+    // A journal short of generations cannot match the final checkpoint's SHA-256
+    // either; its shortness is what to say.
+    let generations = match read_journal(&files.journal, journal_sha256) {
+        Err(RunDirError::JournalSha256 { generations, .. })
+            if generations != run.generations as usize =>
+        {
+            return Err(RunError::CannotRebuild {
+                dir: files.dir.clone(),
+                missing,
+                journalled: generations,
+                generations: run.generations,
+            });
+        }
+        read => read?,
+    };
+    let journalled = generations.len();
     if journalled != run.generations as usize {
         return Err(RunError::CannotRebuild {
             dir: files.dir.clone(),
@@ -182,13 +215,18 @@ fn finished(
             generations: run.generations,
         });
     }
-    write_snapshot(files, config, run)?;
+    write_log(&files.dir, &run.identity, config, &generations)?;
     Ok(Opening::Rebuilt)
 }
 
-/// Rewrites `log.mcap` and `stats.csv` from the journal.
-fn write_snapshot(files: &RunFiles, config: &str, run: &EvolutionRun) -> Result<(), RunError> {
-    let generations = read_journal(&files.journal)?;
+/// Rewrites `log.mcap` and `stats.csv` from the journal, as `journal` has written it.
+fn write_snapshot(
+    files: &RunFiles,
+    config: &str,
+    run: &EvolutionRun,
+    journal: &Journal,
+) -> Result<(), RunError> {
+    let generations = read_journal(&files.journal, Some(&journal.sha256()))?;
     write_log(&files.dir, &run.identity, config, &generations)?;
     Ok(())
 }
@@ -227,14 +265,15 @@ fn evolve_in(
         }
         let stats = evolution.step(evaluator)?;
         journal.append(&stats)?;
-        RunCheckpoint::new(evolution.checkpoint(), false).save(&files.checkpoint)?;
+        RunCheckpoint::new(evolution.checkpoint(), false, journal.sha256())
+            .save(&files.checkpoint)?;
         if stats.generation.is_multiple_of(SNAPSHOT_EVERY) && stats.generation < run.generations {
-            write_snapshot(&files, &config, run)?;
+            write_snapshot(&files, &config, run, &journal)?;
         }
         progress.generation(run, &stats);
     }
-    write_snapshot(&files, &config, run)?;
-    RunCheckpoint::new(evolution.checkpoint(), true).save(&files.checkpoint)?;
+    write_snapshot(&files, &config, run, &journal)?;
+    RunCheckpoint::new(evolution.checkpoint(), true, journal.sha256()).save(&files.checkpoint)?;
     let outcome = RunOutcome::Evolved { resumed_after };
     progress.finished(run, outcome);
     Ok(outcome)
@@ -435,6 +474,97 @@ mod tests {
             read_generations(&dir).unwrap()
         );
         assert!(!log.is_empty());
+    }
+
+    /// Synthetic fitness for the first `generations` batches, then down.
+    struct FailsAfter(std::sync::atomic::AtomicU32);
+    impl Evaluator for FailsAfter {
+        fn evaluate(
+            &self,
+            requests: &[EvaluationRequest<'_>],
+        ) -> Result<Vec<f64>, EvaluationError> {
+            if self.0.fetch_sub(1, Ordering::Relaxed) == 0 {
+                return Err(EvaluationError::Backend("down".into()));
+            }
+            Ok(requests.iter().map(|r| synthetic(r).unwrap()).collect())
+        }
+    }
+
+    /// `bytes` with the first digit of the first line's best genome changed.
+    fn with_a_gene_changed(bytes: &[u8]) -> Vec<u8> {
+        let text = std::str::from_utf8(bytes).unwrap();
+        let genome = text.find("\"best_genome\":[").unwrap();
+        let digit = genome + text[genome..].find(|c: char| c.is_ascii_digit()).unwrap();
+        let mut changed = bytes.to_vec();
+        changed[digit] = if changed[digit] == b'9' {
+            b'8'
+        } else {
+            changed[digit] + 1
+        };
+        changed
+    }
+
+    fn is_journal_sha256(error: &RunError) -> bool {
+        matches!(error, RunError::RunDir(RunDirError::JournalSha256 { .. }))
+            && error.to_string().contains("do not match the SHA-256")
+    }
+
+    #[test]
+    fn a_journal_changed_under_its_checkpoint_is_neither_resumed_nor_cut() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let run = first_run(&experiment);
+        let dir = dir_of(&experiment);
+        let two = FailsAfter(2.into());
+        assert!(evolve_run(&experiment, &run, &two, false, &SilentProgress).is_err());
+        let journal = std::fs::read(dir.join(JOURNAL_FILE)).unwrap();
+        assert_eq!(
+            read_journal(&dir.join(JOURNAL_FILE), None).unwrap().len(),
+            2
+        );
+        // Another gene of generation 1, still a journal that parses.
+        let changed = with_a_gene_changed(&journal);
+        std::fs::write(dir.join(JOURNAL_FILE), &changed).unwrap();
+        assert_eq!(
+            read_journal(&dir.join(JOURNAL_FILE), None).unwrap().len(),
+            2
+        );
+        let evaluator = ParallelEvaluator::new(synthetic);
+        let error = evolve_run(&experiment, &run, &evaluator, true, &SilentProgress).unwrap_err();
+        assert!(is_journal_sha256(&error), "{error}");
+        assert_eq!(std::fs::read(dir.join(JOURNAL_FILE)).unwrap(), changed);
+        // The journal as it was: the run goes on, to the bytes of an uninterrupted one.
+        std::fs::write(dir.join(JOURNAL_FILE), &journal).unwrap();
+        let resumed = evolve_run(&experiment, &run, &evaluator, true, &SilentProgress).unwrap();
+        assert_eq!(resumed, RunOutcome::Evolved { resumed_after: 2 });
+        let fresh_tmp = tempfile::tempdir().unwrap();
+        let fresh = tiny(fresh_tmp.path());
+        evolve_run(&fresh, &run, &evaluator, false, &SilentProgress).unwrap();
+        assert_eq!(
+            std::fs::read(dir_of(&fresh).join(JOURNAL_FILE)).unwrap(),
+            std::fs::read(dir.join(JOURNAL_FILE)).unwrap()
+        );
+    }
+
+    #[test]
+    fn a_finished_run_s_log_is_not_rebuilt_from_a_changed_journal() {
+        let tmp = tempfile::tempdir().unwrap();
+        let experiment = tiny(tmp.path());
+        let run = first_run(&experiment);
+        let dir = dir_of(&experiment);
+        let evaluator = ParallelEvaluator::new(synthetic);
+        evolve_run(&experiment, &run, &evaluator, false, &SilentProgress).unwrap();
+        let log = std::fs::read(dir.join(LOG_FILE)).unwrap();
+        let journal = std::fs::read(dir.join(JOURNAL_FILE)).unwrap();
+        std::fs::remove_file(dir.join(LOG_FILE)).unwrap();
+        std::fs::write(dir.join(JOURNAL_FILE), with_a_gene_changed(&journal)).unwrap();
+        let error = evolve_run(&experiment, &run, &evaluator, true, &SilentProgress).unwrap_err();
+        assert!(is_journal_sha256(&error), "{error}");
+        assert!(!dir.join(LOG_FILE).exists());
+        std::fs::write(dir.join(JOURNAL_FILE), &journal).unwrap();
+        let rebuilt = evolve_run(&experiment, &run, &evaluator, true, &SilentProgress).unwrap();
+        assert_eq!(rebuilt, RunOutcome::Rebuilt);
+        assert_eq!(std::fs::read(dir.join(LOG_FILE)).unwrap(), log);
     }
 
     #[test]

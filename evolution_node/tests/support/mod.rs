@@ -32,10 +32,11 @@ pub const RUNS: [&str; 4] = [
     "dropper-s1-run0",
     "dropper-s1-run1",
 ];
-pub const FILES: [&str; 5] = [
+pub const FILES: [&str; 6] = [
     "config.toml",
     "log.mcap",
     "stats.csv",
+    "stats.csv.sha256",
     "generations.jsonl",
     "checkpoint.json",
 ];
