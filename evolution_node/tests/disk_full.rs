@@ -6,8 +6,8 @@
 //! uninterrupted run, a cut-off bag reads up to its last whole chunk, and results
 //! rewritten on a full disk stay as they were, byte for byte.
 //!
-//! Skipped, saying why, where mount namespaces are not permitted (not root, or a
-//! container without CAP_SYS_ADMIN).
+//! Where mount namespaces are not permitted (not root, or a container without
+//! CAP_SYS_ADMIN) each test fails, saying why: it cannot run, so it does not pass.
 
 mod support;
 
@@ -20,27 +20,23 @@ use support::{
 
 const BIN: &str = env!("CARGO_BIN_EXE_evolution_node");
 
-/// Whether this process may mount a tmpfs in a mount namespace of its own; if not,
-/// prints why.
-fn mount_namespaces_allowed() -> bool {
+/// Checks that this process may mount a tmpfs in a mount namespace of its own, which
+/// every test here needs; fails the test naming why if not (a test that cannot run
+/// never passes: CI and `scripts/test` run as root, where `unshare -m` works).
+fn require_mount_namespaces() {
     let probe = Command::new("unshare")
         .args(["-m", "--propagation", "private", "sh", "-c"])
         .arg("d=$(mktemp -d) && mount -t tmpfs -o size=64k tmpfs \"$d\" && umount \"$d\" && rmdir \"$d\"")
         .output();
     match probe {
-        Ok(output) if output.status.success() => true,
-        Ok(output) => {
-            eprintln!(
-                "SKIPPED: cannot mount a tmpfs in a private mount namespace here (unshare -m: {}): {}",
-                output.status,
-                String::from_utf8_lossy(&output.stderr).trim()
-            );
-            false
-        }
-        Err(error) => {
-            eprintln!("SKIPPED: cannot run unshare: {error}");
-            false
-        }
+        Ok(output) if output.status.success() => {}
+        Ok(output) => panic!(
+            "not run: cannot mount a tmpfs in a private mount namespace here (unshare -m: {}: {}); \
+             the disk-full tests need root (or CAP_SYS_ADMIN)",
+            output.status,
+            String::from_utf8_lossy(&output.stderr).trim()
+        ),
+        Err(error) => panic!("not run: cannot run unshare (util-linux): {error}"),
     }
 }
 
@@ -111,9 +107,7 @@ fn assert_stopped_by_the_full_disk(code: i32, stderr: &str, files: &[&str]) {
 
 #[test]
 fn a_full_disk_stops_the_evolution_with_the_reason_and_the_runs_resume_where_there_is_space() {
-    if !mount_namespaces_allowed() {
-        return;
-    }
+    require_mount_namespaces();
     let (reference, _) = workspace("full-reference");
     run_to_end(reference.path(), &["--threads", "2"]);
 
@@ -158,9 +152,7 @@ fn a_full_disk_stops_the_evolution_with_the_reason_and_the_runs_resume_where_the
 
 #[test]
 fn a_full_disk_stops_the_bag_writer_with_the_reason_and_leaves_only_whole_bags() {
-    if !mount_namespaces_allowed() {
-        return;
-    }
+    require_mount_namespaces();
     let run = ["run", "bags.toml", "--threads", "2", "--record", "all"];
     let reference = tempfile::Builder::new()
         .prefix("bags-reference")
@@ -269,9 +261,7 @@ fn tree(dir: &Path) -> Vec<(std::path::PathBuf, Vec<u8>)> {
 
 #[test]
 fn a_full_disk_stops_post_evaluation_and_report_with_the_reason_and_the_old_results_stay_whole() {
-    if !mount_namespaces_allowed() {
-        return;
-    }
+    require_mount_namespaces();
     let dir = tempfile::Builder::new()
         .prefix("results-full")
         .tempdir()

@@ -179,6 +179,7 @@ mod tests {
             .args([
                 "--exact",
                 "atomic_file::tests::writes_the_bare_name_given_by_the_parent",
+                "--ignored",
                 "--nocapture",
             ])
             .output()
@@ -193,12 +194,15 @@ mod tests {
     }
 
     /// The child of [`a_bare_file_name_is_written_in_the_current_directory`]: writes
-    /// the bare name it is given (and does nothing when run on its own).
+    /// the bare name it is given. Ignored in a plain run (reported as such), since it
+    /// checks nothing on its own; its parent runs it with `--ignored`.
     #[test]
+    #[ignore = "the child process of a_bare_file_name_is_written_in_the_current_directory, which runs it"]
     fn writes_the_bare_name_given_by_the_parent() {
-        if let Ok(name) = std::env::var("ATOMIC_FILE_BARE_NAME") {
-            write_atomically(Path::new(&name), b"bare").unwrap();
-        }
+        let name = std::env::var("ATOMIC_FILE_BARE_NAME").expect(
+            "run by a_bare_file_name_is_written_in_the_current_directory, which names the file",
+        );
+        write_atomically(Path::new(&name), b"bare").unwrap();
     }
 
     #[test]

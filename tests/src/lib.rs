@@ -294,26 +294,65 @@ pub fn json_count(json: &str, key: &str) -> u64 {
 
 /// Whether DDS tests may run here: inside a loopback-only network namespace
 /// (`../shared/netns`, whose only interface is `lo`), or anywhere when
-/// `FORAGING_DDS_TESTS=1` (a user's own machine). Otherwise a DDS test returns
-/// early, saying so, rather than multicast on a shared network.
-pub fn dds_allowed(test: &str) -> bool {
-    if std::env::var("FORAGING_DDS_TESTS").is_ok_and(|v| v == "1") {
-        return true;
-    }
+/// `FORAGING_DDS_TESTS=1` (a user's own machine, as `scripts/test` sets it there).
+/// Otherwise the reason they may not.
+pub fn dds_refusal() -> Option<&'static str> {
     // /proc/net/dev lists the interfaces of the calling process's namespace
     // (unlike /sys/class/net, which shows those of the mount's).
-    let only_loopback = std::fs::read_to_string("/proc/net/dev").is_ok_and(|table| {
+    refusal(
+        std::env::var("FORAGING_DDS_TESTS").ok().as_deref(),
+        std::fs::read_to_string("/proc/net/dev").ok().as_deref(),
+    )
+}
+
+/// [`dds_refusal`] given `FORAGING_DDS_TESTS` and the table of `/proc/net/dev`.
+fn refusal(dds_tests: Option<&str>, net_dev: Option<&str>) -> Option<&'static str> {
+    if dds_tests == Some("1") {
+        return None;
+    }
+    let only_loopback = net_dev.is_some_and(|table| {
         table
             .lines()
             .skip(2)
             .filter_map(|line| line.split(':').next())
             .all(|name| name.trim() == "lo")
     });
-    if !only_loopback {
-        eprintln!(
-            "{test}: skipped: not in a loopback-only network namespace \
-             (run inside ../shared/netns, or set FORAGING_DDS_TESTS=1)"
-        );
+    (!only_loopback).then_some(
+        "not in a loopback-only network namespace, and FORAGING_DDS_TESTS is not 1: \
+         this DDS test would multicast on this machine's network. Run the tests with \
+         scripts/test (it runs them inside ../shared/netns where that exists, or else \
+         with FORAGING_DDS_TESTS=1 and one ROS_DOMAIN_ID per test), or set \
+         FORAGING_DDS_TESTS=1 yourself",
+    )
+}
+
+/// The first line of every DDS test: fails the test `test`, saying why, where DDS
+/// tests may not run ([`dds_refusal`]). A DDS test never passes without running.
+pub fn require_dds(test: &str) {
+    if let Some(reason) = dds_refusal() {
+        panic!("{test}: not run: {reason}");
     }
-    only_loopback
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEADER: &str = "Inter-|   Receive\n face |bytes    packets\n";
+
+    #[test]
+    fn dds_tests_run_only_on_loopback_alone_or_when_told_and_else_say_why() {
+        let lo = format!("{HEADER}    lo: 0 0\n");
+        let lan = format!("{HEADER}    lo: 0 0\n  eth0: 5 1\n");
+        assert_eq!(refusal(None, Some(&lo)), None);
+        assert_eq!(refusal(Some("1"), Some(&lan)), None);
+        for (told, table) in [
+            (None, Some(lan.as_str())),
+            (Some("0"), Some(&lan)),
+            (None, None),
+        ] {
+            let reason = refusal(told, table).unwrap();
+            assert!(reason.contains("FORAGING_DDS_TESTS"), "{reason}");
+        }
+    }
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, bag_record, binary, controller, dds_allowed, test_python};
+use integration_tests::{Node, bag_record, binary, controller, require_dds, test_python};
 use msgs::bag::BagReader;
 
 const LIMIT: Duration = Duration::from_secs(120);
@@ -28,10 +28,7 @@ fn messages(bag: &BagReader, topics: &[&str]) -> Vec<(String, u64, Vec<u8>)> {
 
 #[test]
 fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order() {
-    if !dds_allowed("a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order")
-    {
-        return;
-    }
+    require_dds("a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order");
     let domain = 51;
     let python = test_python("cyclonedds");
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bag_play_subscriber.py");
@@ -116,9 +113,7 @@ fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order(
 
 #[test]
 fn bag_record_records_what_bag_play_publishes() {
-    if !dds_allowed("bag_record_records_what_bag_play_publishes") {
-        return;
-    }
+    require_dds("bag_record_records_what_bag_play_publishes");
     let domain = 52;
     let dir = tempfile::tempdir().unwrap();
     let output = dir.path().join("recorded.mcap");
@@ -187,9 +182,7 @@ fn bag_record_records_what_bag_play_publishes() {
 /// recorder never saw the episode end (3 of 3 runs hung on this machine).
 #[test]
 fn bag_record_beside_a_lockstep_trial_records_its_end() {
-    if !dds_allowed("bag_record_beside_a_lockstep_trial_records_its_end") {
-        return;
-    }
+    require_dds("bag_record_beside_a_lockstep_trial_records_its_end");
     let domain = 56;
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("recorded.mcap");
@@ -263,9 +256,7 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
 /// `--until-finished` is refused.
 #[test]
 fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
-    if !dds_allowed("bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end") {
-        return;
-    }
+    require_dds("bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end");
     let domain = 57;
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("recorded.mcap");
@@ -340,9 +331,7 @@ fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
 /// waited forever, silently), and SIGTERM ends it with a whole, empty bag.
 #[test]
 fn bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for() {
-    if !dds_allowed("bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for") {
-        return;
-    }
+    require_dds("bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for");
     let domain = 59;
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("waiting.mcap");

@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use controller_node::Behaviour;
 use controller_node::drive::DifferentialDrive;
-use integration_tests::{Node, binary, dds_allowed, genome_file};
+use integration_tests::{Node, binary, genome_file, require_dds};
 use msgs::geometry_msgs::{Twist, Vector3};
 use msgs::ros::{RosArgs, RosNode};
 use msgs::topics;
@@ -55,9 +55,7 @@ fn commands(trace: &str) -> Vec<(f64, f64)> {
 
 #[test]
 fn a_teleop_twist_drives_a_simulated_foot_bot() {
-    if !dds_allowed("a_teleop_twist_drives_a_simulated_foot_bot") {
-        return;
-    }
+    require_dds("a_teleop_twist_drives_a_simulated_foot_bot");
     const DOMAIN: u16 = 54;
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");
@@ -110,9 +108,7 @@ fn a_teleop_twist_drives_a_simulated_foot_bot() {
 
 #[test]
 fn a_controller_publishing_twist_with_lidar_from_scan_drives_a_foot_bot() {
-    if !dds_allowed("a_controller_publishing_twist_with_lidar_from_scan_drives_a_foot_bot") {
-        return;
-    }
+    require_dds("a_controller_publishing_twist_with_lidar_from_scan_drives_a_foot_bot");
     const DOMAIN: u16 = 55;
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");

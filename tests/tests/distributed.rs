@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, assert_python_reads_bag, binary, dds_allowed};
+use integration_tests::{Node, assert_python_reads_bag, binary, require_dds};
 
 /// Longer than any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
@@ -67,9 +67,7 @@ fn worker(name: &str, domain: u16) -> Node {
 
 #[test]
 fn two_workers_write_the_in_process_log() {
-    if !dds_allowed("two_workers_write_the_in_process_log") {
-        return;
-    }
+    require_dds("two_workers_write_the_in_process_log");
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 2);
     let in_process = evolve(&dir.path().join("in-process"), &experiment, "in-process", 0);
@@ -85,9 +83,7 @@ fn two_workers_write_the_in_process_log() {
 
 #[test]
 fn a_worker_killed_holding_a_batch_changes_nothing() {
-    if !dds_allowed("a_worker_killed_holding_a_batch_changes_nothing") {
-        return;
-    }
+    require_dds("a_worker_killed_holding_a_batch_changes_nothing");
     let dir = tempfile::tempdir().unwrap();
     // 10 s episodes: a batch of 4 takes long enough to be killed while running.
     let experiment = experiment(dir.path(), 10);

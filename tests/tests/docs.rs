@@ -22,7 +22,7 @@
 //!
 //! Pages whose blocks start DDS participants (nodes, `bag play`, `bag record`) run
 //! them on a domain of their own, where DDS tests may run (see
-//! [`integration_tests::dds_allowed`]); elsewhere the test fails, saying why.
+//! [`integration_tests::require_dds`]); elsewhere the test fails, saying why.
 //!
 //! Run it with `cargo test -p integration_tests --test docs`.
 
@@ -31,7 +31,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use integration_tests::{binary, dds_allowed};
+use integration_tests::{binary, require_dds};
 
 /// `experiments/small.toml` cut down: same shape, a fraction of the episodes.
 const TINY_SMALL: &str = r#"# The docs test's stand-in for experiments/small.toml.
@@ -258,12 +258,9 @@ fn run_page(page: &str, dir: &Path, domain: u16) -> Ran {
         .map(|b| b.line)
         .collect();
     let needs_dds = DDS_COMMANDS.iter().any(|command| script.contains(command));
-    assert!(
-        !needs_dds || dds_allowed(page),
-        "{page}: its blocks start DDS participants, which may run only in a \
-         loopback-only network namespace or where FORAGING_DDS_TESTS=1 says so; \
-         the docs test cannot run them here (see the message above)"
-    );
+    if needs_dds {
+        require_dds(page);
+    }
 
     let logs = tempfile::tempdir().unwrap();
     let ran_file = logs.path().join("ran");

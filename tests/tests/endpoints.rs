@@ -9,7 +9,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::time::{Duration, Instant};
 
 use controller_node::Behaviour;
-use integration_tests::{Node, binary, dds_allowed, genome_file};
+use integration_tests::{Node, binary, genome_file, require_dds};
 use msgs::ros::ros2_client::dds::rustdds::{
     DomainParticipant, DomainParticipantStatusEvent, EndpointDescription, RTPSEntity, StatusEvented,
 };
@@ -61,9 +61,7 @@ fn listen(participant: &DomainParticipant, expected: &[(&str, &str)]) -> BTreeSe
 
 #[test]
 fn every_topic_has_one_type_and_clock_is_rosgraph_msgs_clock() {
-    if !dds_allowed("every_topic_has_one_type_and_clock_is_rosgraph_msgs_clock") {
-        return;
-    }
+    require_dds("every_topic_has_one_type_and_clock_is_rosgraph_msgs_clock");
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 5);
     // A free-running simulator with one robot's controller, and a worker of

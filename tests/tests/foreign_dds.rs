@@ -9,16 +9,14 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, binary, dds_allowed, test_python};
+use integration_tests::{Node, binary, require_dds, test_python};
 
 const TICKS: u32 = 50;
 const DOMAIN: u16 = 45;
 
 #[test]
 fn cyclone_dds_discovers_decodes_and_drives_a_robot() {
-    if !dds_allowed("cyclone_dds_discovers_decodes_and_drives_a_robot") {
-        return;
-    }
+    require_dds("cyclone_dds_discovers_decodes_and_drives_a_robot");
     let python = test_python("cyclonedds");
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");

@@ -9,7 +9,7 @@ use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
 use integration_tests::{
-    Node, assert_python_reads_bag, binary, controller, dds_allowed, genome_file,
+    Node, assert_python_reads_bag, binary, controller, genome_file, require_dds,
 };
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
@@ -98,9 +98,7 @@ fn stream(bag: &BagReader) -> Vec<(String, u64, Vec<u8>)> {
 
 #[test]
 fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
-    if !dds_allowed("lockstep_over_dds_is_the_in_process_episode_bit_for_bit") {
-        return;
-    }
+    require_dds("lockstep_over_dds_is_the_in_process_episode_bit_for_bit");
     let dir = tempfile::tempdir().unwrap();
     // A specialist pair: robot 0 runs a dropper genome, robot 1 a collector genome.
     let dropper = genome_file(dir.path(), Behaviour::Dropper, 1);
@@ -173,9 +171,7 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
 
 #[test]
 fn lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit() {
-    if !dds_allowed("lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit") {
-        return;
-    }
+    require_dds("lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit");
     // 8 ticks per second: every tick lasts 0.125 s, in the physics, the stamps, the
     // trace and the bag's log times alike.
     let dir = tempfile::tempdir().unwrap();
@@ -242,9 +238,7 @@ fn lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit() {
 
 #[test]
 fn a_controller_that_never_comes_is_named_and_the_episode_aborts() {
-    if !dds_allowed("a_controller_that_never_comes_is_named_and_the_episode_aborts") {
-        return;
-    }
+    require_dds("a_controller_that_never_comes_is_named_and_the_episode_aborts");
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 3);
     let bag = dir.path().join("aborted.mcap");
@@ -287,9 +281,7 @@ fn a_controller_that_never_comes_is_named_and_the_episode_aborts() {
 
 #[test]
 fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
-    if !dds_allowed("a_controller_killed_mid_episode_ends_it_with_a_clear_error") {
-        return;
-    }
+    require_dds("a_controller_killed_mid_episode_ends_it_with_a_clear_error");
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 4);
     let mut controllers: Vec<Node> = (0..2)
@@ -341,9 +333,7 @@ fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
 
 #[test]
 fn a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag() {
-    if !dds_allowed("a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag") {
-        return;
-    }
+    require_dds("a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag");
     const DOMAIN: u16 = 166;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 4);
@@ -502,9 +492,7 @@ fn in_process_bag(genome: &Path, seed: u64, trial: u64) -> BagReader {
 
 #[test]
 fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
-    if !dds_allowed("two_trials_on_one_domain_run_side_by_side_each_as_alone") {
-        return;
-    }
+    require_dds("two_trials_on_one_domain_run_side_by_side_each_as_alone");
     // Two experiments on one lab network: the same robot names and topics, other
     // genomes and seeds. Each sim and its controllers share a trial id (here the
     // seed, sim_node's default), and each ignores the other trial's messages.
@@ -557,11 +545,9 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
 
 #[test]
 fn two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_result() {
-    if !dds_allowed(
+    require_dds(
         "two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_result",
-    ) {
-        return;
-    }
+    );
     // Two trials given the same trial id: each simulator hears two controllers per
     // robot. A trial may end cleanly only with the bag it has alone; the one that
     // hears the other's answers stops and says why.

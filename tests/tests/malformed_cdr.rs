@@ -16,7 +16,7 @@ use std::time::Duration;
 
 use controller_node::Behaviour;
 use integration_tests::{
-    Node, bag_record, binary, controller, dds_allowed, genome_file, json_count, test_python,
+    Node, bag_record, binary, controller, genome_file, json_count, require_dds, test_python,
 };
 use msgs::RosMessage;
 use msgs::bag::BagReader;
@@ -94,9 +94,7 @@ fn says(lines: &Receiver<String>, what: &str) -> bool {
 
 #[test]
 fn malformed_commands_and_readings_are_skipped_and_counted() {
-    if !dds_allowed("malformed_commands_and_readings_are_skipped_and_counted") {
-        return;
-    }
+    require_dds("malformed_commands_and_readings_are_skipped_and_counted");
     const DOMAIN: u16 = 85;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 7);
@@ -138,9 +136,7 @@ fn malformed_commands_and_readings_are_skipped_and_counted() {
 
 #[test]
 fn malformed_batches_do_not_stop_a_worker() {
-    if !dds_allowed("malformed_batches_do_not_stop_a_worker") {
-        return;
-    }
+    require_dds("malformed_batches_do_not_stop_a_worker");
     const DOMAIN: u16 = 86;
     let mut worker = Node::start(
         &binary("sim_node"),
@@ -165,9 +161,7 @@ fn malformed_batches_do_not_stop_a_worker() {
 
 #[test]
 fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
-    if !dds_allowed("malformed_heartbeats_and_results_do_not_stop_an_evolution") {
-        return;
-    }
+    require_dds("malformed_heartbeats_and_results_do_not_stop_an_evolution");
     const DOMAIN: u16 = 167;
     let dir = tempfile::tempdir().unwrap();
     let experiment = dir.path().join("tiny.toml");
@@ -243,9 +237,7 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
 
 #[test]
 fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
-    if !dds_allowed("malformed_scans_stop_neither_the_controller_nor_bag_record") {
-        return;
-    }
+    require_dds("malformed_scans_stop_neither_the_controller_nor_bag_record");
     const DOMAIN: u16 = 87;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 7);

@@ -37,7 +37,7 @@ use std::time::{Duration, Instant};
 
 use controller_node::Behaviour;
 use controller_node::drive::DifferentialDrive;
-use integration_tests::{Node, binary, controller, dds_allowed, genome_file};
+use integration_tests::{Node, binary, controller, genome_file, require_dds};
 use msgs::RosMessage;
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::WheelVelocities;
@@ -199,9 +199,7 @@ fn hex(bytes: &[u8]) -> String {
 
 fn rclpy_meets_our_nodes(distro: &str, domain: u16) {
     let test = format!("rclpy_{distro}_sees_decodes_drives_and_follows_our_nodes");
-    if !dds_allowed(&test) {
-        return;
-    }
+    require_dds(&test);
     let Some(python) = ros_python(distro) else {
         return;
     };
@@ -367,9 +365,7 @@ fn rclpy_kilted_sees_decodes_drives_and_follows_our_nodes() {
 /// initial `/clock` (at 0), `/objects` and scans, and says what it waits for.
 fn an_rclpy_observer_alone_gets_the_initial_state(distro: &str, domain: u16) {
     let test = format!("an_rclpy_{distro}_observer_alone_gets_the_initial_state");
-    if !dds_allowed(&test) {
-        return;
-    }
+    require_dds(&test);
     let Some(python) = ros_python(distro) else {
         return;
     };
@@ -440,9 +436,7 @@ fn an_rclpy_kilted_observer_alone_gets_the_initial_state() {
 /// ("Tested against a real ROS 2 stack") says why.
 fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
     let test = format!("rclpy_{distro}_hears_what_bag_play_publishes");
-    if !dds_allowed(&test) {
-        return;
-    }
+    require_dds(&test);
     let Some(python) = ros_python(distro) else {
         return;
     };
@@ -839,9 +833,7 @@ fn published_to_the_recorder() -> Vec<Published> {
 /// and `rosbags` decodes every field of every message to the bits published.
 fn rclpy_publishes_what_bag_record_records(distro: &str, domain: u16) {
     let test = format!("rclpy_{distro}_publishes_what_bag_record_records");
-    if !dds_allowed(&test) {
-        return;
-    }
+    require_dds(&test);
     let Some(python) = ros_python(distro) else {
         return;
     };
@@ -1008,9 +1000,7 @@ fn an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(distro: &str, domain:
     use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
     let test = format!("an_rclpy_{distro}_numpy_controller_runs_a_lockstep_trial_as_ours");
-    if !dds_allowed(&test) {
-        return;
-    }
+    require_dds(&test);
     let Some(python) = ros_python(distro) else {
         return;
     };

@@ -23,7 +23,7 @@ use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
 use integration_tests::{
-    Node, bag_record, binary, dds_allowed, genome_file, make_keystore, secured, test_python,
+    Node, bag_record, binary, genome_file, make_keystore, require_dds, secured, test_python,
 };
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::WheelVelocities;
@@ -127,9 +127,7 @@ fn ran_secured(stderr: &[String], enclave: &str) -> bool {
 
 #[test]
 fn secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones() {
-    if !dds_allowed("secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones") {
-        return;
-    }
+    require_dds("secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones");
     const OPEN: u16 = 211;
     const SECURED: u16 = 212;
     let dir = tempfile::tempdir().unwrap();
@@ -447,9 +445,7 @@ fn free_running_sim(
 
 #[test]
 fn strangers_without_credentials_neither_see_nor_drive_a_secured_robot() {
-    if !dds_allowed("strangers_without_credentials_neither_see_nor_drive_a_secured_robot") {
-        return;
-    }
+    require_dds("strangers_without_credentials_neither_see_nor_drive_a_secured_robot");
     const OPEN: u16 = 213;
     const SECURED: u16 = 214;
     let dir = tempfile::tempdir().unwrap();
@@ -616,9 +612,7 @@ fn secured_sim(keystore: &Path, enclave: &str, domain: u16) -> (bool, Vec<String
 
 #[test]
 fn a_missing_or_bad_enclave_stops_a_node_with_a_clear_error() {
-    if !dds_allowed("a_missing_or_bad_enclave_stops_a_node_with_a_clear_error") {
-        return;
-    }
+    require_dds("a_missing_or_bad_enclave_stops_a_node_with_a_clear_error");
     const DOMAIN: u16 = 215;
     let dir = tempfile::tempdir().unwrap();
     let keystore = make_keystore(dir.path(), DOMAIN, &[SIM_ENCLAVE, "/tampered", "/stranger"]);

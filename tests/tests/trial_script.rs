@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use controller_node::{Behaviour, GenomeFile};
-use integration_tests::{binary, dds_allowed};
+use integration_tests::{binary, require_dds};
 
 const DOMAIN: u16 = 93;
 const SEED: &str = "5";
@@ -85,9 +85,7 @@ fn episode_trace(dir: &Path, team: &[&str], name: &str) -> Vec<u8> {
 
 #[test]
 fn an_extracted_specialist_team_runs_over_dds_as_in_process() {
-    if !dds_allowed("an_extracted_specialist_team_runs_over_dds_as_in_process") {
-        return;
-    }
+    require_dds("an_extracted_specialist_team_runs_over_dds_as_in_process");
     let dir = tempfile::tempdir().unwrap();
     let dir = dir.path();
     evolved(dir);

@@ -13,7 +13,7 @@ use std::thread;
 use std::time::Duration;
 
 use controller_node::Behaviour;
-use integration_tests::{Node, binary, controller, dds_allowed, genome_file, json_count};
+use integration_tests::{Node, binary, controller, genome_file, json_count, require_dds};
 use msgs::bag::BagReader;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
@@ -130,9 +130,7 @@ fn flood(stop: Arc<AtomicBool>) -> u64 {
 
 #[test]
 fn bad_and_flooding_commands_are_clamped_or_rejected_and_counted() {
-    if !dds_allowed("bad_and_flooding_commands_are_clamped_or_rejected_and_counted") {
-        return;
-    }
+    require_dds("bad_and_flooding_commands_are_clamped_or_rejected_and_counted");
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 6);
     let bag = dir.path().join("trial.mcap");

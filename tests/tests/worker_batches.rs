@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
 use controller_node::network::GENOME_LENGTH;
-use integration_tests::{Node, binary, dds_allowed};
+use integration_tests::{Node, binary, require_dds};
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults};
 use msgs::ros::ros2_client::{Publisher, Subscription};
 use msgs::ros::{RosArgs, RosNode};
@@ -101,9 +101,7 @@ fn start_worker(domain: u16) -> Node {
 
 #[test]
 fn bad_batches_are_answered_with_their_error_kind() {
-    if !dds_allowed("bad_batches_are_answered_with_their_error_kind") {
-        return;
-    }
+    require_dds("bad_batches_are_answered_with_their_error_kind");
     let worker = start_worker(87);
     let dispatcher = Dispatcher::new(87);
     let mut absurd = batch(1, 0, 10);
@@ -161,9 +159,7 @@ fn bad_batches_are_answered_with_their_error_kind() {
 
 #[test]
 fn a_flood_of_batches_is_refused_beyond_the_queue() {
-    if !dds_allowed("a_flood_of_batches_is_refused_beyond_the_queue") {
-        return;
-    }
+    require_dds("a_flood_of_batches_is_refused_beyond_the_queue");
     let worker = start_worker(88);
     let dispatcher = Dispatcher::new(88);
     // The first batch keeps the worker busy (ten simulated hours), the next

@@ -14,7 +14,7 @@ use std::process::{Command, ExitStatus, Stdio};
 use std::sync::mpsc::{Receiver, channel};
 use std::time::Duration;
 
-use integration_tests::{Node, binary, dds_allowed};
+use integration_tests::{Node, binary, require_dds};
 
 /// Longer than any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(180);
@@ -162,9 +162,7 @@ fn said(lines: &[String], what: &str) -> bool {
 
 #[test]
 fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
-    if !dds_allowed("a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing") {
-        return;
-    }
+    require_dds("a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing");
     const DOMAIN: u16 = 161;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
@@ -214,10 +212,7 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
 
 #[test]
 fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout() {
-    if !dds_allowed("a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout")
-    {
-        return;
-    }
+    require_dds("a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout");
     const DOMAIN: u16 = 162;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
@@ -256,9 +251,7 @@ fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout
 
 #[test]
 fn garbage_results_are_refused_logged_and_their_batches_run_elsewhere() {
-    if !dds_allowed("garbage_results_are_refused_logged_and_their_batches_run_elsewhere") {
-        return;
-    }
+    require_dds("garbage_results_are_refused_logged_and_their_batches_run_elsewhere");
     const DOMAIN: u16 = 163;
     let dir = tempfile::tempdir().unwrap();
     // 16 individuals: 4 batches of 4 a generation, one for each worker heard.
@@ -310,9 +303,7 @@ fn garbage_results_are_refused_logged_and_their_batches_run_elsewhere() {
 
 #[test]
 fn a_failed_episode_is_run_again_on_another_worker() {
-    if !dds_allowed("a_failed_episode_is_run_again_on_another_worker") {
-        return;
-    }
+    require_dds("a_failed_episode_is_run_again_on_another_worker");
     const DOMAIN: u16 = 164;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
@@ -347,9 +338,7 @@ fn a_failed_episode_is_run_again_on_another_worker() {
 
 #[test]
 fn episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason() {
-    if !dds_allowed("episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason") {
-        return;
-    }
+    require_dds("episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason");
     const DOMAIN: u16 = 165;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);

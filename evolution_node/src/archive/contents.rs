@@ -9,8 +9,7 @@ use controller_node::{Genome, GenomeFile};
 use super::checksums::{CHECKSUM_FILE, checksum_text, read_verified};
 use super::error::ArchivedRunError;
 use super::manifest::{Manifest, genome_file_name};
-use crate::experiment::{EvolutionRun, Experiment};
-use crate::experiment::NeededGenomes;
+use crate::experiment::{EvolutionRun, Experiment, NeededGenomes};
 use crate::reevaluation::{self, REEVALUATION_FILE};
 use crate::run_dir::{self, ARCHIVE_MANIFEST, CONFIG_FILE, STATS_FILE, is_of_config};
 
