@@ -375,6 +375,7 @@ impl Episode {
         })
     }
 
+    #[cfg_attr(feature = "stage-profile", inline(never))]
     fn read_robot_poses(&mut self) {
         self.poses.clear();
         self.poses
@@ -386,6 +387,7 @@ impl Episode {
 
     /// Counts objects in the goal area and moves them (and any still waiting) to free
     /// spots of the initial area; an object with no free spot waits for the next tick.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
     fn deliver_and_respawn(&mut self) -> u32 {
         let mut delivered = 0;
         let region = Region::area(self.scenario.initial_area, OBJECT_RADIUS);

@@ -207,7 +207,7 @@ impl Contact {
         let jt_max = self.friction * self.jn_acc;
         let jt = -vrt * self.t_mass;
         let jt_old = self.jt_acc;
-        self.jt_acc = (jt_old + jt).clamp(-jt_max, jt_max);
+        self.jt_acc = clamp(jt_old + jt, -jt_max, jt_max);
 
         let j = rotate(self.n, self.jn_acc - jn_old, self.jt_acc - jt_old);
         self.apply(discs, j, false);
@@ -252,6 +252,20 @@ impl Contact {
             }
         }
     }
+}
+
+/// `x.clamp(min, max)` without its check that `min ≤ max` (which the callers
+/// guarantee): the same two comparisons in the same order, so the same bits.
+#[inline]
+pub(super) fn clamp(x: f64, min: f64, max: f64) -> f64 {
+    let mut x = x;
+    if x < min {
+        x = min;
+    }
+    if x > max {
+        x = max;
+    }
+    x
 }
 
 #[inline]

@@ -39,9 +39,15 @@ pub(super) struct DiscWorld {
     bias_coef: f64,
     stamp: u64,
     contacts: Vec<Contact>,
+    /// Scratch for sorting the contacts: each one's key and index, packed in a `u64`.
+    contact_order: Vec<u64>,
+    /// Scratch: the contacts being put in key order.
+    sorted_contacts: Vec<Contact>,
     cache: Vec<CachedImpulse>,
     next_cache: Vec<CachedImpulse>,
     in_contact: Vec<bool>,
+    /// The indices of the enabled discs in contact, ascending: the servos of the passes.
+    touching: Vec<usize>,
     /// Disc indices sorted by y, for the sweep.
     by_y: Vec<usize>,
 }
@@ -72,9 +78,12 @@ impl DiscWorld {
             bias_coef: 1.0 - libm::pow(COLLISION_BIAS, dt),
             stamp: 0,
             contacts: Vec::new(),
+            contact_order: Vec::new(),
+            sorted_contacts: Vec::new(),
             cache: Vec::new(),
             next_cache: Vec::new(),
             in_contact: Vec::new(),
+            touching: Vec::new(),
             by_y: Vec::new(),
         }
     }
@@ -96,6 +105,27 @@ impl DiscWorld {
     /// its further passes would change nothing, so they are skipped.
     pub fn step(&mut self) {
         self.stamp += 1;
+        self.integrate_positions();
+        self.find_contacts();
+        self.pre_step_contacts();
+        self.warm_start_contacts();
+        self.start_servos();
+        if !self.contacts.is_empty() {
+            let with_bias = self.contacts.iter().any(Contact::has_bias);
+            for _ in 0..self.iterations {
+                self.solve_contacts(with_bias);
+                self.solve_touching_servos();
+            }
+        }
+        self.remember_impulses();
+    }
+
+    // The stages of a step, each its own function so that a profile can tell them
+    // apart (feature `stage-profile` keeps them out of line).
+
+    /// Chipmunk's position update, then the floor-friction servos' targets.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
+    fn integrate_positions(&mut self) {
         let dt = self.dt;
         for disc in self.discs.iter_mut().filter(|d| d.enabled) {
             disc.integrate_position(dt);
@@ -107,13 +137,26 @@ impl DiscWorld {
                 servo.target_v = (self.ground_velocity)(disc.p, self.slide_speed);
             }
         }
-        self.find_contacts();
+    }
+
+    #[cfg_attr(feature = "stage-profile", inline(never))]
+    fn pre_step_contacts(&mut self) {
         for contact in &mut self.contacts {
-            contact.pre_step(&self.discs, dt, COLLISION_SLOP, self.bias_coef);
+            contact.pre_step(&self.discs, self.dt, COLLISION_SLOP, self.bias_coef);
         }
+    }
+
+    #[cfg_attr(feature = "stage-profile", inline(never))]
+    fn warm_start_contacts(&mut self) {
         for contact in &self.contacts {
             contact.warm_start(&mut self.discs);
         }
+    }
+
+    /// Warm-starts every servo with work to do, and settles those of bodies touching
+    /// nothing in their one pass.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
+    fn start_servos(&mut self) {
         for (i, (disc, servo)) in self.discs.iter_mut().zip(&mut self.servos).enumerate() {
             if !disc.enabled || servo.is_idle(disc) {
                 continue;
@@ -123,25 +166,28 @@ impl DiscWorld {
                 servo.solve(disc);
             }
         }
-        if !self.contacts.is_empty() {
-            let with_bias = self.contacts.iter().any(Contact::has_bias);
-            for _ in 0..self.iterations {
-                for contact in &mut self.contacts {
-                    contact.solve(&mut self.discs, with_bias);
-                }
-                for (i, servo) in self.servos.iter_mut().enumerate() {
-                    if self.in_contact[i] {
-                        servo.solve(&mut self.discs[i]);
-                    }
-                }
-            }
+    }
+
+    /// One solver pass over the contacts.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
+    fn solve_contacts(&mut self, with_bias: bool) {
+        for contact in &mut self.contacts {
+            contact.solve(&mut self.discs, with_bias);
         }
-        self.remember_impulses();
+    }
+
+    /// One solver pass over the servos of the bodies in contact, in index order.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
+    fn solve_touching_servos(&mut self) {
+        for &i in &self.touching {
+            self.servos[i].solve(&mut self.discs[i]);
+        }
     }
 
     /// Every overlapping pair, in a fixed order (by key: disc pairs by index, each
     /// disc's walls after its pairs), warm-started from the pair's cached impulses.
     /// Candidate pairs come from a sweep along y over the discs kept sorted by y.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
     fn find_contacts(&mut self) {
         self.contacts.clear();
         self.in_contact.iter_mut().for_each(|c| *c = false);
@@ -184,7 +230,7 @@ impl DiscWorld {
                 }
             }
         }
-        self.contacts.sort_unstable_by_key(|c| c.key);
+        self.sort_contacts();
         let mut cached = self.cache.iter().peekable();
         let oldest = self.stamp.saturating_sub(COLLISION_PERSISTENCE);
         // Contacts and cache are both sorted by key: one merge finds each pair's impulses.
@@ -201,10 +247,37 @@ impl DiscWorld {
                 self.in_contact[b] = true;
             }
         }
+        self.touching.clear();
+        self.touching.extend((0..n).filter(|&i| self.in_contact[i]));
+    }
+
+    /// Puts the contacts in key order (keys are unique, so the order is fully fixed):
+    /// sorts their keys and indices, then moves each contact once, rather than moving
+    /// the contacts themselves around in a sort.
+    fn sort_contacts(&mut self) {
+        if self.contacts.is_sorted_by_key(|c| c.key) {
+            return;
+        }
+        self.contact_order.clear();
+        self.contact_order.extend(
+            self.contacts
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (u64::from(c.key) << 32) | i as u64),
+        );
+        self.contact_order.sort_unstable();
+        self.sorted_contacts.clear();
+        self.sorted_contacts.extend(
+            self.contact_order
+                .iter()
+                .map(|&packed| self.contacts[(packed & 0xFFFF_FFFF) as usize]),
+        );
+        std::mem::swap(&mut self.contacts, &mut self.sorted_contacts);
     }
 
     /// The cache after this step: this step's contacts, and older pairs still within the
     /// persistence window, sorted by key.
+    #[cfg_attr(feature = "stage-profile", inline(never))]
     fn remember_impulses(&mut self) {
         let oldest = self.stamp.saturating_sub(COLLISION_PERSISTENCE);
         self.next_cache.clear();

@@ -10,6 +10,7 @@
 
 use glam::DVec2;
 
+use super::contact::clamp;
 use super::disc::Disc;
 
 /// A force-limited velocity servo acting on one body, warm-started from the previous
@@ -87,7 +88,7 @@ impl Servo {
 
         let jw = (self.target_w - body.w) * body.inertia;
         let old_w = self.j_acc_w;
-        self.j_acc_w = (old_w + jw).clamp(-self.j_max_w, self.j_max_w);
+        self.j_acc_w = clamp(old_w + jw, -self.j_max_w, self.j_max_w);
         body.w += (self.j_acc_w - old_w) * body.i_inv;
     }
 }

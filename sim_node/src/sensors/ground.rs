@@ -15,6 +15,7 @@ pub const GROUND_SENSOR_POSITIONS: [[f64; 2]; GROUND_SENSORS] = [
 ];
 
 /// Writes the floor grey level under each motor ground sensor.
+#[cfg_attr(feature = "stage-profile", inline(never))]
 pub(super) fn sense(frame: &BodyFrame, out: &mut [f64; GROUND_SENSORS]) {
     for (value, [x, y]) in out.iter_mut().zip(GROUND_SENSOR_POSITIONS) {
         *value = floor_grey_at(frame.point_to_world(Vec2::new(x, y)).y);

@@ -77,6 +77,7 @@ pub(super) fn sense(
 /// Nearest hit of each ray on another robot's body or gripper disc, metres from the body
 /// surface (infinite if none). Only the rays within a robot's angular interval (wide
 /// enough for its gripper disc) are tested.
+#[cfg_attr(feature = "stage-profile", inline(never))]
 fn robot_hits(
     scene: &Scene,
     me: usize,

@@ -68,6 +68,7 @@ fn add_light(out: &mut [f64; RING_SIZE], frame: &BodyFrame, to_light: Vec2, r: f
 /// rises linearly from height 0 to the light's height, so an entity of height h can
 /// only block its first h / light height part. The robot's own body and gripper never
 /// block it (ARGoS skips the sensing entity).
+#[cfg_attr(feature = "stage-profile", inline(never))]
 fn occluded(scene: &Scene, me: usize, from: Vec2, light: &Light) -> bool {
     let to_light = Vec2::new(light.x, light.y).sub(from);
     let low_part = |height: f64| {
