@@ -171,7 +171,16 @@ pub(crate) struct Segment {
     start: Vec2,
     along: Vec2,
     inv_len_sq: f64,
+    /// Corners of the segment's bounding box (smallest and largest x and y).
+    low: Vec2,
+    high: Vec2,
 }
+
+/// How far beyond a disc's rim [`Segment::may_enter`] still looks, metres: far more
+/// than [`Segment::enters_disc`]'s rounding can move an entry point (below 10⁻⁶ m in
+/// the arena, where every length is under 7 m), so the cull never drops a disc that
+/// the exact test would find entered.
+const CULL_MARGIN: f64 = 1e-4;
 
 impl Segment {
     pub fn new(start: Vec2, end: Vec2) -> Self {
@@ -182,7 +191,22 @@ impl Segment {
             start,
             along,
             inv_len_sq,
+            low: Vec2::new(start.x.min(end.x), start.y.min(end.y)),
+            high: Vec2::new(start.x.max(end.x), start.y.max(end.y)),
         }
+    }
+
+    /// False if no disc of radius up to `reach` centred at `centre` can be entered by
+    /// the segment: the centre lies farther than `reach` (plus [`CULL_MARGIN`]) outside
+    /// the segment's bounding box, so no point of the segment is within `reach` of it.
+    /// A cheap cull before [`Segment::enters_disc`], which alone decides.
+    #[inline]
+    pub fn may_enter(&self, centre: Vec2, reach: f64) -> bool {
+        let r = reach + CULL_MARGIN;
+        centre.x >= self.low.x - r
+            && centre.x <= self.high.x + r
+            && centre.y >= self.low.y - r
+            && centre.y <= self.high.y + r
     }
 
     /// Whether the segment enters the disc of `radius` centred at `centre`: its line meets
@@ -340,6 +364,55 @@ mod tests {
         // A segment of length 0 enters nothing.
         let point = Segment::new(Vec2::new(1.0, 1.0), Vec2::new(1.0, 1.0));
         assert!(!point.enters_disc(Vec2::new(1.5, 1.0), 0.6));
+    }
+
+    proptest! {
+        #[test]
+        fn the_cull_never_drops_a_disc_the_segment_enters(
+            sx in 0.0..2.0f64, sy in 0.0..6.0f64, ex in 0.0..2.0f64, ey in 0.0..6.0f64,
+            t in -0.2..1.2f64, off in -0.2..0.2f64, radius in 0.0..0.1f64,
+        ) {
+            let (start, end) = (Vec2::new(sx, sy), Vec2::new(ex, ey));
+            let seg = Segment::new(start, end);
+            // A centre near the segment's line, at parameter t and `off` across it.
+            let along = end.sub(start);
+            let len = along.norm_squared().sqrt().max(1e-12);
+            let centre = Vec2::new(
+                sx + t * along.x - off * along.y / len,
+                sy + t * along.y + off * along.x / len,
+            );
+            if seg.enters_disc(centre, radius) {
+                prop_assert!(seg.may_enter(centre, radius));
+            }
+        }
+
+        #[test]
+        fn the_cull_keeps_grazing_discs(
+            sx in 0.0..2.0f64, sy in 0.0..6.0f64, ex in 0.0..2.0f64, ey in 0.0..6.0f64,
+            t in 0.0..1.0f64, radius in 0.001..0.1f64, side in prop::bool::ANY,
+        ) {
+            // A disc whose rim just touches the segment at parameter t.
+            let (start, end) = (Vec2::new(sx, sy), Vec2::new(ex, ey));
+            let along = end.sub(start);
+            let len = along.norm_squared().sqrt();
+            prop_assume!(len > 1e-9);
+            let off = if side { radius } else { -radius };
+            let centre = Vec2::new(
+                sx + t * along.x - off * along.y / len,
+                sy + t * along.y + off * along.x / len,
+            );
+            let seg = Segment::new(start, end);
+            prop_assert!(seg.may_enter(centre, radius));
+        }
+    }
+
+    #[test]
+    fn the_cull_drops_discs_far_from_the_segment() {
+        let seg = Segment::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0));
+        assert!(seg.may_enter(Vec2::new(0.5, 0.5), 0.1));
+        assert!(seg.may_enter(Vec2::new(1.05, 0.5), 0.1));
+        assert!(!seg.may_enter(Vec2::new(1.2, 0.5), 0.1));
+        assert!(!seg.may_enter(Vec2::new(0.5, -0.2), 0.1));
     }
 
     #[test]

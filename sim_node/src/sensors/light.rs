@@ -11,7 +11,9 @@ use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, TAU};
 use super::geometry::{BodyFrame, Segment, Vec2};
 use super::{RING_SIZE, RING_SPACING, Scene, ring_angle};
 use crate::arena::Light;
-use crate::body::{GRIPPER_RADIUS, OBJECT_HEIGHT, OBJECT_RADIUS, ROBOT_HEIGHT, ROBOT_RADIUS};
+use crate::body::{
+    GRIPPER_OFFSET, GRIPPER_RADIUS, OBJECT_HEIGHT, OBJECT_RADIUS, ROBOT_HEIGHT, ROBOT_RADIUS,
+};
 
 /// Scaled distance (3-D distance / intensity) beyond which a light is not seen
 /// (ARGoS `footbot_light_rotzonly`: 2.5).
@@ -77,27 +79,30 @@ fn occluded(scene: &Scene, me: usize, from: Vec2, light: &Light) -> bool {
             from.add_scaled(to_light, (height / light.height).min(1.0)),
         )
     };
+    // Each entity is first culled by the segment's bounding box (`may_enter`, which
+    // never drops one the exact test would find), then tested exactly.
     let below_robots = low_part(ROBOT_HEIGHT);
-    let robots_block =
-        scene
-            .robots
-            .iter()
-            .zip(scene.grippers)
-            .enumerate()
-            .any(|(j, (other, &gripper))| {
-                j != me
-                    && (below_robots.enters_disc(Vec2::new(other.x, other.y), ROBOT_RADIUS)
-                        || below_robots.enters_disc(gripper.into(), GRIPPER_RADIUS))
-            });
-    if robots_block {
-        return true;
+    for (j, (other, &gripper)) in scene.robots.iter().zip(scene.grippers).enumerate() {
+        let centre = Vec2::new(other.x, other.y);
+        if j != me
+            && below_robots.may_enter(centre, ROBOT_REACH)
+            && (below_robots.enters_disc(centre, ROBOT_RADIUS)
+                || below_robots.enters_disc(gripper.into(), GRIPPER_RADIUS))
+        {
+            return true;
+        }
     }
     let below_objects = low_part(OBJECT_HEIGHT);
-    scene
-        .objects
-        .iter()
-        .any(|&object| below_objects.enters_disc(object.into(), OBJECT_RADIUS))
+    scene.objects.iter().any(|&object| {
+        let centre = Vec2::from(object);
+        below_objects.may_enter(centre, OBJECT_RADIUS)
+            && below_objects.enters_disc(centre, OBJECT_RADIUS)
+    })
 }
+
+/// How far from a robot's centre its body or gripper disc reaches, metres (the gripper
+/// disc's far rim: [`GRIPPER_OFFSET`] + [`GRIPPER_RADIUS`], beyond the body's radius).
+const ROBOT_REACH: f64 = GRIPPER_OFFSET + GRIPPER_RADIUS;
 
 #[cfg(test)]
 mod tests {

@@ -45,30 +45,30 @@ pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64;
     let reach = ROBOT_RADIUS + PROXIMITY_RANGE;
     let near_wall =
         c.x < reach || c.x > ARENA_WIDTH - reach || c.y < reach || c.y > ARENA_LENGTH - reach;
-    let others = scene
-        .robots
-        .iter()
-        .zip(scene.grippers)
-        .enumerate()
-        .filter(|&(j, _)| j != me)
-        .flat_map(|(_, (p, &gripper))| {
-            [
-                (Vec2::new(p.x, p.y), ROBOT_RADIUS),
-                (Vec2::from(gripper), GRIPPER_RADIUS),
-            ]
-        });
-    let objects = scene
-        .objects
-        .iter()
-        .map(|&p| (Vec2::from(p), OBJECT_RADIUS));
-    let mut within_reach = others.chain(objects).filter(|&(centre, radius)| {
+    // Whether a disc lies within a ray's reach of the body surface.
+    let within = |centre: Vec2, radius: f64| {
         let near = reach + radius;
         centre.sub(c).norm_squared() <= near * near
-    });
+    };
+    let others = || {
+        scene
+            .robots
+            .iter()
+            .zip(scene.grippers)
+            .enumerate()
+            .filter(move |&(j, _)| j != me)
+            .map(|(_, (p, &gripper))| (Vec2::new(p.x, p.y), Vec2::from(gripper)))
+    };
 
     // Most of the time nothing is within reach: then no ray needs casting.
-    let first = within_reach.next();
-    if first.is_none() && !near_wall {
+    let anything = near_wall
+        || others()
+            .any(|(body, gripper)| within(body, ROBOT_RADIUS) || within(gripper, GRIPPER_RADIUS))
+        || scene
+            .objects
+            .iter()
+            .any(|&p| within(Vec2::from(p), OBJECT_RADIUS));
+    if !anything {
         out.fill(0.0);
         return;
     }
@@ -80,13 +80,25 @@ pub(super) fn sense(scene: &Scene, me: usize, frame: &BodyFrame, out: &mut [f64;
             *d = ray_walls(c, *dir, ROBOT_RADIUS, ARENA_WIDTH, ARENA_LENGTH);
         }
     }
-    for (centre, radius) in first.into_iter().chain(within_reach) {
+    let mut cast = |centre: Vec2, radius: f64| {
+        if !within(centre, radius) {
+            return;
+        }
         let rel = centre.sub(c);
         for (d, dir) in nearest.iter_mut().zip(&dirs) {
             if let Some(hit) = ray_disc(rel, *dir, radius, ROBOT_RADIUS) {
                 *d = nearer(*d, hit);
             }
         }
+    };
+    // The same order as ever: each other robot's body, then its gripper disc, in robot
+    // order; then the objects.
+    for (body, gripper) in others() {
+        cast(body, ROBOT_RADIUS);
+        cast(gripper, GRIPPER_RADIUS);
+    }
+    for &p in scene.objects {
+        cast(Vec2::from(p), OBJECT_RADIUS);
     }
     for (value, &d) in out.iter_mut().zip(&nearest) {
         *value = proximity_value(Some(d));
