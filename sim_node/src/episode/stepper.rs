@@ -12,7 +12,7 @@ use crate::body::{OBJECT_RADIUS, Point, Pose, ROBOT_RADIUS};
 use crate::locomotion::drive_target;
 use crate::physics::ArenaPhysics;
 use crate::placement::{Disc, Region, random_free_spot};
-use crate::sensors::{LIDAR_RAYS, Scene, SensorReadings, sense};
+use crate::sensors::{LIDAR_RAYS, Scene, SensorReadings, lidar_scan, sense};
 use crate::slope::SlideRest;
 
 /// Why an episode could not start or go on.
@@ -186,6 +186,9 @@ pub struct Episode {
     /// Every robot's gripper-disc centre, refreshed with the poses.
     gripper_centres: Vec<Point>,
     readings: Vec<SensorReadings>,
+    /// Every robot's 72 LiDAR ray ranges, cast with its readings, if asked for
+    /// ([`Episode::with_scans`]); empty otherwise.
+    scans: Vec<[f64; LIDAR_RAYS]>,
     /// Scratch space for placement, reused every tick.
     occupied: Vec<Disc>,
     /// Which objects were on the slope after the last tick (for [`SlideRest::Cache`]).
@@ -245,6 +248,7 @@ impl Episode {
             object_centres: Vec::with_capacity(scenario.objects),
             gripper_centres: Vec::with_capacity(scenario.robots),
             readings: vec![SensorReadings::default(); scenario.robots],
+            scans: Vec::new(),
             occupied: Vec::with_capacity(scenario.robots + scenario.objects),
             on_slope: vec![false; scenario.objects],
         };
@@ -274,6 +278,16 @@ impl Episode {
     /// The episode with its messages carrying trial id `trial` ([`Episode::trial`]).
     pub fn with_trial(mut self, trial: u64) -> Episode {
         self.trial = trial;
+        self
+    }
+
+    /// The episode casting every robot's 72 LiDAR rays with its readings at each tick
+    /// and keeping them for [`Episode::lidar_scan`]: for a trial that sends every scan
+    /// (`/footbot_<i>/scan`), which then costs no second LiDAR pass. The readings are
+    /// the same bits either way.
+    pub fn with_scans(mut self) -> Episode {
+        self.scans = vec![[f64::INFINITY; LIDAR_RAYS]; self.poses.len()];
+        self.observe();
         self
     }
 
@@ -321,16 +335,18 @@ impl Episode {
 
     /// The 72 LiDAR ray ranges of robot `robot` now (metres from the body surface,
     /// infinity when nothing is within range), for a `sensor_msgs/LaserScan`.
+    /// Cast with the readings if the episode keeps its scans ([`Episode::with_scans`]),
+    /// else cast now (the LiDAR alone).
     pub fn lidar_scan(&self, robot: usize) -> [f64; LIDAR_RAYS] {
-        let mut scan = [f64::INFINITY; LIDAR_RAYS];
-        let mut readings = SensorReadings::default();
+        if let Some(scan) = self.scans.get(robot) {
+            return *scan;
+        }
         let scene = Scene {
             robots: &self.poses,
             grippers: &self.gripper_centres,
             objects: &self.object_centres,
         };
-        sense(&scene, robot, &mut readings, Some(&mut scan));
-        scan
+        lidar_scan(&scene, robot)
     }
 
     /// Advances one tick with one command per robot (in robot order): commands are
@@ -465,13 +481,50 @@ impl Episode {
             grippers: &self.gripper_centres,
             objects: &self.object_centres,
         };
-        for (robot, readings) in self.readings.iter_mut().enumerate() {
-            sense(&scene, robot, readings, None);
+        if self.scans.is_empty() {
+            for (robot, readings) in self.readings.iter_mut().enumerate() {
+                sense(&scene, robot, readings, None);
+            }
+        } else {
+            for (robot, (readings, scan)) in
+                self.readings.iter_mut().zip(&mut self.scans).enumerate()
+            {
+                sense(&scene, robot, readings, Some(scan));
+            }
         }
     }
 
     /// The physics world, for tests and benchmarks that look inside.
     pub fn physics(&self) -> &ArenaPhysics {
         &self.physics
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keeping_the_scans_changes_no_reading_and_no_scan() {
+        let scenario = Scenario::full_task(6);
+        let mut plain = Episode::new(&scenario, 5).unwrap();
+        let mut kept = Episode::new(&scenario, 5).unwrap().with_scans();
+        let speeds: Vec<WheelSpeeds> = (0..6)
+            .map(|i| WheelSpeeds {
+                left: 0.15 * i as f64,
+                right: 0.9 - 0.1 * i as f64,
+            })
+            .collect();
+        for _ in 0..80 {
+            for robot in 0..6 {
+                assert_eq!(plain.sensors(robot), kept.sensors(robot));
+                assert_eq!(
+                    plain.lidar_scan(robot).map(f64::to_bits),
+                    kept.lidar_scan(robot).map(f64::to_bits)
+                );
+            }
+            plain.step(&speeds).unwrap();
+            kept.step(&speeds).unwrap();
+        }
     }
 }

@@ -52,7 +52,10 @@ impl Simulation {
     /// Resets the episode and creates its topics (publishing the latched arena
     /// markers).
     pub fn new(node: &mut RosNode, config: &SimConfig) -> Result<Simulation, SimNodeError> {
-        let episode = Episode::new(&config.scenario, config.seed)?.with_trial(config.trial);
+        // Every tick's scans are published: cast them once, with the readings.
+        let episode = Episode::new(&config.scenario, config.seed)?
+            .with_trial(config.trial)
+            .with_scans();
         let velocity_commands = config.mode == super::config::Mode::FreeRun;
         let topics = SimTopics::create(node, config.scenario.robots, velocity_commands)?;
         let metadata = TrialMetadata::new(&config.scenario, config.seed)

@@ -107,5 +107,18 @@ pub fn sense(
     lidar::sense(scene, me, &frame, &mut out.lidar, scan);
 }
 
+/// The 72 LiDAR ray ranges of robot `me` alone, as [`sense`] writes them into its
+/// `scan` (the other sensors are not computed).
+///
+/// # Panics
+/// If `me` is not an index of `scene.robots`, or `scene.grippers` is shorter.
+pub fn lidar_scan(scene: &Scene, me: usize) -> [f64; LIDAR_RAYS] {
+    let frame = BodyFrame::new(scene.robots[me]);
+    let mut sectors = [0.0; LIDAR_SECTORS];
+    let mut scan = [f64::INFINITY; LIDAR_RAYS];
+    lidar::sense(scene, me, &frame, &mut sectors, Some(&mut scan));
+    scan
+}
+
 #[cfg(test)]
 mod tests;

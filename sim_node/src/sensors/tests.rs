@@ -21,6 +21,41 @@ fn sensed(robots: &[Pose], objects: &[Point], me: usize) -> (SensorReadings, [f6
 }
 
 #[test]
+fn the_lidar_alone_casts_the_scan_that_sense_writes() {
+    // Pressed into the west wall (every ray cast) and in the open, beside a robot.
+    let robots = [
+        Pose {
+            x: 0.08,
+            y: 3.0,
+            heading: 2.5,
+        },
+        Pose {
+            x: 0.5,
+            y: 3.2,
+            heading: -1.0,
+        },
+        Pose {
+            x: 1.0,
+            y: 4.0,
+            heading: 0.3,
+        },
+    ];
+    let grippers = gripper_centres(&robots);
+    let scene = Scene {
+        robots: &robots,
+        grippers: &grippers,
+        objects: &[Point { x: 0.6, y: 3.5 }],
+    };
+    for me in 0..robots.len() {
+        let (_, scan) = sensed(&robots, scene.objects, me);
+        assert_eq!(
+            lidar_scan(&scene, me).map(f64::to_bits),
+            scan.map(f64::to_bits)
+        );
+    }
+}
+
+#[test]
 fn inputs_come_in_spec_order() {
     let readings = SensorReadings {
         light: std::array::from_fn(|i| i as f64),

@@ -84,7 +84,7 @@ where
 /// lockstep simulator node would: at each tick `decide` appends one command per robot,
 /// in robot order, answering the robots' sensors messages of that tick.
 pub(crate) fn record_episode<S>(
-    mut episode: Episode,
+    episode: Episode,
     sink: &mut S,
     mut decide: impl FnMut(&[FootBotSensors], &mut Vec<WheelVelocities>),
 ) -> Result<EpisodeResult, TrialError>
@@ -92,6 +92,8 @@ where
     S: TrialSink,
     S::Error: std::fmt::Display,
 {
+    // Every tick's scans are sent: cast them once, with the readings.
+    let mut episode = episode.with_scans();
     let robots = episode.scenario().robots;
     let sink_error = |e: S::Error| TrialError::Sink(e.to_string());
     let mut capture = Capture {
