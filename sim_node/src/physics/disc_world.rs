@@ -7,6 +7,23 @@ use super::contact::{Contact, Other, WALLS};
 use super::disc::Disc;
 use super::servo::Servo;
 use super::{COLLISION_BIAS, COLLISION_PERSISTENCE, COLLISION_SLOP};
+use crate::arena::{ARENA_LENGTH, ARENA_WIDTH};
+
+/// How far inside the walls a disc's rim must stay for [`may_touch_a_wall`] to answer
+/// no, metres: far above the rounding of [`Contact::with_wall`]'s distance (two
+/// operations on lengths under 7 m, < 10⁻¹⁵ m), so a disc it passes over touches no
+/// wall in that test either.
+const WALL_MARGIN: f64 = 1e-9;
+
+/// False only if `disc` is surely clear of all four walls: its centre lies more than
+/// its radius (plus [`WALL_MARGIN`]) inside each, so that every distance
+/// [`Contact::with_wall`] computes is positive. A cheap test before the four exact ones.
+#[inline]
+fn may_touch_a_wall(disc: &Disc) -> bool {
+    let m = disc.radius + WALL_MARGIN;
+    let p = disc.p;
+    !(p.x > m && p.x < ARENA_WIDTH - m && p.y > m && p.y < ARENA_LENGTH - m)
+}
 
 /// The accumulated impulses of a pair's last contact, kept for warm-starting the pair
 /// when it touches again within [`COLLISION_PERSISTENCE`] sub-steps.
@@ -224,9 +241,11 @@ impl DiscWorld {
                     self.contacts.push(c);
                 }
             }
-            for wall in 0..WALLS.len() {
-                if let Some(c) = Contact::with_wall(di, i, wall, self.wall_friction) {
-                    self.contacts.push(c);
+            if may_touch_a_wall(di) {
+                for wall in 0..WALLS.len() {
+                    if let Some(c) = Contact::with_wall(di, i, wall, self.wall_friction) {
+                        self.contacts.push(c);
+                    }
                 }
             }
         }
@@ -318,5 +337,45 @@ impl DiscWorld {
         // A respawned object is a new body to its old partners (walls included).
         self.cache
             .retain(|c| (c.key >> 16) as usize != i && (c.key & 0xFFFF) as usize != i);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn a_disc_the_wall_test_passes_over_touches_no_wall(
+            x in -0.01..2.01f64, y in -0.01..6.01f64, robot in prop::bool::ANY,
+        ) {
+            let radius = if robot { 0.085036758 } else { 0.05 };
+            let disc = Disc::new(DVec2::new(x, y), 0.0, radius, 1.0, 1.0);
+            let touches = (0..WALLS.len()).any(|w| Contact::with_wall(&disc, 0, w, 0.07).is_some());
+            prop_assert!(!touches || may_touch_a_wall(&disc));
+        }
+
+        #[test]
+        fn a_disc_just_inside_a_wall_may_touch_it(
+            along in 0.1..1.9f64, depth in -5e-10..1e-3f64, wall in 0..4usize,
+        ) {
+            // The rim `depth` into wall `wall` (negative: just clear of it).
+            let r = 0.05;
+            let p = match wall {
+                0 => DVec2::new(r - depth, along),
+                1 => DVec2::new(ARENA_WIDTH - r + depth, along),
+                2 => DVec2::new(along, r - depth),
+                _ => DVec2::new(along, ARENA_LENGTH - r + depth),
+            };
+            prop_assert!(may_touch_a_wall(&Disc::new(p, 0.0, r, 1.0, 1.0)));
+        }
+    }
+
+    #[test]
+    fn a_disc_in_the_open_is_clear_of_the_walls() {
+        let clear = Disc::new(DVec2::new(1.0, 3.0), 0.0, 0.05, 0.1, 5e-4);
+        assert!(!may_touch_a_wall(&clear));
     }
 }
