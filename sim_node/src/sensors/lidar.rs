@@ -95,7 +95,8 @@ fn robot_hits(
         let gripper = Vec2::from(gripper).sub(frame.centre);
         let (first, count) = rays_towards(frame.dir_to_body(rel), dist_sq);
         for k in first..first + count {
-            let m = k.rem_euclid(LIDAR_RAYS as isize) as usize;
+            // k lies in (−72, 144): one wrap at most (cheaper than `rem_euclid`).
+            let m = wrap_ray(k);
             let dir = frame.dir_to_world(rays[m]);
             if let Some(hit) = ray_disc(rel, dir, ROBOT_RADIUS, ROBOT_RADIUS) {
                 hits[m] = nearer(hits[m], hit);
@@ -106,6 +107,20 @@ fn robot_hits(
         }
     }
     hits
+}
+
+/// Ray index `k` in (−[`LIDAR_RAYS`], 2·[`LIDAR_RAYS`]) brought into [0, [`LIDAR_RAYS`]):
+/// `k.rem_euclid(LIDAR_RAYS)` on that range.
+#[inline]
+fn wrap_ray(k: isize) -> usize {
+    let rays = LIDAR_RAYS as isize;
+    (if k < 0 {
+        k + rays
+    } else if k >= rays {
+        k - rays
+    } else {
+        k
+    }) as usize
 }
 
 /// How far from a robot's centre its body or gripper disc reaches, metres.
@@ -169,7 +184,15 @@ impl WallView {
             } else if offset < -turn / 2.0 {
                 offset += turn;
             }
-            let step = (offset.clamp(-half, half) + half + 0.5) as usize;
+            // `offset.clamp(-half, half)`, the same two comparisons without its check.
+            let clamped = if offset < -half {
+                -half
+            } else if offset > half {
+                half
+            } else {
+                offset
+            };
+            let step = (clamped + half + 0.5) as usize;
             let m = (k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH + step) % LIDAR_RAYS;
             let cos = frame.dir_to_world(rays[m]).dot(self.normal[w]);
             if cos > 0.0 {
@@ -238,6 +261,14 @@ mod tests {
         y: 3.0,
         heading: 0.0,
     };
+
+    #[test]
+    fn wrapping_a_ray_index_is_rem_euclid_on_its_range() {
+        let rays = LIDAR_RAYS as isize;
+        for k in -rays + 1..2 * rays {
+            assert_eq!(wrap_ray(k), k.rem_euclid(rays) as usize, "{k}");
+        }
+    }
 
     #[test]
     fn walls_at_known_distances() {

@@ -54,13 +54,15 @@ fn add_light(out: &mut [f64; RING_SIZE], frame: &BodyFrame, to_light: Vec2, r: f
     // rounds up to 360° belongs to the last one).
     let nearest = ((bearing / RING_SPACING) as usize).min(RING_SIZE - 1);
     let off_nearest = bearing - ring_angle(nearest);
+    // Sensor (nearest + step − 6) mod 24, walked with one wrap instead of a remainder.
+    let mut i = (nearest + RING_SIZE - LIGHT_NEIGHBOURS) % RING_SIZE;
     for step in 0..=2 * LIGHT_NEIGHBOURS {
         let offset = step as f64 - LIGHT_NEIGHBOURS as f64;
         let alpha = (off_nearest - offset * RING_SPACING).abs();
         if alpha < FRAC_PI_2 {
-            let i = (nearest + RING_SIZE + step - LIGHT_NEIGHBOURS) % RING_SIZE;
             out[i] += r * (1.0 - FRAC_2_PI * alpha);
         }
+        i = if i + 1 == RING_SIZE { 0 } else { i + 1 };
     }
 }
 
