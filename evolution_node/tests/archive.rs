@@ -7,8 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-mod support;
-use support::{evolution_node, files_under};
+use crate::support::{evolution_node, files_under};
 
 /// Two runs of each behaviour; generalists to 4 generations, specialists to 2;
 /// post-evaluated at two budgets on short episodes.
@@ -198,7 +197,7 @@ fn a_campaign_continued_from_its_archives_alone_gives_the_same_bytes() {
         .iter()
         .map(|run| files_under(&b.join("out/evolution").join(run)))
         .collect();
-    succeeded(&support::evolution_node(
+    succeeded(&crate::support::evolution_node(
         b,
         &["evolve", "e.toml", "--resume"],
     ));

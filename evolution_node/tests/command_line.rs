@@ -1,12 +1,10 @@
 //! The command line's manners: help, bad configurations, genome extraction.
 
-mod support;
-
 use std::path::Path;
 use std::process::Command;
 
+use crate::support::evolution_node;
 use controller_node::{Behaviour, GenomeFile};
-use support::evolution_node;
 
 const TINY: &str = r#"
 name = "tiny"

@@ -9,12 +9,10 @@
 //! Where mount namespaces are not permitted (not root, or a container without
 //! CAP_SYS_ADMIN) each test fails, saying why: it cannot run, so it does not pass.
 
-mod support;
-
 use std::path::Path;
 use std::process::Command;
 
-use support::{
+use crate::support::{
     WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, files_under, run_to_end, workspace,
 };
 

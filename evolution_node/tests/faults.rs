@@ -9,13 +9,11 @@
 //! the process SIGKILLs itself at the n-th arrival at a named write point, so every
 //! kill lands at a chosen moment of a chosen write, not by timing.
 
-mod support;
-
 use std::os::unix::process::ExitStatusExt;
 use std::path::Path;
 use std::process::Command;
 
-use support::{
+use crate::support::{
     RUNS, WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, evolve, journalled, listing,
     run_to_end, signal, spawn_evolution_node, workspace,
 };

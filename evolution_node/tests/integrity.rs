@@ -10,13 +10,11 @@
 //! The damaged files are made here by flipping bytes of freshly written ones at
 //! offsets computed from their records.
 
-mod support;
-
 use std::os::unix::process::ExitStatusExt;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use support::{WITH_BAGS, bags_under, evolution_node, files_under};
+use crate::support::{WITH_BAGS, bags_under, evolution_node, files_under};
 
 /// A directory with `bags.toml` ([`WITH_BAGS`]) evolved, post-evaluated with
 /// every trial recorded, and reported.

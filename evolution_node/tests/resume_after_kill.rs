@@ -2,13 +2,13 @@
 //! SIGKILL at several moments and resumed writes the same bytes as one never
 //! interrupted, and 1 thread writes the same bytes as 2.
 
-mod support;
-
 use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use support::{RUNS, assert_same_files, evolve, journalled, kill_after, run_to_end, workspace};
+use crate::support::{
+    RUNS, assert_same_files, evolve, journalled, kill_after, run_to_end, workspace,
+};
 
 #[test]
 fn kill_9_at_any_moment_then_resume_gives_the_uninterrupted_bytes() {

@@ -1,11 +1,9 @@
 //! Bags: byte-identical on re-run, readable back, with summary and statistics.
 
-mod common;
-
 use std::collections::BTreeMap;
 use std::io::Cursor;
 
-use common::*;
+use crate::common::*;
 use msgs::bag::{
     BagError, BagMetadata, BagOptions, BagReader, BagWriter, SOFTWARE_METADATA, TopicQos,
 };
@@ -229,17 +227,16 @@ fn fuzzed_bags_give_errors_not_aborts() {
         return;
     }
     let test_binary = std::env::current_exe().unwrap();
+    // This test's name in the binary: its module path without the crate's name.
+    let module = module_path!().split_once("::").map_or("", |(_, path)| path);
+    let name = format!("{module}::fuzzed_bags_give_errors_not_aborts");
     let output = std::process::Command::new("sh")
         .arg("-c")
         .arg(format!(
             "ulimit -v {FUZZED_BAGS_ADDRESS_SPACE_KIB} && exec \"$0\" \"$@\""
         ))
         .arg(test_binary)
-        .args([
-            "fuzzed_bags_give_errors_not_aborts",
-            "--exact",
-            "--test-threads=1",
-        ])
+        .args([&name, "--exact", "--test-threads=1"])
         .env(FUZZED_BAGS_CHILD, "1")
         .output()
         .unwrap();

@@ -2,9 +2,7 @@
 //! files were written by Python's `rosbags` (see `golden/make_golden.py`) from
 //! the same sample values as `common/mod.rs`.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use msgs::{RosMessage, decode_cdr, encode_cdr};
 
 /// Encodes `msg`, compares with the golden file, and decodes the golden bytes

@@ -4,9 +4,7 @@
 //! same bytes. Run with `cargo test -p msgs --features ros2`.
 #![cfg(feature = "ros2")]
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use msgs::{RosMessage, encode_cdr};
 use ros2_client::dds::rustdds::CDRSerializerAdapter;
 use ros2_client::dds::rustdds::no_key::SerializerAdapter;

@@ -3,22 +3,18 @@
 //! behaviour each scene shows is checked on its own; and scenes of our own cover what
 //! the reference does not, with expectations worked out by hand.
 
-mod support {
-    pub mod argos;
-}
-
 use std::f64::consts::{FRAC_PI_2, PI};
 
+use crate::support::argos::{SCENES, Track, deviations, our_tracks, reference_dir, run_scene};
 use sim_node::body::{OBJECT_RADIUS, ROBOT_RADIUS};
 use sim_node::episode::Trace;
 use sim_node::physics::PhysicsParams;
-use support::argos::{SCENES, Track, deviations, our_tracks, reference_dir, run_scene};
 
 fn physics() -> PhysicsParams {
     PhysicsParams::default()
 }
 
-fn tracks_of(name: &str) -> support::argos::Tracks {
+fn tracks_of(name: &str) -> crate::support::argos::Tracks {
     our_tracks(&run_scene(
         &reference_dir().join(format!("{name}.toml")),
         physics(),

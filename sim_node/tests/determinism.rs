@@ -5,10 +5,7 @@ use controller_node::{Behaviour, Network};
 use rayon::prelude::*;
 use sim_node::episode::{Scenario, run_episode_traced};
 
-mod support {
-    pub mod genomes;
-}
-use support::genomes;
+use crate::support::genomes;
 
 fn network(salt: u64) -> Network {
     genomes::pseudo_random_network(salt, 1.0)

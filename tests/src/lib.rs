@@ -16,6 +16,8 @@ use std::time::Duration;
 use controller_node::network::GENOME_LENGTH;
 use controller_node::{Behaviour, Genome, GenomeFile};
 
+pub mod domains;
+
 /// The directory of the running test's profile (`target/debug` or `target/release`).
 fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("the test executable's path");
@@ -98,6 +100,18 @@ pub fn assert_python_reads_bag(path: &Path) {
         String::from_utf8_lossy(&output.stdout),
         String::from_utf8_lossy(&output.stderr)
     );
+}
+
+/// Every message of `bag` as (topic, log time, CDR bytes), in file order: what two
+/// bags of one trial must hold alike.
+pub fn messages_of(bag: &msgs::bag::BagReader) -> Vec<(String, u64, Vec<u8>)> {
+    bag.messages()
+        .unwrap()
+        .map(|m| {
+            let m = m.unwrap();
+            (m.topic().to_owned(), m.log_time(), m.cdr().to_vec())
+        })
+        .collect()
 }
 
 /// A genome file of `behaviour` whose genes are a fixed function of `seed`

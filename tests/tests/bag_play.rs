@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, bag_record, binary, controller, require_dds, test_python};
+use integration_tests::{Node, bag_record, binary, controller, domains, require_dds, test_python};
 use msgs::bag::BagReader;
 
 const LIMIT: Duration = Duration::from_secs(120);
@@ -29,7 +29,7 @@ fn messages(bag: &BagReader, topics: &[&str]) -> Vec<(String, u64, Vec<u8>)> {
 #[test]
 fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order() {
     require_dds("a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order");
-    let domain = 51;
+    let domain = domains::BAG_PLAY_CYCLONE;
     let python = test_python("cyclonedds");
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bag_play_subscriber.py");
     let expected = BagReader::open(reference_bag()).unwrap();
@@ -114,7 +114,7 @@ fn a_cyclone_dds_subscriber_receives_what_bag_play_publishes_typed_and_in_order(
 #[test]
 fn bag_record_records_what_bag_play_publishes() {
     require_dds("bag_record_records_what_bag_play_publishes");
-    let domain = 52;
+    let domain = domains::BAG_PLAY_RECORD;
     let dir = tempfile::tempdir().unwrap();
     let output = dir.path().join("recorded.mcap");
     let topics = [
@@ -183,7 +183,7 @@ fn bag_record_records_what_bag_play_publishes() {
 #[test]
 fn bag_record_beside_a_lockstep_trial_records_its_end() {
     require_dds("bag_record_beside_a_lockstep_trial_records_its_end");
-    let domain = 56;
+    let domain = domains::BAG_RECORD_BESIDE_LOCKSTEP;
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("recorded.mcap");
     let own = dir.path().join("own.mcap");
@@ -257,7 +257,7 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
 #[test]
 fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
     require_dds("bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end");
-    let domain = 57;
+    let domain = domains::BAG_RECORD_UNTIL_FINISHED;
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("recorded.mcap");
     let refused = Command::new(binary("evolution_node"))
@@ -332,7 +332,7 @@ fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
 #[test]
 fn bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for() {
     require_dds("bag_record_until_finished_with_nobody_publishing_says_what_it_waits_for");
-    let domain = 59;
+    let domain = domains::BAG_RECORD_NOBODY_PUBLISHING;
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("waiting.mcap");
     let mut recorder = bag_record(&recorded, &["--robots", "1", "--until-finished"], domain);

@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use controller_node::Behaviour;
 use controller_node::drive::DifferentialDrive;
-use integration_tests::{Node, binary, genome_file, require_dds};
+use integration_tests::{Node, binary, domains, genome_file, require_dds};
 use msgs::geometry_msgs::{Twist, Vector3};
 use msgs::ros::{RosArgs, RosNode};
 use msgs::topics;
@@ -56,7 +56,7 @@ fn commands(trace: &str) -> Vec<(f64, f64)> {
 #[test]
 fn a_teleop_twist_drives_a_simulated_foot_bot() {
     require_dds("a_teleop_twist_drives_a_simulated_foot_bot");
-    const DOMAIN: u16 = 54;
+    const DOMAIN: u16 = domains::CMD_VEL_TELEOP;
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");
     let sim = free_run_sim(&trace, DOMAIN);
@@ -109,7 +109,7 @@ fn a_teleop_twist_drives_a_simulated_foot_bot() {
 #[test]
 fn a_controller_publishing_twist_with_lidar_from_scan_drives_a_foot_bot() {
     require_dds("a_controller_publishing_twist_with_lidar_from_scan_drives_a_foot_bot");
-    const DOMAIN: u16 = 55;
+    const DOMAIN: u16 = domains::CMD_VEL_CONTROLLER;
     let dir = tempfile::tempdir().unwrap();
     let trace = dir.path().join("trace.csv");
     let genome = genome_file(dir.path(), Behaviour::Generalist, 4);

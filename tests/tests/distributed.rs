@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, assert_python_reads_bag, binary, require_dds};
+use integration_tests::{Node, assert_python_reads_bag, binary, domains, require_dds};
 
 /// Longer than any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
@@ -70,9 +70,15 @@ fn two_workers_write_the_in_process_log() {
     require_dds("two_workers_write_the_in_process_log");
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 2);
-    let in_process = evolve(&dir.path().join("in-process"), &experiment, "in-process", 0);
-    let _workers = [worker("sim_a", 71), worker("sim_b", 71)];
-    let over_dds = evolve(&dir.path().join("dds"), &experiment, "dds", 71);
+    let in_process = evolve(
+        &dir.path().join("in-process"),
+        &experiment,
+        "in-process",
+        domains::NONE,
+    );
+    let domain = domains::DISTRIBUTED_TWO_WORKERS;
+    let _workers = [worker("sim_a", domain), worker("sim_b", domain)];
+    let over_dds = evolve(&dir.path().join("dds"), &experiment, "dds", domain);
     assert!(
         in_process == over_dds,
         "the DDS run's log differs from the in-process one"
@@ -87,21 +93,33 @@ fn a_worker_killed_holding_a_batch_changes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     // 10 s episodes: a batch of 4 takes long enough to be killed while running.
     let experiment = experiment(dir.path(), 10);
-    let in_process = evolve(&dir.path().join("in-process"), &experiment, "in-process", 0);
+    let in_process = evolve(
+        &dir.path().join("in-process"),
+        &experiment,
+        "in-process",
+        domains::NONE,
+    );
     // The doomed worker alone first, so that it is the one given a batch; the
     // survivor comes once it has been killed holding it.
-    let mut doomed = worker("sim_doomed", 72);
+    let mut doomed = worker("sim_doomed", domains::DISTRIBUTED_WORKER_KILLED);
     let lines = doomed.stderr_lines();
     let run = {
         let (dds_dir, experiment) = (dir.path().join("dds"), experiment.clone());
-        std::thread::spawn(move || evolve(&dds_dir, &experiment, "dds", 72))
+        std::thread::spawn(move || {
+            evolve(
+                &dds_dir,
+                &experiment,
+                "dds",
+                domains::DISTRIBUTED_WORKER_KILLED,
+            )
+        })
     };
     // The worker logs each batch as it starts it: kill it right then.
     let started = std::iter::from_fn(|| lines.recv_timeout(LIMIT).ok())
         .any(|line| line.contains("batch ") && line.contains(" episodes"));
     doomed.kill();
     assert!(started, "the doomed worker never started a batch");
-    let _survivor = worker("sim_survivor", 72);
+    let _survivor = worker("sim_survivor", domains::DISTRIBUTED_WORKER_KILLED);
     let over_dds = run.join().expect("the DDS run ended");
     assert!(
         in_process == over_dds,

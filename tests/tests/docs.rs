@@ -24,14 +24,14 @@
 //! them on a domain of their own, where DDS tests may run (see
 //! [`integration_tests::require_dds`]); elsewhere the test fails, saying why.
 //!
-//! Run it with `cargo test -p integration_tests --test docs`.
+//! Run it with `cargo test --workspace --test integration docs::`.
 
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use integration_tests::{binary, require_dds};
+use integration_tests::{binary, domains, require_dds};
 
 /// `experiments/small.toml` cut down: same shape, a fraction of the episodes.
 const TINY_SMALL: &str = r#"# The docs test's stand-in for experiments/small.toml.
@@ -414,14 +414,14 @@ fn a_failing_block_or_a_process_left_running_fails_the_page() {
     )
     .unwrap();
     let relative = page.to_str().unwrap().to_owned();
-    let run = std::panic::catch_unwind(|| run_page(&relative, dir.path(), 0));
+    let run = std::panic::catch_unwind(|| run_page(&relative, dir.path(), domains::NONE));
     let message = *run.err().unwrap().downcast::<String>().unwrap();
     assert!(message.contains("the block at line 5 failed"), "{message}");
     assert!(message.contains("command not found"), "{message}");
     assert!(!dir.path().join("after").exists());
 
     std::fs::write(&page, "```sh\nsleep 600 &\n```\n").unwrap();
-    let run = std::panic::catch_unwind(|| run_page(&relative, dir.path(), 0));
+    let run = std::panic::catch_unwind(|| run_page(&relative, dir.path(), domains::NONE));
     let message = *run.err().unwrap().downcast::<String>().unwrap();
     assert!(message.contains("left processes running"), "{message}");
 }
@@ -430,8 +430,13 @@ fn a_failing_block_or_a_process_left_running_fails_the_page() {
 fn every_shell_block_of_the_readme_and_docs_runs() {
     let dir = scratch("docs");
     let (mut ran, mut marked) = (0, 0);
-    for (index, page) in pages().iter().enumerate() {
-        let result = run_page(page, dir.path(), 180 + index as u16);
+    let (pages, domains) = (pages(), domains::DOCS_PAGES);
+    assert!(
+        pages.len() <= domains.len(),
+        "more pages than domains::DOCS_PAGES: give it more"
+    );
+    for (page, domain) in pages.iter().zip(domains) {
+        let result = run_page(page, dir.path(), domain);
         ran += result.counts.0;
         marked += result.counts.1;
     }
@@ -469,7 +474,7 @@ fn the_launch_scripts_print_their_help_and_exit_0() {
 #[test]
 fn every_command_of_the_tutorial_runs() {
     let dir = scratch("tutorial");
-    let ran = run_page("docs/TUTORIAL.md", dir.path(), 179);
+    let ran = run_page("docs/TUTORIAL.md", dir.path(), domains::DOCS_TUTORIAL);
     let stdout = ran.stdout;
     assert_eq!(ran.counts.1, 0, "every block of the tutorial runs");
 

@@ -9,12 +9,12 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::time::{Duration, Instant};
 
 use controller_node::Behaviour;
-use integration_tests::{Node, binary, genome_file, require_dds};
+use integration_tests::{Node, binary, domains, genome_file, require_dds};
 use msgs::ros::ros2_client::dds::rustdds::{
     DomainParticipant, DomainParticipantStatusEvent, EndpointDescription, RTPSEntity, StatusEvented,
 };
 
-const DOMAIN: u16 = 53;
+const DOMAIN: u16 = domains::ENDPOINTS;
 /// Longest wait for the nodes' endpoints on a loaded machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(60);
 /// Listening goes on this long after the last expected endpoint showed up, so

@@ -9,10 +9,10 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 
-use integration_tests::{Node, binary, require_dds, test_python};
+use integration_tests::{Node, binary, domains, require_dds, test_python};
 
 const TICKS: u32 = 50;
-const DOMAIN: u16 = 45;
+const DOMAIN: u16 = domains::FOREIGN_DDS;
 
 #[test]
 fn cyclone_dds_discovers_decodes_and_drives_a_robot() {

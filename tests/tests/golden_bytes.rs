@@ -3,8 +3,8 @@
 //! episode trace driven by it are hashed and compared with tests/golden/bytes.sha256.
 //!
 //! A refactor must leave every digest alone; a change that means to alter outputs
-//! re-blesses them with `FORAGING_BLESS=1 cargo test -p integration_tests --test
-//! golden_bytes` and says in its commit which bytes changed and why. The software
+//! re-blesses them with `FORAGING_BLESS=1 cargo test --workspace --test integration
+//! golden_bytes::` and says in its commit which bytes changed and why. The software
 //! version string (crate version and commit) is written into logs, bags, genome
 //! files and reports; its commit is replaced by a fixed token before hashing, so the
 //! digests do not move with every commit (the crate version still counts). Bags are

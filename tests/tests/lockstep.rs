@@ -9,7 +9,8 @@ use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
 use integration_tests::{
-    Node, assert_python_reads_bag, binary, controller, genome_file, require_dds,
+    Node, assert_python_reads_bag, binary, controller, domains, genome_file, messages_of,
+    require_dds,
 };
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
@@ -85,17 +86,6 @@ fn dds_trial(dir: &Path, genomes: &[&Path], domain: u16, tag: &str) -> (String, 
     dds_trial_with(dir, genomes, domain, tag, &[])
 }
 
-/// The messages of a bag as (topic, log time, CDR).
-fn stream(bag: &BagReader) -> Vec<(String, u64, Vec<u8>)> {
-    bag.messages()
-        .unwrap()
-        .map(|m| {
-            let m = m.unwrap();
-            (m.topic().to_owned(), m.log_time(), m.cdr().to_vec())
-        })
-        .collect()
-}
-
 #[test]
 fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     require_dds("lockstep_over_dds_is_the_in_process_episode_bit_for_bit");
@@ -121,7 +111,12 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
         trace.ticks[TICKS as usize].robots[0].pose
     );
 
-    let (stdout, dds_trace, bag) = dds_trial(dir.path(), &[&dropper, &collector], 41, "first");
+    let (stdout, dds_trace, bag) = dds_trial(
+        dir.path(),
+        &[&dropper, &collector],
+        domains::LOCKSTEP_BIT_FOR_BIT,
+        "first",
+    );
     assert_eq!(stdout.trim(), format!("deliveries: {}", result.deliveries));
     assert!(
         dds_trace == expected,
@@ -151,7 +146,7 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     assert_eq!(recorded, result);
     let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
     assert_eq!(in_process.topics().unwrap(), reader.topics().unwrap());
-    let (ours, dds) = (stream(&in_process), stream(&reader));
+    let (ours, dds) = (messages_of(&in_process), messages_of(&reader));
     assert_eq!(ours.len(), dds.len());
     for (k, (a, b)) in ours.iter().zip(&dds).enumerate() {
         assert!(
@@ -165,7 +160,12 @@ fn lockstep_over_dds_is_the_in_process_episode_bit_for_bit() {
     }
 
     // A re-run records the same bytes: log time is simulation time.
-    let (_, _, bag_again) = dds_trial(dir.path(), &[&dropper, &collector], 42, "second");
+    let (_, _, bag_again) = dds_trial(
+        dir.path(),
+        &[&dropper, &collector],
+        domains::LOCKSTEP_BIT_FOR_BIT_AGAIN,
+        "second",
+    );
     assert!(bag_again == bag, "a re-run recorded a different bag");
 }
 
@@ -200,7 +200,7 @@ fn lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit() {
     let (stdout, dds_trace, bag) = dds_trial_with(
         dir.path(),
         &[&genome, &genome],
-        45,
+        domains::LOCKSTEP_TICK_RATE,
         "rate8",
         &["--ticks-per-second", "8"],
     );
@@ -228,7 +228,7 @@ fn lockstep_at_another_tick_rate_is_the_in_process_episode_bit_for_bit() {
     let mut recorder = TrialRecorder::new(Cursor::new(Vec::new()), names, Some(&metadata)).unwrap();
     record_trial(&scenario, SEED, SEED, &[&net, &net], &mut recorder).unwrap();
     let in_process = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
-    let (ours, dds) = (stream(&in_process), stream(&reader));
+    let (ours, dds) = (messages_of(&in_process), messages_of(&reader));
     assert_eq!(ours.len(), dds.len());
     assert!(
         ours == dds,
@@ -245,7 +245,7 @@ fn a_controller_that_never_comes_is_named_and_the_episode_aborts() {
     let _only_robot_0 = Node::start(
         &binary("controller_node"),
         &["--genome", genome.to_str().unwrap(), "--robot", "0"],
-        43,
+        domains::LOCKSTEP_CONTROLLER_NEVER_COMES,
     );
     let mut sim = Node::start(
         &binary("sim_node"),
@@ -257,7 +257,7 @@ fn a_controller_that_never_comes_is_named_and_the_episode_aborts() {
             "--bag",
             bag.to_str().unwrap(),
         ],
-        43,
+        domains::LOCKSTEP_CONTROLLER_NEVER_COMES,
     );
     let lines = sim.stderr_lines();
     let (status, _) = sim.wait(LIMIT).expect("sim_node gave up in time");
@@ -294,7 +294,7 @@ fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
                     "--robot",
                     &i.to_string(),
                 ],
-                44,
+                domains::LOCKSTEP_CONTROLLER_KILLED,
             )
         })
         .collect();
@@ -309,7 +309,7 @@ fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
             "--command-timeout",
             "1",
         ],
-        44,
+        domains::LOCKSTEP_CONTROLLER_KILLED,
     );
     let lines = sim.stderr_lines();
     // Kill robot 1's controller once the episode runs.
@@ -334,7 +334,7 @@ fn a_controller_killed_mid_episode_ends_it_with_a_clear_error() {
 #[test]
 fn a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag() {
     require_dds("a_controller_stalled_mid_episode_ends_it_with_the_reason_in_a_complete_bag");
-    const DOMAIN: u16 = 166;
+    const DOMAIN: u16 = domains::LOCKSTEP_CONTROLLER_STALLED;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 4);
     let bag = dir.path().join("stalled.mcap");
@@ -496,7 +496,7 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
     // Two experiments on one lab network: the same robot names and topics, other
     // genomes and seeds. Each sim and its controllers share a trial id (here the
     // seed, sim_node's default), and each ignores the other trial's messages.
-    const DOMAIN: u16 = 168;
+    const DOMAIN: u16 = domains::LOCKSTEP_TWO_TRIALS;
     let dir = tempfile::tempdir().unwrap();
     let genomes = [
         genome_file(dir.path(), Behaviour::Generalist, 5),
@@ -532,7 +532,10 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
     );
     for (seed, genome) in [3u64, 4].iter().zip(&genomes) {
         let dds = BagReader::open(dir.path().join(format!("seed{seed}.mcap"))).unwrap();
-        let (ours, theirs) = (stream(&in_process_bag(genome, *seed, *seed)), stream(&dds));
+        let (ours, theirs) = (
+            messages_of(&in_process_bag(genome, *seed, *seed)),
+            messages_of(&dds),
+        );
         assert_eq!(ours.len(), theirs.len(), "seed {seed}");
         if let Some(k) = (0..ours.len()).find(|&k| ours[k] != theirs[k]) {
             panic!(
@@ -551,7 +554,7 @@ fn two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_re
     // Two trials given the same trial id: each simulator hears two controllers per
     // robot. A trial may end cleanly only with the bag it has alone; the one that
     // hears the other's answers stops and says why.
-    const DOMAIN: u16 = 169;
+    const DOMAIN: u16 = domains::LOCKSTEP_ONE_TRIAL_ID;
     let dir = tempfile::tempdir().unwrap();
     let genomes = [
         genome_file(dir.path(), Behaviour::Generalist, 5),
@@ -582,7 +585,7 @@ fn two_trials_with_one_trial_id_on_one_domain_end_with_the_reason_not_a_mixed_re
             assert_eq!(trial_id.as_deref(), Some("7"), "the bag names its trial id");
             let alone = in_process_bag(genome, seed, 7);
             assert!(
-                stream(&alone) == stream(&dds),
+                messages_of(&alone) == messages_of(&dds),
                 "seed {seed} exited 0 with a bag other than its own"
             );
         } else {

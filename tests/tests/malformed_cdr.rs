@@ -16,7 +16,8 @@ use std::time::Duration;
 
 use controller_node::Behaviour;
 use integration_tests::{
-    Node, bag_record, binary, controller, genome_file, json_count, require_dds, test_python,
+    Node, bag_record, binary, controller, domains, genome_file, json_count, require_dds,
+    test_python,
 };
 use msgs::RosMessage;
 use msgs::bag::BagReader;
@@ -95,7 +96,7 @@ fn says(lines: &Receiver<String>, what: &str) -> bool {
 #[test]
 fn malformed_commands_and_readings_are_skipped_and_counted() {
     require_dds("malformed_commands_and_readings_are_skipped_and_counted");
-    const DOMAIN: u16 = 85;
+    const DOMAIN: u16 = domains::MALFORMED_COMMANDS;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 7);
     let sim = lockstep_trial(DOMAIN);
@@ -137,7 +138,7 @@ fn malformed_commands_and_readings_are_skipped_and_counted() {
 #[test]
 fn malformed_batches_do_not_stop_a_worker() {
     require_dds("malformed_batches_do_not_stop_a_worker");
-    const DOMAIN: u16 = 86;
+    const DOMAIN: u16 = domains::MALFORMED_BATCHES;
     let mut worker = Node::start(
         &binary("sim_node"),
         &["--worker", "--name", "sim_target", "--threads", "1"],
@@ -162,7 +163,7 @@ fn malformed_batches_do_not_stop_a_worker() {
 #[test]
 fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
     require_dds("malformed_heartbeats_and_results_do_not_stop_an_evolution");
-    const DOMAIN: u16 = 167;
+    const DOMAIN: u16 = domains::MALFORMED_HEARTBEATS;
     let dir = tempfile::tempdir().unwrap();
     let experiment = dir.path().join("tiny.toml");
     std::fs::write(
@@ -238,7 +239,7 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
 #[test]
 fn malformed_scans_stop_neither_the_controller_nor_bag_record() {
     require_dds("malformed_scans_stop_neither_the_controller_nor_bag_record");
-    const DOMAIN: u16 = 87;
+    const DOMAIN: u16 = domains::MALFORMED_SCANS;
     let dir = tempfile::tempdir().unwrap();
     let genome = genome_file(dir.path(), Behaviour::Generalist, 7);
     let bag = dir.path().join("recorded.mcap");

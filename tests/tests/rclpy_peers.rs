@@ -27,8 +27,9 @@
 //! Needs the wheels in `target/ros-jazzy-venv` and `target/ros-kilted-venv`, which
 //! `scripts/test` installs (outside the netns) from scripts/ros-<distro>-requirements.txt,
 //! with `foraging_msgs` and `tf2_msgs` built into them by rosidl (scripts/ros-msgs).
-//! Without them the test fails, saying so; `FORAGING_SKIP_RCLPY=jazzy,kilted` skips
-//! them explicitly (and says so on stderr). Run inside `../shared/netns`.
+//! Without them each test fails, saying so. To leave them out knowingly, skip this
+//! module: `cargo test --workspace -- --skip rclpy_peers::`, which libtest counts as
+//! "filtered out". Run inside `../shared/netns`.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -37,7 +38,7 @@ use std::time::{Duration, Instant};
 
 use controller_node::Behaviour;
 use controller_node::drive::DifferentialDrive;
-use integration_tests::{Node, binary, controller, genome_file, require_dds};
+use integration_tests::{Node, binary, controller, domains, genome_file, messages_of, require_dds};
 use msgs::RosMessage;
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::WheelVelocities;
@@ -54,16 +55,8 @@ const TICKS: u32 = 60;
 /// rclpy's teleop: 0.3 m/s ahead, turning left at 0.5 rad/s.
 const TWIST: (f64, f64) = (0.3, 0.5);
 
-/// The venv of `distro`'s wheels, or `None` if the test is skipped explicitly.
-fn ros_python(distro: &str) -> Option<PathBuf> {
-    let skip = std::env::var("FORAGING_SKIP_RCLPY").unwrap_or_default();
-    if skip.split(',').any(|d| d.trim() == distro) {
-        eprintln!(
-            "SKIPPED: the rclpy {distro} suite (FORAGING_SKIP_RCLPY={skip}): \
-             nothing of ROS 2 {distro} was checked"
-        );
-        return None;
-    }
+/// The venv of `distro`'s wheels; fails, saying so, when it is not installed.
+fn ros_python(distro: &str) -> PathBuf {
     let python = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(format!("../target/ros-{distro}-venv/bin/python"));
     let installed = Command::new(&python)
@@ -74,10 +67,19 @@ fn ros_python(distro: &str) -> Option<PathBuf> {
         installed,
         "no rclpy of ROS 2 {distro} with our messages at {}: run scripts/test, which installs \
          scripts/ros-{distro}-requirements.txt there and builds foraging_msgs and tf2_msgs into it \
-         (scripts/ros-msgs {distro}); or set FORAGING_SKIP_RCLPY={distro} to skip it, knowingly",
+         (scripts/ros-msgs {distro}); or leave the rclpy tests out knowingly with \
+         `cargo test -- --skip rclpy_peers::`",
         python.display()
     );
-    Some(python)
+    python
+}
+
+/// The start of every rclpy test over DDS (`test`, of `distro`): fails it where DDS
+/// tests may not run or the distribution is not installed; the venv's Python and a
+/// scratch directory.
+fn rclpy_test(test: &str, distro: &str) -> (PathBuf, tempfile::TempDir) {
+    require_dds(test);
+    (ros_python(distro), tempfile::tempdir().unwrap())
 }
 
 /// `rclpy_peer.py` run by `python` (a distribution's venv) on `domain`, over
@@ -198,12 +200,10 @@ fn hex(bytes: &[u8]) -> String {
 }
 
 fn rclpy_meets_our_nodes(distro: &str, domain: u16) {
-    let test = format!("rclpy_{distro}_sees_decodes_drives_and_follows_our_nodes");
-    require_dds(&test);
-    let Some(python) = ros_python(distro) else {
-        return;
-    };
-    let dir = tempfile::tempdir().unwrap();
+    let (python, dir) = rclpy_test(
+        &format!("rclpy_{distro}_sees_decodes_drives_and_follows_our_nodes"),
+        distro,
+    );
     let expected = dir.path().join("expected.json");
     std::fs::write(&expected, expected_graph()).unwrap();
     let received = dir.path().join("received.txt");
@@ -352,24 +352,22 @@ fn rclpy_meets_our_nodes(distro: &str, domain: u16) {
 
 #[test]
 fn rclpy_jazzy_sees_decodes_drives_and_follows_our_nodes() {
-    rclpy_meets_our_nodes("jazzy", 81);
+    rclpy_meets_our_nodes("jazzy", domains::RCLPY_JAZZY_MEETS);
 }
 
 #[test]
 fn rclpy_kilted_sees_decodes_drives_and_follows_our_nodes() {
-    rclpy_meets_our_nodes("kilted", 82);
+    rclpy_meets_our_nodes("kilted", domains::RCLPY_KILTED_MEETS);
 }
 
 /// An observer alone: with no controller connected, a free-running `sim_node`
 /// serves rclpy the latched markers and, again and again while it waits, the
 /// initial `/clock` (at 0), `/objects` and scans, and says what it waits for.
 fn an_rclpy_observer_alone_gets_the_initial_state(distro: &str, domain: u16) {
-    let test = format!("an_rclpy_{distro}_observer_alone_gets_the_initial_state");
-    require_dds(&test);
-    let Some(python) = ros_python(distro) else {
-        return;
-    };
-    let dir = tempfile::tempdir().unwrap();
+    let (python, dir) = rclpy_test(
+        &format!("an_rclpy_{distro}_observer_alone_gets_the_initial_state"),
+        distro,
+    );
     let expected = dir.path().join("expected.json");
     std::fs::write(&expected, expected_graph()).unwrap();
     let sim_binary = binary("sim_node");
@@ -413,12 +411,12 @@ fn an_rclpy_observer_alone_gets_the_initial_state(distro: &str, domain: u16) {
 
 #[test]
 fn an_rclpy_jazzy_observer_alone_gets_the_initial_state() {
-    an_rclpy_observer_alone_gets_the_initial_state("jazzy", 83);
+    an_rclpy_observer_alone_gets_the_initial_state("jazzy", domains::RCLPY_JAZZY_OBSERVER);
 }
 
 #[test]
 fn an_rclpy_kilted_observer_alone_gets_the_initial_state() {
-    an_rclpy_observer_alone_gets_the_initial_state("kilted", 84);
+    an_rclpy_observer_alone_gets_the_initial_state("kilted", domains::RCLPY_KILTED_OBSERVER);
 }
 
 /// `bag play` onto rclpy: a node that reads 4 of the reference bag's 11 topics
@@ -435,12 +433,10 @@ fn an_rclpy_kilted_observer_alone_gets_the_initial_state() {
 /// rclpy's bytes; every other byte is compared as rclpy wrote it. docs/ROS2.md
 /// ("Tested against a real ROS 2 stack") says why.
 fn rclpy_hears_what_bag_play_publishes(distro: &str, domain: u16) {
-    let test = format!("rclpy_{distro}_hears_what_bag_play_publishes");
-    require_dds(&test);
-    let Some(python) = ros_python(distro) else {
-        return;
-    };
-    let dir = tempfile::tempdir().unwrap();
+    let (python, dir) = rclpy_test(
+        &format!("rclpy_{distro}_hears_what_bag_play_publishes"),
+        distro,
+    );
     let expected = dir.path().join("listen.json");
     let listened = [
         subscribed(&topics::CLOCK),
@@ -615,12 +611,12 @@ fn differing_messages(
 
 #[test]
 fn rclpy_jazzy_hears_what_bag_play_publishes() {
-    rclpy_hears_what_bag_play_publishes("jazzy", 88);
+    rclpy_hears_what_bag_play_publishes("jazzy", domains::RCLPY_JAZZY_BAG_PLAY);
 }
 
 #[test]
 fn rclpy_kilted_hears_what_bag_play_publishes() {
-    rclpy_hears_what_bag_play_publishes("kilted", 89);
+    rclpy_hears_what_bag_play_publishes("kilted", domains::RCLPY_KILTED_BAG_PLAY);
 }
 
 /// A value as `serde_json` gives it, with every float replaced by `{"bits": <the
@@ -832,12 +828,10 @@ fn published_to_the_recorder() -> Vec<Published> {
 /// reader's bytes are our serialization of each one (so every value, to the bit),
 /// and `rosbags` decodes every field of every message to the bits published.
 fn rclpy_publishes_what_bag_record_records(distro: &str, domain: u16) {
-    let test = format!("rclpy_{distro}_publishes_what_bag_record_records");
-    require_dds(&test);
-    let Some(python) = ros_python(distro) else {
-        return;
-    };
-    let dir = tempfile::tempdir().unwrap();
+    let (python, dir) = rclpy_test(
+        &format!("rclpy_{distro}_publishes_what_bag_record_records"),
+        distro,
+    );
     let published = published_to_the_recorder();
     let (last, data) = published.split_last().unwrap();
     let config = dir.path().join("publish.json");
@@ -940,12 +934,12 @@ fn rclpy_publishes_what_bag_record_records(distro: &str, domain: u16) {
 
 #[test]
 fn rclpy_jazzy_publishes_what_bag_record_records() {
-    rclpy_publishes_what_bag_record_records("jazzy", 170);
+    rclpy_publishes_what_bag_record_records("jazzy", domains::RCLPY_JAZZY_BAG_RECORD);
 }
 
 #[test]
 fn rclpy_kilted_publishes_what_bag_record_records() {
-    rclpy_publishes_what_bag_record_records("kilted", 171);
+    rclpy_publishes_what_bag_record_records("kilted", domains::RCLPY_KILTED_BAG_RECORD);
 }
 
 /// Ticks of the rclpy-controlled lockstep trial.
@@ -999,12 +993,10 @@ fn an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(distro: &str, domain:
     use sim_node::episode::{Scenario, SimulationSetting};
     use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
-    let test = format!("an_rclpy_{distro}_numpy_controller_runs_a_lockstep_trial_as_ours");
-    require_dds(&test);
-    let Some(python) = ros_python(distro) else {
-        return;
-    };
-    let dir = tempfile::tempdir().unwrap();
+    let (python, dir) = rclpy_test(
+        &format!("an_rclpy_{distro}_numpy_controller_runs_a_lockstep_trial_as_ours"),
+        distro,
+    );
     let dropper = genome_file(dir.path(), Behaviour::Dropper, 1);
     let collector = genome_file(dir.path(), Behaviour::Collector, 2);
     let genes = GenomeFile::load(&dropper).unwrap().genome;
@@ -1097,16 +1089,7 @@ fn an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(distro: &str, domain:
     .unwrap();
     let ours = BagReader::from_bytes(recorder.finish().unwrap().into_inner());
     let reader = BagReader::open(&bag).unwrap();
-    let stream = |bag: &BagReader| -> Vec<(String, u64, Vec<u8>)> {
-        bag.messages()
-            .unwrap()
-            .map(|m| {
-                let m = m.unwrap();
-                (m.topic().to_owned(), m.log_time(), m.cdr().to_vec())
-            })
-            .collect()
-    };
-    let (expected, got) = (stream(&ours), stream(&reader));
+    let (expected, got) = (messages_of(&ours), messages_of(&reader));
     let commands_0 = topics::CMD_WHEELS.of(0).resolve("/");
     let first_difference = expected.iter().zip(&got).position(|(a, b)| a != b);
     if let Some(k) = first_difference {
@@ -1236,12 +1219,18 @@ fn an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(distro: &str, domain:
 
 #[test]
 fn an_rclpy_jazzy_numpy_controller_runs_a_lockstep_trial_as_ours() {
-    an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours("jazzy", 172);
+    an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(
+        "jazzy",
+        domains::RCLPY_JAZZY_NUMPY_CONTROLLER,
+    );
 }
 
 #[test]
 fn an_rclpy_kilted_numpy_controller_runs_a_lockstep_trial_as_ours() {
-    an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours("kilted", 173);
+    an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(
+        "kilted",
+        domains::RCLPY_KILTED_NUMPY_CONTROLLER,
+    );
 }
 
 /// rosidl's RIHS01 hashes of our messages (the `type_hashes` of the type
@@ -1254,9 +1243,7 @@ fn rosidl_type_hashes_of_our_messages_are_ours(distro: &str) {
         GenerationStats, WorkerStatus,
     };
     use msgs::type_hash::type_hash;
-    let Some(python) = ros_python(distro) else {
-        return;
-    };
+    let python = ros_python(distro);
     let share = python.parent().unwrap().join("../share");
     let ours = [
         (FootBotSensors::TYPE_NAME, type_hash::<FootBotSensors>()),

@@ -23,7 +23,8 @@ use std::time::Duration;
 
 use controller_node::{Behaviour, GenomeFile, Network};
 use integration_tests::{
-    Node, bag_record, binary, genome_file, make_keystore, require_dds, secured, test_python,
+    Node, bag_record, binary, domains, genome_file, make_keystore, require_dds, secured,
+    test_python,
 };
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::WheelVelocities;
@@ -128,8 +129,8 @@ fn ran_secured(stderr: &[String], enclave: &str) -> bool {
 #[test]
 fn secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones() {
     require_dds("secured_nodes_run_a_lockstep_trial_bit_for_bit_as_open_ones");
-    const OPEN: u16 = 211;
-    const SECURED: u16 = 212;
+    const OPEN: u16 = domains::SECURITY_OPEN_TRIAL;
+    const SECURED: u16 = domains::SECURITY_SECURED_TRIAL;
     let dir = tempfile::tempdir().unwrap();
     let keystore = make_keystore(
         dir.path(),
@@ -446,8 +447,8 @@ fn free_running_sim(
 #[test]
 fn strangers_without_credentials_neither_see_nor_drive_a_secured_robot() {
     require_dds("strangers_without_credentials_neither_see_nor_drive_a_secured_robot");
-    const OPEN: u16 = 213;
-    const SECURED: u16 = 214;
+    const OPEN: u16 = domains::SECURITY_STRANGERS_OPEN;
+    const SECURED: u16 = domains::SECURITY_STRANGERS_SECURED;
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path();
     let keystore = make_keystore(
@@ -613,7 +614,7 @@ fn secured_sim(keystore: &Path, enclave: &str, domain: u16) -> (bool, Vec<String
 #[test]
 fn a_missing_or_bad_enclave_stops_a_node_with_a_clear_error() {
     require_dds("a_missing_or_bad_enclave_stops_a_node_with_a_clear_error");
-    const DOMAIN: u16 = 215;
+    const DOMAIN: u16 = domains::SECURITY_BAD_ENCLAVE;
     let dir = tempfile::tempdir().unwrap();
     let keystore = make_keystore(dir.path(), DOMAIN, &[SIM_ENCLAVE, "/tampered", "/stranger"]);
     let no_panic = |stderr: &[String]| !stderr.iter().any(|l| l.contains("panicked"));

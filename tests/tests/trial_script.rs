@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use controller_node::{Behaviour, GenomeFile};
-use integration_tests::{binary, require_dds};
+use integration_tests::{binary, domains, require_dds};
 
-const DOMAIN: u16 = 93;
+const DOMAIN: u16 = domains::TRIAL_SCRIPT;
 const SEED: &str = "5";
 
 /// The golden experiment (every behaviour, seconds to evolve), copied into `dir`.

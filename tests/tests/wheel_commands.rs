@@ -13,7 +13,7 @@ use std::thread;
 use std::time::Duration;
 
 use controller_node::Behaviour;
-use integration_tests::{Node, binary, controller, genome_file, json_count, require_dds};
+use integration_tests::{Node, binary, controller, domains, genome_file, json_count, require_dds};
 use msgs::bag::BagReader;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
@@ -26,7 +26,7 @@ use sim_node::node::COMMAND_CHECKS_METADATA;
 /// Long enough for the trial on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);
 const TICKS: u32 = 40;
-const DOMAIN: u16 = 81;
+const DOMAIN: u16 = domains::WHEEL_COMMANDS;
 /// Growth of the simulator's resident memory during the flood that fails the test:
 /// an unbounded queue of the flood's commands would pass it within seconds.
 const MEMORY_GROWTH_LIMIT_KB: u64 = 128 * 1024;

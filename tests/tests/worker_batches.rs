@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
 use controller_node::network::GENOME_LENGTH;
-use integration_tests::{Node, binary, require_dds};
+use integration_tests::{Node, binary, domains, require_dds};
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults};
 use msgs::ros::ros2_client::{Publisher, Subscription};
 use msgs::ros::{RosArgs, RosNode};
@@ -102,7 +102,7 @@ fn start_worker(domain: u16) -> Node {
 #[test]
 fn bad_batches_are_answered_with_their_error_kind() {
     require_dds("bad_batches_are_answered_with_their_error_kind");
-    let worker = start_worker(87);
+    let worker = start_worker(domains::WORKER_BAD_BATCHES);
     let dispatcher = Dispatcher::new(87);
     let mut absurd = batch(1, 0, 10);
     absurd.tasks = vec![EpisodeTask { index: 0, seed: 0 }; MAX_EPISODES + 1];
@@ -160,7 +160,7 @@ fn bad_batches_are_answered_with_their_error_kind() {
 #[test]
 fn a_flood_of_batches_is_refused_beyond_the_queue() {
     require_dds("a_flood_of_batches_is_refused_beyond_the_queue");
-    let worker = start_worker(88);
+    let worker = start_worker(domains::WORKER_BATCH_FLOOD);
     let dispatcher = Dispatcher::new(88);
     // The first batch keeps the worker busy (ten simulated hours), the next
     // MAX_WAITING wait, the rest are refused at once.

@@ -14,7 +14,7 @@ use std::process::{Command, ExitStatus, Stdio};
 use std::sync::mpsc::{Receiver, channel};
 use std::time::Duration;
 
-use integration_tests::{Node, binary, require_dds};
+use integration_tests::{Node, binary, domains, require_dds};
 
 /// Longer than any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(180);
@@ -163,7 +163,7 @@ fn said(lines: &[String], what: &str) -> bool {
 #[test]
 fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
     require_dds("a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing");
-    const DOMAIN: u16 = 161;
+    const DOMAIN: u16 = domains::WORKER_STOPPED;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
     let reference = in_process(dir.path(), &experiment);
@@ -213,7 +213,7 @@ fn a_worker_stopped_holding_a_batch_has_it_run_elsewhere_and_changes_nothing() {
 #[test]
 fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout() {
     require_dds("a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout");
-    const DOMAIN: u16 = 162;
+    const DOMAIN: u16 = domains::WORKER_HUNG;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
     let reference = in_process(dir.path(), &experiment);
@@ -252,7 +252,7 @@ fn a_hung_worker_still_heard_has_its_batch_run_elsewhere_after_the_batch_timeout
 #[test]
 fn garbage_results_are_refused_logged_and_their_batches_run_elsewhere() {
     require_dds("garbage_results_are_refused_logged_and_their_batches_run_elsewhere");
-    const DOMAIN: u16 = 163;
+    const DOMAIN: u16 = domains::WORKER_GARBAGE_RESULTS;
     let dir = tempfile::tempdir().unwrap();
     // 16 individuals: 4 batches of 4 a generation, one for each worker heard.
     let experiment = experiment(dir.path(), 16);
@@ -304,7 +304,7 @@ fn garbage_results_are_refused_logged_and_their_batches_run_elsewhere() {
 #[test]
 fn a_failed_episode_is_run_again_on_another_worker() {
     require_dds("a_failed_episode_is_run_again_on_another_worker");
-    const DOMAIN: u16 = 164;
+    const DOMAIN: u16 = domains::WORKER_FAILED_EPISODE;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
     let reference = in_process(dir.path(), &experiment);
@@ -339,7 +339,7 @@ fn a_failed_episode_is_run_again_on_another_worker() {
 #[test]
 fn episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason() {
     require_dds("episodes_that_fail_on_every_attempt_fail_the_run_with_the_reason");
-    const DOMAIN: u16 = 165;
+    const DOMAIN: u16 = domains::WORKER_EPISODES_ALWAYS_FAIL;
     let dir = tempfile::tempdir().unwrap();
     let experiment = experiment(dir.path(), 8);
     // Three workers whose episodes all fail: a batch is tried on each, once.
