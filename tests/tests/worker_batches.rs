@@ -102,8 +102,9 @@ fn start_worker(domain: u16) -> Node {
 #[test]
 fn bad_batches_are_answered_with_their_error_kind() {
     require_dds("bad_batches_are_answered_with_their_error_kind");
-    let worker = start_worker(domains::WORKER_BAD_BATCHES);
-    let dispatcher = Dispatcher::new(87);
+    let domain = domains::WORKER_BAD_BATCHES;
+    let worker = start_worker(domain);
+    let dispatcher = Dispatcher::new(domain);
     let mut absurd = batch(1, 0, 10);
     absurd.tasks = vec![EpisodeTask { index: 0, seed: 0 }; MAX_EPISODES + 1];
     let mut short = batch(2, 2, 10);
@@ -160,8 +161,9 @@ fn bad_batches_are_answered_with_their_error_kind() {
 #[test]
 fn a_flood_of_batches_is_refused_beyond_the_queue() {
     require_dds("a_flood_of_batches_is_refused_beyond_the_queue");
-    let worker = start_worker(domains::WORKER_BATCH_FLOOD);
-    let dispatcher = Dispatcher::new(88);
+    let domain = domains::WORKER_BATCH_FLOOD;
+    let worker = start_worker(domain);
+    let dispatcher = Dispatcher::new(domain);
     // The first batch keeps the worker busy (ten simulated hours), the next
     // MAX_WAITING wait, the rest are refused at once.
     let sent = MAX_WAITING as u64 + 11;
