@@ -1,7 +1,8 @@
 //! The DDS domain (`ROS_DOMAIN_ID`) of every test of `tests/tests/`, in one table.
 //!
-//! The tests are one binary (`tests/tests/main.rs`) and run side by side, so two
-//! tests on one domain would hear each other's nodes. No two entries overlap: the
+//! The tests are one binary (`tests/tests/main.rs`; `wheel_commands.rs`, which runs
+//! alone, is another) and run side by side, so two tests on one domain would hear
+//! each other's nodes. No two entries overlap: the
 //! table is checked when it compiles. A new DDS test takes a free number here.
 
 /// A domain, or a run of them from `start` (before `end`), per test.

@@ -1,6 +1,6 @@
 //! The cross-process tests, one binary (one link of the DDS stack): a module per file
 //! of `tests/tests/`, named after it, so `cargo test --workspace --test integration
-//! lockstep::` runs one file's tests. Their helpers are the library of this crate
+//! lockstep::` runs one file's tests (but wheel_commands.rs, which runs alone). Their helpers are the library of this crate
 //! (`integration_tests`); every DDS test's domain is its table `domains`, since the
 //! tests of one binary run side by side.
 
@@ -20,6 +20,6 @@ mod research_software;
 mod security;
 mod trial_script;
 mod type_hashes;
-mod wheel_commands;
+// wheel_commands.rs is a binary of its own (Cargo.toml says why).
 mod worker_batches;
 mod worker_faults;
