@@ -496,7 +496,30 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
     // Two experiments on one lab network: the same robot names and topics, other
     // genomes and seeds. Each sim and its controllers share a trial id (here the
     // seed, sim_node's default), and each ignores the other trial's messages.
+    // Whether the two trials overlap depends on how fast each pair discovers itself:
+    // under load the first can finish before the second's controllers speak. An
+    // attempt without overlap proves nothing about ignoring the other trial, so it is
+    // made again (each attempt's bags must still equal the in-process ones).
     const DOMAIN: u16 = domains::LOCKSTEP_TWO_TRIALS;
+    const ATTEMPTS: usize = 3;
+    let mut rejected = Vec::new();
+    for _ in 0..ATTEMPTS {
+        let heard_the_other = two_trials_side_by_side(DOMAIN);
+        if heard_the_other.iter().all(|&n| n > 0) {
+            return;
+        }
+        rejected.push(heard_the_other);
+    }
+    panic!(
+        "in {ATTEMPTS} attempts the two trials never overlapped (foreign-trial commands \
+         rejected per attempt: {rejected:?}), so ignoring the other trial was not shown"
+    );
+}
+
+/// Runs the trials of seeds 3 and 4 on `domain` at once, checks that each bag equals
+/// its trial's in process, and gives how many of the other trial's commands each
+/// simulator rejected.
+fn two_trials_side_by_side(domain: u16) -> Vec<u64> {
     let dir = tempfile::tempdir().unwrap();
     let genomes = [
         genome_file(dir.path(), Behaviour::Generalist, 5),
@@ -509,7 +532,7 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
             let tag = format!("seed{seed}");
             (
                 seed,
-                trial_beside(dir.path(), genome, seed, seed, DOMAIN, &tag),
+                trial_beside(dir.path(), genome, seed, seed, domain, &tag),
             )
         })
         .collect();
@@ -525,11 +548,6 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
             assert!(controller.terminate().success());
         }
     }
-    // The trials overlapped: each rejected commands of the other's controllers.
-    assert!(
-        heard_the_other.iter().all(|&n| n > 0),
-        "foreign-trial commands rejected: {heard_the_other:?}"
-    );
     for (seed, genome) in [3u64, 4].iter().zip(&genomes) {
         let dds = BagReader::open(dir.path().join(format!("seed{seed}.mcap"))).unwrap();
         let (ours, theirs) = (
@@ -544,6 +562,7 @@ fn two_trials_on_one_domain_run_side_by_side_each_as_alone() {
             );
         }
     }
+    heard_the_other
 }
 
 #[test]
