@@ -1,15 +1,17 @@
-//! Resource hints for cluster jobs, from the episode CPU times in BENCHMARKS.md
-//! ("Simulator core: episode time", thread CPU time per 60 s episode, one core).
+//! Resource hints for cluster jobs, from the CPU times of evolution episodes with
+//! evolved genomes in BENCHMARKS.md ("The cost model, refitted": thread CPU time per
+//! 60 s episode, one core, an idle machine).
 //!
-//! The measured ms per 60-s episode on the dynamics2d physics fit, within
-//! 12 %, a cost proportional to the robots S and
-//! linear in the sub-steps per tick k: `S·(0.58 + 0.09·k)` (S = 2, k = 10: 2.96 ms
-//! against 2.88 measured; S = 8, k = 10: 11.84 against 11.96; S = 4, k = 1: 2.68
-//! against 2.69), scaled by the episode's length. Evolved genomes cost about the
-//! same as random ones (BENCHMARKS.md, "Physics as ARGoS computes it": 11.35 against
-//! 12.10 ms at S = 8). The hints are upper bounds
-//! of a sort: twice the estimate plus 10 minutes, so that a slower node or a loaded
-//! one still finishes; `--time` overrides them.
+//! The episodes of the paper-regime campaign's archived best genomes (every S* from 1
+//! to 8, every behaviour, both readings, each run's mean over its generations), and
+//! four whole evolution runs timed from start to end, fit within 12 % a cost linear in
+//! the robots S, in the sub-steps per tick k and in their product:
+//! `0.92·S + (0.29 + 0.11·S)·k` ms (per robot 0.92 ms of sensors and network; the
+//! physics 0.29 ms per sub-step for the objects and walls, plus 0.11 ms per robot), scaled
+//! by the episode's length. Evolved genomes cost up to twice what random ones do (they
+//! push objects and each other). The hints are upper bounds of a sort: twice the
+//! estimate plus 10 minutes, so that a slower node or a loaded one still finishes;
+//! `--time` overrides them.
 
 use std::fmt;
 
@@ -35,7 +37,7 @@ pub const DEFAULT_MEMORY: &str = "1G";
 /// sub-steps per tick and `ticks` ticks, on one core.
 pub fn episode_cpu_ms(robots: u32, substeps: u32, ticks: u32) -> f64 {
     let (s, k) = (f64::from(robots), f64::from(substeps));
-    s * (0.58 + 0.09 * k) * f64::from(ticks) / BENCHMARK_TICKS
+    (0.92 * s + (0.29 + 0.11 * s) * k) * f64::from(ticks) / BENCHMARK_TICKS
 }
 
 /// A duration in whole seconds, shown as Slurm's `HH:MM:SS` (hours may exceed 24).
@@ -116,24 +118,28 @@ mod tests {
 
     #[test]
     fn the_cost_model_matches_the_benchmark_figures_within_twelve_percent() {
-        // BENCHMARKS.md, "Episode time" (S, sub-steps, ms per 60 s episode).
+        // BENCHMARKS.md, "The cost model, refitted" (S, sub-steps, ms per 60 s episode):
+        // the archived best genomes' run means at k = 10, both readings pooled; the
+        // S = 2 and S = 8 "edge" runs at k = 1 and 5; four whole evolution runs.
         let measured = [
-            (2, 1, 1.25),
-            (2, 2, 1.36),
-            (2, 5, 1.91),
-            (2, 10, 2.88),
-            (4, 1, 2.69),
-            (4, 2, 3.03),
-            (4, 5, 4.25),
-            (4, 10, 6.63),
-            (6, 1, 4.17),
-            (6, 2, 4.75),
-            (6, 5, 6.10),
-            (6, 10, 8.68),
-            (8, 1, 6.08),
-            (8, 2, 6.71),
-            (8, 5, 8.65),
-            (8, 10, 11.96),
+            (1, 10, 5.39),
+            (2, 10, 6.56),
+            (3, 10, 9.19),
+            (4, 10, 11.07),
+            (6, 10, 15.11),
+            (8, 10, 18.25),
+            (1, 1, 1.25),
+            (1, 5, 2.88),
+            (2, 1, 2.38),
+            (2, 5, 4.76),
+            (4, 1, 4.20),
+            (4, 5, 7.73),
+            (8, 1, 7.63),
+            (8, 5, 14.90),
+            (2, 10, 7.70),
+            (8, 10, 19.76),
+            (1, 10, 4.85),
+            (2, 10, 7.79),
         ];
         for (robots, substeps, ms) in measured {
             let estimate = episode_cpu_ms(robots, substeps, 600);
@@ -156,10 +162,9 @@ mod tests {
             .map(|run| run_cpu_seconds(&experiment, &run))
             .sum::<f64>()
             / 3600.0;
-        // BENCHMARKS.md: ≈ 30 core-hours for the paper's evolution on the dynamics2d
-        // physics (random-genome episode costs; evolved ones measured in the
-        // reproduction run).
-        assert!((25.0..35.0).contains(&hours), "{hours:.1} core-hours");
+        // BENCHMARKS.md, "The cost model, refitted": ≈ 56 core-hours for the paper's
+        // evolution at the evolved-genome costs.
+        assert!((50.0..62.0).contains(&hours), "{hours:.1} core-hours");
     }
 
     #[test]
