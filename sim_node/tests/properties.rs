@@ -6,11 +6,9 @@ use sim_node::arena::{ARENA_LENGTH, ARENA_WIDTH};
 use sim_node::body::{OBJECT_RADIUS, ROBOT_RADIUS};
 use sim_node::episode::{Scenario, Trace, run_episode_traced};
 
-/// How far two bodies may overlap at the end of a tick. rapier's contacts are soft, with a
-/// stiffness proportional to the bodies' effective mass: a 0.1 kg object rammed by a robot
-/// at full speed against a wall sinks into the robot by up to ~19 mm for a tick before
-/// it is pushed out (measured: worst of 20 episodes × 8 robots, `examples/overlap.rs`;
-/// robot–robot contacts stay under 2.5 mm). docs/MODEL.md discusses it.
+/// How far two bodies may overlap at the end of a tick. dynamics2d pushes an overlap apart
+/// only beyond its collision slop of 0.1 m, so the overlaps made at impact persist: 2–16 mm
+/// between bodies in contact (docs/MODEL.md §3, "collision slop").
 const OVERLAP_TOLERANCE: f64 = 0.025;
 /// How far a body's rim may sink into a wall, for the same reason.
 const WALL_TOLERANCE: f64 = 0.025;

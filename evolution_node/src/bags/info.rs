@@ -135,7 +135,7 @@ impl fmt::Display for BagInfo {
                 writeln!(f, "trial:")?;
                 writeln!(
                     f,
-                    "  scenario: {} robots, {} objects, {} → {}, {} ticks of {} s, {} physics sub-steps ({:?}, {} solver iterations)",
+                    "  scenario: {} robots, {} objects, {} → {}, {} ticks of {} s, {} physics sub-steps ({}, {} solver iterations)",
                     s.robots,
                     s.objects,
                     s.initial_area.name(),
@@ -143,7 +143,7 @@ impl fmt::Display for BagInfo {
                     s.setting.ticks,
                     s.tick_seconds(),
                     s.setting.physics.substeps,
-                    s.setting.physics.engine,
+                    sim_node::trial::ENGINE,
                     s.setting.physics.solver_iterations
                 )?;
                 writeln!(f, "  seed:     {}", trial.seed)?;

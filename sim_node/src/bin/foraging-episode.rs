@@ -21,21 +21,12 @@ use sim_node::episode::{
     EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, SimulationSetting, TICKS_PER_SECOND, Task, Trace,
     run_episode, run_episode_traced,
 };
-use sim_node::physics::{Engine, PhysicsParams};
+use sim_node::physics::PhysicsParams;
 use sim_node::scene::Scene;
 use sim_node::slope::{SlideRest, SlopeSpeedRule};
 use sim_node::trial::{
     SCENE_LABEL, TRIAL_BAG_OPTIONS, TopicNames, TrialMetadata, TrialRecorder, record_trial,
 };
-
-/// Which physics engine computes the contacts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum EngineArg {
-    /// ARGoS's dynamics2d (Chipmunk 6.0.2) contact model: the default.
-    Dynamics2d,
-    /// The first pass's rapier2d world, kept for comparison.
-    Rapier,
-}
 
 /// Where an object that slid off the slope comes to rest.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -110,9 +101,6 @@ struct Args {
     /// Solver passes per sub-step.
     #[arg(long, default_value_t = PhysicsParams::default().solver_iterations)]
     iterations: usize,
-    /// Physics engine.
-    #[arg(long, value_enum, default_value_t = EngineArg::Dynamics2d)]
-    engine: EngineArg,
     /// Where an object that slid off the slope comes to rest.
     #[arg(long, value_enum, default_value_t = SlideRestArg::Edge)]
     slide_rest: SlideRestArg,
@@ -166,10 +154,6 @@ impl Args {
         PhysicsParams {
             substeps: self.substeps,
             solver_iterations: self.iterations,
-            engine: match self.engine {
-                EngineArg::Dynamics2d => Engine::Dynamics2d,
-                EngineArg::Rapier => Engine::Rapier,
-            },
             slide_speed: self.slide_speed,
             body_friction: self.body_friction,
             wall_friction: self.wall_friction,

@@ -224,26 +224,5 @@ mod tests {
         s.setting.physics.body_friction = 0.0;
         s.setting.physics.wall_friction = 0.0;
         assert_eq!(s.validate(), Ok(()));
-        // The rapier engine has its own friction: another value would be ignored.
-        let mut s = Scenario::full_task(2);
-        s.setting.physics = PhysicsParams {
-            body_friction: 0.3,
-            ..PhysicsParams::first_pass()
-        };
-        assert_eq!(
-            s.validate(),
-            Err(ScenarioError::Setting(SettingError::Physics(
-                PhysicsError::FrictionWithRapier {
-                    name: "body_friction"
-                }
-            )))
-        );
-        s.setting.physics.slide_speed = 0.25;
-        s.setting.physics.body_friction = PhysicsParams::default().body_friction;
-        assert_eq!(
-            s.validate(),
-            Ok(()),
-            "the slide speed applies to rapier too"
-        );
     }
 }

@@ -9,19 +9,16 @@
 //! most [`OBJECT_MAX_FRICTION_FORCE`] and [`OBJECT_MAX_FRICTION_TORQUE`]. The servos are
 //! solved together with the contacts, by sequential impulses, in every sub-step.
 //! `docs/MODEL.md` gives the source of every constant; F1–F16 are its ARGoS facts (§11).
-//!
-//! [`Engine::Rapier`] keeps the first pass's rapier2d world for comparison.
 
 mod contact;
 mod disc;
 mod disc_world;
 mod drive;
-mod rapier_world;
 mod servo;
 mod world;
 
-pub use drive::{DriveTarget, capped_impulse};
-pub use world::{ArenaPhysics, Engine, PhysicsError, PhysicsParams};
+pub use drive::DriveTarget;
+pub use world::{ArenaPhysics, PhysicsError, PhysicsParams};
 
 /// Most force a foot-bot's drive exerts to reach the commanded velocity, newtons (ARGoS
 /// foot-bot dynamics2d model: `FOOTBOT_MAX_FORCE = 15`; F5).

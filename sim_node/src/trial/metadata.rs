@@ -8,7 +8,7 @@ use controller_node::network::GENOME_LENGTH;
 
 use crate::arena::{Area, Floor};
 use crate::episode::{Scenario, SimulationSetting, behaviour_of_areas};
-use crate::physics::{Engine, PhysicsParams};
+use crate::physics::PhysicsParams;
 use crate::slope::{SlideRest, SlopeSpeedRule};
 
 /// Name of the bag's metadata record describing its trial.
@@ -19,6 +19,10 @@ pub const TRIAL_METADATA: &str = "trial";
 pub fn software_version() -> String {
     msgs::software()
 }
+
+/// The physics engine the metadata's `engine` names: ARGoS's dynamics2d as
+/// `physics` computes it, the only one (older bags may name the first pass's `rapier`).
+pub const ENGINE: &str = "dynamics2d";
 
 /// Keys this module writes itself; a label may not use them.
 const RESERVED: [&str; 21] = [
@@ -80,6 +84,14 @@ pub enum MetadataError {
     /// A key is missing.
     #[error("the trial metadata has no `{0}`")]
     Missing(&'static str),
+    /// The bag was simulated by a physics engine this version does not have: the first
+    /// pass's rapier2d world, removed after the commit tagged `first-pass-rapier-physics`.
+    #[error(
+        "the trial was simulated with the {0:?} physics engine, which this version does not have \
+         (only \"{ENGINE}\"; the first pass's rapier2d engine is in the commit tagged \
+         first-pass-rapier-physics, docs/MODEL.md)"
+    )]
+    Engine(String),
     /// A value does not parse.
     #[error("the trial metadata's `{key}` is not valid: {value:?}")]
     Bad {
@@ -179,7 +191,7 @@ impl TrialMetadata {
             "solver_iterations",
             s.setting.physics.solver_iterations.to_string(),
         );
-        put("engine", engine_name(s.setting.physics.engine).to_owned());
+        put("engine", ENGINE.to_owned());
         put(
             "slide_rest",
             match s.setting.slide_rest {
@@ -272,10 +284,9 @@ impl TrialMetadata {
         setting.physics.solver_iterations =
             parse("solver_iterations", get("solver_iterations")?, bad)?;
         let engine = get("engine")?;
-        setting.physics.engine = [Engine::Dynamics2d, Engine::Rapier]
-            .into_iter()
-            .find(|e| engine_name(*e) == engine)
-            .ok_or_else(|| bad("engine", engine))?;
+        if engine != ENGINE {
+            return Err(MetadataError::Engine(engine.chars().take(80).collect()));
+        }
         // Bags written before slide_rest existed simulated the default.
         setting.slide_rest = match entries.get("slide_rest").map(String::as_str) {
             None | Some("edge") => SlideRest::Edge,
@@ -378,14 +389,6 @@ fn ticks_per_second(tick_seconds: &str) -> Option<u32> {
         .then_some(rate)
 }
 
-/// The name of a physics engine in the metadata.
-fn engine_name(engine: Engine) -> &'static str {
-    match engine {
-        Engine::Dynamics2d => "dynamics2d",
-        Engine::Rapier => "rapier",
-    }
-}
-
 fn join(values: &[usize]) -> String {
     let text: Vec<String> = values.iter().map(usize::to_string).collect();
     text.join(",")
@@ -401,7 +404,6 @@ mod tests {
         let mut genes_b = [-1.0 / 3.0; GENOME_LENGTH];
         genes_b[7] = f64::MIN_POSITIVE;
         let mut setting = SimulationSetting::new(8, 42, 3);
-        setting.physics.engine = Engine::Rapier;
         setting.slide_rest = SlideRest::Cache;
         setting.slope_speed_rule = SlopeSpeedRule::Continuous;
         setting.physics.slide_speed = 0.3;
@@ -506,6 +508,20 @@ mod tests {
         assert_eq!(
             TrialMetadata::from_entries(&entries),
             Err(MetadataError::Missing("seed"))
+        );
+    }
+
+    #[test]
+    fn a_bag_of_the_removed_rapier_engine_says_where_that_engine_is() {
+        let mut entries = TrialMetadata::new(&Scenario::full_task(2), 1).to_entries();
+        assert_eq!(entries["engine"], "dynamics2d");
+        entries.insert("engine".into(), "rapier".into());
+        let error = TrialMetadata::from_entries(&entries).unwrap_err();
+        assert_eq!(error, MetadataError::Engine("rapier".into()));
+        let message = error.to_string();
+        assert!(
+            message.contains("\"rapier\"") && message.contains("first-pass-rapier-physics"),
+            "{message}"
         );
     }
 }

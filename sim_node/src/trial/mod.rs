@@ -21,7 +21,9 @@ mod recorder;
 pub mod stream;
 
 pub use message::{TrialMessage, TrialSink};
-pub use metadata::{MetadataError, SCENE_LABEL, TRIAL_METADATA, TrialMetadata, software_version};
+pub use metadata::{
+    ENGINE, MetadataError, SCENE_LABEL, TRIAL_METADATA, TrialMetadata, software_version,
+};
 pub use names::{RobotTopicNames, TopicNames};
 pub(crate) use record::record_episode;
 pub use record::{TrialError, record_trial};

@@ -1,9 +1,9 @@
-//! The physics settings side by side: for each engine and stepping, the
-//! episode's CPU time at S = 2 and 8, how far ARGoS's reference scenes end up from
+//! The physics' stepping side by side: for each number of sub-steps and solver passes,
+//! the episode's CPU time at S = 2 and 8, how far ARGoS's reference scenes end up from
 //! ARGoS's trajectories, and the freeze metric with random and with the committed
 //! evolved genomes — so that the default is chosen on evidence.
 //!
-//! `cargo bench -p sim_node --bench engines` (single thread; thread CPU time, medians
+//! `cargo bench -p sim_node --bench stepping` (single thread; thread CPU time, medians
 //! of alternating rounds). `-- --quick` runs fewer episodes.
 
 use std::hint::black_box;
@@ -162,7 +162,6 @@ fn main() {
                 ..PhysicsParams::default()
             },
         ),
-        ("rapier (first pass)", PhysicsParams::first_pass()),
     ];
 
     println!("## ARGoS reference scenes: largest distance from ARGoS's trajectory at any tick\n");
