@@ -42,6 +42,13 @@ pub fn after_evolution(
     print_paths(experiment, &paths, out).map_err(PipelineError::Print)?;
     if record != RecordPolicy::None && experiment.post_evaluation().is_some() {
         writeln!(out, "  trial bags: {}", bags.dir.display()).map_err(PipelineError::Print)?;
+        if record == RecordPolicy::First {
+            writeln!(
+                out,
+                "  (the first trial of each team; `--record all` records every trial)"
+            )
+            .map_err(PipelineError::Print)?;
+        }
     }
     Ok(())
 }

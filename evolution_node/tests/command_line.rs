@@ -340,7 +340,7 @@ budgets = [2, 4]
             String::from_utf8_lossy(&output.stderr)
         );
     };
-    ok(&["run", "pe.toml"]);
+    ok(&["run", "pe.toml", "--record", "all"]);
     assert_eq!(
         trial_bags(dir.path()).len(),
         12,

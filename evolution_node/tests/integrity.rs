@@ -21,7 +21,10 @@ use crate::support::{WITH_BAGS, bags_under, evolution_node, files_under};
 fn evaluated(name: &str) -> tempfile::TempDir {
     let dir = tempfile::Builder::new().prefix(name).tempdir().unwrap();
     std::fs::write(dir.path().join("bags.toml"), WITH_BAGS).unwrap();
-    succeeds(dir.path(), &["run", "bags.toml", "--threads", "2"]);
+    succeeds(
+        dir.path(),
+        &["run", "bags.toml", "--threads", "2", "--record", "all"],
+    );
     dir
 }
 
@@ -213,7 +216,14 @@ fn a_kill_during_a_re_run_of_post_evaluate_leaves_every_bag_whole_and_its_tempor
     assert_eq!(before.len(), 8);
     let killed = std::process::Command::new(env!("CARGO_BIN_EXE_evolution_node"))
         .current_dir(root)
-        .args(["post-evaluate", "bags.toml", "--threads", "1"])
+        .args([
+            "post-evaluate",
+            "bags.toml",
+            "--threads",
+            "1",
+            "--record",
+            "all",
+        ])
         .env("FORAGING_KILL_AT", "before-rename@run0-trial1.mcap:1")
         .output()
         .unwrap();
@@ -229,7 +239,17 @@ fn a_kill_during_a_re_run_of_post_evaluate_leaves_every_bag_whole_and_its_tempor
             .starts_with(".run0-trial1.mcap."),
         "{left:?}"
     );
-    succeeds(root, &["post-evaluate", "bags.toml", "--threads", "1"]);
+    succeeds(
+        root,
+        &[
+            "post-evaluate",
+            "bags.toml",
+            "--threads",
+            "1",
+            "--record",
+            "all",
+        ],
+    );
     assert_eq!(temporaries(&bags), Vec::<PathBuf>::new());
     assert_eq!(bag_bytes(&bags), before, "the re-run's bags differ");
 }

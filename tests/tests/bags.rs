@@ -474,6 +474,30 @@ fn post_evaluation_records_every_trial_to_a_bag_of_its_own() {
     }
     std::fs::remove_dir_all(&bags).ok();
 
+    // The default, `--record first`: a bag for exactly the first trial of every
+    // team, the same trial table, and the way to the rest said.
+    let out = evolution_node(&["post-evaluate", experiment.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("`--record all` records every trial"),
+        "{}",
+        text(&out.stdout)
+    );
+    let again = std::fs::read_to_string(dir.path().join("out/post_evaluation/trials.csv")).unwrap();
+    assert_eq!(again, table);
+    let mut recorded = 0;
+    for strategy in ["generalist", "specialist"] {
+        for budget in [2, 4] {
+            for trial in 0..2 {
+                let path = bags.join(format!("S2/{strategy}/E{budget}/run0-trial{trial}.mcap"));
+                assert_eq!(path.is_file(), trial == 0, "{}", path.display());
+                recorded += usize::from(path.is_file());
+            }
+        }
+    }
+    assert_eq!(recorded, 4);
+    std::fs::remove_dir_all(&bags).ok();
+
     // A post-evaluation killed mid-run (trials made long to catch one being
     // written) leaves the bags it finished whole, and the one it was writing in
     // its temporary (renamed over the bag only once whole), readable up to its

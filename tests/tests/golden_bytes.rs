@@ -168,7 +168,12 @@ fn a_tiny_experiment_its_genome_and_a_trace_keep_their_bytes() {
     let dir = tempfile::tempdir().unwrap();
     let work = dir.path();
     std::fs::copy(golden_dir().join("tiny.toml"), work.join("tiny.toml")).unwrap();
-    run("evolution_node", &["run", "tiny.toml"], work);
+    // Every trial recorded (not the default, the first of each team): all 8 bags pinned.
+    run(
+        "evolution_node",
+        &["run", "tiny.toml", "--record", "all"],
+        work,
+    );
     let out = work.join("out");
     run(
         "evolution_node",

@@ -25,9 +25,25 @@ pub enum RecordPolicy {
     /// Only the trials in which the team delivered nothing (C_target = 0): each is
     /// run, and run again recorded if it failed.
     Failures,
-    /// Every trial.
+    /// The first trial of every team (trial 0 of each S, strategy, budget and run):
+    /// one recording of what each evolved team does, a `trials`-th of the bytes of
+    /// [`RecordPolicy::All`] (the default; docs/BAGS.md).
     #[default]
+    First,
+    /// Every trial.
     All,
+}
+
+impl RecordPolicy {
+    /// Whether `trial` is recorded whatever its outcome: every trial under
+    /// [`RecordPolicy::All`], the first of each team under [`RecordPolicy::First`].
+    fn records_before_running(self, trial: &Trial) -> bool {
+        match self {
+            RecordPolicy::All => true,
+            RecordPolicy::First => trial.trial == 0,
+            RecordPolicy::None | RecordPolicy::Failures => false,
+        }
+    }
 }
 
 /// Where and which trials are recorded.
@@ -111,9 +127,9 @@ pub fn run_trial(
     let episode_error = |source| PostEvaluationError::episode(trial, source);
     let controllers = team.controllers();
     let path = trial_bag_path(&bags.dir, trial);
-    if bags.policy != RecordPolicy::All {
+    if !bags.policy.records_before_running(trial) {
         let result = run_episode(scenario, trial.seed, &controllers).map_err(episode_error)?;
-        if bags.policy == RecordPolicy::None || result.deliveries > 0 {
+        if bags.policy != RecordPolicy::Failures || result.deliveries > 0 {
             // Not recorded this time: the bag an earlier post-evaluation recorded
             // for this trial goes, so the folder holds what this policy records.
             if !bags.dir.as_os_str().is_empty() {

@@ -117,8 +117,9 @@ impl Stopped {
 struct RecordArgs {
     /// Records the post-evaluation trials to MCAP bags in
     /// <output_dir>/post_evaluation/bags/S<S>/<strategy>/E<budget>/run<r>-trial<k>.mcap:
-    /// `all`, `failures` (only trials with C_target = 0) or `none`.
-    #[arg(long, value_enum, value_name = "WHICH", default_value = "all")]
+    /// `first` (trial 0 of every team: one recording of each evolved team), `all`,
+    /// `failures` (only trials with C_target = 0) or `none`.
+    #[arg(long, value_enum, value_name = "WHICH", default_value = "first")]
     record: RecordPolicy,
 }
 
