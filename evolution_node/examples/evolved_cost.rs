@@ -18,15 +18,15 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
-use controller_node::GenomeFile;
-use controller_node::genome::GENOME_LENGTH;
+use controller::GenomeFile;
+use controller::genome::GENOME_LENGTH;
 use evolution_node::experiment::{Experiment, Override};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use sim_node::episode::{EvolutionSetting, SimulationSetting};
+use simulation::episode::{EvolutionSetting, SimulationSetting};
 
 // The benches' thread CPU clock (sim_node's benches include it the same way).
-#[path = "../../sim_node/tests/support/cpu_time.rs"]
+#[path = "../../simulation/tests/support/cpu_time.rs"]
 mod cpu_time;
 use cpu_time::thread_cpu_seconds;
 

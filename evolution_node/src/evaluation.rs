@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use sim_node::episode::{EvolutionSetting, FitnessError, ScenarioError};
+use simulation::episode::{EvolutionSetting, FitnessError, ScenarioError};
 use thiserror::Error;
 
 use crate::distributed::{DispatchConfig, DistributedError};
@@ -181,9 +181,9 @@ fn dds_evaluator(
 mod tests {
     use super::*;
     use crate::ea::RunKey;
-    use controller_node::{Behaviour, Network};
-    use sim_node::arena::Area;
-    use sim_node::episode::run_episode;
+    use controller::{Behaviour, Network};
+    use simulation::arena::Area;
+    use simulation::episode::run_episode;
 
     fn identity(behaviour: Behaviour, team_size: u32) -> RunIdentity {
         RunIdentity {

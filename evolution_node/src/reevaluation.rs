@@ -110,7 +110,7 @@ pub enum ReevaluationError {
         dir: PathBuf,
         /// What is wrong with it.
         #[source]
-        source: sim_node::episode::ScenarioError,
+        source: simulation::episode::ScenarioError,
     },
     /// An episode failed.
     #[error("re-evaluating {}", dir.display())]

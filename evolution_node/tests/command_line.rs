@@ -4,7 +4,7 @@ use std::path::Path;
 use std::process::Command;
 
 use crate::support::evolution_node;
-use controller_node::{Behaviour, GenomeFile};
+use controller::{Behaviour, GenomeFile};
 
 const TINY: &str = r#"
 name = "tiny"

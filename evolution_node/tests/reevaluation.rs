@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use evolution_node::ea::{RunIdentity, RunKey};
 use evolution_node::evaluation::evolution_setting;
 use evolution_node::experiment::Experiment;

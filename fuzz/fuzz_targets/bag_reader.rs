@@ -7,7 +7,7 @@
 use evolution_node::bags::AnyMessage;
 use libfuzzer_sys::fuzz_target;
 use msgs::bag::BagReader;
-use sim_node::trial::TrialMetadata;
+use simulation::trial::TrialMetadata;
 
 fuzz_target!(|data: &[u8]| {
     let bag = BagReader::from_bytes(data.to_vec());

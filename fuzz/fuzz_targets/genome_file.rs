@@ -3,7 +3,7 @@
 //! to the same genome.
 #![no_main]
 
-use controller_node::genome::GenomeFile;
+use controller::genome::GenomeFile;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

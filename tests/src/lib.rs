@@ -13,8 +13,8 @@ use std::sync::OnceLock;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::Duration;
 
-use controller_node::network::GENOME_LENGTH;
-use controller_node::{Behaviour, Genome, GenomeFile};
+use controller::network::GENOME_LENGTH;
+use controller::{Behaviour, Genome, GenomeFile};
 
 pub mod domains;
 

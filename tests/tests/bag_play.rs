@@ -187,8 +187,7 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
     let dir = tempfile::tempdir().unwrap();
     let recorded = dir.path().join("recorded.mcap");
     let own = dir.path().join("own.mcap");
-    let genome =
-        integration_tests::genome_file(dir.path(), controller_node::Behaviour::Generalist, 3);
+    let genome = integration_tests::genome_file(dir.path(), controller::Behaviour::Generalist, 3);
     let recorder = bag_record(&recorded, &["--robots", "1", "--until-finished"], domain);
     let mut controller = controller(&genome, 0, &[], domain);
     let sim = Node::start(
@@ -219,7 +218,7 @@ fn bag_record_beside_a_lockstep_trial_records_its_end() {
 
     let recorded = BagReader::open(&recorded).unwrap();
     let own = BagReader::open(&own).unwrap();
-    let names = sim_node::trial::TopicNames::new("/", 1);
+    let names = simulation::trial::TopicNames::new("/", 1);
     let robot = &names.robots[0];
     let topics = [
         &names.markers,
@@ -275,8 +274,7 @@ fn bag_record_until_finished_stops_when_the_simulator_leaves_without_an_end() {
     );
     assert!(!dir.path().join("refused.mcap").exists());
 
-    let genome =
-        integration_tests::genome_file(dir.path(), controller_node::Behaviour::Generalist, 4);
+    let genome = integration_tests::genome_file(dir.path(), controller::Behaviour::Generalist, 4);
     let mut recorder = bag_record(&recorded, &["--robots", "1", "--until-finished"], domain);
     let recorder_lines = recorder.stderr_lines();
     let mut controller = controller(&genome, 0, &[], domain);

@@ -6,8 +6,8 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
-use controller_node::Behaviour;
-use controller_node::drive::DifferentialDrive;
+use controller::Behaviour;
+use controller::drive::DifferentialDrive;
 use integration_tests::{Node, binary, domains, genome_file, require_dds};
 use msgs::geometry_msgs::{Twist, Vector3};
 use msgs::ros::{RosArgs, RosNode};

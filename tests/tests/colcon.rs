@@ -87,7 +87,8 @@ fn colcon_sees_three_ament_cargo_packages_and_the_interface_package() {
     expected.sort();
     let mut found = packages.clone();
     found.sort();
-    // tests/ has a COLCON_IGNORE: the integration tests are no package.
+    // tests/ has a COLCON_IGNORE: the integration tests are no package; so has the
+    // library crates controller/ and simulation/, built as the nodes' dependencies.
     assert_eq!(found, expected, "{stdout}");
 }
 

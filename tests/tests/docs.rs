@@ -393,7 +393,7 @@ fn the_extraction_sees_every_shell_block_and_its_mark() {
         "echo '== the block at line 1'\n# (not run by the docs test) cargo build --release -p x\nls\necho 1 >> \"$DOCS_TEST_RAN\"\n"
     );
     assert_eq!(
-        substituted("cargo run --release -p sim_node --bin foraging-episode -- \\"),
+        substituted("cargo run --release -p simulation --bin foraging-episode -- \\"),
         "target/release/foraging-episode \\"
     );
     assert_eq!(

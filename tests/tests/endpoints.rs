@@ -8,7 +8,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::time::{Duration, Instant};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use integration_tests::{Node, binary, domains, genome_file, require_dds};
 use msgs::ros::ros2_client::dds::rustdds::{
     DomainParticipant, DomainParticipantStatusEvent, EndpointDescription, RTPSEntity, StatusEvented,

@@ -7,15 +7,15 @@ use std::io::Cursor;
 use std::path::Path;
 use std::time::Duration;
 
-use controller_node::{Behaviour, GenomeFile, Network};
+use controller::{Behaviour, GenomeFile, Network};
 use integration_tests::{
     Node, assert_python_reads_bag, binary, controller, domains, genome_file, messages_of,
     require_dds,
 };
 use msgs::bag::BagReader;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
-use sim_node::episode::{Scenario, SimulationSetting, run_episode_traced};
-use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
+use simulation::episode::{Scenario, SimulationSetting, run_episode_traced};
+use simulation::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
 /// Long enough for any trial here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(120);

@@ -14,7 +14,7 @@ use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use integration_tests::{
     Node, bag_record, binary, controller, domains, genome_file, json_count, require_dds,
     test_python,

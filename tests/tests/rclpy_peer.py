@@ -256,7 +256,7 @@ def listen(expected_path, out_path, seconds) -> int:
     return 0
 
 
-# --- The 60-8-2 network in numpy (controller_node/src/network.rs, MODEL.md §6) ---
+# --- The 60-8-2 network in numpy (controller/src/network.rs, MODEL.md §6) ---
 
 INPUTS, HIDDEN, OUTPUTS = 60, 8, 2
 

@@ -36,8 +36,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use controller_node::Behaviour;
-use controller_node::drive::DifferentialDrive;
+use controller::Behaviour;
+use controller::drive::DifferentialDrive;
 use integration_tests::{Node, binary, controller, domains, genome_file, messages_of, require_dds};
 use msgs::RosMessage;
 use msgs::bag::BagReader;
@@ -989,9 +989,9 @@ fn heard_per_topic(path: &Path) -> BTreeMap<String, Vec<String>> {
 /// on stderr; docs/ROS2.md gives the numbers measured), and from the first such
 /// tick the trajectory is another: that is what this test would catch.
 fn an_rclpy_numpy_controller_runs_a_lockstep_trial_as_ours(distro: &str, domain: u16) {
-    use controller_node::{GenomeFile, Network};
-    use sim_node::episode::{Scenario, SimulationSetting};
-    use sim_node::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
+    use controller::{GenomeFile, Network};
+    use simulation::episode::{Scenario, SimulationSetting};
+    use simulation::trial::{TopicNames, TrialMetadata, TrialRecorder, record_trial};
 
     let (python, dir) = rclpy_test(
         &format!("an_rclpy_{distro}_numpy_controller_runs_a_lockstep_trial_as_ours"),

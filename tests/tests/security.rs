@@ -21,7 +21,7 @@ use std::sync::mpsc::Receiver;
 use std::thread;
 use std::time::Duration;
 
-use controller_node::{Behaviour, GenomeFile, Network};
+use controller::{Behaviour, GenomeFile, Network};
 use integration_tests::{
     Node, bag_record, binary, domains, genome_file, make_keystore, require_dds, secured,
     test_python,
@@ -32,7 +32,7 @@ use msgs::ros::security::{ENCLAVE_OVERRIDE_VARIABLE, Security};
 use msgs::ros::{RosArgs, RosNode};
 use msgs::std_msgs::Header;
 use msgs::topics;
-use sim_node::episode::{Scenario, SimulationSetting, run_episode_traced};
+use simulation::episode::{Scenario, SimulationSetting, run_episode_traced};
 
 /// Long enough for any wait here on a loaded 2-core machine; a hang fails.
 const LIMIT: Duration = Duration::from_secs(180);

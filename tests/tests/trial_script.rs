@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use controller_node::{Behaviour, GenomeFile};
+use controller::{Behaviour, GenomeFile};
 use integration_tests::{binary, domains, require_dds};
 
 const DOMAIN: u16 = domains::TRIAL_SCRIPT;

@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::thread;
 use std::time::Duration;
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use integration_tests::{Node, binary, controller, domains, genome_file, json_count, require_dds};
 use msgs::bag::BagReader;
 use msgs::builtin_interfaces::Time;

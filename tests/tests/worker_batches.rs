@@ -8,7 +8,7 @@
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use controller_node::network::GENOME_LENGTH;
+use controller::network::GENOME_LENGTH;
 use integration_tests::{Node, binary, domains, require_dds};
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults};
 use msgs::ros::ros2_client::{Publisher, Subscription};

@@ -1,23 +1,15 @@
-//! Readings in, wheel velocities (and/or a Twist) out.
+//! Readings in, wheel velocities (and/or a Twist) out, over DDS.
 
-use msgs::foraging_msgs::{FootBotSensors, WheelVelocities};
-#[cfg(feature = "ros2")]
+use controller::drive::DifferentialDrive;
+use controller::lidar::LidarFolding;
+use controller::network::{Network, WheelSpeeds};
+use controller::{answer, with_lidar};
+
 use msgs::qos::Qos;
-#[cfg(feature = "ros2")]
 use msgs::ros::ros2_client::{Publisher, Subscription};
-#[cfg(feature = "ros2")]
 use msgs::ros::{LogLevel, RosError, RosNode, error_chain};
-#[cfg(feature = "ros2")]
 use msgs::sensor_msgs::LaserScan;
-use msgs::std_msgs::Header;
-#[cfg(feature = "ros2")]
 use msgs::topics;
-
-use crate::drive::DifferentialDrive;
-use crate::lidar::LidarFolding;
-#[cfg(feature = "ros2")]
-use crate::network::WheelSpeeds;
-use crate::network::{INPUTS, Network, input_vector};
 
 /// What the controller publishes, and where its LiDAR inputs come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -101,44 +93,9 @@ impl TrialFilter {
     }
 }
 
-/// The network's input vector of one reading ([`input_vector`]).
-pub fn inputs(sensors: &FootBotSensors) -> [f64; INPUTS] {
-    input_vector(
-        &sensors.light,
-        &sensors.proximity,
-        &sensors.ground,
-        &sensors.lidar,
-    )
-}
-
-/// The command answering `sensors`: the network's wheel speeds, stamped,
-/// framed and of the trial of the reading it answers.
-pub fn answer(network: &Network, sensors: &FootBotSensors) -> WheelVelocities {
-    let speeds = network.activate(&inputs(sensors));
-    WheelVelocities {
-        header: Header {
-            stamp: sensors.header.stamp,
-            frame_id: sensors.header.frame_id.clone(),
-        },
-        trial: sensors.trial,
-        left: speeds.left,
-        right: speeds.right,
-    }
-}
-
-/// The reading with its LiDAR inputs replaced by `sectors` (those of the
-/// latest scan), if there are any.
-pub fn with_lidar(mut reading: FootBotSensors, sectors: Option<[f64; 8]>) -> FootBotSensors {
-    if let Some(sectors) = sectors {
-        reading.lidar = sectors;
-    }
-    reading
-}
-
 /// Answers every reading on `sensors` with a command on `cmd_wheels` and/or
 /// `cmd_vel` (see [`ControlOptions`]) until the future is dropped (at
 /// shutdown) or DDS fails.
-#[cfg(feature = "ros2")]
 pub async fn run(
     node: &mut RosNode,
     network: &Network,
@@ -224,7 +181,6 @@ pub async fn run(
 }
 
 /// The sectors of the next scan, or never without a scan subscription.
-#[cfg(feature = "ros2")]
 async fn next_scan(
     scans: &Option<(Subscription<LaserScan>, LidarFolding)>,
 ) -> Result<[f64; 8], RosError> {
@@ -240,7 +196,6 @@ async fn next_scan(
     }
 }
 
-#[cfg(feature = "ros2")]
 fn publish<T: serde::Serialize + std::fmt::Debug>(
     publisher: &Option<Publisher<T>>,
     message: impl FnOnce() -> T,
@@ -256,63 +211,6 @@ fn publish<T: serde::Serialize + std::fmt::Debug>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::genome::GENOME_LENGTH;
-    use crate::genome::Genome;
-    use msgs::builtin_interfaces::Time;
-
-    /// Reading whose k-th input (in MODEL.md §6 order) is k.
-    fn numbered() -> FootBotSensors {
-        let mut s = FootBotSensors::default();
-        for (k, v) in s.light.iter_mut().enumerate() {
-            *v = k as f64;
-        }
-        for (k, v) in s.proximity.iter_mut().enumerate() {
-            *v = (24 + k) as f64;
-        }
-        for (k, v) in s.ground.iter_mut().enumerate() {
-            *v = (48 + k) as f64;
-        }
-        for (k, v) in s.lidar.iter_mut().enumerate() {
-            *v = (52 + k) as f64;
-        }
-        s
-    }
-
-    #[test]
-    fn inputs_are_light_proximity_ground_lidar() {
-        let inputs = inputs(&numbered());
-        for (k, value) in inputs.iter().enumerate() {
-            assert_eq!(*value, k as f64);
-        }
-    }
-
-    #[test]
-    fn the_answer_carries_the_readings_stamp_and_the_networks_speeds() {
-        // All genes zero: every unit sums to 0, sigmoid(0) = 0.5, so both wheels
-        // turn at 0.5 m/s whatever the inputs.
-        let network = Network::new(&Genome::from_genes(&[0.0; GENOME_LENGTH]).unwrap());
-        let mut reading = numbered();
-        reading.header.stamp = Time {
-            sec: 3,
-            nanosec: 400_000_000,
-        };
-        reading.header.frame_id = "footbot_1/base_link".into();
-        let command = answer(&network, &reading);
-        assert_eq!(command.header, reading.header);
-        assert_eq!((command.left, command.right), (0.5, 0.5));
-    }
-
-    #[test]
-    fn left_and_right_are_not_swapped() {
-        // Output biases only: output 0 (v_r) gets +40 → 1.0, output 1 (v_l) −40 → ~0.
-        let mut genes = [0.0; GENOME_LENGTH];
-        genes[GENOME_LENGTH - 2] = 40.0;
-        genes[GENOME_LENGTH - 1] = -40.0;
-        let network = Network::new(&Genome::from_genes(&genes).unwrap());
-        let command = answer(&network, &numbered());
-        assert_eq!(command.right, 1.0);
-        assert!(command.left < 1e-15);
-    }
 
     #[test]
     fn a_controller_answers_one_trial_the_given_or_the_first_heard() {
@@ -328,13 +226,5 @@ mod tests {
             .filter(|&n| TrialFilter::worth_saying(n))
             .collect();
         assert_eq!(said, [1, 10, 100, 1000]);
-    }
-
-    #[test]
-    fn the_answer_is_of_the_readings_trial() {
-        let network = Network::new(&Genome::from_genes(&[0.0; GENOME_LENGTH]).unwrap());
-        let mut reading = numbered();
-        reading.trial = u64::MAX - 1;
-        assert_eq!(answer(&network, &reading).trial, u64::MAX - 1);
     }
 }

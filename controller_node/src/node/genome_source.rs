@@ -3,9 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::evolution_log::{EvolutionLogError, read_generations};
-use crate::genome::{Genome, GenomeError, GenomeFile, GenomeFileError};
-use crate::network::Network;
+use controller::evolution_log::{EvolutionLogError, read_generations};
+use controller::genome::{Genome, GenomeError, GenomeFile, GenomeFileError};
+use controller::network::Network;
 
 /// Why no network could be built.
 #[derive(Debug, thiserror::Error)]
@@ -81,7 +81,7 @@ pub fn best_genome_of_generation(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::genome::GENOME_LENGTH;
+    use controller::genome::GENOME_LENGTH;
     use msgs::bag::{BagOptions, BagWriter};
     use msgs::foraging_msgs::GenerationStats;
     use msgs::topics;

@@ -9,15 +9,13 @@
 //! hardware driver publishing the same sensors and obeying the same commands
 //! runs it unchanged (docs/HARDWARE.md).
 //!
-//! What a reading is answered with ([`answer`]) is pure, and the in-process
-//! trial answers with it too; [`run`], the node over DDS, needs the feature `ros2`.
+//! What a reading is answered with (`controller::answer`) is pure, and the in-process
+//! trial answers with it too; [`run`] is the node over DDS.
 
 mod control;
 mod genome_source;
 
-#[cfg(feature = "ros2")]
-pub use control::run;
-pub use control::{ControlOptions, TrialFilter, TrialVerdict, answer, inputs, with_lidar};
+pub use control::{ControlOptions, TrialFilter, TrialVerdict, run};
 pub use genome_source::{ControllerNodeError, GenomeSource, best_genome_of_generation};
 
 /// Default name of the controller node.

@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use controller_node::{Genome, GenomeFile};
+use controller::{Genome, GenomeFile};
 
 use super::checksums::{CHECKSUM_FILE, checksum_text, read_verified};
 use super::error::ArchivedRunError;

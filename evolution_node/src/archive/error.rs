@@ -91,7 +91,7 @@ pub enum ArchivedRunError {
     },
     /// A genome file of the archive is not a genome file.
     #[error(transparent)]
-    Genome(#[from] controller_node::GenomeFileError),
+    Genome(#[from] controller::GenomeFileError),
     /// The run's re-evaluation table is not one.
     #[error(transparent)]
     Reevaluation(#[from] ReevaluationError),

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use serde::{Deserialize, Serialize};
 
 use super::error::ArchivedRunError;

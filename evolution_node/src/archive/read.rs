@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use controller_node::GenomeFile;
+use controller::GenomeFile;
 
 use super::contents::{ArchiveContents, same_config, text};
 use super::error::ArchivedRunError;

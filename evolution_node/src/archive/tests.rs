@@ -154,7 +154,7 @@ fn finished_runs_are_archived_restored_and_read_as_the_runs_themselves() {
     );
     // A genome file the controller reads, without software.
     let genome =
-        controller_node::GenomeFile::load(into.join("generalist-s2-run0/best-g6.json")).unwrap();
+        controller::GenomeFile::load(into.join("generalist-s2-run0/best-g6.json")).unwrap();
     assert_eq!(genome.generation, 6);
     let live = DiskArchive::new(&experiment);
     let before = read_through(&experiment, &live, &[&[2, 6], &[1, 3]]);

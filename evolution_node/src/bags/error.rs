@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use msgs::bag::BagError;
-use sim_node::trial::{MetadataError, TrialError};
+use simulation::trial::{MetadataError, TrialError};
 
 /// Why a `bag` command could not do its work.
 #[derive(Debug, thiserror::Error)]

@@ -4,7 +4,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use msgs::bag::{BagReader, BagScan, Durability, SOFTWARE_METADATA, TopicQos};
-use sim_node::trial::{TRIAL_METADATA, TrialMetadata};
+use simulation::trial::{TRIAL_METADATA, TrialMetadata};
 
 use super::error::BagToolError;
 
@@ -143,7 +143,7 @@ impl fmt::Display for BagInfo {
                     s.setting.ticks,
                     s.tick_seconds(),
                     s.setting.physics.substeps,
-                    sim_node::trial::ENGINE,
+                    simulation::trial::ENGINE,
                     s.setting.physics.solver_iterations
                 )?;
                 writeln!(f, "  seed:     {}", trial.seed)?;

@@ -3,7 +3,7 @@
 //! with its timing and QoS (`play`), and record DDS topics into a bag (`record`);
 //! the last two with the feature `ros2`.
 //!
-//! Every trial bag carries a [`TrialMetadata`](sim_node::trial::TrialMetadata)
+//! Every trial bag carries a [`TrialMetadata`](simulation::trial::TrialMetadata)
 //! record; post-evaluation bags are laid out as [`trial_bag_path`] says (see
 //! `docs/BAGS.md`).
 

@@ -12,7 +12,7 @@ use msgs::ros::qos::profile;
 use msgs::ros::ros2_client::Subscription;
 use msgs::ros::{Ended, RosNode};
 use msgs::topics::{self, TopicInfo};
-use sim_node::trial::TopicNames;
+use simulation::trial::TopicNames;
 use tokio::time::Instant;
 
 use super::decode::{AnyMessage, KNOWN_TYPES};

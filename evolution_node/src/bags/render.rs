@@ -6,13 +6,13 @@ use std::fmt::Write as _;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use msgs::atomic_file::{persist, remove_temporaries, temporary_beside, write_atomically};
 use msgs::geometry_msgs::Quaternion;
 use resvg::{tiny_skia, usvg};
-use sim_node::arena::{ARENA_LENGTH, ARENA_WIDTH, Area, LIGHTS};
-use sim_node::body::{OBJECT_RADIUS, ROBOT_RADIUS};
-use sim_node::trial::{TRIAL_METADATA, TrialMetadata};
+use simulation::arena::{ARENA_LENGTH, ARENA_WIDTH, Area, LIGHTS};
+use simulation::body::{OBJECT_RADIUS, ROBOT_RADIUS};
+use simulation::trial::{TRIAL_METADATA, TrialMetadata};
 
 use super::decode::AnyMessage;
 use super::error::BagToolError;

@@ -4,10 +4,10 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use controller_node::{GenomeFile, Network};
+use controller::{GenomeFile, Network};
 use msgs::RosMessage;
 use msgs::bag::BagMessage;
-use sim_node::trial::{
+use simulation::trial::{
     SCENE_LABEL, TRIAL_METADATA, TopicNames, TrialMessage, TrialMetadata, TrialSink, record_trial,
 };
 

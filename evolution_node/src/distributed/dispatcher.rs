@@ -36,7 +36,7 @@ use std::ops::Range;
 use std::time::Duration;
 
 use msgs::foraging_msgs::{EpisodeTask, EvaluationBatch, EvaluationResults, WorkerStatus};
-use sim_node::episode::EvolutionSetting;
+use simulation::episode::EvolutionSetting;
 use thiserror::Error;
 
 use super::error::{DistributedError, FailureKind};
@@ -876,13 +876,13 @@ pub fn check_results(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use controller_node::Behaviour;
+    use controller::Behaviour;
     use proptest::prelude::*;
 
     const SETTING: EvolutionSetting = EvolutionSetting {
         behaviour: Behaviour::Generalist,
         team_size: 2,
-        simulation: sim_node::episode::SimulationSetting::PAPER,
+        simulation: simulation::episode::SimulationSetting::PAPER,
     };
 
     fn ms(t: u64) -> Duration {

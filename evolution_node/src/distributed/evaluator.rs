@@ -9,7 +9,7 @@ use msgs::foraging_msgs::EpisodeTask;
 use msgs::ros::ros2_client::ReadError;
 use msgs::ros::{LogLevel, RosArgs, RosError, RosNode, RunningNode, ticker};
 use msgs::topics;
-use sim_node::episode::EvolutionSetting;
+use simulation::episode::EvolutionSetting;
 use tokio::sync::mpsc as async_mpsc;
 
 use super::dispatcher::{DispatchConfig, Dispatcher, JobId, ResultsRejection};

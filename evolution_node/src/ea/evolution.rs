@@ -229,7 +229,7 @@ mod tests {
     use super::super::evaluate::ParallelEvaluator;
     use super::*;
     use crate::ea::RunKey;
-    use controller_node::Behaviour;
+    use controller::Behaviour;
     use std::convert::Infallible;
 
     fn identity() -> RunIdentity {

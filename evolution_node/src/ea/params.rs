@@ -22,7 +22,7 @@ pub const INIT_LOW: f64 = -1.0;
 /// Upper bound of the uniform initial gene distribution (MODEL.md §8).
 pub const INIT_HIGH: f64 = 1.0;
 /// Genes per genome: the 60-8-2 network's weights and biases, 60·8 + 8 + 8·2 + 2 (MODEL.md §6).
-pub const GENOME_LENGTH: u32 = controller_node::genome::GENOME_LENGTH as u32;
+pub const GENOME_LENGTH: u32 = controller::genome::GENOME_LENGTH as u32;
 
 /// Operators' parameters of the evolutionary algorithm (DEAP's `eaSimple`, MODEL.md §8).
 ///

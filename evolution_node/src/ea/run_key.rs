@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use serde::{Deserialize, Serialize};
 
 /// One evolutionary run of an experiment: the behaviour evolved, the team size S*

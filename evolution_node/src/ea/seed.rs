@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 
 use super::run_key::RunKey;
 

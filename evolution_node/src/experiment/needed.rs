@@ -4,7 +4,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 
 use super::best_genome::BestGenome;
 use super::settings::Experiment;

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use toml::Table;
 
 use super::best_genome::BestGenome;
@@ -16,7 +16,7 @@ use crate::ea::{EaParams, GENOME_LENGTH, RunIdentity, RunKey};
 
 /// Most robots in a team (S* or S): the genome file's bound, for the same reason
 /// (random placement fails in some layouts from about 190 robots).
-pub use controller_node::genome::MAX_TEAM_SIZE;
+pub use controller::genome::MAX_TEAM_SIZE;
 
 /// Most individuals per generation (`ea.population`): the population and its
 /// offspring hold 2 × 65 536 × 506 genes of 8 bytes, 0.5 GB; the paper's is 96.

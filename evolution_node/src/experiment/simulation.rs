@@ -2,10 +2,10 @@
 //! simulated, and the [`SimulationSetting`] it stands for.
 
 use serde::{Deserialize, Serialize};
-use sim_node::episode::{
+use simulation::episode::{
     EPISODE_SECONDS, ModelChoices, SUBSTEPS_PER_TICK, SimulationSetting, TICKS_PER_SECOND,
 };
-use sim_node::slope::{SlideRest, SlopeSpeedRule};
+use simulation::slope::{SlideRest, SlopeSpeedRule};
 
 /// How each episode is simulated (MODEL.md §5), and the model's open choices
 /// (docs/MODEL.md §3), each written to a run's config only when not the default, so the

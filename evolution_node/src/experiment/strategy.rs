@@ -4,7 +4,7 @@
 use std::fmt;
 
 use clap::ValueEnum;
-use controller_node::Behaviour;
+use controller::Behaviour;
 use serde::{Deserialize, Serialize};
 
 /// A way of solving the full task with S robots (MODEL.md §9). Which best genomes make

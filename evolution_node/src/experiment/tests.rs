@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 
 use super::*;
 use crate::ea::EaParams;
@@ -394,7 +394,7 @@ fn a_missing_file_names_its_path() {
 
 #[test]
 fn slide_rest_is_read_set_validated_and_written_only_when_not_the_default() {
-    use sim_node::slope::SlideRest;
+    use ::simulation::slope::SlideRest;
     let default = load(&[]).unwrap();
     assert_eq!(default.simulation().slide_rest, SlideRest::Edge);
     assert!(!default.to_toml_string().unwrap().contains("slide_rest"));
@@ -410,8 +410,8 @@ fn slide_rest_is_read_set_validated_and_written_only_when_not_the_default() {
 
 #[test]
 fn the_models_open_choices_are_read_set_validated_and_written_only_when_not_the_default() {
-    use sim_node::episode::ModelChoices;
-    use sim_node::slope::SlopeSpeedRule;
+    use ::simulation::episode::ModelChoices;
+    use ::simulation::slope::SlopeSpeedRule;
     let default = load(&[]).unwrap();
     let written = default.to_toml_string().unwrap();
     for key in [

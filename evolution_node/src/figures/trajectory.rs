@@ -6,7 +6,7 @@ use super::{FigureError, palette};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use sim_node::arena::{ARENA_LENGTH, Area};
+use simulation::arena::{ARENA_LENGTH, Area};
 use std::path::Path;
 
 /// One robot's y coordinate over one trial.

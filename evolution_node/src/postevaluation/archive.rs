@@ -3,7 +3,7 @@
 use std::error::Error;
 use std::path::PathBuf;
 
-use controller_node::Genome;
+use controller::Genome;
 
 pub use crate::ea::RunKey;
 use thiserror::Error;

@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 
-use controller_node::Genome;
+use controller::Genome;
 
 use super::archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
 use crate::archive::ArchivedRun;

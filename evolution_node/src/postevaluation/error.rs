@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use sim_node::episode::EpisodeError;
+use simulation::episode::EpisodeError;
 use thiserror::Error;
 
 use super::archive::ArchiveError;
@@ -109,7 +109,7 @@ pub enum PostEvaluationError {
         path: PathBuf,
         /// What went wrong.
         #[source]
-        source: sim_node::trial::TrialError,
+        source: simulation::trial::TrialError,
     },
     /// A part of a split post-evaluation is missing or wrong.
     #[error(transparent)]

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use controller_node::{Behaviour, Genome};
+use controller::{Behaviour, Genome};
 
 use super::{ArchiveError, GenomeRef, RunArchive, RunKey};
 use crate::ea::GENOME_LENGTH;

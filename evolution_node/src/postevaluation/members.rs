@@ -1,6 +1,6 @@
 //! Which best genomes make up a team of each [`Strategy`]: [`Strategy::members`].
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 
 use super::archive::{GenomeRef, RunKey};
 use crate::experiment::Strategy;

@@ -5,8 +5,8 @@ use std::collections::BTreeSet;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use sim_node::episode::{Scenario, run_episode};
-use sim_node::trial::{TopicNames, TrialError, TrialMetadata, TrialRecorder, record_trial};
+use simulation::episode::{Scenario, run_episode};
+use simulation::trial::{TopicNames, TrialError, TrialMetadata, TrialRecorder, record_trial};
 
 use super::error::PostEvaluationError;
 use super::layout::post_evaluation_dir;

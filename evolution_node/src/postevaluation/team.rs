@@ -1,6 +1,6 @@
 //! A team on the full task: the networks of its robots and where they come from.
 
-use controller_node::{Behaviour, Network};
+use controller::{Behaviour, Network};
 
 use super::archive::{ArchiveError, GenomeRef, RunArchive};
 use super::error::PostEvaluationError;

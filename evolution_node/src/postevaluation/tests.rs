@@ -2,7 +2,7 @@
 
 use std::collections::BTreeMap;
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use indicatif::ProgressBar;
 
 use super::fixtures::{full_archive, gene_code, tiny_experiment};

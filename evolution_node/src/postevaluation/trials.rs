@@ -3,10 +3,10 @@
 use std::collections::BTreeMap;
 use std::collections::btree_map::Entry;
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
-use sim_node::episode::{Scenario, Trace, run_episode_traced};
+use simulation::episode::{Scenario, Trace, run_episode_traced};
 
 use super::archive::RunArchive;
 use super::error::PostEvaluationError;

@@ -1,6 +1,6 @@
 //! The evolutionary runs seen together: best fitness per generation over runs.
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 
 use super::ReportError;
 use crate::experiment::Experiment;

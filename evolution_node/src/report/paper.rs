@@ -1,6 +1,6 @@
 //! The paper's results, the reproduction's reference (MODEL.md §10).
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 
 /// Mean best fitness in the last generation (MODEL.md §10): per behaviour, (S*, F).
 pub const PAPER_FINAL_FITNESS: [(Behaviour, [(u32, f64); 4]); 3] = [

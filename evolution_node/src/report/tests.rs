@@ -1,6 +1,6 @@
 //! The statistics wiring against hand-worked samples, and the report end to end.
 
-use controller_node::Behaviour;
+use controller::Behaviour;
 use indicatif::ProgressBar;
 
 use super::*;

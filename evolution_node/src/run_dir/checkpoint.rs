@@ -125,7 +125,7 @@ impl RunCheckpoint {
 mod tests {
     use super::*;
     use crate::ea::{EaParams, Evolution, RunIdentity, RunKey};
-    use controller_node::Behaviour;
+    use controller::Behaviour;
 
     /// A new EA of `population` genomes of `genome_length` genes, for run `run` of
     /// `behaviour` (S* = 1) under `experiment_seed`.

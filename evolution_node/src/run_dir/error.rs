@@ -103,7 +103,7 @@ pub enum RunDirError {
     },
     /// The MCAP log could not be read, or its generations are not 1, 2, 3, ….
     #[error(transparent)]
-    Read(#[from] controller_node::evolution_log::EvolutionLogError),
+    Read(#[from] controller::evolution_log::EvolutionLogError),
     /// The log does not reach the generation asked for.
     #[error("{}: no generation {generation} (the log holds generations 1 to {last})", path.display())]
     NoSuchGeneration {
@@ -123,7 +123,7 @@ pub enum RunDirError {
         generation: u32,
         /// The parse error.
         #[source]
-        source: controller_node::ParseBehaviourError,
+        source: controller::ParseBehaviourError,
     },
     /// A best genome is not a controller's genome.
     #[error("{}: best genome of generation {generation}", path.display())]
@@ -134,7 +134,7 @@ pub enum RunDirError {
         generation: u32,
         /// What is wrong with the genes.
         #[source]
-        source: controller_node::GenomeError,
+        source: controller::GenomeError,
     },
 }
 

@@ -45,7 +45,7 @@ mod tests {
             path(
                 &experiment,
                 RunKey {
-                    behaviour: controller_node::Behaviour::Collector,
+                    behaviour: controller::Behaviour::Collector,
                     team_size: 3,
                     run: 4
                 }

@@ -4,8 +4,8 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::Path;
 
-use controller_node::evolution_log;
-use controller_node::{Behaviour, Genome, GenomeFile};
+use controller::evolution_log;
+use controller::{Behaviour, Genome, GenomeFile};
 use msgs::atomic_file::write_atomically;
 use msgs::bag::{BagOptions, BagWriter};
 use msgs::builtin_interfaces::Time;
@@ -105,7 +105,7 @@ pub fn write_log(
 }
 
 /// Every message of the log in `run_dir`, by the evolution log's one reading rule
-/// ([`controller_node::evolution_log::read_generations`]).
+/// ([`controller::evolution_log::read_generations`]).
 fn read_messages(run_dir: &Path) -> Result<Vec<GenerationStats>, RunDirError> {
     Ok(evolution_log::read_generations(&run_dir.join(LOG_FILE))?)
 }

@@ -12,13 +12,13 @@
 
 use std::fmt;
 
-use controller_node::WheelSpeeds;
+use controller::WheelSpeeds;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
 use msgs::ros::ros2_client::{Gid, MessageInfo, ReadError};
 
 use super::base_link;
-use crate::locomotion::clamp_command;
+use simulation::locomotion::clamp_command;
 
 /// Commands read from one topic in a row before the node looks at its clock
 /// again: a flood of stale commands cannot keep a tick from timing out.

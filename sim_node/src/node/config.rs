@@ -7,7 +7,7 @@ use std::time::Duration;
 use clap::Args;
 use msgs::seconds::{self, SecondsError};
 
-use crate::episode::{
+use simulation::episode::{
     EPISODE_SECONDS, SUBSTEPS_PER_TICK, Scenario, ScenarioError, SimulationSetting,
     TICKS_PER_SECOND, Task,
 };
@@ -39,7 +39,7 @@ pub struct SimArgs {
     pub robots: usize,
     /// Episode seed: fixes the initial layout and the respawns (not the
     /// experiment seed of experiment and genome files; --seed is an alias).
-    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = crate::episode::DEFAULT_EPISODE_SEED)]
+    #[arg(long = "episode-seed", visible_alias = "seed", default_value_t = simulation::episode::DEFAULT_EPISODE_SEED)]
     pub seed: u64,
     /// Trial id carried by every sensors message and expected back on every
     /// command, so that trials sharing a DDS domain do not answer each other (give
@@ -138,7 +138,7 @@ impl SimArgs {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use controller_node::Behaviour;
+    use controller::Behaviour;
 
     /// The trial flags of `line`, as `sim_node` parses them.
     fn args(line: &str) -> SimArgs {
@@ -187,7 +187,7 @@ mod tests {
         assert!(matches!(
             args("sim_node --ticks-per-second 0").validate(Mode::Lockstep),
             Err(ConfigError::Scenario(ScenarioError::Setting(
-                crate::episode::SettingError::NoTickRate
+                simulation::episode::SettingError::NoTickRate
             )))
         ));
         assert!(matches!(

@@ -7,7 +7,7 @@ use msgs::ros::RosError;
 
 use super::commands::{GateError, SecondWriter};
 use super::config::ConfigError;
-use crate::episode::EpisodeError;
+use simulation::episode::EpisodeError;
 
 /// What stops a simulator run.
 #[derive(Debug, thiserror::Error)]
@@ -102,7 +102,7 @@ mod tests {
             msgs::ros::error_chain(&SimNodeError::Trace(full())),
             msgs::ros::error_chain(&SimNodeError::Bag(BagError::Io(full()))),
             msgs::ros::error_chain(&SimNodeError::Episode(EpisodeError::Scenario(
-                crate::episode::ScenarioError::NoRobots,
+                simulation::episode::ScenarioError::NoRobots,
             ))),
         ];
         assert_eq!(

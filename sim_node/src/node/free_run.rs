@@ -8,7 +8,7 @@
 
 use std::time::Duration;
 
-use controller_node::drive::DifferentialDrive;
+use controller::drive::DifferentialDrive;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::WheelVelocities;
 use msgs::geometry_msgs::Twist;

@@ -15,7 +15,7 @@
 //! [`Mode::Lockstep`], each tick waits for every robot's command stamped with
 //! the tick's time; in [`Mode::FreeRun`] it ticks at a real-time factor with
 //! the latest commands. The episode is stepped by the same
-//! [`Episode`](crate::episode::Episode) as the in-process runner, so lockstep gives the
+//! [`Episode`](::simulation::episode::Episode) as the in-process runner, so lockstep gives the
 //! same trajectory bit for bit.
 
 mod commands;
@@ -31,7 +31,7 @@ use std::time::Instant;
 
 use msgs::ros::{LogLevel, RosNode};
 
-pub use crate::trial::messages::{ARENA_FRAME, base_link, robot_name};
+pub use ::simulation::trial::messages::{ARENA_FRAME, base_link, robot_name};
 pub use commands::{
     COMMAND_CHECKS_METADATA, CommandCounts, CommandGate, GateError, Rejection, SecondWriter,
     TAKES_PER_WAKE, check as check_command,

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use msgs::bag::BagError;
 
-use crate::trial::{TopicNames, TrialMessage, TrialMetadata, TrialRecorder};
+use simulation::trial::{TopicNames, TrialMessage, TrialMetadata, TrialRecorder};
 
 /// Name of the metadata record that says why a trial ended before its last tick
 /// (written only then, after the messages): `state` (`aborted`), `tick` (the

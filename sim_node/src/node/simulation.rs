@@ -4,7 +4,7 @@
 
 use std::time::{Duration, Instant};
 
-use controller_node::WheelSpeeds;
+use controller::WheelSpeeds;
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::{EpisodeStatus, WheelVelocities};
 use msgs::ros::{LogLevel, RosNode};
@@ -14,8 +14,8 @@ use super::config::SimConfig;
 use super::error::SimNodeError;
 use super::recording::{Recorder, TRIAL_END_METADATA};
 use super::topics::SimTopics;
-use crate::episode::{Episode, TickRecord, Trace};
-use crate::trial::{TrialMessage, TrialMetadata, TrialSink, messages, stream};
+use simulation::episode::{Episode, TickRecord, Trace};
+use simulation::trial::{TrialMessage, TrialMetadata, TrialSink, messages, stream};
 
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -13,7 +13,7 @@ use msgs::visualization_msgs::MarkerArray;
 use serde::Serialize;
 
 use super::error::SimNodeError;
-use crate::trial::{TopicNames, TrialMessage};
+use simulation::trial::{TopicNames, TrialMessage};
 
 /// A publisher and the topic's resolved name (the name it is recorded under).
 pub struct Outlet<T: Serialize> {

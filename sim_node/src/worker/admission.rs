@@ -6,12 +6,11 @@
 
 use std::collections::BTreeSet;
 
-use controller_node::genome::GENOME_LENGTH;
+use controller::genome::GENOME_LENGTH;
 use msgs::foraging_msgs::EvaluationBatch;
 use thiserror::Error;
 
-use super::batch::BatchError;
-use crate::episode::EvolutionSetting;
+use simulation::episode::{BatchError, EvolutionSetting};
 
 /// Most episodes in one batch: a generation of 65 536 individuals in one batch.
 /// The evolution node cuts batches of threads × a few episodes.
@@ -133,7 +132,7 @@ pub fn admit(batch: &EvaluationBatch) -> Result<EvolutionSetting, BatchRejection
 #[cfg(test)]
 mod tests {
     use super::*;
-    use controller_node::Behaviour;
+    use controller::Behaviour;
     use msgs::foraging_msgs::EpisodeTask;
 
     fn batch(tasks: u32) -> EvaluationBatch {
@@ -152,7 +151,7 @@ mod tests {
         EvolutionSetting {
             behaviour: Behaviour::Dropper,
             team_size: 2,
-            simulation: crate::episode::SimulationSetting::PAPER,
+            simulation: simulation::episode::SimulationSetting::PAPER,
         }
         .write_into(&mut batch);
         batch

@@ -1,6 +1,6 @@
 //! A batch in, its results out: every episode on the current rayon pool.
 
-use controller_node::GenomeError;
+use controller::GenomeError;
 use msgs::foraging_msgs::EvaluationBatch;
 use msgs::foraging_msgs::EvaluationResults;
 use msgs::ros::error_chain;
@@ -8,8 +8,8 @@ use rayon::prelude::*;
 use thiserror::Error;
 
 use super::admission::{BatchRejection, admit};
-use super::batch::batch_genomes;
-use crate::episode::{EpisodeError, FitnessError};
+use simulation::episode::batch_genomes;
+use simulation::episode::{EpisodeError, FitnessError};
 
 /// Why a batch gave no fitness: what its results carry back.
 #[derive(Debug, Error)]
@@ -103,16 +103,16 @@ fn try_evaluate(batch: &EvaluationBatch) -> Result<Vec<f64>, BatchFailure> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::episode::EvolutionSetting;
-    use controller_node::Behaviour;
-    use controller_node::genome::GENOME_LENGTH;
+    use controller::Behaviour;
+    use controller::genome::GENOME_LENGTH;
     use msgs::foraging_msgs::EpisodeTask;
+    use simulation::episode::EvolutionSetting;
 
     fn batch() -> EvaluationBatch {
         let setting = EvolutionSetting {
             behaviour: Behaviour::Dropper,
             team_size: 1,
-            simulation: crate::episode::SimulationSetting::new(10, 30, 2),
+            simulation: simulation::episode::SimulationSetting::new(10, 30, 2),
         };
         let mut batch = EvaluationBatch {
             worker: "w".into(),

@@ -5,7 +5,7 @@ use std::sync::atomic::Ordering;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
-use controller_node::Behaviour;
+use controller::Behaviour;
 use evolution_node::cluster::{
     EXIT_STOPPED, ExperimentStatus, SlurmOptions, ensure_not_queued, job_names, submit,
     write_batch_scripts,
@@ -817,7 +817,7 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
             .with_context(|| format!("reading run {}", display(&run)))?;
         let path = args
             .output
-            .join(controller_node::genome::team_dir::file_name(robot));
+            .join(controller::genome::team_dir::file_name(robot));
         file.save(&path)?;
         outln!("{}", written(&path, &file));
     }
@@ -830,7 +830,7 @@ fn member_genome(
     experiment: &Experiment,
     dir: &Path,
     member: evolution_node::postevaluation::GenomeRef,
-) -> Result<controller_node::GenomeFile> {
+) -> Result<controller::GenomeFile> {
     if !run_dir::is_archived(dir) {
         return Ok(best_genome(dir, member.generation)?);
     }
@@ -843,7 +843,7 @@ fn member_genome(
 }
 
 /// What `extract-genome` and `extract-team` print for a genome file they wrote.
-fn written(path: &Path, file: &controller_node::GenomeFile) -> String {
+fn written(path: &Path, file: &controller::GenomeFile) -> String {
     format!(
         "{}: {} S*={} run {} generation {} (fitness {})",
         display(path),
