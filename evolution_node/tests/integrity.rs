@@ -415,6 +415,13 @@ fn huge_seconds_and_tiny_rates_are_refused_with_their_bound_not_a_panic() {
         ),
         "{said}"
     );
+    let said = refused(&["evolve", "tiny.toml", "--discovery-timeout", "0"]);
+    assert!(
+        said.contains(
+            "--discovery-timeout must be a number of seconds > 0, at most 31622400 (a year), got 0"
+        ),
+        "{said}"
+    );
     // Checked before the bag is opened or a DDS participant is started.
     let said = refused(&["bag", "play", "none.mcap", "--rate", "1e-300"]);
     assert!(

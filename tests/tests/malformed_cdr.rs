@@ -178,7 +178,10 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
         std::fs::create_dir_all(&run_dir).unwrap();
         let child = Command::new(binary("evolution_node"))
             .current_dir(&run_dir)
+            // The worker starts only once the peer (a Python process, slow to start
+            // on a loaded machine) has matched: far longer than that to wait for it.
             .args(["evolve", experiment.to_str().unwrap(), "--workers", workers])
+            .args(["--discovery-timeout", "300"])
             .env("ROS_DOMAIN_ID", DOMAIN.to_string())
             .stdout(Stdio::null())
             .stderr(Stdio::piped())
@@ -192,8 +195,8 @@ fn malformed_heartbeats_and_results_do_not_stop_an_evolution() {
     let (reference, reference_log) = evolve("in-process", "in-process");
     assert!(reference.wait_with_output().unwrap().status.success());
     // The evolution starts with no worker (it waits for one, at most its
-    // discovery timeout of 30 s): the peer's writers match its readers, then a
-    // worker comes while the malformed samples keep coming.
+    // discovery timeout): the peer's writers match its readers, then a worker
+    // comes while the malformed samples keep coming.
     let (mut over_dds, log) = evolve("dds", "dds");
     let stderr = over_dds.stderr.take().unwrap();
     let (send, lines) = std::sync::mpsc::channel();

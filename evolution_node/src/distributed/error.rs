@@ -16,7 +16,7 @@ pub enum DistributedError {
     /// No worker that can take work was heard of (or none was left) for the
     /// discovery timeout.
     #[error(
-        "no sim_node worker {} on {topic} for {waited:?}: start workers (`sim_node --worker`) on the same ROS_DOMAIN_ID",
+        "no sim_node worker {} on {topic} for {waited:?}: start workers (`sim_node --worker`) on the same ROS_DOMAIN_ID, or wait longer for them (`--discovery-timeout SECONDS`)",
         able(late),
         topic = msgs::topics::WORKERS.name()
     )]

@@ -277,16 +277,22 @@ struct EvolveArgs {
     /// With `--workers dds`: seconds a worker may hold a batch without answering
     /// (it is heard, but hung) before the batch goes to another worker. The
     /// results do not depend on it.
-    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_BATCH_TIMEOUT.as_secs_f64(), value_parser = positive_seconds)]
+    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_BATCH_TIMEOUT.as_secs_f64(), value_parser = |s: &str| positive_seconds("--batch-timeout", s))]
     batch_timeout: f64,
+    /// With `--workers dds`: seconds the evolution may go with no live sim_node
+    /// worker (at its start, until the first is heard, or after the last is lost)
+    /// before it fails, saying so; longer where workers take a while to start, e.g.
+    /// as jobs of a cluster. The results do not depend on it.
+    #[arg(long, value_name = "SECONDS", default_value_t = DispatchConfig::default().discovery_timeout.as_secs_f64(), value_parser = |s: &str| positive_seconds("--discovery-timeout", s))]
+    discovery_timeout: f64,
 }
 
-/// A number of seconds > 0, at most [`msgs::seconds::MAX_SECONDS`].
-fn positive_seconds(text: &str) -> Result<f64, String> {
+/// A number of seconds > 0 for `flag`, at most [`msgs::seconds::MAX_SECONDS`].
+fn positive_seconds(flag: &'static str, text: &str) -> Result<f64, String> {
     let seconds = text
         .parse::<f64>()
         .map_err(|_| format!("{text:?} is not a number of seconds"))?;
-    msgs::seconds::positive("--batch-timeout", seconds).map_err(|error| error.to_string())?;
+    msgs::seconds::positive(flag, seconds).map_err(|error| error.to_string())?;
     Ok(seconds)
 }
 
@@ -748,6 +754,7 @@ fn evolve_experiment(
         workers: args.workers,
         dispatch: DispatchConfig {
             batch_timeout: std::time::Duration::from_secs_f64(args.batch_timeout),
+            discovery_timeout: std::time::Duration::from_secs_f64(args.discovery_timeout),
             ..DispatchConfig::default()
         },
     };
