@@ -207,6 +207,16 @@ fn temporaries(dir: &Path) -> Vec<PathBuf> {
         .collect()
 }
 
+/// A post-evaluation on one thread that records every trial (the kill targets trial 1).
+const POST_EVALUATE_EVERY_TRIAL: [&str; 6] = [
+    "post-evaluate",
+    "bags.toml",
+    "--threads",
+    "1",
+    "--record",
+    "all",
+];
+
 #[test]
 fn a_kill_during_a_re_run_of_post_evaluate_leaves_every_bag_whole_and_its_temporary_is_swept() {
     let dir = evaluated("integrity-rerun");
@@ -216,14 +226,7 @@ fn a_kill_during_a_re_run_of_post_evaluate_leaves_every_bag_whole_and_its_tempor
     assert_eq!(before.len(), 8);
     let killed = std::process::Command::new(env!("CARGO_BIN_EXE_evolution_node"))
         .current_dir(root)
-        .args([
-            "post-evaluate",
-            "bags.toml",
-            "--threads",
-            "1",
-            "--record",
-            "all",
-        ])
+        .args(POST_EVALUATE_EVERY_TRIAL)
         .env("FORAGING_KILL_AT", "before-rename@run0-trial1.mcap:1")
         .output()
         .unwrap();
@@ -239,17 +242,7 @@ fn a_kill_during_a_re_run_of_post_evaluate_leaves_every_bag_whole_and_its_tempor
             .starts_with(".run0-trial1.mcap."),
         "{left:?}"
     );
-    succeeds(
-        root,
-        &[
-            "post-evaluate",
-            "bags.toml",
-            "--threads",
-            "1",
-            "--record",
-            "all",
-        ],
-    );
+    succeeds(root, &POST_EVALUATE_EVERY_TRIAL);
     assert_eq!(temporaries(&bags), Vec::<PathBuf>::new());
     assert_eq!(bag_bytes(&bags), before, "the re-run's bags differ");
 }
