@@ -5,7 +5,7 @@
 <package format="3">
   <name>evolution_node</name>
   <version>0.1.0</version>
-  <description>The evolutionary algorithm, experiment runner, post-evaluation, statistics and figures; binary: the evolution ROS 2 node and experiment command line.</description>
+  <description>The evolution ROS 2 node: the experiment command line (evolve, post-evaluate, report, Slurm, bags), the DDS worker pool that evaluates generations on sim_node workers, and bag play and record over DDS.</description>
   <maintainer email="foraging@example.org">Foraging maintainers</maintainer>
   <license>Apache-2.0</license>
 

@@ -20,7 +20,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, bail};
 use controller::GenomeFile;
 use controller::genome::GENOME_LENGTH;
-use evolution_node::experiment::{Experiment, Override};
+use evolution::experiment::{Experiment, Override};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use simulation::episode::{EvolutionSetting, SimulationSetting};

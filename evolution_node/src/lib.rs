@@ -1,22 +1,9 @@
-//! Evolution of foraging controllers: the EA, experiments, post-evaluation and statistics.
+//! The evolution ROS 2 node: the DDS worker pool that evaluates a generation's
+//! episodes on `sim_node` workers ([`pool`]), and `bag play` and `bag record`
+//! ([`bags`]). Its binary, `evolution_node`, is the experiment's command line.
 //!
-//! With the feature `ros2` (on by default), a run can evaluate its generations on
-//! `sim_node` workers over DDS ([`distributed`]) and [`bags`] can play and record
-//! over DDS; without it everything else works in process ([`features`]).
-pub mod archive;
+//! The work itself is in the libraries, which have no DDS: [`evolution`] (the EA,
+//! experiments, runs on disk), [`postevaluation`], [`report`] (statistics, figures,
+//! report), [`cluster`] (Slurm) and [`bag_tools`].
 pub mod bags;
-pub mod cluster;
-pub mod distributed;
-pub mod ea;
-pub mod evaluation;
-pub mod experiment;
-pub mod features;
-pub mod figures;
-mod file_lock;
-pub mod pipeline;
-pub mod postevaluation;
-pub mod reevaluation;
-pub mod report;
-pub mod run_dir;
-pub mod runner;
-pub mod statistics;
+pub mod pool;

@@ -5,6 +5,7 @@
 mod support;
 
 mod archive;
+mod archive_in_process;
 mod command_line;
 mod disk_full;
 mod faults;

@@ -6,11 +6,11 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 use controller::Behaviour;
-use evolution_node::ea::{RunIdentity, RunKey};
-use evolution_node::evaluation::evolution_setting;
-use evolution_node::experiment::Experiment;
-use evolution_node::reevaluation::{self, REEVALUATION_FILE};
-use evolution_node::run_dir::read_generations;
+use evolution::ea::{RunIdentity, RunKey};
+use evolution::evaluation::evolution_setting;
+use evolution::experiment::Experiment;
+use evolution::reevaluation::{self, REEVALUATION_FILE};
+use evolution::run_dir::read_generations;
 
 const EXPERIMENT: &str = r#"
 name = "reevaluated"

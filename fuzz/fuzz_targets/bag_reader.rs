@@ -4,7 +4,7 @@
 //! give a value or an error, never panic or allocate without bound.
 #![no_main]
 
-use evolution_node::bags::AnyMessage;
+use bag_tools::AnyMessage;
 use libfuzzer_sys::fuzz_target;
 use msgs::bag::BagReader;
 use simulation::trial::TrialMetadata;

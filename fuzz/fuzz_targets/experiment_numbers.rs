@@ -8,7 +8,7 @@
 
 use std::sync::OnceLock;
 
-use evolution_node::experiment::{
+use evolution::experiment::{
     Experiment, MAX_POPULATION, MAX_RUNS, MAX_TEAM_SIZE, NumericKey, Override, numeric_keys,
 };
 use libfuzzer_sys::fuzz_target;

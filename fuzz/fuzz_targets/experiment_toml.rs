@@ -3,7 +3,7 @@
 //! Reading must give a validated experiment or an error, never panic.
 #![no_main]
 
-use evolution_node::experiment::{Experiment, Override};
+use evolution::experiment::{Experiment, Override};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

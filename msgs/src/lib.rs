@@ -55,11 +55,9 @@ pub mod topics;
 pub mod type_hash;
 pub mod version;
 pub mod visualization_msgs;
-pub mod without_ros2;
 
 pub use cdr::{
     CDR_BE_HEADER, CDR_LE_HEADER, CdrError, decode_cdr, encode_cdr, encode_cdr_into, try_encode_cdr,
 };
 pub use message::{RosMessage, SCHEMA_SEPARATOR};
 pub use version::{SOFTWARE_VERSION, software, software_version};
-pub use without_ros2::WithoutRos2;

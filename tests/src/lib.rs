@@ -38,10 +38,7 @@ pub fn binary(name: &str) -> PathBuf {
     BUILT.get_or_init(|| {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut command = Command::new(cargo);
-        // cargo test sets CARGO_MANIFEST_DIR for the test; a build script (ring's)
-        // watches it, so passing it on would rebuild the DDS stack on every alternation
-        // of a plain build and a test's.
-        command.env_remove("CARGO_MANIFEST_DIR");
+        without_the_test_package_environment(&mut command);
         command.current_dir(env!("CARGO_MANIFEST_DIR")).args([
             "build",
             "--offline",
@@ -59,6 +56,33 @@ pub fn binary(name: &str) -> PathBuf {
         );
     });
     dir.join(name)
+}
+
+/// Removes from `command`'s environment the variables `cargo test` sets for this test
+/// process (`CARGO_MANIFEST_DIR`, `CARGO_PKG_NAME`, …), for a command that runs cargo
+/// on the workspace (directly, or through colcon).
+///
+/// ring's build script watches several of them (`cargo:rerun-if-env-changed`), and
+/// the target directory is shared with the test build: passed on, they would make
+/// cargo build ring, and the DDS stack above it, again with this package's values,
+/// and the next plain `cargo test` again with none.
+pub fn without_the_test_package_environment(command: &mut Command) {
+    for (name, _) in std::env::vars_os() {
+        let Some(name) = name.to_str() else { continue };
+        if name.starts_with("CARGO_PKG_")
+            || name.starts_with("CARGO_MANIFEST_")
+            || matches!(
+                name,
+                "CARGO_CRATE_NAME"
+                    | "CARGO_BIN_NAME"
+                    | "CARGO_PRIMARY_PACKAGE"
+                    | "CARGO_TARGET_TMPDIR"
+                    | "OUT_DIR"
+            )
+        {
+            command.env_remove(name);
+        }
+    }
 }
 
 /// The Python interpreter with the test packages (`scripts/test` installs them into

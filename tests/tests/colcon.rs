@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use integration_tests::test_python;
+use integration_tests::{test_python, without_the_test_package_environment};
 
 /// The repository's root.
 fn root() -> PathBuf {
@@ -32,6 +32,7 @@ fn colcon() -> Command {
     paths.extend(std::env::split_paths(&path));
     let mut command = Command::new(bin.join("colcon"));
     command.env("PATH", std::env::join_paths(paths).unwrap());
+    without_the_test_package_environment(&mut command);
     command
 }
 
@@ -87,8 +88,9 @@ fn colcon_sees_three_ament_cargo_packages_and_the_interface_package() {
     expected.sort();
     let mut found = packages.clone();
     found.sort();
-    // tests/ has a COLCON_IGNORE: the integration tests are no package; so has the
-    // library crates controller/ and simulation/, built as the nodes' dependencies.
+    // tests/ has a COLCON_IGNORE: the integration tests are no package; so has every
+    // library crate (controller/, simulation/, evolution/, …), built as the nodes'
+    // dependencies.
     assert_eq!(found, expected, "{stdout}");
 }
 

@@ -128,9 +128,7 @@ fn the_license_files_are_there() {
     assert!(read("Cargo.toml").contains("\nlicense = \"Apache-2.0\"\n"));
     // The embedded font's license, named beside it.
     let notice = read("NOTICE");
-    assert!(notice.contains("evolution_node/assets/DejaVuSans.ttf"));
-    assert!(notice.contains("evolution_node/assets/DejaVuSans-LICENSE.txt"));
-    assert!(
-        read("evolution_node/assets/DejaVuSans-LICENSE.txt").contains("License: bitstream-vera")
-    );
+    assert!(notice.contains("report/assets/DejaVuSans.ttf"));
+    assert!(notice.contains("report/assets/DejaVuSans-LICENSE.txt"));
+    assert!(read("report/assets/DejaVuSans-LICENSE.txt").contains("License: bitstream-vera"));
 }

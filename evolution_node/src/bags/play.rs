@@ -12,10 +12,12 @@ use msgs::ros::ros2_client::{Publisher, QosProfile};
 use msgs::ros::{Ended, RosNode};
 use tokio::time::Instant;
 
-use super::decode::AnyMessage;
-use super::error::BagToolError;
-use super::info::{open, scan_intact};
+use bag_tools::AnyMessage;
+use bag_tools::BagToolError;
+
+use super::BagDdsError;
 use super::subscriber_wait::{SETTLE, SubscriberWait, WaitEnd};
+use bag_tools::{open, scan_intact};
 
 /// How to play.
 #[derive(Debug, Clone)]
@@ -44,18 +46,18 @@ macro_rules! publishers {
         }
 
         impl AnyPublisher {
-            fn new(node: &mut RosNode, topic: &str, message: &AnyMessage, qos: &QosProfile) -> Result<AnyPublisher, BagToolError> {
+            fn new(node: &mut RosNode, topic: &str, message: &AnyMessage, qos: &QosProfile) -> Result<AnyPublisher, BagDdsError> {
                 Ok(match message {
                     $(AnyMessage::$variant(_) => AnyPublisher::$variant(node.publisher::<$ty>(topic, qos)?),)*
                 })
             }
 
-            fn publish(&self, topic: &str, message: AnyMessage) -> Result<(), BagToolError> {
+            fn publish(&self, topic: &str, message: AnyMessage) -> Result<(), BagDdsError> {
                 match (self, message) {
                     $((AnyPublisher::$variant(p), AnyMessage::$variant(m)) => p
                         .publish(m)
                         .map_err(|e| msgs::ros::RosError::write(topic, e).into()),)*
-                    _ => Err(BagToolError::TopicChangedType { topic: topic.to_owned() }),
+                    _ => Err(BagToolError::TopicChangedType { topic: topic.to_owned() }.into()),
                 }
             }
 
@@ -68,7 +70,7 @@ macro_rules! publishers {
     };
 }
 
-for_each_recorded_type!(publishers);
+bag_tools::for_each_recorded_type!(publishers);
 
 /// How long a played reliable publisher waits for room in its send window.
 const PLAY_MAX_BLOCKING: Duration = Duration::from_secs(1);
@@ -85,7 +87,7 @@ fn played_qos(recorded: TopicQos) -> QosProfile {
 }
 
 /// Plays the bag; returns the number of messages published.
-pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
+pub fn play(options: &PlayOptions) -> Result<u64, BagDdsError> {
     msgs::seconds::factor("--rate", options.rate)
         .map_err(|error| BagToolError::Usage(error.to_string()))?;
     let path: &Path = &options.bag;
@@ -111,10 +113,9 @@ pub fn play(options: &PlayOptions) -> Result<u64, BagToolError> {
     }
     for wanted in &options.topics {
         if !qos_of.contains_key(wanted) {
-            return Err(BagToolError::Usage(format!(
-                "{} has no topic {wanted}",
-                path.display()
-            )));
+            return Err(
+                BagToolError::Usage(format!("{} has no topic {wanted}", path.display())).into(),
+            );
         }
     }
     let mut running = super::start_node("bag_play", options.domain)?;
@@ -184,7 +185,7 @@ async fn run(
     publishers: &std::collections::BTreeMap<String, AnyPublisher>,
     messages: &[(String, u64, AnyMessage)],
     options: &PlayOptions,
-) -> Result<u64, BagToolError> {
+) -> Result<u64, BagDdsError> {
     if !options.wait_for_subscribers.is_zero() {
         wait_for_subscribers(node, publishers, options.wait_for_subscribers).await;
     }

@@ -15,8 +15,10 @@ use msgs::topics::{self, TopicInfo};
 use simulation::trial::TopicNames;
 use tokio::time::Instant;
 
-use super::decode::{AnyMessage, KNOWN_TYPES};
-use super::error::BagToolError;
+use bag_tools::BagToolError;
+use bag_tools::{AnyMessage, KNOWN_TYPES};
+
+use super::BagDdsError;
 
 /// How long `--until-finished` waits for a publisher of the episode's status
 /// before it says that it is waiting (and what stops it).
@@ -58,7 +60,7 @@ macro_rules! subscriptions {
         }
 
         impl AnySubscription {
-            fn new(node: &mut RosNode, topic: &str, type_name: &str, qos: Qos) -> Result<AnySubscription, BagToolError> {
+            fn new(node: &mut RosNode, topic: &str, type_name: &str, qos: Qos) -> Result<AnySubscription, BagDdsError> {
                 use msgs::RosMessage;
                 let profile = profile(Qos {
                     policies: TopicQos { depth: RECORDER_DEPTH, ..qos.policies },
@@ -69,7 +71,7 @@ macro_rules! subscriptions {
                         return Ok(AnySubscription::$variant(node.subscription::<$ty>(topic, &profile)?));
                     }
                 )*
-                Err(BagToolError::Usage(format!("{topic}: type {type_name} unknown")))
+                Err(BagToolError::Usage(format!("{topic}: type {type_name} unknown")).into())
             }
 
             fn publisher_count(&self, node: &RosNode) -> usize {
@@ -96,7 +98,7 @@ macro_rules! subscriptions {
     };
 }
 
-for_each_recorded_type!(subscriptions);
+bag_tools::for_each_recorded_type!(subscriptions);
 
 /// The message's own time: its header stamp, `/clock`'s time, the first
 /// transform's stamp; `None` for a message without one (the markers).
@@ -119,7 +121,7 @@ fn stamp_of(message: &AnyMessage) -> Option<Time> {
 /// Log time is each message's own stamp (simulated time when the publisher runs
 /// on it), or the last stamp seen for a message without one, so a recording of
 /// `bag play` or of `sim_node` has the original's log times.
-pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
+pub fn record(options: &RecordOptions) -> Result<u64, BagDdsError> {
     let topics: Vec<String> = if options.topics.is_empty() {
         let names = TopicNames::new("/", options.robots);
         let mut all = vec![
@@ -140,7 +142,8 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
     if options.until_finished && !topics.contains(&status_topic) {
         return Err(BagToolError::Usage(format!(
             "--until-finished stops at the episode's end, which {status_topic} says: record it too"
-        )));
+        ))
+        .into());
     }
     let mut running = super::start_node("bag_record", options.domain)?;
     let write_error = |source| BagToolError::Write {
@@ -200,7 +203,7 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
                             );
                             continue;
                         }
-                        Err(error) => return Err(error.into()),
+                        Err(error) => return Err(BagDdsError::from(error)),
                     };
                     idle = false;
                     if let Some(stamp) = stamp_of(&message) {
@@ -240,7 +243,7 @@ pub fn record(options: &RecordOptions) -> Result<u64, BagToolError> {
             if (options.until_finished && (finished || left))
                 || deadline.is_some_and(|d| Instant::now() >= d)
             {
-                return Ok::<u64, BagToolError>(written);
+                return Ok::<u64, BagDdsError>(written);
             }
             if idle {
                 tokio::time::sleep(Duration::from_millis(2)).await;

@@ -4,7 +4,7 @@
 //! the batches addressed to it by name, evaluates each batch's episodes on its
 //! threads (the same [`EvolutionSetting::fitness`] the in-process evaluator
 //! calls) and publishes their fitness. The evolution node's side is
-//! `evolution_node::distributed`. This module is transport only: what an episode
+//! `evolution::distributed`. This module is transport only: what an episode
 //! scores is the simulation library's ([`simulation::episode::EvolutionSetting`]),
 //! and so is a batch message's header as a setting, which the evolution node writes
 //! ([`simulation::episode::batch_genomes`]); what a worker [`admit`]s is here.

@@ -2,15 +2,10 @@
 
 use std::path::PathBuf;
 
-#[cfg(feature = "ros2")]
-use anyhow::Context;
-use anyhow::Result;
+use anyhow::{Context, Result};
+use bag_tools::{RenderOptions, ResimOptions, ResimOutcome};
 use clap::{Args, Subcommand};
-use evolution_node::bags::{self, RenderOptions, ResimOptions, ResimOutcome};
-#[cfg(feature = "ros2")]
 use evolution_node::bags::{PlayOptions, RecordOptions};
-#[cfg(not(feature = "ros2"))]
-use evolution_node::features::without_ros2;
 
 /// Look into, replay, re-simulate and draw MCAP recordings.
 #[derive(Debug, Subcommand)]
@@ -42,7 +37,6 @@ pub enum BagCommand {
 }
 
 #[derive(Debug, Args)]
-#[cfg_attr(not(feature = "ros2"), allow(dead_code))]
 pub struct PlayArgs {
     /// The bag (.mcap).
     bag: PathBuf,
@@ -68,7 +62,6 @@ pub struct PlayArgs {
 }
 
 #[derive(Debug, Args)]
-#[cfg_attr(not(feature = "ros2"), allow(dead_code))]
 pub struct RecordArgs {
     /// The bag to write (.mcap).
     #[arg(short, long)]
@@ -144,7 +137,7 @@ pub struct Corrupt;
 pub fn execute(command: BagCommand) -> Result<()> {
     match command {
         BagCommand::Info { bag } => {
-            let info = bags::info(&bag)?;
+            let info = bag_tools::info(&bag)?;
             out!("{info}");
             if info.scan.corrupt {
                 return Err(Corrupt.into());
@@ -158,7 +151,7 @@ pub fn execute(command: BagCommand) -> Result<()> {
                 genomes: args.genomes,
                 substeps: args.substeps,
             };
-            let outcome = bags::resim(&args.bag, &options)?;
+            let outcome = bag_tools::resim(&args.bag, &options)?;
             outln!("{outcome}");
             match outcome {
                 ResimOutcome::Identical { .. } => Ok(()),
@@ -174,7 +167,7 @@ pub fn execute(command: BagCommand) -> Result<()> {
             options.speed = args.speed;
             options.strip_frames = args.strip_frames;
             options.scale = args.scale;
-            let out = bags::render(&args.bag, &options)?;
+            let out = bag_tools::render(&args.bag, &options)?;
             outln!(
                 "{} ({} frames)\n{}",
                 out.gif.display(),
@@ -187,7 +180,6 @@ pub fn execute(command: BagCommand) -> Result<()> {
 }
 
 /// `bag play`: the bag onto DDS.
-#[cfg(feature = "ros2")]
 fn play(args: PlayArgs) -> Result<()> {
     let options = PlayOptions {
         bag: args.bag.clone(),
@@ -200,14 +192,13 @@ fn play(args: PlayArgs) -> Result<()> {
         )?,
         domain: args.domain,
     };
-    let published =
-        bags::play(&options).with_context(|| format!("playing {}", args.bag.display()))?;
+    let published = evolution_node::bags::play(&options)
+        .with_context(|| format!("playing {}", args.bag.display()))?;
     outln!("published {published} messages");
     Ok(())
 }
 
 /// `bag record`: DDS topics into a bag.
-#[cfg(feature = "ros2")]
 fn record(args: RecordArgs) -> Result<()> {
     let options = RecordOptions {
         output: args.output.clone(),
@@ -220,19 +211,7 @@ fn record(args: RecordArgs) -> Result<()> {
         until_finished: args.until_finished,
         domain: args.domain,
     };
-    let written = bags::record(&options)?;
+    let written = evolution_node::bags::record(&options)?;
     outln!("{}: {written} messages", args.output.display());
     Ok(())
-}
-
-/// `bag play` in a build without DDS.
-#[cfg(not(feature = "ros2"))]
-fn play(_: PlayArgs) -> Result<()> {
-    Err(without_ros2("bag play").into())
-}
-
-/// `bag record` in a build without DDS.
-#[cfg(not(feature = "ros2"))]
-fn record(_: RecordArgs) -> Result<()> {
-    Err(without_ros2("bag record").into())
 }

@@ -5,23 +5,22 @@ use std::sync::atomic::Ordering;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
-use controller::Behaviour;
-use evolution_node::cluster::{
+use cluster::{
     EXIT_STOPPED, ExperimentStatus, SlurmOptions, ensure_not_queued, job_names, submit,
     write_batch_scripts,
 };
-use evolution_node::distributed::{DEFAULT_BATCH_TIMEOUT, DispatchConfig};
-use evolution_node::evaluation::{WorkerSetup, Workers};
-use evolution_node::experiment::{EvolutionRun, Experiment, Override};
-use evolution_node::postevaluation::{
-    BestGenome, DiskArchive, Part, RecordPolicy, Strategy, Team, TeamKey,
-};
-use evolution_node::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
-use evolution_node::run_dir::{self, best_genome, best_of_run};
-use evolution_node::runner::{RunOutcome, evolve_until};
+use controller::Behaviour;
+use evolution::distributed::{DEFAULT_BATCH_TIMEOUT, DispatchConfig};
+use evolution::evaluation::{InProcess, Workers};
+use evolution::experiment::{EvolutionRun, Experiment, Override};
+use evolution::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
+use evolution::run_dir::{self, best_genome, best_of_run};
+use evolution::runner::{RunOutcome, evolve_until};
+use evolution_node::pool::DdsWorkers;
+use postevaluation::{BestGenome, DiskArchive, Part, RecordPolicy, Strategy, Team, TeamKey};
 
 use crate::interrupt::{self, Interrupts};
-use crate::progress::Bars;
+use crate::progress::{Bars, TrialBar};
 
 /// Evolves foraging controllers as in "The Evaluation Cost of Task Specialization in
 /// Evolutionary Multi-Robot Systems": generalists against dropper/collector specialists.
@@ -119,8 +118,36 @@ struct RecordArgs {
     /// <output_dir>/post_evaluation/bags/S<S>/<strategy>/E<budget>/run<r>-trial<k>.mcap:
     /// `first` (trial 0 of every team: one recording of each evolved team), `all`,
     /// `failures` (only trials with C_target = 0) or `none`.
-    #[arg(long, value_enum, value_name = "WHICH", default_value = "first")]
+    #[arg(long, value_name = "WHICH", default_value = "first", value_parser = one_of(&RecordPolicy::ALL, RecordPolicy::name))]
     record: RecordPolicy,
+}
+
+/// A parser of one of `values`, each spelt as `name` spells it (clap lists the
+/// names in `--help` and in its error).
+fn one_of<T: Copy + Send + Sync + 'static>(
+    values: &'static [T],
+    name: fn(T) -> &'static str,
+) -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(values.iter().map(|&value| name(value))).try_map(
+        move |text| {
+            values
+                .iter()
+                .copied()
+                .find(|&value| name(value) == text)
+                .ok_or_else(|| format!("{text:?} is not one of the names"))
+        },
+    )
+}
+
+/// Where the episodes of the runs are simulated (`--workers`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+enum WorkersArg {
+    /// Threads of this process (the default).
+    #[default]
+    InProcess,
+    /// `sim_node` workers over DDS.
+    Dds,
 }
 
 #[derive(Debug, Args)]
@@ -156,7 +183,7 @@ struct ReevaluateArgs {
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
     every: u32,
     /// Fresh episodes per genome.
-    #[arg(long, value_name = "K", default_value_t = evolution_node::reevaluation::DEFAULT_EPISODES, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "K", default_value_t = evolution::reevaluation::DEFAULT_EPISODES, value_parser = clap::value_parser!(u32).range(1..))]
     episodes: u32,
     /// Re-evaluates only the runs of this behaviour, optionally of one S* and run (as
     /// `evolve --only`); repeatable.
@@ -272,8 +299,8 @@ struct EvolveArgs {
     only: Vec<Selection>,
     /// Where the episodes are simulated: `in-process` (threads of this process) or
     /// `dds` (sim_node workers over DDS).
-    #[arg(long, value_name = "WORKERS", value_enum, default_value_t)]
-    workers: Workers,
+    #[arg(long, value_name = "WORKERS", value_enum, default_value = "in-process")]
+    workers: WorkersArg,
     /// With `--workers dds`: seconds a worker may hold a batch without answering
     /// (it is heard, but hung) before the batch goes to another worker. The
     /// results do not depend on it.
@@ -322,7 +349,7 @@ struct ExtractTeamArgs {
     team_size: u32,
     /// Generalists (S copies of the generalist evolved with S* = S) or specialists
     /// (S/2 droppers, then S/2 collectors, evolved with S* = S/2).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = one_of(&Strategy::ALL, Strategy::name))]
     strategy: Strategy,
     /// The evaluation budget Ẽ: the genomes are the best of generation Ẽ/n (or, with
     /// the experiment's `best_genome = "so_far"`, the best up to it).
@@ -419,9 +446,10 @@ pub fn execute(cli: Cli) -> Result<()> {
                 &args.evolve.set,
             ));
             pool.install(|| {
-                evolution_node::pipeline::after_evolution(
+                report::pipeline::after_evolution(
                     &experiment,
                     args.record.record,
+                    &TrialBar::new(),
                     &mut std::io::stdout().lock(),
                 )
             })
@@ -446,9 +474,9 @@ pub fn execute(cli: Cli) -> Result<()> {
             ));
             let out = &mut std::io::stdout().lock();
             if args.merge_parts {
-                evolution_node::pipeline::merge_and_report(&experiment, out)
+                report::pipeline::merge_and_report(&experiment, out)
             } else {
-                evolution_node::pipeline::report_again(&experiment, out)
+                report::pipeline::report_again(&experiment, out)
             }
             .context("report")
         }
@@ -505,13 +533,19 @@ fn post_evaluate(args: &PostEvaluateArgs, experiment: &Experiment) -> Result<()>
     pool.install(|| {
         let out = &mut std::io::stdout();
         match args.part {
-            Some(part) => evolution_node::pipeline::post_evaluate_part(
+            Some(part) => report::pipeline::post_evaluate_part(
                 experiment,
                 part,
                 args.record.record,
+                &TrialBar::new(),
                 out,
             ),
-            None => evolution_node::pipeline::after_evolution(experiment, args.record.record, out),
+            None => report::pipeline::after_evolution(
+                experiment,
+                args.record.record,
+                &TrialBar::new(),
+                out,
+            ),
         }
     })
     .context("post-evaluation")
@@ -522,8 +556,8 @@ fn archive(args: &ArchiveArgs) -> Result<()> {
     let into = args
         .into
         .clone()
-        .unwrap_or_else(|| evolution_node::archive::default_archive_dir(&experiment));
-    let lines = evolution_node::archive::archive_experiment(&experiment, &into)
+        .unwrap_or_else(|| evolution::archive::default_archive_dir(&experiment));
+    let lines = evolution::archive::archive_experiment(&experiment, &into)
         .with_context(|| format!("archiving {} into {}", experiment.name(), display(&into)))?;
     outln!("{}: archives in {}", experiment.name(), display(&into));
     for line in &lines {
@@ -537,11 +571,11 @@ fn restore(args: &RestoreArgs) -> Result<()> {
     let from = args
         .from
         .clone()
-        .unwrap_or_else(|| evolution_node::archive::default_archive_dir(&experiment));
+        .unwrap_or_else(|| evolution::archive::default_archive_dir(&experiment));
     if !from.is_dir() {
         bail!("no archive directory {}", display(&from));
     }
-    let lines = evolution_node::archive::restore_experiment(&experiment, &from)
+    let lines = evolution::archive::restore_experiment(&experiment, &from)
         .with_context(|| format!("restoring {} from {}", experiment.name(), display(&from)))?;
     outln!(
         "{}: runs restored from {} into {}",
@@ -573,7 +607,7 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     if args.missing {
         runs.retain(|run| {
             !run_dir::path(&experiment, run.identity.key)
-                .join(evolution_node::reevaluation::REEVALUATION_FILE)
+                .join(evolution::reevaluation::REEVALUATION_FILE)
                 .is_file()
         });
     }
@@ -750,13 +784,16 @@ fn evolve_experiment(
     let experiment = Experiment::load(&args.experiment, &args.set)
         .with_context(|| format!("experiment {}", args.experiment.display()))?;
     let runs = selected_runs(&experiment, &args.only)?;
-    let workers = WorkerSetup {
-        workers: args.workers,
+    let dds = DdsWorkers {
         dispatch: DispatchConfig {
             batch_timeout: std::time::Duration::from_secs_f64(args.batch_timeout),
             discovery_timeout: std::time::Duration::from_secs_f64(args.discovery_timeout),
             ..DispatchConfig::default()
         },
+    };
+    let workers: &dyn Workers = match args.workers {
+        WorkersArg::InProcess => &InProcess,
+        WorkersArg::Dds => &dds,
     };
     let bars = Bars::new(&runs, experiment.ea().population);
     bars.note(&format!(
@@ -836,7 +873,7 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
 fn member_genome(
     experiment: &Experiment,
     dir: &Path,
-    member: evolution_node::postevaluation::GenomeRef,
+    member: postevaluation::GenomeRef,
 ) -> Result<controller::GenomeFile> {
     if !run_dir::is_archived(dir) {
         return Ok(best_genome(dir, member.generation)?);
@@ -845,7 +882,7 @@ fn member_genome(
         .evolution_runs()
         .find(|run| run.identity.key == member.run)
         .with_context(|| format!("the experiment has no run {}", member.run))?;
-    let archived = evolution_node::archive::ArchivedRun::open(dir, experiment, &run)?;
+    let archived = evolution::archive::ArchivedRun::open(dir, experiment, &run)?;
     Ok(archived.best_genome(member.generation)?.clone())
 }
 

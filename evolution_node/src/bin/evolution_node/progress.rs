@@ -1,13 +1,15 @@
-//! One progress bar per run: generation/total, best fitness, evaluations per second, ETA.
+//! The progress bars: one per evolutionary run (generation/total, best fitness,
+//! evaluations per second, ETA), and one counting a post-evaluation's trials.
 
 use std::collections::HashMap;
 use std::sync::Mutex;
 use std::time::Instant;
 
-use evolution_node::ea::GenerationRecord;
-use evolution_node::experiment::EvolutionRun;
-use evolution_node::runner::{Progress, RunOutcome};
+use evolution::ea::GenerationRecord;
+use evolution::experiment::EvolutionRun;
+use evolution::runner::{Progress, RunOutcome};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
+use postevaluation::TrialProgress;
 
 /// The bars of an experiment's runs (drawn on stderr when it is a terminal).
 pub struct Bars {
@@ -123,5 +125,36 @@ impl Progress for Bars {
                 self.note(&format!("{}: stopped, resumable with --resume", key(run)));
             }
         }
+    }
+}
+
+/// A bar counting the trials of a post-evaluation, drawn on stderr (hidden when
+/// stderr is not a terminal).
+pub struct TrialBar(ProgressBar);
+
+impl TrialBar {
+    /// An empty bar, its length set when the trials are planned.
+    pub fn new() -> Self {
+        let bar = ProgressBar::new(0);
+        if let Ok(style) =
+            ProgressStyle::with_template("post-evaluation {bar:40} {pos}/{len} trials, {eta} left")
+        {
+            bar.set_style(style);
+        }
+        Self(bar)
+    }
+}
+
+impl TrialProgress for TrialBar {
+    fn planned(&self, trials: u64) {
+        self.0.set_length(trials);
+    }
+
+    fn trial_done(&self) {
+        self.0.inc(1);
+    }
+
+    fn finished(&self) {
+        self.0.finish();
     }
 }
