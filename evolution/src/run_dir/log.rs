@@ -1,31 +1,20 @@
-//! `log.mcap`: every generation as a ROS 2 message, and the reader API over it.
+//! `log.mcap` of a run: every generation as a ROS 2 message, written and read by
+//! [`controller::evolution_log`], and the EA's view of it (generation records, best
+//! genomes).
 
-use std::collections::BTreeMap;
-use std::io::Cursor;
 use std::path::Path;
 
-use controller::evolution_log;
+use controller::evolution_log::{self, LoggedRun, log_bytes};
 use controller::{Behaviour, Genome, GenomeFile};
 use msgs::atomic_file::write_atomically;
-use msgs::bag::{BagOptions, BagWriter};
 use msgs::builtin_interfaces::Time;
 use msgs::foraging_msgs::GenerationStats;
 use msgs::std_msgs::Header;
-use msgs::topics::GENERATION;
 
 use super::error::RunDirError;
 use super::layout::{LOG_FILE, STATS_FILE};
 use super::stats_csv::stats_csv;
 use crate::ea::{GenerationRecord, RunIdentity, best_index};
-
-/// The MCAP metadata record holding the resolved experiment, under key `config`.
-pub const EXPERIMENT_METADATA: &str = "experiment";
-/// The MCAP metadata record naming the run: keys `behaviour`, `team_size`, `run`.
-pub const RUN_METADATA: &str = "run";
-
-/// Nanoseconds of log time per generation: generation g is logged at g seconds, a
-/// value of the run itself, never of the wall clock.
-const NANOS_PER_GENERATION: u64 = 1_000_000_000;
 
 /// The message of generation `stats` of the run `identity`, stamped `generation` s.
 pub fn generation_message(identity: &RunIdentity, stats: &GenerationRecord) -> GenerationStats {
@@ -51,40 +40,6 @@ pub fn generation_message(identity: &RunIdentity, stats: &GenerationRecord) -> G
     }
 }
 
-/// The bytes of the MCAP log of `generations` of run `identity`, with `config` (the
-/// resolved experiment's TOML) as metadata. A pure function of its arguments.
-fn log_bytes(
-    identity: &RunIdentity,
-    config: &str,
-    generations: &[GenerationRecord],
-) -> Result<Vec<u8>, msgs::bag::BagError> {
-    let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default())?;
-    bag.declare(GENERATION.name(), &GENERATION)?;
-    bag.add_metadata(
-        EXPERIMENT_METADATA,
-        BTreeMap::from([("config".to_owned(), config.to_owned())]),
-    )?;
-    bag.add_metadata(
-        RUN_METADATA,
-        BTreeMap::from([
-            (
-                "behaviour".to_owned(),
-                identity.key.behaviour.name().to_owned(),
-            ),
-            ("team_size".to_owned(), identity.key.team_size.to_string()),
-            ("run".to_owned(), identity.key.run.to_string()),
-        ]),
-    )?;
-    for stats in generations {
-        bag.write(
-            GENERATION.name(),
-            u64::from(stats.generation) * NANOS_PER_GENERATION,
-            &generation_message(identity, stats),
-        )?;
-    }
-    Ok(bag.finish()?.into_inner())
-}
-
 /// Writes `log.mcap` and `stats.csv` of `generations` into `run_dir`, each replaced
 /// atomically.
 pub fn write_log(
@@ -94,7 +49,16 @@ pub fn write_log(
     generations: &[GenerationRecord],
 ) -> Result<(), RunDirError> {
     let log = run_dir.join(LOG_FILE);
-    let bytes = log_bytes(identity, config, generations).map_err(|source| RunDirError::Bag {
+    let run = LoggedRun {
+        behaviour: identity.key.behaviour,
+        team_size: identity.key.team_size,
+        run: identity.key.run,
+        config,
+    };
+    let messages = generations
+        .iter()
+        .map(|stats| generation_message(identity, stats));
+    let bytes = log_bytes(&run, messages).map_err(|source| RunDirError::Bag {
         path: log.clone(),
         source,
     })?;
@@ -197,6 +161,7 @@ fn genome_file(run_dir: &Path, message: GenerationStats) -> Result<GenomeFile, R
 mod tests {
     use super::*;
     use crate::ea::RunKey;
+    use msgs::topics::GENERATION;
 
     fn identity() -> RunIdentity {
         RunIdentity {
@@ -257,7 +222,7 @@ mod tests {
         let metadata = bag.metadata().unwrap();
         assert_eq!(metadata[0].name, msgs::bag::SOFTWARE_METADATA);
         assert_eq!(metadata[0].entries["version"], msgs::SOFTWARE_VERSION);
-        assert_eq!(metadata[1].name, EXPERIMENT_METADATA);
+        assert_eq!(metadata[1].name, evolution_log::EXPERIMENT_METADATA);
         assert_eq!(metadata[1].entries["config"], "name = \"x\"\n");
         assert_eq!(metadata[2].entries["behaviour"], "dropper");
         let times: Vec<u64> = bag

@@ -7,7 +7,7 @@
 //! | file | what |
 //! |---|---|
 //! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) under a comment line naming the software that started the run ([`config_file_text`]) |
-//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`msgs::topics::GENERATION`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`]; the software that wrote it as metadata `software` (as every bag) |
+//! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`msgs::topics::GENERATION`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`](controller::evolution_log::EXPERIMENT_METADATA); the software that wrote it as metadata `software` (as every bag) |
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation, with `stats.csv.sha256` beside it ([`msgs::checksum_file`]) |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
 //! | `checkpoint.json` | the EA's state after the last journalled generation and the SHA-256 of the journal up to it, replaced atomically |
@@ -49,10 +49,7 @@ pub use layout::{
     path,
 };
 pub use lock::{RunLock, lock_all};
-pub use log::{
-    EXPERIMENT_METADATA, RUN_METADATA, best_genome, best_of_run, generation_message,
-    read_generations, write_log,
-};
+pub use log::{best_genome, best_of_run, generation_message, read_generations, write_log};
 pub use state::{RunState, is_archived, missing_results, run_state};
 pub use stats_csv::{STATS_HEADER, stats_csv};
 
