@@ -15,6 +15,7 @@ use super::resources::{
 };
 use super::status::ExperimentStatus;
 use evolution::experiment::Experiment;
+use evolution::output_dir::OutputDir;
 use postevaluation::{Part, parts};
 
 /// The exit code with which `evolution_node evolve` says "stopped by a signal at a
@@ -82,7 +83,7 @@ pub enum ScriptError {
     },
     /// Reading the state of the runs failed.
     #[error("cannot read the state of the runs")]
-    Status(#[source] evolution::runner::RunError),
+    Status(#[source] runs::runner::RunError),
     /// Writing a file failed.
     #[error("cannot write {}", path.display())]
     Write {
@@ -253,7 +254,7 @@ pub fn write_batch_scripts(
     for extra in &options.extra_sbatch {
         check_value("--extra-sbatch", extra)?;
     }
-    let dir = options.workdir.join(experiment.output_dir()).join("slurm");
+    let dir = options.workdir.join(OutputDir::of(experiment).slurm());
     let logs = dir.join("logs");
     std::fs::create_dir_all(&logs).map_err(|source| ScriptError::Write {
         path: logs.clone(),

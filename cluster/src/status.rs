@@ -1,6 +1,6 @@
 //! `evolution_node status`: how far an experiment is, from its output directory alone
 //! (with or without a cluster): which runs are finished (and which of them are
-//! restored archives, [`evolution::archive`]), which partial (to which generation), which
+//! restored archives, [`runs::archive`]), which partial (to which generation), which
 //! not started; which parts of the post-evaluation are done; whether
 //! the trial table and the report are written. Every started run is checked against
 //! the experiment's configuration, as `evolve` checks it
@@ -11,10 +11,10 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use evolution::experiment::Experiment;
-use evolution::run_dir::{self, RunState, run_state};
-use evolution::runner::RunError;
+use evolution::output_dir::OutputDir;
 use postevaluation::{Part, parts};
-use report::OutputPaths;
+use runs::run_dir::{self, RunState, run_state};
+use runs::runner::RunError;
 
 /// One evolutionary run and its state.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -67,7 +67,7 @@ impl ExperimentStatus {
             .evolution_runs()
             .map(|run| {
                 let id = run.identity;
-                let dir = run_dir::path(experiment, id.key);
+                let dir = OutputDir::of(experiment).run(id.key);
                 let state = run_state(&dir)?;
                 if state != RunState::NotStarted {
                     run_dir::check_config(&dir, &config)?;
@@ -103,18 +103,18 @@ impl ExperimentStatus {
                 })
             })
             .collect::<Result<Vec<_>, RunError>>()?;
-        let paths = OutputPaths::of(experiment);
+        let paths = OutputDir::of(experiment);
         let trials = match experiment.post_evaluation() {
-            Some(_) => Some((paths.trials.clone(), table_done(&paths.trials)?)),
+            Some(_) => Some((paths.trial_table(), table_done(&paths.trial_table())?)),
             None => None,
         };
-        let report_done = paths.report.is_file();
+        let report_done = paths.report().is_file();
         Ok(Self {
             name: experiment.name().to_owned(),
             runs,
             parts,
             trials,
-            report: (paths.report, report_done),
+            report: (paths.report(), report_done),
         })
     }
 
@@ -240,8 +240,8 @@ impl fmt::Display for ExperimentStatus {
 mod tests {
     use super::*;
     use evolution::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator};
-    use evolution::runner::{SilentProgress, evolve_run};
     use postevaluation::{TrialRecord, write_part};
+    use runs::runner::{SilentProgress, evolve_run};
     use std::sync::atomic::{AtomicU32, Ordering};
 
     fn experiment(dir: &std::path::Path) -> Experiment {

@@ -1,6 +1,6 @@
 //! Advisory locks on a lock file (`flock` on Unix, through [`File::try_lock`] and
 //! [`File::try_lock_shared`]), so that two processes never write the same files of
-//! an output directory: a run's `run.lock` ([`run_dir`](crate::run_dir)) and the
+//! an output directory: a run's `run.lock` (`run_dir` (`runs::run_dir`)) and the
 //! post-evaluation's locks (`postevaluation::PostEvaluationLock`). The lock files are empty
 //! and stay; the kernel releases a lock when its process ends, however it ends
 //! (`kill -9` included), so a stale lock never blocks a resume.

@@ -6,13 +6,14 @@ use std::sync::atomic::{AtomicU32, Ordering};
 
 use msgs::checksum_file::hex_sha256;
 
-use evolution::archive::*;
 use evolution::ea::{EvaluationError, EvaluationRequest, Evaluator, ParallelEvaluator};
 use evolution::experiment::Experiment;
-use evolution::reevaluation::{self, ReevaluatedGeneration};
-use evolution::run_dir::{self, RunState, run_state};
-use evolution::runner::{RunError, RunOutcome, SilentProgress, evolve_run};
+use evolution::output_dir::OutputDir;
 use postevaluation::{DiskArchive, GenomeRef, RunArchive, RunKey};
+use runs::archive::*;
+use runs::reevaluation::{self, ReevaluatedGeneration};
+use runs::run_dir::{RunState, run_state};
+use runs::runner::{RunError, RunOutcome, SilentProgress, evolve_run};
 
 fn configured(dir: &Path, overrides: &[&str]) -> Experiment {
     let overrides: Vec<_> = overrides.iter().map(|o| o.parse().unwrap()).collect();
@@ -58,7 +59,7 @@ fn evolved(dir: &Path) -> Experiment {
         logged_best: 1.0,
         fitness: vec![0.5, 0.25],
     }];
-    reevaluation::write(&run_dir::path(&experiment, runs[0].identity.key), &rows).unwrap();
+    reevaluation::write(&OutputDir::of(&experiment).run(runs[0].identity.key), &rows).unwrap();
     experiment
 }
 
@@ -189,7 +190,7 @@ fn finished_runs_are_archived_restored_and_read_as_the_runs_themselves() {
         text[2],
         "  not archived collector-s1-run0 (`evolve` evolves it)"
     );
-    let dir = run_dir::path(&experiment, key(&experiment, 0));
+    let dir = OutputDir::of(&experiment).run(key(&experiment, 0));
     assert_eq!(run_state(&dir).unwrap(), RunState::Archived);
     let archived = DiskArchive::new(&experiment);
     let after = read_through(&experiment, &archived, &[&[2, 6], &[1, 3]]);
@@ -250,7 +251,7 @@ fn a_differing_archive_is_an_error_and_left_as_it_is() {
     let into = tmp.path().join("archives");
     archive_experiment(&experiment, &into).unwrap();
     // The run re-evaluated differently after it was archived.
-    let dir = run_dir::path(&experiment, key(&experiment, 0));
+    let dir = OutputDir::of(&experiment).run(key(&experiment, 0));
     let rows = vec![ReevaluatedGeneration {
         generation: 6,
         logged_best: 1.0,
@@ -281,7 +282,7 @@ fn a_changed_byte_in_any_archived_file_is_refused_naming_it() {
     std::fs::remove_dir_all(tmp.path().join("out")).unwrap();
     restore_experiment(&experiment, &into).unwrap();
     let run = key(&experiment, 0);
-    let dir = run_dir::path(&experiment, run);
+    let dir = OutputDir::of(&experiment).run(run);
     let names: Vec<String> = ArchiveContents::read(&dir)
         .unwrap()
         .files()
@@ -350,7 +351,7 @@ fn an_archive_of_another_configuration_is_refused() {
     assert!(matches!(
         evolve_run(&other, &run, &failing, true, &SilentProgress),
         Err(RunError::RunDir(
-            evolution::run_dir::RunDirError::ConfigMismatch { .. }
+            runs::run_dir::RunDirError::ConfigMismatch { .. }
         ))
     ));
     let error = DiskArchive::new(&other)
@@ -368,7 +369,7 @@ fn restoring_over_an_unfinished_run_of_its_own_is_refused() {
     archive_experiment(&experiment, &into).unwrap();
     // The dropper's directory now holds a partial run.
     let dropper = experiment.evolution_runs().nth(1).unwrap();
-    let dir = run_dir::path(&experiment, dropper.identity.key);
+    let dir = OutputDir::of(&experiment).run(dropper.identity.key);
     std::fs::remove_dir_all(&dir).unwrap();
     let partial = FailAfter(AtomicU32::new(2));
     assert!(evolve_run(&experiment, &dropper, &partial, false, &SilentProgress).is_err());

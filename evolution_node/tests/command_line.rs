@@ -109,7 +109,7 @@ fn extract_genome_writes_the_generations_best_for_controller_node() {
         String::from_utf8_lossy(&output.stderr)
     );
     let file = GenomeFile::load(dir.path().join("g2.json")).unwrap();
-    let records = evolution::run_dir::read_generations(&dir.path().join(run)).unwrap();
+    let records = runs::run_dir::read_generations(&dir.path().join(run)).unwrap();
     assert_eq!(file.behaviour, Behaviour::Collector);
     assert_eq!(
         (file.generation, file.team_size, file.run, file.seed),

@@ -9,8 +9,8 @@ use controller::Behaviour;
 use evolution::ea::{RunIdentity, RunKey};
 use evolution::evaluation::evolution_setting;
 use evolution::experiment::Experiment;
-use evolution::reevaluation::{self, REEVALUATION_FILE};
-use evolution::run_dir::read_generations;
+use runs::reevaluation::{self, REEVALUATION_FILE};
+use runs::run_dir::read_generations;
 
 const EXPERIMENT: &str = r#"
 name = "reevaluated"

@@ -59,11 +59,11 @@ pub trait RunArchive {
     fn best_fitness(&self, run: &RunKey) -> Result<Vec<f64>, ArchiveError>;
 
     /// The run's re-evaluation of its best genomes on fresh seeds
-    /// ([`evolution::reevaluation`]), if it was re-evaluated.
+    /// ([`runs::reevaluation`]), if it was re-evaluated.
     fn reevaluation(
         &self,
         _run: &RunKey,
-    ) -> Result<Option<Vec<evolution::reevaluation::ReevaluatedGeneration>>, ArchiveError> {
+    ) -> Result<Option<Vec<runs::reevaluation::ReevaluatedGeneration>>, ArchiveError> {
         Ok(None)
     }
 }

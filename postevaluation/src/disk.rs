@@ -1,5 +1,5 @@
-//! The runs on disk, as the evolution runner leaves them (see [`evolution::run_dir`]), or
-//! as `restore` puts their archives there ([`evolution::archive`]).
+//! The runs on disk, as the evolution runner leaves them (see [`runs::run_dir`]), or
+//! as `restore` puts their archives there ([`runs::archive`]).
 
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
@@ -8,10 +8,11 @@ use std::path::PathBuf;
 use controller::Genome;
 
 use super::archive::{ArchiveError, GenomeRef, RunArchive, RunKey};
-use evolution::archive::ArchivedRun;
 use evolution::experiment::{Experiment, NeededGenomes};
-use evolution::reevaluation::ReevaluatedGeneration;
-use evolution::run_dir::{self, RunDirError};
+use evolution::output_dir::OutputDir;
+use runs::archive::ArchivedRun;
+use runs::reevaluation::ReevaluatedGeneration;
+use runs::run_dir::{self, RunDirError};
 
 /// What is kept of one run: its best fitness per generation and the best genomes of
 /// the generations the post-evaluation needs (a whole log of the paper's 5000
@@ -33,7 +34,7 @@ struct Archived {
 
 /// The experiment's run directories `<output_dir>/evolution/<behaviour>-s<S*>-run<r>/`,
 /// each log read at most once. A run directory that holds an archived run
-/// ([`evolution::archive`]) is read from its archive, every file checked against its
+/// ([`runs::archive`]) is read from its archive, every file checked against its
 /// checksum and the archive against the experiment's configuration: the same best
 /// fitness and genomes, bit for bit, as its log.
 #[derive(Debug)]
@@ -54,7 +55,7 @@ impl DiskArchive {
     }
 
     fn dir(&self, run: &RunKey) -> PathBuf {
-        run_dir::path(&self.experiment, *run)
+        OutputDir::of(&self.experiment).run(*run)
     }
 
     fn read(&self, run: &RunKey) -> Result<RunSummary, ArchiveError> {
@@ -149,7 +150,7 @@ impl RunArchive for DiskArchive {
                 Some(found) => Ok(Some(found.clone())),
                 None if summary.archived.is_some() => Err(ArchiveError::Unreadable {
                     run: genome.run,
-                    source: Box::new(evolution::archive::ArchivedRunError::NotArchived {
+                    source: Box::new(runs::archive::ArchivedRunError::NotArchived {
                         dir: self.dir(&genome.run),
                         generation: genome.generation,
                     }),
@@ -184,7 +185,7 @@ impl RunArchive for DiskArchive {
                     .and_then(|archived| archived.reevaluation.clone()))
             });
         }
-        evolution::reevaluation::read(&self.dir(run)).map_err(|source| ArchiveError::Unreadable {
+        runs::reevaluation::read(&self.dir(run)).map_err(|source| ArchiveError::Unreadable {
             run: *run,
             source: Box::new(source),
         })

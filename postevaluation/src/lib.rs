@@ -18,7 +18,6 @@
 mod archive;
 mod disk;
 mod error;
-mod layout;
 mod lock;
 mod members;
 mod part;
@@ -34,13 +33,13 @@ pub use disk::DiskArchive;
 pub use error::PostEvaluationError;
 pub use evolution::ea::trial_seed;
 pub use evolution::experiment::{BestGenome, NeededGenomes, Strategy};
-pub use layout::{parts_dir, post_evaluation_dir};
-pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock, RESULTS_LOCK};
+pub use evolution::output_dir::{BAGS_DIR, RESULTS_LOCK};
+pub use lock::{PART_LOCK_SUFFIX, PostEvaluationLock};
 pub use members::members;
 pub use part::{Part, PartError, parts};
 pub use parts::{merge_parts, write_part};
 pub use plan::{TeamKey, Trial, trial_plan};
-pub use recording::{BAGS_DIR, RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
+pub use recording::{RecordPolicy, TrialBags, trial_bag_path, trial_metadata};
 pub use table::{TrialRecord, read_trials, write_trials};
 pub use team::Team;
 pub use trials::{

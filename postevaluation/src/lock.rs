@@ -2,7 +2,7 @@
 //!
 //! A process that writes the whole trial table, the bags of any trial or the report
 //! (`run` once evolution is over, `post-evaluate`, `report`) holds
-//! [`RESULTS_LOCK`] exclusively. One that post-evaluates a part
+//! [`RESULTS_LOCK`](evolution::output_dir::RESULTS_LOCK) exclusively. One that post-evaluates a part
 //! (`post-evaluate --part`, a cluster's array task) holds it shared, and the part's
 //! own lock exclusively: parts run side by side, but not beside a whole
 //! post-evaluation or a report, and no part twice at once. A process that cannot
@@ -11,14 +11,10 @@
 use std::path::Path;
 
 use super::error::PostEvaluationError;
-use super::layout::parts_dir;
 use super::part::Part;
 use evolution::experiment::Experiment;
 use evolution::file_lock::{Access, FileLock};
-
-/// `<output_dir>/results.lock`, the lock on what follows evolution: the trial table,
-/// the trials' bags, the statistics, figures and report.
-pub const RESULTS_LOCK: &str = "results.lock";
+use evolution::output_dir::OutputDir;
 
 /// A part's lock is `<output_dir>/post_evaluation/parts/<part><suffix>`, e.g.
 /// `parts/s2-b10.lock`.
@@ -38,7 +34,7 @@ impl PostEvaluationLock {
     /// in this output directory; [`PostEvaluationError::Lock`] on a system error.
     pub fn whole(experiment: &Experiment) -> Result<Self, PostEvaluationError> {
         let lock = take(
-            &experiment.output_dir().join(RESULTS_LOCK),
+            &OutputDir::of(experiment).results_lock(),
             Access::Exclusive,
             "post-evaluating or reporting in this output_dir",
         )?;
@@ -53,12 +49,14 @@ impl PostEvaluationLock {
     /// system error.
     pub fn part(experiment: &Experiment, part: Part) -> Result<Self, PostEvaluationError> {
         let common = take(
-            &experiment.output_dir().join(RESULTS_LOCK),
+            &OutputDir::of(experiment).results_lock(),
             Access::Shared,
             "post-evaluating the whole plan or reporting in this output_dir",
         )?;
         let own = take(
-            &parts_dir(experiment).join(format!("{part}{PART_LOCK_SUFFIX}")),
+            &OutputDir::of(experiment)
+                .parts()
+                .join(format!("{part}{PART_LOCK_SUFFIX}")),
             Access::Exclusive,
             &format!("post-evaluating part {part}"),
         )?;

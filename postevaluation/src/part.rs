@@ -7,9 +7,9 @@ use std::str::FromStr;
 
 use thiserror::Error;
 
-use super::layout::parts_dir;
 use super::plan::{Trial, trial_plan};
 use evolution::experiment::Experiment;
+use evolution::output_dir::OutputDir;
 
 /// The trials of one team size S and one budget Ẽ: both strategies, every run, every
 /// trial.
@@ -94,7 +94,9 @@ impl Part {
 
     /// The part's table: `<output_dir>/post_evaluation/parts/trials-<part>.csv`.
     pub fn table(&self, experiment: &Experiment) -> PathBuf {
-        parts_dir(experiment).join(format!("trials-{self}.csv"))
+        OutputDir::of(experiment)
+            .parts()
+            .join(format!("trials-{self}.csv"))
     }
 
     /// `self` if `experiment` has it, else [`PartError::Unknown`].

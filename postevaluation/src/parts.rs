@@ -7,11 +7,11 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use super::error::PostEvaluationError;
-use super::layout::parts_dir;
 use super::part::{Part, PartError, parts};
 use super::plan::{Trial, trial_plan};
 use super::table::{TrialRecord, read_trials, write_trials};
 use evolution::experiment::Experiment;
+use evolution::output_dir::OutputDir;
 
 /// Writes `records` (the part's, from [`evaluate_trials`](super::evaluate_trials)) as
 /// the part's table, atomically: a killed job leaves no half table. Returns its path.
@@ -20,7 +20,7 @@ pub fn write_part(
     part: Part,
     records: &[TrialRecord],
 ) -> Result<PathBuf, PostEvaluationError> {
-    let dir = parts_dir(experiment);
+    let dir = OutputDir::of(experiment).parts();
     std::fs::create_dir_all(&dir).map_err(|source| PostEvaluationError::Directory {
         path: dir.clone(),
         source,

@@ -9,13 +9,10 @@ use simulation::episode::{Scenario, run_episode};
 use simulation::trial::{TopicNames, TrialError, TrialMetadata, TrialRecorder, record_trial};
 
 use super::error::PostEvaluationError;
-use super::layout::post_evaluation_dir;
 use super::plan::Trial;
 use super::team::Team;
 use evolution::experiment::Experiment;
-
-/// The folder of the post-evaluation bags, inside `<output_dir>/post_evaluation/`.
-pub const BAGS_DIR: &str = "bags";
+use evolution::output_dir::OutputDir;
 
 /// Which post-evaluation trials are recorded to bags.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -80,7 +77,7 @@ impl TrialBags {
     /// The experiment's `<output_dir>/post_evaluation/bags/` with `policy`.
     pub fn of(experiment: &Experiment, policy: RecordPolicy) -> TrialBags {
         TrialBags {
-            dir: post_evaluation_dir(experiment).join(BAGS_DIR),
+            dir: OutputDir::of(experiment).trial_bags(),
             policy,
         }
     }

@@ -14,7 +14,7 @@ use super::recording::{TrialBags, remove_temporary_bags, run_trial};
 use super::table::TrialRecord;
 use super::team::Team;
 use evolution::experiment::{BestGenome, Experiment};
-use evolution::runner::SilentProgress;
+use runs::runner::SilentProgress;
 
 /// What a post-evaluation reports as it goes, e.g. to a progress bar: called from
 /// the threads that run the trials, in any order.

@@ -4,8 +4,9 @@
 use std::collections::BTreeMap;
 
 use controller::Behaviour;
-use evolution::runner::SilentProgress;
+use runs::runner::SilentProgress;
 
+use evolution::output_dir::OutputDir;
 use fixtures::{full_archive, gene_code, tiny_experiment};
 use postevaluation::*;
 
@@ -224,12 +225,12 @@ fn evolved_on_disk(dir: &std::path::Path) -> evolution::experiment::Experiment {
     let experiment =
         evolution::experiment::Experiment::from_toml_str(&text, &[population]).unwrap();
     let runs: Vec<_> = experiment.evolution_runs().collect();
-    evolution::runner::evolve(
+    runs::runner::evolve(
         &experiment,
         &runs,
         &evolution::evaluation::InProcess,
         false,
-        &evolution::runner::SilentProgress,
+        &runs::runner::SilentProgress,
     )
     .unwrap();
     experiment
@@ -247,8 +248,8 @@ fn disk_archive_reads_what_the_runner_wrote() {
             team_size: id.key.team_size,
             run: id.key.run,
         };
-        let run_dir = evolution::run_dir::path(&experiment, id.key);
-        let logged = evolution::run_dir::read_generations(&run_dir).unwrap();
+        let run_dir = OutputDir::of(&experiment).run(id.key);
+        let logged = runs::run_dir::read_generations(&run_dir).unwrap();
         let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
         assert_eq!(archive.best_fitness(&key).unwrap(), best);
         // Every generation: those the budgets need come from the cache, the
@@ -305,14 +306,11 @@ fn disk_archive_reads_what_the_runner_wrote() {
 fn a_run_directory_that_is_gone_is_named_with_its_path() {
     let dir = tempfile::tempdir().unwrap();
     let experiment = evolved_on_disk(dir.path());
-    let gone = evolution::run_dir::path(
-        &experiment,
-        RunKey {
-            behaviour: Behaviour::Dropper,
-            team_size: 2,
-            run: 1,
-        },
-    );
+    let gone = OutputDir::of(&experiment).run(RunKey {
+        behaviour: Behaviour::Dropper,
+        team_size: 2,
+        run: 1,
+    });
     std::fs::remove_dir_all(&gone).unwrap();
     let error =
         post_evaluate(&experiment, &DiskArchive::new(&experiment), &SilentProgress).unwrap_err();
@@ -411,8 +409,8 @@ fn disk_archive_serves_the_best_so_far_genomes_from_its_cache_and_the_log() {
             )
             .unwrap();
             for (member, network) in team.members.iter().zip(&team.networks) {
-                let run_dir = evolution::run_dir::path(&so_far, member.run);
-                let logged = evolution::run_dir::read_generations(&run_dir).unwrap();
+                let run_dir = OutputDir::of(&so_far).run(member.run);
+                let logged = runs::run_dir::read_generations(&run_dir).unwrap();
                 let best: Vec<f64> = logged.iter().map(|r| r.best).collect();
                 let nominal = budget / strategy.subtasks();
                 let picked = BestGenome::SoFar.generation(nominal, &best);

@@ -5,8 +5,8 @@ use controller::Behaviour;
 use super::ReportError;
 use crate::figures::FitnessSeries;
 use evolution::experiment::Experiment;
-use evolution::reevaluation::ReevaluatedGeneration;
 use postevaluation::{ArchiveError, RunArchive, RunKey};
+use runs::reevaluation::ReevaluatedGeneration;
 
 /// The best fitness of one behaviour and S* over the experiment's runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,7 +23,7 @@ pub struct EvolvedFitness {
     pub std: Vec<f64>,
     /// Each run's best fitness in the last generation, in run order.
     pub final_best: Vec<f64>,
-    /// Where every run was re-evaluated ([`evolution::reevaluation`]) at the same
+    /// Where every run was re-evaluated ([`runs::reevaluation`]) at the same
     /// generations: per re-evaluated generation, the mean over runs of the mean
     /// fitness of its best genome on the fresh episodes. Empty otherwise.
     pub reevaluated: Vec<(u32, f64)>,

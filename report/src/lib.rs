@@ -28,67 +28,42 @@ pub use plots::{
 pub use summary_table::{SUMMARY_HEADER, summary_csv, write_summary};
 
 use evolution::experiment::Experiment;
-use postevaluation::{RunArchive, TrialRecord, post_evaluation_dir};
+use evolution::output_dir::OutputDir;
+use postevaluation::{RunArchive, TrialRecord};
 
-/// The file names of an experiment's results, all under its output directory.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct OutputPaths {
-    /// `<output_dir>/post_evaluation/trials.csv`.
-    pub trials: PathBuf,
-    /// `<output_dir>/post_evaluation/summary.csv`.
-    pub summary: PathBuf,
-    /// `<output_dir>/figures/`.
-    pub figures: PathBuf,
-    /// `<output_dir>/report.md`.
-    pub report: PathBuf,
+/// A figure's path stem (no extension) in `out`, from its name relative to the report
+/// (e.g. [`FITNESS_FIGURE`]).
+fn figure(out: &OutputDir, name: &str) -> PathBuf {
+    out.root().join(name)
 }
 
-impl OutputPaths {
-    /// The paths of `experiment`'s results.
-    pub fn of(experiment: &Experiment) -> Self {
-        let root = experiment.output_dir();
-        let post_evaluation = post_evaluation_dir(experiment);
-        Self {
-            trials: post_evaluation.join("trials.csv"),
-            summary: post_evaluation.join("summary.csv"),
-            figures: root.join("figures"),
-            report: root.join("report.md"),
-        }
-    }
-
-    /// Removes the temporary files (`.<name>.<random>.tmp`) that a kill in the
-    /// middle of an atomic write left of the summary, the report and every
-    /// figure's SVG and PNG, and of nothing else.
-    ///
-    /// # Errors
-    /// [`ReportError::Write`] if a directory cannot be read or a file removed.
-    pub fn remove_temporaries(&self, experiment: &Experiment) -> Result<(), ReportError> {
-        let figures = [
-            FITNESS_FIGURE,
-            BUDGET_FIGURE,
-            SIGNIFICANCE_FIGURE,
-            TRAJECTORY_FIGURE,
-        ]
+/// Removes the temporary files (`.<name>.<random>.tmp`) that a kill in the middle of
+/// an atomic write left of the summary, the report and every figure's SVG and PNG in
+/// `out`, and of nothing else.
+///
+/// # Errors
+/// [`ReportError::Write`] if a directory cannot be read or a file removed.
+fn remove_temporaries(out: &OutputDir) -> Result<(), ReportError> {
+    let figures = [
+        FITNESS_FIGURE,
+        BUDGET_FIGURE,
+        SIGNIFICANCE_FIGURE,
+        TRAJECTORY_FIGURE,
+    ]
+    .into_iter()
+    .flat_map(|name| {
+        let stem = figure(out, name);
+        ["svg", "png"].map(|extension| stem.with_extension(extension))
+    });
+    let summary_checksum = msgs::checksum_file::checksum_path(&out.summary());
+    for path in [out.summary(), summary_checksum, out.report()]
         .into_iter()
-        .flat_map(|figure| {
-            let stem = self.figure(experiment, figure);
-            ["svg", "png"].map(|extension| stem.with_extension(extension))
-        });
-        let summary_checksum = msgs::checksum_file::checksum_path(&self.summary);
-        for path in [self.summary.clone(), summary_checksum, self.report.clone()]
-            .into_iter()
-            .chain(figures)
-        {
-            msgs::atomic_file::remove_temporaries(&path)
-                .map_err(|source| ReportError::Write { path, source })?;
-        }
-        Ok(())
+        .chain(figures)
+    {
+        msgs::atomic_file::remove_temporaries(&path)
+            .map_err(|source| ReportError::Write { path, source })?;
     }
-
-    /// A figure's path stem (no extension) from its name relative to the report.
-    fn figure(&self, experiment: &Experiment, relative: &str) -> PathBuf {
-        experiment.output_dir().join(relative)
-    }
+    Ok(())
 }
 
 /// Writes the statistics, figures and report of `experiment` from its runs in
@@ -101,26 +76,22 @@ pub fn write_report(
     experiment: &Experiment,
     archive: &dyn RunArchive,
     records: &[TrialRecord],
-) -> Result<OutputPaths, ReportError> {
-    let paths = OutputPaths::of(experiment);
-    paths.remove_temporaries(experiment)?;
-    create_dir(&paths.figures)?;
+) -> Result<OutputDir, ReportError> {
+    let paths = OutputDir::of(experiment);
+    remove_temporaries(&paths)?;
+    create_dir(&paths.figures())?;
     let evolved = evolved_fitness(experiment, archive)?;
-    draw_fitness(&paths.figure(experiment, FITNESS_FIGURE), &evolved)?;
+    draw_fitness(&figure(&paths, FITNESS_FIGURE), &evolved)?;
     let analyses = analyse(experiment, records)?;
     let mut traced = Vec::new();
     if !analyses.is_empty() {
-        if let Some(dir) = paths.summary.parent() {
+        if let Some(dir) = paths.summary().parent() {
             create_dir(dir)?;
         }
-        write_summary(&paths.summary, &analyses)?;
-        draw_budgets(&paths.figure(experiment, BUDGET_FIGURE), &analyses)?;
-        draw_significance(&paths.figure(experiment, SIGNIFICANCE_FIGURE), &analyses)?;
-        traced = draw_trajectories(
-            &paths.figure(experiment, TRAJECTORY_FIGURE),
-            experiment,
-            archive,
-        )?;
+        write_summary(&paths.summary(), &analyses)?;
+        draw_budgets(&figure(&paths, BUDGET_FIGURE), &analyses)?;
+        draw_significance(&figure(&paths, SIGNIFICANCE_FIGURE), &analyses)?;
+        traced = draw_trajectories(&figure(&paths, TRAJECTORY_FIGURE), experiment, archive)?;
     }
     let report = Report {
         experiment,
@@ -128,9 +99,9 @@ pub fn write_report(
         analyses: &analyses,
         traced: &traced,
     };
-    msgs::atomic_file::write_atomically(&paths.report, report.to_markdown().as_bytes()).map_err(
+    msgs::atomic_file::write_atomically(&paths.report(), report.to_markdown().as_bytes()).map_err(
         |source| ReportError::Write {
-            path: paths.report.clone(),
+            path: paths.report(),
             source,
         },
     )?;

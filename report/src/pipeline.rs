@@ -5,8 +5,9 @@ use std::io::{self, Write};
 
 use thiserror::Error;
 
-use crate::{OutputPaths, ReportError, write_report};
+use crate::{ReportError, write_report};
 use evolution::experiment::Experiment;
+use evolution::output_dir::OutputDir;
 use postevaluation::{
     DiskArchive, Part, PostEvaluationError, PostEvaluationLock, RecordPolicy, RunArchive,
     TrialBags, TrialProgress, evaluate_trials, merge_parts, post_evaluate_recorded, read_trials,
@@ -106,11 +107,11 @@ pub fn post_evaluate_part(
 pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<(), PipelineError> {
     let _lock = PostEvaluationLock::whole(experiment).map_err(ReportError::from)?;
     let archive = DiskArchive::new(experiment);
-    let paths = OutputPaths::of(experiment);
+    let paths = OutputDir::of(experiment);
     let records = if experiment.post_evaluation().is_some() {
-        remove_table_temporaries(&paths.trials)?;
+        remove_table_temporaries(&paths.trial_table())?;
         let records = merge_parts(experiment).map_err(ReportError::from)?;
-        if let Some(dir) = paths.trials.parent() {
+        if let Some(dir) = paths.trial_table().parent() {
             std::fs::create_dir_all(dir)
                 .map_err(|source| PostEvaluationError::Directory {
                     path: dir.to_owned(),
@@ -118,7 +119,7 @@ pub fn merge_and_report(experiment: &Experiment, out: &mut dyn Write) -> Result<
                 })
                 .map_err(ReportError::from)?;
         }
-        write_trials(&paths.trials, &records).map_err(ReportError::from)?;
+        write_trials(&paths.trial_table(), &records).map_err(ReportError::from)?;
         records
     } else {
         Vec::new()
@@ -141,22 +142,18 @@ fn remove_table_temporaries(table: &std::path::Path) -> Result<(), ReportError> 
         })
 }
 
-fn print_paths(
-    experiment: &Experiment,
-    paths: &OutputPaths,
-    out: &mut dyn Write,
-) -> io::Result<()> {
+fn print_paths(experiment: &Experiment, paths: &OutputDir, out: &mut dyn Write) -> io::Result<()> {
     writeln!(
         out,
         "{}: report in {}",
         experiment.name(),
-        paths.report.display()
+        paths.report().display()
     )?;
     if experiment.post_evaluation().is_some() {
-        writeln!(out, "  trials:     {}", paths.trials.display())?;
-        writeln!(out, "  statistics: {}", paths.summary.display())?;
+        writeln!(out, "  trials:     {}", paths.trial_table().display())?;
+        writeln!(out, "  statistics: {}", paths.summary().display())?;
     }
-    writeln!(out, "  figures:    {}", paths.figures.display())
+    writeln!(out, "  figures:    {}", paths.figures().display())
 }
 
 /// Post-evaluates `experiment`'s runs in `archive` (if it has a post-evaluation),
@@ -167,18 +164,18 @@ pub fn post_evaluate_and_report(
     archive: &dyn RunArchive,
     progress: &dyn TrialProgress,
     bags: &TrialBags,
-) -> Result<OutputPaths, ReportError> {
-    let paths = OutputPaths::of(experiment);
+) -> Result<OutputDir, ReportError> {
+    let paths = OutputDir::of(experiment);
     let records = if experiment.post_evaluation().is_some() {
-        remove_table_temporaries(&paths.trials)?;
+        remove_table_temporaries(&paths.trial_table())?;
         let records = post_evaluate_recorded(experiment, archive, progress, bags)?;
-        if let Some(dir) = paths.trials.parent() {
+        if let Some(dir) = paths.trial_table().parent() {
             std::fs::create_dir_all(dir).map_err(|source| PostEvaluationError::Directory {
                 path: dir.to_owned(),
                 source,
             })?;
         }
-        write_trials(&paths.trials, &records)?;
+        write_trials(&paths.trial_table(), &records)?;
         records
     } else {
         Vec::new()
@@ -191,10 +188,10 @@ pub fn post_evaluate_and_report(
 pub fn report_from_trial_table(
     experiment: &Experiment,
     archive: &dyn RunArchive,
-) -> Result<OutputPaths, ReportError> {
-    let paths = OutputPaths::of(experiment);
+) -> Result<OutputDir, ReportError> {
+    let paths = OutputDir::of(experiment);
     let records = if experiment.post_evaluation().is_some() {
-        read_trials(&paths.trials)?
+        read_trials(&paths.trial_table())?
     } else {
         Vec::new()
     };

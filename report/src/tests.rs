@@ -1,7 +1,7 @@
 //! The statistics wiring against hand-worked samples, and the report end to end.
 
 use controller::Behaviour;
-use evolution::runner::SilentProgress;
+use runs::runner::SilentProgress;
 
 use super::*;
 use crate::pipeline::{post_evaluate_and_report, report_from_trial_table};
@@ -205,15 +205,15 @@ fn pipeline_writes_everything_and_the_same_bytes_twice() {
         &postevaluation::TrialBags::none(),
     )
     .unwrap();
-    assert_eq!(paths, OutputPaths::of(&experiment));
+    assert_eq!(paths, OutputDir::of(&experiment));
     let files = [
-        paths.trials.clone(),
-        paths.summary.clone(),
-        paths.report.clone(),
-        paths.figures.join("fitness.png"),
-        paths.figures.join("budget.svg"),
-        paths.figures.join("trajectories.png"),
-        paths.figures.join("significance.png"),
+        paths.trial_table(),
+        paths.summary(),
+        paths.report(),
+        paths.figures().join("fitness.png"),
+        paths.figures().join("budget.svg"),
+        paths.figures().join("trajectories.png"),
+        paths.figures().join("significance.png"),
     ];
     let first: Vec<Vec<u8>> = files.iter().map(|f| std::fs::read(f).unwrap()).collect();
     let report = String::from_utf8(first[2].clone()).unwrap();

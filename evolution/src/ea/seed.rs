@@ -100,7 +100,7 @@ impl RunIdentity {
     }
 
     /// The seed of episode `episode` (0-based) of the re-evaluation of `generation`'s
-    /// best genome on fresh seeds ([`crate::reevaluation`]): never the seed of an
+    /// best genome on fresh seeds (`runs::reevaluation`): never the seed of an
     /// evolution episode or a post-evaluation trial.
     pub fn reevaluation_seed(&self, generation: u32, episode: u32) -> u64 {
         self.seed_of(Domain::Reevaluation, &[generation, episode])

@@ -13,7 +13,7 @@ use super::strategy::Strategy;
 /// The generations whose best genomes an experiment's post-evaluation needs, per
 /// behaviour: one definition for the runs on disk
 /// (the post-evaluation's `DiskArchive`) and for what an archive of a
-/// run keeps ([`crate::archive`]).
+/// run keeps (`runs::archive`).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct NeededGenomes {
     budgets: BTreeMap<Behaviour, BTreeSet<u32>>,

@@ -13,14 +13,15 @@ use controller::Behaviour;
 use evolution::distributed::{DEFAULT_BATCH_TIMEOUT, DispatchConfig};
 use evolution::evaluation::{InProcess, Workers};
 use evolution::experiment::{EvolutionRun, Experiment, Override};
-use evolution::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
-use evolution::run_dir::{self, best_genome, best_of_run};
-use evolution::runner::{RunOutcome, evolve_until};
 use evolution_node::pool::DdsWorkers;
 use postevaluation::{BestGenome, DiskArchive, Part, RecordPolicy, Strategy, Team, TeamKey};
+use runs::reevaluation::{Sampling, reevaluate_run, write as write_reevaluation};
+use runs::run_dir::{self, best_genome, best_of_run};
+use runs::runner::{RunOutcome, evolve_until};
 
 use crate::interrupt::{self, Interrupts};
 use crate::progress::{Bars, TrialBar};
+use evolution::output_dir::OutputDir;
 
 /// Evolves foraging controllers as in "The Evaluation Cost of Task Specialization in
 /// Evolutionary Multi-Robot Systems": generalists against dropper/collector specialists.
@@ -183,7 +184,7 @@ struct ReevaluateArgs {
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
     every: u32,
     /// Fresh episodes per genome.
-    #[arg(long, value_name = "K", default_value_t = evolution::reevaluation::DEFAULT_EPISODES, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_name = "K", default_value_t = runs::reevaluation::DEFAULT_EPISODES, value_parser = clap::value_parser!(u32).range(1..))]
     episodes: u32,
     /// Re-evaluates only the runs of this behaviour, optionally of one S* and run (as
     /// `evolve --only`); repeatable.
@@ -516,10 +517,7 @@ fn post_evaluation_kept(experiment: &Experiment, file: &Path, set: &[Override]) 
     }
     format!(
         "The evolved runs are kept; the post-evaluation wrote no trial table (an earlier {} is unchanged) and every trial bag on disk is whole; to post-evaluate again: {}",
-        experiment
-            .output_dir()
-            .join("post_evaluation/trials.csv")
-            .display(),
+        OutputDir::of(experiment).trial_table().display(),
         again
             .iter()
             .map(|a| interrupt::quoted(a))
@@ -556,8 +554,8 @@ fn archive(args: &ArchiveArgs) -> Result<()> {
     let into = args
         .into
         .clone()
-        .unwrap_or_else(|| evolution::archive::default_archive_dir(&experiment));
-    let lines = evolution::archive::archive_experiment(&experiment, &into)
+        .unwrap_or_else(|| runs::archive::default_archive_dir(&experiment));
+    let lines = runs::archive::archive_experiment(&experiment, &into)
         .with_context(|| format!("archiving {} into {}", experiment.name(), display(&into)))?;
     outln!("{}: archives in {}", experiment.name(), display(&into));
     for line in &lines {
@@ -571,17 +569,17 @@ fn restore(args: &RestoreArgs) -> Result<()> {
     let from = args
         .from
         .clone()
-        .unwrap_or_else(|| evolution::archive::default_archive_dir(&experiment));
+        .unwrap_or_else(|| runs::archive::default_archive_dir(&experiment));
     if !from.is_dir() {
         bail!("no archive directory {}", display(&from));
     }
-    let lines = evolution::archive::restore_experiment(&experiment, &from)
+    let lines = runs::archive::restore_experiment(&experiment, &from)
         .with_context(|| format!("restoring {} from {}", experiment.name(), display(&from)))?;
     outln!(
         "{}: runs restored from {} into {}",
         experiment.name(),
         display(&from),
-        display(&experiment.output_dir().join("evolution"))
+        display(&OutputDir::of(&experiment).evolution())
     );
     for line in &lines {
         outln!("{line}");
@@ -596,7 +594,7 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     // any, came with them.
     let (archived, selected): (Vec<EvolutionRun>, Vec<EvolutionRun>) = runs
         .into_iter()
-        .partition(|run| run_dir::is_archived(&run_dir::path(&experiment, run.identity.key)));
+        .partition(|run| run_dir::is_archived(&OutputDir::of(&experiment).run(run.identity.key)));
     for run in &archived {
         outln!(
             "{}: archived, not re-evaluated (its reevaluation.csv, if any, is the archive's)",
@@ -606,8 +604,9 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     runs = selected;
     if args.missing {
         runs.retain(|run| {
-            !run_dir::path(&experiment, run.identity.key)
-                .join(evolution::reevaluation::REEVALUATION_FILE)
+            !OutputDir::of(&experiment)
+                .run(run.identity.key)
+                .join(runs::reevaluation::REEVALUATION_FILE)
                 .is_file()
         });
     }
@@ -615,7 +614,7 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
     // `evolve`, on one of these runs refuses to start.
     let _locks = run_dir::lock_all(
         runs.iter()
-            .map(|run| run_dir::path(&experiment, run.identity.key)),
+            .map(|run| OutputDir::of(&experiment).run(run.identity.key)),
     )
     .with_context(|| format!("re-evaluating {}", experiment.name()))?;
     let pool = worker_pool(args.threads)?;
@@ -640,7 +639,7 @@ fn reevaluate(args: &ReevaluateArgs) -> Result<()> {
         let rows = pool
             .install(|| reevaluate_run(&experiment, run, sampling))
             .with_context(|| format!("re-evaluating {name}"))?;
-        let dir = run_dir::path(&experiment, identity.key);
+        let dir = OutputDir::of(&experiment).run(identity.key);
         write_reevaluation(&dir, &rows)?;
         bar.inc(rows.len() as u64 * u64::from(args.episodes));
     }
@@ -801,7 +800,7 @@ fn evolve_experiment(
         experiment.name(),
         runs.len(),
         pool.current_num_threads(),
-        experiment.output_dir().join("evolution").display()
+        OutputDir::of(&experiment).evolution().display()
     ));
     interrupts.phase(format!(
         "Every run is kept at its last checkpointed generation; to go on: {}",
@@ -856,7 +855,7 @@ fn extract_team(args: &ExtractTeamArgs) -> Result<()> {
     std::fs::create_dir_all(&args.output)
         .with_context(|| format!("creating {}", display(&args.output)))?;
     for (robot, member) in members.iter().enumerate() {
-        let run = run_dir::path(&experiment, member.run);
+        let run = OutputDir::of(&experiment).run(member.run);
         let file = member_genome(&experiment, &run, *member)
             .with_context(|| format!("reading run {}", display(&run)))?;
         let path = args
@@ -882,7 +881,7 @@ fn member_genome(
         .evolution_runs()
         .find(|run| run.identity.key == member.run)
         .with_context(|| format!("the experiment has no run {}", member.run))?;
-    let archived = evolution::archive::ArchivedRun::open(dir, experiment, &run)?;
+    let archived = runs::archive::ArchivedRun::open(dir, experiment, &run)?;
     Ok(archived.best_genome(member.generation)?.clone())
 }
 

@@ -7,9 +7,9 @@ use std::time::Instant;
 
 use evolution::ea::GenerationRecord;
 use evolution::experiment::EvolutionRun;
-use evolution::runner::{Progress, RunOutcome};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use postevaluation::TrialProgress;
+use runs::runner::{Progress, RunOutcome};
 
 /// The bars of an experiment's runs (drawn on stderr when it is a terminal).
 pub struct Bars {

@@ -11,7 +11,7 @@
 //! | `archive.json` | the [`Manifest`]: experiment name, run, E*, the generations whose best genomes are archived |
 //! | `config.toml` | the run's resolved experiment, as the run directory has it |
 //! | `stats.csv` | as the run directory has it: every generation's logged best fitness, exactly |
-//! | `best-g<g>.json` | the best genome of generation g as a genome file (docs/GENOME_FORMAT.md, without `software`), for every g the post-evaluation's budgets need ([`NeededGenomes`](crate::experiment::NeededGenomes)) |
+//! | `best-g<g>.json` | the best genome of generation g as a genome file (docs/GENOME_FORMAT.md, without `software`), for every g the post-evaluation's budgets need ([`NeededGenomes`](evolution::experiment::NeededGenomes)) |
 //! | `reevaluation.csv` | if the run was re-evaluated before it was archived |
 //! | `SHA256SUMS` | the sha256 of every other file, as `sha256sum` writes them |
 //!

@@ -1,4 +1,5 @@
-//! The run directory of one evolutionary run: where it is ([`path`]), every file in
+//! The run directory of one evolutionary run (where it is:
+//! [`OutputDir::run`](evolution::output_dir::OutputDir::run)), every file in
 //! it, and how each is written and read. The loop that drives a run through them is
 //! [`runner`](crate::runner).
 //!
@@ -6,7 +7,7 @@
 //!
 //! | file | what |
 //! |---|---|
-//! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](crate::experiment::Experiment::to_toml_string)) under a comment line naming the software that started the run ([`config_file_text`]) |
+//! | `config.toml` | the resolved experiment ([`Experiment::to_toml_string`](evolution::experiment::Experiment::to_toml_string)) under a comment line naming the software that started the run ([`config_file_text`]) |
 //! | `log.mcap` | one `foraging_msgs/msg/GenerationStats` per generation on [`msgs::topics::GENERATION`], log time = generation × 1 s; the config as metadata [`EXPERIMENT_METADATA`](controller::evolution_log::EXPERIMENT_METADATA); the software that wrote it as metadata `software` (as every bag) |
 //! | `stats.csv` | `generation,best,mean,median,std,best_index`, one row per generation, with `stats.csv.sha256` beside it ([`msgs::checksum_file`]) |
 //! | `generations.jsonl` | the journal: one JSON line per evaluated generation, appended and synced as the run goes |
@@ -46,7 +47,6 @@ pub use error::RunDirError;
 pub(crate) use journal::{Journal, read_journal};
 pub use layout::{
     ARCHIVE_MANIFEST, CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, LOCK_FILE, LOG_FILE, STATS_FILE,
-    path,
 };
 pub use lock::{RunLock, lock_all};
 pub use log::{best_genome, best_of_run, generation_message, read_generations, write_log};

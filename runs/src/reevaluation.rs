@@ -4,7 +4,7 @@
 //! The log's best fitness of a generation (the paper's Fig. 2) is the maximum of one
 //! noisy episode per individual, so it is biased upwards: the individual that scored it
 //! was partly lucky. Re-evaluating that individual's genome on `episodes` fresh
-//! episodes ([`RunIdentity::reevaluation_seed`](crate::ea::RunIdentity::reevaluation_seed), a seed domain of its own) in the run's
+//! episodes ([`RunIdentity::reevaluation_seed`](evolution::ea::RunIdentity::reevaluation_seed), a seed domain of its own) in the run's
 //! own setting gives an unbiased estimate of how good it is. The result of one run
 //! is `<run_dir>/reevaluation.csv`, which the report draws as a second line in the
 //! fitness figure and tabulates; nothing else reads it, so it changes no other output.
@@ -15,11 +15,12 @@ use std::path::{Path, PathBuf};
 use msgs::checksum_file::{self, ChecksumError};
 use thiserror::Error;
 
-use crate::ea::{EvaluationError, EvaluationRequest, Evaluator};
-use crate::evaluation::{InProcessEvaluator, evolution_setting};
-use crate::experiment::{EvolutionRun, Experiment};
 use crate::run_dir::{self, RunDirError};
-use crate::statistics;
+use evolution::ea::{EvaluationError, EvaluationRequest, Evaluator};
+use evolution::evaluation::{InProcessEvaluator, evolution_setting};
+use evolution::experiment::{EvolutionRun, Experiment};
+use evolution::output_dir::OutputDir;
+use evolution::statistics;
 
 /// The file of a run's re-evaluation, in its run directory.
 pub const REEVALUATION_FILE: &str = "reevaluation.csv";
@@ -154,7 +155,7 @@ pub fn reevaluate_run(
     sampling: Sampling,
 ) -> Result<Vec<ReevaluatedGeneration>, ReevaluationError> {
     let identity = &run.identity;
-    let dir = run_dir::path(experiment, identity.key);
+    let dir = OutputDir::of(experiment).run(identity.key);
     let records = run_dir::read_generations(&dir).map_err(|source| ReevaluationError::Log {
         dir: dir.clone(),
         source: Box::new(source),

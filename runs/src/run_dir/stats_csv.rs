@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::ea::GenerationRecord;
+use evolution::ea::GenerationRecord;
 
 /// The header line of `stats.csv`.
 pub const STATS_HEADER: &str = "generation,best,mean,median,std,best_index";

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use super::error::RunDirError;
 use super::layout::LOCK_FILE;
-use crate::file_lock::{Access, FileLock};
+use evolution::file_lock::{Access, FileLock};
 
 /// A held lock on a run directory; released when dropped.
 #[derive(Debug)]

@@ -7,7 +7,7 @@ use controller::Behaviour;
 use serde::{Deserialize, Serialize};
 
 use super::error::ArchivedRunError;
-use crate::ea::RunKey;
+use evolution::ea::RunKey;
 
 /// The `format` tag of an archive manifest.
 const FORMAT: &str = "foraging-run-archive";

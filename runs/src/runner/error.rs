@@ -4,9 +4,9 @@ use std::path::PathBuf;
 
 use thiserror::Error;
 
-use crate::ea::EvolutionError;
-use crate::evaluation::EvaluatorSetupError;
 use crate::run_dir::RunDirError;
+use evolution::ea::EvolutionError;
+use evolution::evaluation::EvaluatorSetupError;
 
 /// A failure of one evolutionary run. Every variant names the file or run at fault.
 #[derive(Debug, Error)]

@@ -9,13 +9,14 @@ use rayon::prelude::*;
 
 use super::error::RunError;
 use crate::archive::{ArchivedRun, ArchivedRunError};
-use crate::ea::{Evaluator, Evolution, GenerationRecord};
-use crate::evaluation::Workers;
-use crate::experiment::{EvolutionRun, Experiment};
 use crate::run_dir::{
     self, CHECKPOINT_FILE, CONFIG_FILE, JOURNAL_FILE, Journal, LOG_FILE, RunCheckpoint,
     RunDirError, SNAPSHOT_EVERY, STATS_FILE, config_file_text, lock_all, read_journal, write_log,
 };
+use evolution::ea::{Evaluator, Evolution, GenerationRecord};
+use evolution::evaluation::Workers;
+use evolution::experiment::{EvolutionRun, Experiment};
+use evolution::output_dir::OutputDir;
 
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -288,7 +289,7 @@ pub fn evolve_run(
     resume: bool,
     progress: &dyn Progress,
 ) -> Result<RunOutcome, RunError> {
-    let dir = run_dir::path(experiment, run.identity.key);
+    let dir = OutputDir::of(experiment).run(run.identity.key);
     let _lock = lock_all([dir.clone()])?;
     evolve_in(
         dir,
@@ -340,7 +341,7 @@ pub fn evolve_until(
     // Every run's directory is locked before any run starts, and until all are done.
     let _locks = lock_all(runs.iter().map(|run| {
         let id = &run.identity;
-        run_dir::path(experiment, id.key)
+        OutputDir::of(experiment).run(id.key)
     }))?;
     let results: Vec<Result<RunOutcome, RunError>> = runs
         .par_iter()
@@ -351,7 +352,7 @@ pub fn evolve_until(
                 .evaluator(experiment, id)
                 .map_err(RunError::from)
                 .and_then(|evaluator| {
-                    let dir = run_dir::path(experiment, id.key);
+                    let dir = OutputDir::of(experiment).run(id.key);
                     evolve_in(dir, experiment, run, &*evaluator, resume, progress, stop)
                 });
             if result.is_err() {
@@ -369,9 +370,9 @@ pub fn evolve_until(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator, RunIdentity};
-    use crate::evaluation::{EvaluatorSetupError, Workers, check_over_dds};
     use crate::run_dir::read_generations;
+    use evolution::ea::{EvaluationError, EvaluationRequest, ParallelEvaluator, RunIdentity};
+    use evolution::evaluation::{EvaluatorSetupError, Workers, check_over_dds};
     use std::convert::Infallible;
     use std::path::Path;
 
@@ -405,7 +406,7 @@ mod tests {
 
     fn dir_of(experiment: &Experiment) -> PathBuf {
         let id = first_run(experiment).identity;
-        run_dir::path(experiment, id.key)
+        OutputDir::of(experiment).run(id.key)
     }
 
     #[test]

@@ -9,9 +9,9 @@ use controller::{Genome, GenomeFile};
 use super::checksums::{CHECKSUM_FILE, checksum_text, read_verified};
 use super::error::ArchivedRunError;
 use super::manifest::{Manifest, genome_file_name};
-use crate::experiment::{EvolutionRun, Experiment, NeededGenomes};
 use crate::reevaluation::{self, REEVALUATION_FILE};
 use crate::run_dir::{self, ARCHIVE_MANIFEST, CONFIG_FILE, STATS_FILE, is_of_config};
+use evolution::experiment::{EvolutionRun, Experiment, NeededGenomes};
 
 /// The files of one archived run, name → bytes; the checksum file is made from them.
 #[derive(Debug, Clone, PartialEq, Eq)]

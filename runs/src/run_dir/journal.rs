@@ -13,7 +13,7 @@ use msgs::kill_point;
 use sha2::{Digest, Sha256};
 
 use super::error::RunDirError;
-use crate::ea::GenerationRecord;
+use evolution::ea::GenerationRecord;
 
 /// The journal of a run, open for appending.
 #[derive(Debug)]

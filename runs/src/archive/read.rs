@@ -9,9 +9,9 @@ use controller::GenomeFile;
 use super::contents::{ArchiveContents, same_config, text};
 use super::error::ArchivedRunError;
 use super::manifest::{Manifest, genome_file_name};
-use crate::experiment::{EvolutionRun, Experiment};
 use crate::reevaluation::{self, REEVALUATION_FILE, ReevaluatedGeneration};
 use crate::run_dir::{ARCHIVE_MANIFEST, CONFIG_FILE, STATS_FILE, STATS_HEADER};
+use evolution::experiment::{EvolutionRun, Experiment};
 
 /// An archived run, every file checked against its checksum and against the
 /// experiment and run it must be of.
@@ -185,7 +185,7 @@ mod tests {
         let records: Vec<_> = [0.1 + 0.2, 1e-300, 7.0]
             .iter()
             .enumerate()
-            .map(|(i, &best)| crate::ea::GenerationRecord {
+            .map(|(i, &best)| evolution::ea::GenerationRecord {
                 generation: i as u32 + 1,
                 best,
                 mean: 0.5,

@@ -8,7 +8,7 @@ use msgs::checksum_file::hex_sha256;
 use serde::{Deserialize, Serialize};
 
 use super::error::RunDirError;
-use crate::ea::Checkpoint;
+use evolution::ea::Checkpoint;
 
 /// The `format` tag of a run checkpoint file.
 const FORMAT: &str = "foraging-evolution-checkpoint";
@@ -124,8 +124,8 @@ impl RunCheckpoint {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ea::{EaParams, Evolution, RunIdentity, RunKey};
     use controller::Behaviour;
+    use evolution::ea::{EaParams, Evolution, RunIdentity, RunKey};
 
     /// A new EA of `population` genomes of `genome_length` genes, for run `run` of
     /// `behaviour` (S* = 1) under `experiment_seed`.

@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use super::contents::ArchiveContents;
 use super::error::ArchivedRunError;
 use super::read::ArchivedRun;
-use crate::experiment::{EvolutionRun, Experiment};
-use crate::run_dir::{self, RunLock, RunState, run_state};
+use crate::run_dir::{RunLock, RunState, run_state};
+use evolution::experiment::{EvolutionRun, Experiment};
+use evolution::output_dir::OutputDir;
 
 /// What `archive` did with one run.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -167,7 +168,7 @@ pub fn archive_experiment(
     let mut lines = Vec::new();
     for run in experiment.evolution_runs() {
         let name = run.identity.key.dir_name();
-        let dir = run_dir::path(experiment, run.identity.key);
+        let dir = OutputDir::of(experiment).run(run.identity.key);
         let contents = match contents_of_run(experiment, &run, &dir)? {
             Ok(contents) => contents,
             Err(state) => {
@@ -215,7 +216,7 @@ pub fn restore_experiment(
         let what = if source.is_dir() {
             let contents = ArchiveContents::read(&source)?;
             ArchivedRun::from_contents(&source, &contents, experiment, &run)?;
-            let dir = run_dir::path(experiment, run.identity.key);
+            let dir = OutputDir::of(experiment).run(run.identity.key);
             match contents_of_run(experiment, &run, &dir)? {
                 Ok(here) => {
                     if let Some(file) = contents.first_difference(&here) {

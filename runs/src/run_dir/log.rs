@@ -14,7 +14,7 @@ use msgs::std_msgs::Header;
 use super::error::RunDirError;
 use super::layout::{LOG_FILE, STATS_FILE};
 use super::stats_csv::stats_csv;
-use crate::ea::{GenerationRecord, RunIdentity, best_index};
+use evolution::ea::{GenerationRecord, RunIdentity, best_index};
 
 /// The message of generation `stats` of the run `identity`, stamped `generation` s.
 pub fn generation_message(identity: &RunIdentity, stats: &GenerationRecord) -> GenerationStats {
@@ -160,7 +160,7 @@ fn genome_file(run_dir: &Path, message: GenerationStats) -> Result<GenomeFile, R
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ea::RunKey;
+    use evolution::ea::RunKey;
     use msgs::topics::GENERATION;
 
     fn identity() -> RunIdentity {
