@@ -98,10 +98,11 @@ fn colcon_sees_three_ament_cargo_packages_and_the_interface_package() {
 fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
     // Build directory under target/: later runs are incremental. Cargo's
     // intermediate artifacts go to the workspace's own build directory (cargo's
-    // `build.build-dir`), where the test build has just compiled the same
-    // dependencies: on a clean clone this test took 83 s instead of 231 s (what
-    // single-package feature unification changes is still compiled again). Only
-    // the installed binary is colcon's.
+    // `build.build-dir`), where the workspace's build has just compiled the same
+    // dependencies with the same features (controller_node's Cargo.toml asks for
+    // them, and `security` is the workspace's too: a secured robot's build), so
+    // cargo links the package and compiles nothing else. Only the installed
+    // binary is colcon's.
     let build = root().join("target/colcon");
     std::fs::create_dir_all(&build).unwrap();
     let install = tempfile::tempdir().unwrap();
@@ -116,7 +117,8 @@ fn colcon_build_installs_controller_node_where_ros2_run_finds_it() {
         .arg(build.join("build"))
         .arg("--install-base")
         .arg(install.path())
-        .arg("--cargo-args=--offline")
+        // colcon passes each of these to cargo (a leading space: not colcon's own options)
+        .args(["--cargo-args", " --offline", " --features", " security"])
         .env("CARGO_BUILD_BUILD_DIR", root().join("target"))
         .status()
         .expect("running colcon build");
