@@ -288,7 +288,7 @@ fn declare(
     use msgs::RosMessage;
     macro_rules! by_type {
         ($($ty:ty),*) => {
-            $(if type_name == <$ty>::TYPE_NAME { return bag.declare_topic::<$ty>(topic, qos); })*
+            $(if type_name == <$ty>::TYPE_NAME { return bag.declare_topic::<$ty>(topic, qos).map(drop); })*
         };
     }
     by_type!(

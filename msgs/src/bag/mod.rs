@@ -24,7 +24,7 @@ pub use crate::qos::{Durability, Reliability, TopicQos};
 pub use error::BagError;
 pub use reader::{BagMessage, BagMetadata, BagReader, BagStatistics, TopicInfo};
 pub use scan::BagScan;
-pub use writer::{BagCompression, BagOptions, BagWriter};
+pub use writer::{BagCompression, BagOptions, BagWriter, ChannelHandle};
 
 use std::collections::BTreeMap;
 

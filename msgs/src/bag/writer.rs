@@ -3,6 +3,7 @@
 use std::collections::{BTreeMap, HashMap};
 use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
+use std::marker::PhantomData;
 use std::path::Path;
 
 use mcap::records::{MessageHeader, Metadata};
@@ -74,6 +75,23 @@ struct Channel {
     next_sequence: u32,
 }
 
+/// A topic declared in a [`BagWriter`], carrying messages of type `T`: written to
+/// with [`BagWriter::write_on`], which looks no name up (a recorder writing every
+/// topic at every tick keeps one per topic).
+#[derive(Debug)]
+pub struct ChannelHandle<T> {
+    index: usize,
+    message: PhantomData<fn(&T)>,
+}
+
+impl<T> Clone for ChannelHandle<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T> Copy for ChannelHandle<T> {}
+
 /// Writes typed messages to an MCAP file of the `ros2` profile.
 ///
 /// Schemas and channels are added on first use, in the order of first use, so
@@ -84,8 +102,12 @@ struct Channel {
 /// [`finish`]: BagWriter::finish
 pub struct BagWriter<W: Write + Seek = BufWriter<File>> {
     mcap: mcap::Writer<W>,
-    schemas: HashMap<&'static str, u16>,
-    channels: HashMap<String, Channel>,
+    /// Each message type's schema id and RIHS01 type hash, by type name.
+    schemas: HashMap<&'static str, (u16, String)>,
+    /// The channels in the order they were added; a [`ChannelHandle`] is an index.
+    channels: Vec<Channel>,
+    /// Each channel's index by topic name.
+    channel_index: HashMap<String, usize>,
     scratch: Vec<u8>,
 }
 
@@ -111,7 +133,8 @@ impl<W: Write + Seek> BagWriter<W> {
         let mut bag = Self {
             mcap: options.to_mcap().create(writer)?,
             schemas: HashMap::new(),
-            channels: HashMap::new(),
+            channels: Vec::new(),
+            channel_index: HashMap::new(),
             scratch: Vec::with_capacity(1024),
         };
         bag.add_metadata(SOFTWARE_METADATA, software_metadata())?;
@@ -123,7 +146,8 @@ impl<W: Write + Seek> BagWriter<W> {
     /// declare latched topics (e.g. `/arena/markers`) with [`TopicQos::LATCHED`]
     /// before their first message.
     ///
-    /// Declaring a topic again with the same type and QoS does nothing.
+    /// Declaring a topic again with the same type and QoS does nothing. Returns
+    /// the topic's handle for [`BagWriter::write_on`].
     ///
     /// # Errors
     /// [`BagError::TopicTypeMismatch`] or [`BagError::TopicQosMismatch`] if the
@@ -132,16 +156,22 @@ impl<W: Write + Seek> BagWriter<W> {
         &mut self,
         topic: &str,
         qos: TopicQos,
-    ) -> Result<(), BagError> {
-        if let Some(channel) = self.channels.get(topic) {
-            check_type::<T>(topic, channel)?;
-            if channel.qos != qos {
-                return Err(BagError::TopicQosMismatch(topic.to_owned()));
+    ) -> Result<ChannelHandle<T>, BagError> {
+        let index = match self.channel_index.get(topic) {
+            Some(&index) => {
+                let channel = &self.channels[index];
+                check_type::<T>(topic, channel)?;
+                if channel.qos != qos {
+                    return Err(BagError::TopicQosMismatch(topic.to_owned()));
+                }
+                index
             }
-            return Ok(());
-        }
-        self.add_channel::<T>(topic, qos)?;
-        Ok(())
+            None => self.add_channel::<T>(topic, qos)?,
+        };
+        Ok(ChannelHandle {
+            index,
+            message: PhantomData,
+        })
     }
 
     /// Registers `name` (the full name `topic` resolves to) as the registered
@@ -150,7 +180,11 @@ impl<W: Write + Seek> BagWriter<W> {
     ///
     /// # Errors
     /// As [`BagWriter::declare_topic`].
-    pub fn declare<T: RosMessage>(&mut self, name: &str, topic: &Topic<T>) -> Result<(), BagError> {
+    pub fn declare<T: RosMessage>(
+        &mut self,
+        name: &str,
+        topic: &Topic<T>,
+    ) -> Result<ChannelHandle<T>, BagError> {
         self.declare_topic::<T>(name, topic.qos().policies)
     }
 
@@ -183,13 +217,41 @@ impl<W: Write + Seek> BagWriter<W> {
         log_time_ns: u64,
         msg: &T,
     ) -> Result<(), BagError> {
-        if !self.channels.contains_key(topic) {
-            self.add_channel::<T>(topic, TopicQos::RELIABLE)?;
-        }
-        let Some(channel) = self.channels.get_mut(topic) else {
-            unreachable!("the channel was added above");
+        let index = match self.channel_index.get(topic) {
+            Some(&index) => {
+                check_type::<T>(topic, &self.channels[index])?;
+                index
+            }
+            None => self.add_channel::<T>(topic, TopicQos::RELIABLE)?,
         };
-        check_type::<T>(topic, channel)?;
+        self.write_at(index, log_time_ns, msg)
+    }
+
+    /// Records `msg` on the topic `channel` was declared as, at `log_time_ns`
+    /// (as [`BagWriter::write`], the same bytes).
+    ///
+    /// # Errors
+    /// [`BagError::Cdr`] if the message cannot be encoded (never for this crate's
+    /// types), [`BagError::Mcap`] on write errors.
+    ///
+    /// # Panics
+    /// If `channel` is another writer's (one with fewer topics).
+    pub fn write_on<T: RosMessage>(
+        &mut self,
+        channel: ChannelHandle<T>,
+        log_time_ns: u64,
+        msg: &T,
+    ) -> Result<(), BagError> {
+        self.write_at(channel.index, log_time_ns, msg)
+    }
+
+    fn write_at<T: RosMessage>(
+        &mut self,
+        index: usize,
+        log_time_ns: u64,
+        msg: &T,
+    ) -> Result<(), BagError> {
+        let channel = &mut self.channels[index];
         let header = MessageHeader {
             channel_id: channel.id,
             sequence: channel.next_sequence,
@@ -228,23 +290,26 @@ impl<W: Write + Seek> BagWriter<W> {
         Ok(inner)
     }
 
-    fn add_channel<T: RosMessage>(&mut self, topic: &str, qos: TopicQos) -> Result<(), BagError> {
-        let schema_id = match self.schemas.get(T::TYPE_NAME) {
-            Some(&id) => id,
+    /// Adds `topic` as a channel of `T`; returns its index.
+    fn add_channel<T: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: TopicQos,
+    ) -> Result<usize, BagError> {
+        let (schema_id, type_hash) = match self.schemas.get(T::TYPE_NAME) {
+            Some((id, hash)) => (*id, hash.clone()),
             None => {
                 let id =
                     self.mcap
                         .add_schema(T::TYPE_NAME, SCHEMA_ENCODING, T::SCHEMA.as_bytes())?;
-                self.schemas.insert(T::TYPE_NAME, id);
-                id
+                let hash = crate::type_hash::type_hash::<T>();
+                self.schemas.insert(T::TYPE_NAME, (id, hash.clone()));
+                (id, hash)
             }
         };
         let metadata = BTreeMap::from([
             (QOS_METADATA_KEY.to_owned(), qos.offered_qos_profiles_yaml()),
-            (
-                TYPE_HASH_METADATA_KEY.to_owned(),
-                crate::type_hash::type_hash::<T>(),
-            ),
+            (TYPE_HASH_METADATA_KEY.to_owned(), type_hash),
         ]);
         let id = self
             .mcap
@@ -255,8 +320,10 @@ impl<W: Write + Seek> BagWriter<W> {
             qos,
             next_sequence: 0,
         };
-        self.channels.insert(topic.to_owned(), channel);
-        Ok(())
+        self.channels.push(channel);
+        self.channel_index
+            .insert(topic.to_owned(), self.channels.len() - 1);
+        Ok(self.channels.len() - 1)
     }
 }
 

@@ -22,9 +22,18 @@ pub const ARENA_FRAME: &str = "arena";
 
 pub use msgs::topics::robot_name;
 
-/// Frame of robot `i`'s body: `footbot_<i>/base_link`.
+/// Frame of robot `i`'s body: `footbot_<i>/base_link` (`robot_name(i)` + `/base_link`).
+/// Built without `format!`: a recorded trial names a frame in ≈ 20 000 messages.
 pub fn base_link(robot: usize) -> String {
-    format!("{}/base_link", robot_name(robot))
+    const PREFIX: &str = "footbot_";
+    const SUFFIX: &str = "/base_link";
+    let mut digits = itoa::Buffer::new();
+    let number = digits.format(robot);
+    let mut frame = String::with_capacity(PREFIX.len() + number.len() + SUFFIX.len());
+    frame.push_str(PREFIX);
+    frame.push_str(number);
+    frame.push_str(SUFFIX);
+    frame
 }
 
 /// `/clock` at `stamp`.
@@ -202,6 +211,13 @@ fn header(stamp: Time, frame_id: String) -> Header {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_base_link_is_the_robot_name_and_base_link() {
+        for robot in [0, 1, 9, 10, 99, 100, 12_345, usize::MAX] {
+            assert_eq!(base_link(robot), format!("{}/base_link", robot_name(robot)));
+        }
+    }
 
     #[test]
     fn scan_ranges_are_from_the_centre_and_infinite_when_empty() {

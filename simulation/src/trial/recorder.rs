@@ -4,10 +4,14 @@ use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
-use msgs::RosMessage;
-use msgs::bag::{BagCompression, BagError, BagOptions, BagWriter};
-use msgs::foraging_msgs::EpisodeStatus;
+use msgs::bag::{BagCompression, BagError, BagOptions, BagWriter, ChannelHandle};
+use msgs::foraging_msgs::{EpisodeStatus, FootBotSensors, WheelVelocities};
+use msgs::geometry_msgs::PoseArray;
+use msgs::rosgraph_msgs::Clock;
+use msgs::sensor_msgs::LaserScan;
+use msgs::tf2_msgs::TFMessage;
 use msgs::topics;
+use msgs::visualization_msgs::MarkerArray;
 
 use super::message::{TrialMessage, TrialSink};
 use super::metadata::TrialMetadata;
@@ -31,7 +35,25 @@ pub const TRIAL_BAG_OPTIONS: BagOptions = BagOptions {
 /// offers on each ([`msgs::topics`]; the arena markers transient local).
 pub struct TrialRecorder<W: Write + Seek = BufWriter<File>> {
     bag: BagWriter<W>,
-    names: TopicNames,
+    channels: Channels,
+}
+
+/// The bag's channel of every topic of the trial.
+struct Channels {
+    markers: ChannelHandle<MarkerArray>,
+    clock: ChannelHandle<Clock>,
+    tf: ChannelHandle<TFMessage>,
+    objects: ChannelHandle<PoseArray>,
+    status: ChannelHandle<EpisodeStatus>,
+    /// Robot `i`'s at index `i`.
+    robots: Vec<RobotChannels>,
+}
+
+/// One robot's channels.
+struct RobotChannels {
+    sensors: ChannelHandle<FootBotSensors>,
+    scan: ChannelHandle<LaserScan>,
+    commands: ChannelHandle<WheelVelocities>,
 }
 
 impl TrialRecorder<BufWriter<File>> {
@@ -79,34 +101,45 @@ impl<W: Write + Seek> TrialRecorder<W> {
         if let Some(metadata) = metadata {
             bag.add_metadata(super::metadata::TRIAL_METADATA, metadata.to_entries())?;
         }
-        bag.declare(&names.markers, &topics::MARKERS)?;
-        bag.declare(&names.clock, &topics::CLOCK)?;
-        bag.declare(&names.tf, &topics::TF)?;
-        bag.declare(&names.objects, &topics::OBJECTS)?;
-        bag.declare(&names.status, &topics::EPISODE_STATUS)?;
+        let markers = bag.declare(&names.markers, &topics::MARKERS)?;
+        let clock = bag.declare(&names.clock, &topics::CLOCK)?;
+        let tf = bag.declare(&names.tf, &topics::TF)?;
+        let objects = bag.declare(&names.objects, &topics::OBJECTS)?;
+        let status = bag.declare(&names.status, &topics::EPISODE_STATUS)?;
+        let mut robots = Vec::with_capacity(names.robots.len());
         for (i, robot) in names.robots.iter().enumerate() {
-            bag.declare(&robot.sensors, &topics::SENSORS.of(i))?;
-            bag.declare(&robot.scan, &topics::SCAN.of(i))?;
-            bag.declare(&robot.commands, &topics::CMD_WHEELS.of(i))?;
+            robots.push(RobotChannels {
+                sensors: bag.declare(&robot.sensors, &topics::SENSORS.of(i))?,
+                scan: bag.declare(&robot.scan, &topics::SCAN.of(i))?,
+                commands: bag.declare(&robot.commands, &topics::CMD_WHEELS.of(i))?,
+            });
         }
         bag.flush()?;
-        Ok(TrialRecorder { bag, names })
+        let channels = Channels {
+            markers,
+            clock,
+            tf,
+            objects,
+            status,
+            robots,
+        };
+        Ok(TrialRecorder { bag, channels })
     }
 
     /// Records `message` at `time_ns`.
     pub fn record(&mut self, time_ns: u64, message: &TrialMessage) -> Result<(), BagError> {
-        let names = &self.names;
+        let channels = &self.channels;
         let bag = &mut self.bag;
         match message {
-            TrialMessage::Markers(m) => bag.write(&names.markers, time_ns, m),
-            TrialMessage::Sensors(i, m) => write_robot(bag, names, *i, |r| &r.sensors, time_ns, m),
-            TrialMessage::Clock(m) => bag.write(&names.clock, time_ns, m),
-            TrialMessage::Tf(m) => bag.write(&names.tf, time_ns, m),
-            TrialMessage::Objects(m) => bag.write(&names.objects, time_ns, m),
-            TrialMessage::Scan(i, m) => write_robot(bag, names, *i, |r| &r.scan, time_ns, m),
-            TrialMessage::Command(i, m) => write_robot(bag, names, *i, |r| &r.commands, time_ns, m),
+            TrialMessage::Markers(m) => bag.write_on(channels.markers, time_ns, m),
+            TrialMessage::Sensors(i, m) => bag.write_on(channels.robot(*i)?.sensors, time_ns, m),
+            TrialMessage::Clock(m) => bag.write_on(channels.clock, time_ns, m),
+            TrialMessage::Tf(m) => bag.write_on(channels.tf, time_ns, m),
+            TrialMessage::Objects(m) => bag.write_on(channels.objects, time_ns, m),
+            TrialMessage::Scan(i, m) => bag.write_on(channels.robot(*i)?.scan, time_ns, m),
+            TrialMessage::Command(i, m) => bag.write_on(channels.robot(*i)?.commands, time_ns, m),
             TrialMessage::Status(m) => {
-                bag.write(&names.status, time_ns, m)?;
+                bag.write_on(channels.status, time_ns, m)?;
                 if m.tick.is_multiple_of(FLUSH_EVERY_TICKS)
                     || m.state != EpisodeStatus::STATE_RUNNING
                 {
@@ -141,19 +174,14 @@ impl<W: Write + Seek> TrialSink for TrialRecorder<W> {
     }
 }
 
-fn write_robot<W: Write + Seek, T: RosMessage>(
-    bag: &mut BagWriter<W>,
-    names: &TopicNames,
-    robot: usize,
-    topic: impl Fn(&super::names::RobotTopicNames) -> &String,
-    time_ns: u64,
-    msg: &T,
-) -> Result<(), BagError> {
-    match names.robots.get(robot) {
-        Some(r) => bag.write(topic(r), time_ns, msg),
-        None => Err(BagError::Io(std::io::Error::other(format!(
-            "robot {robot} is not one of the {} robots the bag was made for",
-            names.robots.len()
-        )))),
+impl Channels {
+    /// Robot `robot`'s channels, or the error that the bag has no such robot.
+    fn robot(&self, robot: usize) -> Result<&RobotChannels, BagError> {
+        self.robots.get(robot).ok_or_else(|| {
+            BagError::Io(std::io::Error::other(format!(
+                "robot {robot} is not one of the {} robots the bag was made for",
+                self.robots.len()
+            )))
+        })
     }
 }
