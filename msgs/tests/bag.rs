@@ -171,6 +171,81 @@ fn every_bag_names_the_software_that_wrote_it() {
     assert_eq!(metadata[0].entries["commit"], msgs::version::GIT_COMMIT);
 }
 
+/// [`record`]'s bag, written through the topics' handles (`write_on`) instead of by name.
+fn record_on_handles(options: BagOptions) -> Vec<u8> {
+    let mut bag = BagWriter::new(Cursor::new(Vec::new()), options).unwrap();
+    bag.add_metadata("experiment", BTreeMap::from([("seed".into(), "7".into())]))
+        .unwrap();
+    let markers = bag
+        .declare_topic::<MarkerArray>("/arena/markers", TopicQos::LATCHED)
+        .unwrap();
+    bag.write_on(markers, 0, &marker_array_sample()).unwrap();
+    let mut clock = None;
+    let mut sensors = Vec::new();
+    let mut objects = None;
+    for tick in 0..3u64 {
+        let t = tick * TICK_NS;
+        // Declared where `record` first writes them, so the channels come in the same order.
+        let clock = *clock.get_or_insert_with(|| {
+            bag.declare_topic::<Clock>("/clock", TopicQos::RELIABLE)
+                .unwrap()
+        });
+        let stamp = msgs::builtin_interfaces::Time::from_nanos(t);
+        bag.write_on(clock, t, &Clock { clock: stamp }).unwrap();
+        for robot in 0..2 {
+            if sensors.len() == robot {
+                let name = format!("/footbot_{robot}/sensors");
+                sensors.push(bag.declare_topic(&name, TopicQos::RELIABLE).unwrap());
+            }
+            let mut s = sensors_sample();
+            s.light[0] = (tick * 2 + robot as u64) as f64;
+            bag.write_on::<FootBotSensors>(sensors[robot], t, &s)
+                .unwrap();
+        }
+        let objects = *objects.get_or_insert_with(|| {
+            bag.declare_topic::<PoseArray>("/objects", TopicQos::RELIABLE)
+                .unwrap()
+        });
+        bag.write_on(objects, t, &pose_array_sample()).unwrap();
+    }
+    bag.finish().unwrap().into_inner()
+}
+
+#[test]
+fn writing_through_a_handle_gives_the_bytes_of_writing_by_name() {
+    for options in [
+        BagOptions::default(),
+        BagOptions {
+            compression: msgs::bag::BagCompression::Lz4,
+            chunk_size: 512,
+        },
+    ] {
+        assert_eq!(record_on_handles(options), record(options), "{options:?}");
+    }
+}
+
+#[test]
+fn a_topic_declared_again_gives_the_same_handle() {
+    let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default()).unwrap();
+    let first = bag
+        .declare_topic::<Clock>("/clock", TopicQos::RELIABLE)
+        .unwrap();
+    bag.write("/other", 0, &clock_sample()).unwrap();
+    let again = bag
+        .declare_topic::<Clock>("/clock", TopicQos::RELIABLE)
+        .unwrap();
+    bag.write_on(again, 1, &clock_sample()).unwrap();
+    bag.write_on(first, 2, &clock_sample()).unwrap();
+    let reader = BagReader::from_bytes(bag.finish().unwrap().into_inner());
+    let times: Vec<u64> = reader
+        .read_topic::<Clock>("/clock")
+        .unwrap()
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect();
+    assert_eq!(times, [1, 2]);
+}
+
 #[test]
 fn a_topic_keeps_its_type_and_qos() {
     let mut bag = BagWriter::new(Cursor::new(Vec::new()), BagOptions::default()).unwrap();
