@@ -170,38 +170,84 @@ impl WallView {
 
     /// Distance from the body surface to the nearest wall hit among sector `k`'s rays
     /// (infinite if none of them faces a wall, which cannot happen inside the arena).
+    /// Only a wall that [`WallView::may_be_seen`] keeps is computed: the others' hits
+    /// lie beyond [`LIDAR_RANGE`], where the sector reads its range anyway.
     fn nearest_in_sector(&self, k: usize, frame: &BodyFrame, rays: &[Vec2; LIDAR_RAYS]) -> f64 {
-        let axis = (k * RAYS_PER_SECTOR) as f64;
-        let half = SECTOR_HALF_WIDTH as f64;
-        let turn = LIDAR_RAYS as f64;
         let mut nearest = f64::INFINITY;
         for w in 0..4 {
-            // Offset of the normal from the sector's axis, in rays, wrapped to ±36 and
-            // clamped to the sector; rounded half up (truncating a positive number).
-            let mut offset = self.normal_ray[w] - axis;
-            if offset >= turn / 2.0 {
-                offset -= turn;
-            } else if offset < -turn / 2.0 {
-                offset += turn;
-            }
-            // `offset.clamp(-half, half)`, the same two comparisons without its check.
-            let clamped = if offset < -half {
-                -half
-            } else if offset > half {
-                half
-            } else {
-                offset
-            };
-            let step = (clamped + half + 0.5) as usize;
-            let m = (k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH + step) % LIDAR_RAYS;
-            let cos = frame.dir_to_world(rays[m]).dot(self.normal[w]);
-            if cos > 0.0 {
-                nearest = nearer(nearest, (self.distance[w] / cos - ROBOT_RADIUS).max(0.0));
+            if self.may_be_seen(k, w) {
+                nearest = nearer(nearest, self.hit_in_sector(k, w, frame, rays));
             }
         }
         nearest
     }
+
+    /// Offset of wall `w`'s normal from sector `k`'s axis, in rays, wrapped to ±36.
+    #[inline]
+    fn normal_offset(&self, k: usize, w: usize) -> f64 {
+        let turn = LIDAR_RAYS as f64;
+        let offset = self.normal_ray[w] - (k * RAYS_PER_SECTOR) as f64;
+        if offset >= turn / 2.0 {
+            offset - turn
+        } else if offset < -turn / 2.0 {
+            offset + turn
+        } else {
+            offset
+        }
+    }
+
+    /// False only if wall `w` surely lies beyond range for sector `k`: farther than
+    /// [`LIDAR_RANGE`] from the body surface along its normal, or facing away from
+    /// every ray of the sector (its normal more than 90° beyond the sector's edge
+    /// rays). Both hold with margins far above rounding, so [`WallView::hit_in_sector`]
+    /// would give more than [`LIDAR_RANGE`] (or nothing) for such a wall.
+    #[inline]
+    fn may_be_seen(&self, k: usize, w: usize) -> bool {
+        self.distance[w] - ROBOT_RADIUS <= LIDAR_RANGE + WALL_CULL_MARGIN
+            && self.normal_offset(k, w).abs() < FACING_AWAY_RAYS
+    }
+
+    /// Distance from the body surface to wall `w` along the ray of sector `k` nearest
+    /// in angle to its normal (infinite if that ray does not face the wall).
+    #[inline]
+    fn hit_in_sector(
+        &self,
+        k: usize,
+        w: usize,
+        frame: &BodyFrame,
+        rays: &[Vec2; LIDAR_RAYS],
+    ) -> f64 {
+        let half = SECTOR_HALF_WIDTH as f64;
+        let offset = self.normal_offset(k, w);
+        // `offset.clamp(-half, half)`, the same two comparisons without its check;
+        // rounded half up (truncating a positive number).
+        let clamped = if offset < -half {
+            -half
+        } else if offset > half {
+            half
+        } else {
+            offset
+        };
+        let step = (clamped + half + 0.5) as usize;
+        let m = (k * RAYS_PER_SECTOR + LIDAR_RAYS - SECTOR_HALF_WIDTH + step) % LIDAR_RAYS;
+        let cos = frame.dir_to_world(rays[m]).dot(self.normal[w]);
+        if cos > 0.0 {
+            (self.distance[w] / cos - ROBOT_RADIUS).max(0.0)
+        } else {
+            f64::INFINITY
+        }
+    }
 }
+
+/// Margin of the range cull, metres: a wall cut must be farther than the range by
+/// this, far above the rounding of `distance / cos` (cos ≤ 1 + 2⁻⁵²).
+const WALL_CULL_MARGIN: f64 = 1e-9;
+
+/// A wall whose normal is this many rays (or more) from a sector's axis faces away
+/// from all its rays: the sector's edge rays are [`SECTOR_HALF_WIDTH`] rays (20°) from
+/// the axis, 18 more rays are 90°, and 0.001 ray (0.005°) leaves a cosine below
+/// −8·10⁻⁵, where rounding (≈ 10⁻¹⁵) cannot make it positive.
+const FACING_AWAY_RAYS: f64 = SECTOR_HALF_WIDTH as f64 + 18.0 + 1e-3;
 
 /// The rays (as a first, possibly negative, index and a count) that may meet a robot
 /// whose centre is at `local` in the body frame, `dist_sq` away: those within the
@@ -261,6 +307,47 @@ mod tests {
         y: 3.0,
         heading: 0.0,
     };
+
+    proptest::proptest! {
+        #[test]
+        fn a_wall_the_cull_drops_is_beyond_range_for_the_sector(
+            x in 0.0..2.0f64, y in 0.0..6.0f64, heading in -PI..PI,
+        ) {
+            let frame = BodyFrame::new(Pose { x, y, heading });
+            let walls = WallView::new(&frame);
+            for k in 0..LIDAR_SECTORS {
+                for w in 0..4 {
+                    if !walls.may_be_seen(k, w) {
+                        let hit = walls.hit_in_sector(k, w, &frame, &RAY_DIRECTIONS);
+                        proptest::prop_assert!(hit > LIDAR_RANGE, "sector {k}, wall {w}: {hit}");
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn a_wall_just_inside_range_is_kept_by_every_sector_that_sees_it(
+            along in 0.1..1.9f64, depth in 0.0..1e-3f64, heading in -PI..PI, w in 0..4usize,
+        ) {
+            // The body surface `depth` short of LIDAR_RANGE from wall y = 6 (w = 1) or
+            // y = 0 (w = 3); the side walls (w = 0, 2) are always within range.
+            let reach = LIDAR_RANGE + ROBOT_RADIUS - depth;
+            let (x, y) = match w {
+                1 => (along, 6.0 - reach),
+                3 => (along, reach),
+                0 => (2.0 - along, 3.0),
+                _ => (along, 3.0),
+            };
+            let frame = BodyFrame::new(Pose { x, y, heading });
+            let walls = WallView::new(&frame);
+            for k in 0..LIDAR_SECTORS {
+                let hit = walls.hit_in_sector(k, w, &frame, &RAY_DIRECTIONS);
+                if hit <= LIDAR_RANGE {
+                    proptest::prop_assert!(walls.may_be_seen(k, w), "sector {k}: {hit}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn wrapping_a_ray_index_is_rem_euclid_on_its_range() {
