@@ -14,8 +14,8 @@ use std::path::Path;
 use std::process::Command;
 
 use crate::support::{
-    RUNS, WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node, evolve, journalled, listing,
-    run_to_end, signal, spawn_evolution_node, workspace,
+    POST_EVALUATE_EVERY_TRIAL, RUNS, WITH_BAGS, assert_same_run_dirs, bags_under, evolution_node,
+    evolve, journalled, listing, run_to_end, signal, spawn_evolution_node, workspace,
 };
 
 /// Write points and arrivals, in the order the killed processes meet them; each
@@ -182,17 +182,7 @@ fn a_second_post_evaluation_or_report_on_the_same_output_refuses_to_start() {
         "{}",
         String::from_utf8_lossy(&evolved.stderr)
     );
-    let mut first = spawn_evolution_node(
-        dir.path(),
-        &[
-            "post-evaluate",
-            "bags.toml",
-            "--threads",
-            "1",
-            "--record",
-            "all",
-        ],
-    );
+    let mut first = spawn_evolution_node(dir.path(), &POST_EVALUATE_EVERY_TRIAL);
     // Once it has started a trial's bag it holds the results' lock; stopped (SIGSTOP),
     // it cannot finish while the others try.
     let bags = dir.path().join("out/post_evaluation/bags");

@@ -14,7 +14,9 @@ use std::os::unix::process::ExitStatusExt;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use crate::support::{WITH_BAGS, bags_under, evolution_node, files_under};
+use crate::support::{
+    POST_EVALUATE_EVERY_TRIAL, WITH_BAGS, bags_under, evolution_node, files_under,
+};
 
 /// A directory with `bags.toml` ([`WITH_BAGS`]) evolved, post-evaluated with
 /// every trial recorded, and reported.
@@ -206,16 +208,6 @@ fn temporaries(dir: &Path) -> Vec<PathBuf> {
         })
         .collect()
 }
-
-/// A post-evaluation on one thread that records every trial (the kill targets trial 1).
-const POST_EVALUATE_EVERY_TRIAL: [&str; 6] = [
-    "post-evaluate",
-    "bags.toml",
-    "--threads",
-    "1",
-    "--record",
-    "all",
-];
 
 #[test]
 fn a_kill_during_a_re_run_of_post_evaluate_leaves_every_bag_whole_and_its_temporary_is_swept() {

@@ -41,6 +41,17 @@ pub const FILES: [&str; 6] = [
     "checkpoint.json",
 ];
 
+/// The arguments of a post-evaluation of [`WITH_BAGS`] (as `bags.toml`) on one thread
+/// that records every trial.
+pub const POST_EVALUATE_EVERY_TRIAL: [&str; 6] = [
+    "post-evaluate",
+    "bags.toml",
+    "--threads",
+    "1",
+    "--record",
+    "all",
+];
+
 /// Two trials of each of the 4 (strategy, budget) cells of S = 2, recorded to bags.
 pub const WITH_BAGS: &str = r#"
 name = "bags"

@@ -138,6 +138,9 @@ struct WallView {
     normal: [Vec2; 4],
     /// The (fractional) ray index, in [0, 72), pointing along each wall's normal.
     normal_ray: [f64; 4],
+    /// False for a wall surely farther than [`LIDAR_RANGE`] from the body surface
+    /// along its normal (by [`WALL_CULL_MARGIN`]): every hit on it is beyond range.
+    within_range: [bool; 4],
 }
 
 impl WallView {
@@ -156,8 +159,9 @@ impl WallView {
             let r = base + quarter * w as f64;
             if r >= rays { r - rays } else { r }
         });
+        let distance = [ARENA_WIDTH - c.x, ARENA_LENGTH - c.y, c.x, c.y];
         WallView {
-            distance: [ARENA_WIDTH - c.x, ARENA_LENGTH - c.y, c.x, c.y],
+            distance,
             normal: [
                 Vec2::new(1.0, 0.0),
                 Vec2::new(0.0, 1.0),
@@ -165,18 +169,20 @@ impl WallView {
                 Vec2::new(0.0, -1.0),
             ],
             normal_ray,
+            within_range: distance.map(|d| d - ROBOT_RADIUS <= LIDAR_RANGE + WALL_CULL_MARGIN),
         }
     }
 
     /// Distance from the body surface to the nearest wall hit among sector `k`'s rays
     /// (infinite if none of them faces a wall, which cannot happen inside the arena).
-    /// Only a wall that [`WallView::may_be_seen`] keeps is computed: the others' hits
+    /// Only a wall that [`WallView::may_see`] keeps is computed: the others' hits
     /// lie beyond [`LIDAR_RANGE`], where the sector reads its range anyway.
     fn nearest_in_sector(&self, k: usize, frame: &BodyFrame, rays: &[Vec2; LIDAR_RAYS]) -> f64 {
         let mut nearest = f64::INFINITY;
         for w in 0..4 {
-            if self.may_be_seen(k, w) {
-                nearest = nearer(nearest, self.hit_in_sector(k, w, frame, rays));
+            let offset = self.normal_offset(k, w);
+            if self.may_see(w, offset) {
+                nearest = nearer(nearest, self.hit(k, w, offset, frame, rays));
             }
         }
         nearest
@@ -196,29 +202,30 @@ impl WallView {
         }
     }
 
-    /// False only if wall `w` surely lies beyond range for sector `k`: farther than
-    /// [`LIDAR_RANGE`] from the body surface along its normal, or facing away from
-    /// every ray of the sector (its normal more than 90° beyond the sector's edge
-    /// rays). Both hold with margins far above rounding, so [`WallView::hit_in_sector`]
+    /// False only if wall `w`, whose normal is `offset` rays from a sector's axis
+    /// ([`WallView::normal_offset`]), surely lies beyond range for that sector:
+    /// farther than [`LIDAR_RANGE`] from the body surface along its normal, or facing
+    /// away from every ray of the sector (its normal more than 90° beyond the sector's
+    /// edge rays). Both hold with margins far above rounding, so [`WallView::hit`]
     /// would give more than [`LIDAR_RANGE`] (or nothing) for such a wall.
     #[inline]
-    fn may_be_seen(&self, k: usize, w: usize) -> bool {
-        self.distance[w] - ROBOT_RADIUS <= LIDAR_RANGE + WALL_CULL_MARGIN
-            && self.normal_offset(k, w).abs() < FACING_AWAY_RAYS
+    fn may_see(&self, w: usize, offset: f64) -> bool {
+        self.within_range[w] && offset.abs() < FACING_AWAY_RAYS
     }
 
     /// Distance from the body surface to wall `w` along the ray of sector `k` nearest
-    /// in angle to its normal (infinite if that ray does not face the wall).
+    /// in angle to its normal, `offset` rays from the axis (infinite if that ray does
+    /// not face the wall).
     #[inline]
-    fn hit_in_sector(
+    fn hit(
         &self,
         k: usize,
         w: usize,
+        offset: f64,
         frame: &BodyFrame,
         rays: &[Vec2; LIDAR_RAYS],
     ) -> f64 {
         let half = SECTOR_HALF_WIDTH as f64;
-        let offset = self.normal_offset(k, w);
         // `offset.clamp(-half, half)`, the same two comparisons without its check;
         // rounded half up (truncating a positive number).
         let clamped = if offset < -half {
@@ -317,8 +324,9 @@ mod tests {
             let walls = WallView::new(&frame);
             for k in 0..LIDAR_SECTORS {
                 for w in 0..4 {
-                    if !walls.may_be_seen(k, w) {
-                        let hit = walls.hit_in_sector(k, w, &frame, &RAY_DIRECTIONS);
+                    let offset = walls.normal_offset(k, w);
+                    if !walls.may_see(w, offset) {
+                        let hit = walls.hit(k, w, offset, &frame, &RAY_DIRECTIONS);
                         proptest::prop_assert!(hit > LIDAR_RANGE, "sector {k}, wall {w}: {hit}");
                     }
                 }
@@ -341,9 +349,10 @@ mod tests {
             let frame = BodyFrame::new(Pose { x, y, heading });
             let walls = WallView::new(&frame);
             for k in 0..LIDAR_SECTORS {
-                let hit = walls.hit_in_sector(k, w, &frame, &RAY_DIRECTIONS);
+                let offset = walls.normal_offset(k, w);
+                let hit = walls.hit(k, w, offset, &frame, &RAY_DIRECTIONS);
                 if hit <= LIDAR_RANGE {
-                    proptest::prop_assert!(walls.may_be_seen(k, w), "sector {k}: {hit}");
+                    proptest::prop_assert!(walls.may_see(w, offset), "sector {k}: {hit}");
                 }
             }
         }
