@@ -15,7 +15,8 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: bag_compression IN.mcap OUT.mcap none|lz4|zstd LEVEL CHUNK_BYTES [nocrc]
+const USAGE: &str =
+    "usage: bag_compression IN.mcap OUT.mcap none|lz4|zstd LEVEL CHUNK_BYTES [nocrc]
   LEVEL 0 is the compressor's default (LZ4's fast mode, zstd's 3); nocrc skips the
   chunk, data-section and summary CRCs (readers then check none).";
 
@@ -45,7 +46,9 @@ fn run(args: &[String]) -> Result<u64, String> {
         other => return Err(format!("unknown compression {other:?}")),
     };
     let level: u32 = level.parse().map_err(|e| format!("LEVEL {level:?}: {e}"))?;
-    let chunk: u64 = chunk.parse().map_err(|e| format!("CHUNK_BYTES {chunk:?}: {e}"))?;
+    let chunk: u64 = chunk
+        .parse()
+        .map_err(|e| format!("CHUNK_BYTES {chunk:?}: {e}"))?;
     let crcs = match rest {
         [] => true,
         [flag] if flag == "nocrc" => false,
