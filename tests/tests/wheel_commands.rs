@@ -64,7 +64,7 @@ fn resident_kb(pid: u32) -> u64 {
 
 /// Robot 1's bad controller: answers every reading (resent ones too) with a stale
 /// (after tick 0), an early, a foreign-frame and another trial's command, then the one
-/// acted on, NaN left and 5 m/s right. Tracks the simulator's resident memory as it goes.
+/// acted on, NaN left and 5 m/s right (the early one too). Tracks the simulator's resident memory as it goes.
 fn bad_controller(stop: Arc<AtomicBool>, sim_pid: u32, memory: Arc<[AtomicU64; 2]>) {
     let mut node = RosNode::on_domain(DOMAIN, "bad_controller", "/footbot_1", &RosArgs::default())
         .expect("a DDS participant");
@@ -87,8 +87,12 @@ fn bad_controller(stop: Arc<AtomicBool>, sim_pid: u32, memory: Arc<[AtomicU64; 2
         };
         let stamp = reading.header.stamp;
         let tick = tick_of(stamp);
+        // The early command carries the acted-on one's speeds: when the simulator
+        // resends a reading (a controller slower than RESEND_INTERVAL under load),
+        // this answers it twice, and the second early command may be read once its
+        // tick has come, when it is a valid command for that tick and is acted on.
         let mut answers = vec![
-            command(stamp_of_tick(tick + 1, 10), own, 0.5, 0.5),
+            command(stamp_of_tick(tick + 1, 10), own, f64::NAN, 5.0),
             command(stamp, "footbot_7/base_link", 0.5, 0.5),
             WheelVelocities {
                 trial: TRIAL + 1,
