@@ -2,9 +2,9 @@
 //!
 //! Every unit computes `a = b + Σ_i w_i · x_i` (bias first, then the weighted
 //! inputs in index order) and outputs `σ(a) = 1 / (1 + e^(−a))`, on the hidden and
-//! the output layer alike. The weights are read in place from a genome laid out as
-//! MODEL.md §6 prescribes ([`genome::layout`](crate::genome::layout)): see
-//! [`HIDDEN_WEIGHTS`], [`HIDDEN_BIASES`], [`OUTPUT_WEIGHTS`] and [`OUTPUT_BIASES`].
+//! the output layer alike. The weights come from a genome laid out as MODEL.md §6
+//! prescribes ([`genome::layout`](crate::genome::layout)): see [`HIDDEN_WEIGHTS`],
+//! [`HIDDEN_BIASES`], [`OUTPUT_WEIGHTS`] and [`OUTPUT_BIASES`].
 
 pub use crate::genome::layout::{
     GENOME_LENGTH, GROUND, HIDDEN, HIDDEN_BIASES, HIDDEN_WEIGHTS, INPUTS, LIDAR, LIGHT,
@@ -69,17 +69,23 @@ impl WheelSpeeds {
 
 /// A 60-8-2 network whose weights are one genome's genes (MODEL.md §6).
 ///
-/// Building it copies the genes once; [`Network::activate`] then allocates nothing.
+/// Building it copies the genes once, and each layer's weights once more, input by
+/// input; [`Network::activate`] then allocates nothing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Network {
     genes: [f64; GENOME_LENGTH],
+    hidden: Layer<INPUTS, HIDDEN>,
+    output: Layer<HIDDEN, OUTPUTS>,
 }
 
 impl Network {
     /// Builds the network of a validated genome.
     pub fn new(genome: &Genome) -> Self {
+        let genes = *genome.genes();
         Self {
-            genes: *genome.genes(),
+            hidden: Layer::new(&genes[HIDDEN_WEIGHTS], &genes[HIDDEN_BIASES]),
+            output: Layer::new(&genes[OUTPUT_WEIGHTS], &genes[OUTPUT_BIASES]),
+            genes,
         }
     }
 
@@ -102,16 +108,7 @@ impl Network {
     /// no output is NaN; an output is exactly 0 or 1 only when its weighted sum
     /// saturates the sigmoid in `f64` (see [`sigmoid`]).
     pub fn outputs(&self, inputs: &[f64; INPUTS]) -> [f64; OUTPUTS] {
-        let hidden: [f64; HIDDEN] = layer(
-            &self.genes[HIDDEN_WEIGHTS],
-            &self.genes[HIDDEN_BIASES],
-            inputs,
-        );
-        layer(
-            &self.genes[OUTPUT_WEIGHTS],
-            &self.genes[OUTPUT_BIASES],
-            &hidden,
-        )
+        self.output.outputs(&self.hidden.outputs(inputs))
     }
 
     /// The wheel speeds commanded for one tick's sensor readings (MODEL.md §6).
@@ -128,26 +125,41 @@ impl From<&Genome> for Network {
 }
 
 /// One layer of `N` sigmoid units over `M` values: unit `u` outputs
-/// `σ(biases[u] + Σ_i weights[u·M + i] · values[i])`, `weights` being `N` rows of `M`.
-///
-/// Each unit's sum runs from its bias in index order, with no fused multiply-add,
-/// so every platform gives the same bits; the units' sums are interleaved (the
-/// inner loop runs over units) only so that they do not wait on one another.
-#[inline]
-fn layer<const M: usize, const N: usize>(
-    weights: &[f64],
-    biases: &[f64],
-    values: &[f64; M],
-) -> [f64; N] {
-    let (rows, _) = weights.as_chunks::<M>();
-    let rows: &[[f64; M]; N] = rows.try_into().expect("N rows of M weights");
-    let mut sums: [f64; N] = biases.try_into().expect("N biases");
-    for (i, &value) in values.iter().enumerate() {
-        for (sum, row) in sums.iter_mut().zip(rows) {
-            *sum += row[i] * value;
+/// `σ(b_u + Σ_i w_ui · x_i)`. The genome holds the weights unit by unit (`N` rows of
+/// `M`); the layer keeps them input by input (`M` columns of `N`), so that the
+/// inner loop runs over the units through contiguous weights and the compiler
+/// computes neighbouring units' sums in SIMD lanes. Each unit's sum still runs from
+/// its bias in input order, with no fused multiply-add, so every platform gives the
+/// same bits as the plain unit-by-unit sum.
+#[derive(Debug, Clone, PartialEq)]
+struct Layer<const M: usize, const N: usize> {
+    /// `columns[i][u]` = w_ui.
+    columns: [[f64; N]; M],
+    biases: [f64; N],
+}
+
+impl<const M: usize, const N: usize> Layer<M, N> {
+    /// The layer of `weights` (`N` rows of `M`, the genome's order) and `biases`.
+    fn new(weights: &[f64], biases: &[f64]) -> Self {
+        let (rows, _) = weights.as_chunks::<M>();
+        let rows: &[[f64; M]; N] = rows.try_into().expect("N rows of M weights");
+        Self {
+            columns: std::array::from_fn(|i| std::array::from_fn(|u| rows[u][i])),
+            biases: biases.try_into().expect("N biases"),
         }
     }
-    sums.map(sigmoid)
+
+    /// The units' outputs for `values`.
+    #[inline]
+    fn outputs(&self, values: &[f64; M]) -> [f64; N] {
+        let mut sums = self.biases;
+        for (column, &value) in self.columns.iter().zip(values) {
+            for (sum, &weight) in sums.iter_mut().zip(column) {
+                *sum += weight * value;
+            }
+        }
+        sums.map(sigmoid)
+    }
 }
 
 #[cfg(test)]
